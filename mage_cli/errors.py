@@ -1,0 +1,44 @@
+"""Typed errors raised by the library; the CLI turns them into one-line messages."""
+
+from __future__ import annotations
+
+
+class MageError(Exception):
+    """Base class: a problem with user input that has a location and a fix."""
+
+    def __init__(self, message: str, *, where: str | None = None, fix: str | None = None) -> None:
+        super().__init__(message)
+        self.message = message
+        self.where = where
+        self.fix = fix
+
+    def one_line(self) -> str:
+        """Render as `where: message (fix: ...)` on one line."""
+        text = f"{self.where}: {self.message}" if self.where else self.message
+        if self.fix:
+            text += f" (fix: {self.fix})"
+        return text.replace("\n", " ")
+
+
+class HagError(MageError):
+    """A HAG file cannot be read or is not valid."""
+
+
+class SchemaVersionError(MageError):
+    """A file declares a schema_version this release cannot read."""
+
+
+class PlanSyntaxError(MageError):
+    """A line of plan text is not a well-formed action."""
+
+
+class ResolveError(MageError):
+    """A name (part, state, object, location, category, ...) is unknown."""
+
+
+class SearchLimitError(MageError):
+    """A plan search gave up before finding the goal."""
+
+
+class NotLandedError(MageError):
+    """A subcommand whose implementation has not landed yet."""

@@ -1,0 +1,316 @@
+"""Schema and semantic checks of HAG documents; each problem carries a JSON path for its line."""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+from typing import Any, Iterator, Mapping
+
+import networkx as nx
+
+from mage_cli.errors import MageError, PlanSyntaxError
+from mage_cli.plan.values import parse_duration
+from mage_cli.plan.vocabulary import APPLIANCE_ACTIONS
+from mage_cli.schemas import SUPPORTED_VERSIONS, check_version, iter_errors
+
+COMPLEMENTS = {"open": "close", "close": "open", "lift": "lower", "lower": "lift", "push": "pull",
+               "pull": "push", "toggle": "toggle", "press": "press", "set": "set", "rotate": "rotate", "hold": "hold"}
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One problem found in a HAG document."""
+
+    path: tuple
+    message: str
+
+
+def check_hag(data: Any) -> list[Problem]:
+    """All problems of a parsed HAG document: version, schema, then semantics."""
+    try:
+        check_version("hag", data, "")
+    except MageError as err:
+        return [Problem(("schema_version",), f"{err.message} (fix: {err.fix})")]
+    schema_problems = [Problem(path, message) for path, message in iter_errors("hag", data)]
+    if schema_problems:
+        return schema_problems
+    return list(_semantic(data))
+
+
+def _components(data: Mapping[str, Any]) -> dict[str, tuple[str, Any]]:
+    """Component id -> (kind, definition) for parts with state, variables and objects."""
+    out: dict[str, tuple[str, Any]] = {}
+    for part in data["parts"]:
+        if part["states"]["type"] != "momentary":
+            out[part["id"]] = ("part", part)
+    for var in data.get("variables", ()):
+        out[var["id"]] = ("variable", var)
+    for obj in data.get("objects", ()):
+        out[obj["id"]] = ("object", obj)
+    return out
+
+
+def _allowed_values(kind: str, item: Mapping[str, Any]) -> set[str] | None:
+    if kind == "part":
+        return {n["id"] for n in item["states"].get("nodes", ())}
+    if kind == "variable":
+        return set(item.get("values", ())) if item["type"] == "enum" else None
+    return set(item["locations"]) | {f"held:{loc}" for loc in item["locations"]}
+
+
+def _check_condition(cond: Mapping[str, Any], comps: Mapping[str, tuple[str, Any]], path: tuple) -> Iterator[Problem]:
+    for comp, spec in cond.items():
+        if comp not in comps:
+            yield Problem(path + (comp,), f"condition names unknown component {comp!r}")
+            continue
+        kind, item = comps[comp]
+        allowed = _allowed_values(kind, item)
+        values = spec["not"] if isinstance(spec, dict) else spec
+        values = values if isinstance(values, list) else [values]
+        for value in values:
+            if allowed is not None and str(value) not in allowed:
+                yield Problem(path + (comp,), f"{comp!r} has no value {value!r} (values: {', '.join(sorted(allowed))})")
+
+
+def _check_effects(effects: Mapping[str, Any], comps: Mapping[str, tuple[str, Any]], path: tuple) -> Iterator[Problem]:
+    yield from _check_condition(effects.get("set", {}), comps, path + ("set",))
+    for key in ("append", "clear"):
+        names = effects.get(key, {})
+        for i, comp in enumerate(names):
+            where = path + (key, comp if key == "append" else i)
+            if comp not in comps or comps[comp][0] != "variable" or comps[comp][1]["type"] != "digits":
+                yield Problem(where, f"{key} needs a digits variable, {comp!r} is not one")
+    for comp in effects.get("set", {}):
+        if comp in comps and comps[comp][0] == "variable" and comps[comp][1]["type"] == "digits":
+            yield Problem(path + ("set", comp), f"set cannot write digits variable {comp!r}; use append/clear")
+
+
+def _semantic(data: Mapping[str, Any]) -> Iterator[Problem]:
+    yield from _check_ids(data)
+    comps = _components(data)
+    pages = {p["number"] for p in data["pages"]}
+    if data["document"]["page_count"] != len(data["pages"]):
+        yield Problem(("document", "page_count"),
+                      f"page_count is {data['document']['page_count']} but {len(data['pages'])} pages are listed")
+    for i, page in enumerate(data["pages"]):
+        if page["number"] != i + 1:
+            yield Problem(("pages", i, "number"), f"page {page['number']} is listed as page {i + 1}; number pages 1..N")
+    yield from _check_names(data)
+    for i, part in enumerate(data["parts"]):
+        yield from _check_part(part, ("parts", i), comps, pages, data)
+    yield from _check_variables(data)
+    yield from _check_logic(data, comps)
+    yield from _check_objects(data, comps)
+
+
+def _check_ids(data: Mapping[str, Any]) -> Iterator[Problem]:
+    seen: dict[str, tuple] = {}
+    groups = [("parts", data["parts"]), ("variables", data.get("variables", ())), ("objects", data.get("objects", ()))]
+    for group, items in groups:
+        for i, item in enumerate(items):
+            if item["id"] in seen:
+                yield Problem((group, i, "id"), f"duplicate id {item['id']!r} (also at {'.'.join(map(str, seen[item['id']]))})")
+            else:
+                seen[item["id"]] = (group, i)
+    counts = Counter(loc["id"] for loc in data.get("locations", ()))
+    for i, loc in enumerate(data.get("locations", ())):
+        if counts[loc["id"]] > 1:
+            yield Problem(("locations", i, "id"), f"duplicate location id {loc['id']!r}")
+
+
+def _check_names(data: Mapping[str, Any]) -> Iterator[Problem]:
+    for group in ("parts", "objects", "locations"):
+        owner: dict[str, str] = {}
+        for i, item in enumerate(data.get(group, ())):
+            for j, name in enumerate([item["name"], *item.get("aliases", ())]):
+                key = name.strip().lower()
+                if key in owner and owner[key] != item["id"]:
+                    where = (group, i, "name") if j == 0 else (group, i, "aliases", j - 1)
+                    yield Problem(where, f"name {name!r} is used by both {owner[key]!r} and {item['id']!r}")
+                owner.setdefault(key, item["id"])
+
+
+def _check_part(part: Mapping[str, Any], path: tuple, comps: Mapping[str, Any], pages: set[int],
+                data: Mapping[str, Any]) -> Iterator[Problem]:
+    graph = part["states"]
+    gpath = path + ("states",)
+    nodes = [n["id"] for n in graph.get("nodes", ())]
+    for j, page in enumerate(part.get("pages", ())):
+        if page not in pages:
+            yield Problem(path + ("pages", j), f"part {part['id']!r} cites page {page}, which the manual does not have")
+    prov_page = part["provenance"].get("page")
+    if prov_page is not None and prov_page not in pages:
+        yield Problem(path + ("provenance", "page"), f"provenance cites page {prov_page}, which does not exist")
+    behind = part.get("layout", {}).get("behind")
+    if behind is not None and behind not in {p["id"] for p in data["parts"]}:
+        yield Problem(path + ("layout", "behind"), f"layout.behind names unknown part {behind!r}")
+    if graph["type"] == "momentary":
+        if nodes:
+            yield Problem(gpath + ("nodes",), "a momentary part has no nodes; use type discrete for a part with states")
+    else:
+        if not nodes:
+            yield Problem(gpath, f"a {graph['type']} part needs nodes")
+            return
+        dup = [n for n, c in Counter(nodes).items() if c > 1]
+        if dup:
+            yield Problem(gpath + ("nodes",), f"duplicate node id(s) {', '.join(dup)}")
+        labels = Counter(n["label"].lower() for n in graph["nodes"])
+        for k, node in enumerate(graph["nodes"]):
+            if labels[node["label"].lower()] > 1:
+                yield Problem(gpath + ("nodes", k, "label"), f"label {node['label']!r} is used by two states")
+        if "initial" not in graph:
+            yield Problem(gpath, "missing initial state")
+        elif graph["initial"] not in nodes:
+            yield Problem(gpath + ("initial",), f"initial state {graph['initial']!r} is not a node of {part['id']!r}")
+        if graph["type"] == "binary" and len(nodes) != 2:
+            yield Problem(gpath + ("nodes",), f"a binary part has exactly 2 nodes, {part['id']!r} has {len(nodes)}")
+        if graph["type"] == "continuous":
+            for k, node in enumerate(graph["nodes"]):
+                if "value" not in node or "angle" not in node:
+                    yield Problem(gpath + ("nodes", k), f"continuous state {node['id']!r} needs value and angle")
+    if not graph.get("edges"):
+        yield Problem(gpath, f"part {part['id']!r} has no action edges; nothing can operate it")
+        return
+    for k, edge in enumerate(graph["edges"]):
+        yield from _check_edge(edge, gpath + ("edges", k), graph, nodes, comps)
+    if graph["type"] != "momentary" and nodes and graph.get("initial") in nodes:
+        yield from _check_reachability(part, gpath, data)
+
+
+def _check_edge(edge: Mapping[str, Any], path: tuple, graph: Mapping[str, Any], nodes: list[str],
+                comps: Mapping[str, Any]) -> Iterator[Problem]:
+    action = edge["action"]
+    if action not in APPLIANCE_ACTIONS:
+        yield Problem(path + ("action",), f"unknown action {action!r} (appliance actions: {', '.join(APPLIANCE_ACTIONS)})")
+    if graph["type"] == "momentary":
+        if "from" in edge or "to" in edge:
+            yield Problem(path, "edges of a momentary part have no from/to")
+    else:
+        for key in ("from", "to"):
+            if key not in edge:
+                yield Problem(path, f"edge needs `{key}`")
+            elif edge[key] not in nodes:
+                yield Problem(path + (key,), f"edge {key} {edge[key]!r} is not a state of this part (states: {', '.join(nodes)})")
+    if action == "rotate" and ("direction" not in edge or "angle" not in edge):
+        yield Problem(path, "a rotate edge needs direction and angle")
+    if action == "hold" and "duration" not in edge:
+        yield Problem(path, "a hold edge needs a duration, e.g. 3s")
+    if "duration" in edge:
+        try:
+            parse_duration(edge["duration"])
+        except PlanSyntaxError as err:
+            yield Problem(path + ("duration",), err.message)
+    for key in ("when", "requires"):
+        yield from _check_condition(edge.get(key, {}), comps, path + (key,))
+    yield from _check_effects(edge.get("effects", {}), comps, path + ("effects",))
+
+
+def _check_reachability(part: Mapping[str, Any], path: tuple, data: Mapping[str, Any]) -> Iterator[Problem]:
+    graph = part["states"]
+    g = nx.DiGraph()
+    g.add_nodes_from(n["id"] for n in graph["nodes"])
+    for edge in graph["edges"]:
+        if "from" in edge and "to" in edge:
+            g.add_edge(edge["from"], edge["to"])
+    set_by_effects = _values_set_elsewhere(data, part["id"])
+    reachable = nx.descendants(g, graph["initial"]) | {graph["initial"]}
+    for target in set_by_effects:
+        if target in g:
+            reachable |= nx.descendants(g, target) | {target}
+    for k, node in enumerate(graph["nodes"]):
+        if node["id"] not in reachable:
+            yield Problem(path + ("nodes", k), f"state {node['id']!r} of {part['id']!r} is unreachable from {graph['initial']!r}")
+    irreversible = {(e["from"], e["to"]) for e in graph["edges"] if e.get("irreversible") and "from" in e}
+    for edge in graph["edges"]:
+        if "from" not in edge or "to" not in edge or edge["from"] == edge["to"]:
+            continue
+        back = any(o.get("from") == edge["to"] and o.get("to") == edge["from"] for o in graph["edges"])
+        if graph["type"] == "binary" and not back and (edge["from"], edge["to"]) not in irreversible:
+            yield Problem(path + ("edges", graph["edges"].index(edge)),
+                          f"binary edge {edge['from']}->{edge['to']} has no complementary edge; add one or mark it irreversible")
+
+
+def _values_set_elsewhere(data: Mapping[str, Any], comp: str) -> set[str]:
+    out: set[str] = set()
+    for part in data["parts"]:
+        for edge in part["states"].get("edges", ()):
+            if comp in edge.get("effects", {}).get("set", {}):
+                out.add(str(edge["effects"]["set"][comp]))
+    logic = data.get("logic", {})
+    for rule in logic.get("rules", ()):
+        if comp in rule["set"]:
+            out.add(str(rule["set"][comp]))
+    finish = logic.get("program", {}).get("on_finish", {}).get("set", {})
+    if comp in finish:
+        out.add(str(finish[comp]))
+    return out
+
+
+def _check_variables(data: Mapping[str, Any]) -> Iterator[Problem]:
+    for i, var in enumerate(data.get("variables", ())):
+        path = ("variables", i)
+        if var["type"] == "enum":
+            if "values" not in var:
+                yield Problem(path, f"enum variable {var['id']!r} needs values")
+            elif "initial" in var and var["initial"] not in var["values"]:
+                yield Problem(path + ("initial",), f"initial {var['initial']!r} is not one of {var['values']}")
+        elif var.get("initial", "") and not str(var["initial"]).isdigit():
+            yield Problem(path + ("initial",), "a digits variable starts empty or with digits")
+
+
+def _check_logic(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[Problem]:
+    logic = data.get("logic", {})
+    part_ids = {p["id"] for p in data["parts"]}
+    for i, lock in enumerate(logic.get("interlocks", ())):
+        path = ("logic", "interlocks", i)
+        yield from _check_condition(lock["when"], comps, path + ("when",))
+        if not lock["blocks"]:
+            yield Problem(path + ("blocks",), "blocks needs parts or all_except")
+        for key in ("parts", "all_except"):
+            for j, pid in enumerate(lock["blocks"].get(key, ())):
+                if pid not in part_ids:
+                    yield Problem(path + ("blocks", key, j), f"interlock names unknown part {pid!r}")
+    for i, rule in enumerate(logic.get("rules", ())):
+        path = ("logic", "rules", i)
+        yield from _check_condition(rule["when"], comps, path + ("when",))
+        yield from _check_effects({"set": rule["set"], "clear": rule.get("clear", [])}, comps, path)
+    program = logic.get("program")
+    if program:
+        path = ("logic", "program")
+        status = comps.get(program["status"])
+        if status is None or status[0] != "variable":
+            yield Problem(path + ("status",), f"program status {program['status']!r} is not a variable")
+        else:
+            missing = {"idle", "running", "finished"} - set(status[1].get("values", ()))
+            if missing:
+                yield Problem(path + ("status",), f"status variable needs values {', '.join(sorted(missing))}")
+        duration = program["duration"]
+        if len(duration.keys() & {"part", "variable", "value"}) != 1:
+            yield Problem(path + ("duration",), "duration needs exactly one of part, variable, value")
+        if "part" in duration:
+            comp = comps.get(duration["part"])
+            if comp is None or comp[0] != "part" or any("value" not in n for n in comp[1]["states"]["nodes"]):
+                yield Problem(path + ("duration", "part"), f"{duration['part']!r} is not a part whose states have values")
+        if "variable" in duration:
+            comp = comps.get(duration["variable"])
+            if comp is None or comp[0] != "variable" or comp[1]["type"] != "digits":
+                yield Problem(path + ("duration", "variable"), f"{duration['variable']!r} is not a digits variable")
+        yield from _check_effects(program.get("on_finish", {}), comps, path + ("on_finish",))
+
+
+def _check_objects(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[Problem]:
+    loc_ids = {loc["id"] for loc in data.get("locations", ())}
+    for i, loc in enumerate(data.get("locations", ())):
+        yield from _check_condition(loc.get("access", {}), comps, ("locations", i, "access"))
+    for i, obj in enumerate(data.get("objects", ())):
+        path = ("objects", i)
+        for j, loc in enumerate(obj["locations"]):
+            if loc not in loc_ids:
+                yield Problem(path + ("locations", j), f"object {obj['id']!r} names unknown location {loc!r}")
+        if obj["initial"] not in obj["locations"]:
+            yield Problem(path + ("initial",), f"initial location {obj['initial']!r} is not in the object's locations")
+
+
+def supported_hag_version() -> int:
+    """The HAG schema_version this release reads."""
+    return SUPPORTED_VERSIONS["hag"]

@@ -1,0 +1,68 @@
+"""Locating and applying the JSON Schemas shipped in `schemas/`, with schema_version checks."""
+
+from __future__ import annotations
+
+import json
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Iterator
+
+import jsonschema
+
+from mage_cli.errors import SchemaVersionError
+
+SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
+
+# The schema_version each file kind of this release reads and writes.
+SUPPORTED_VERSIONS: dict[str, int] = {"hag": 1}
+
+
+@lru_cache(maxsize=None)
+def load_schema(name: str) -> dict[str, Any]:
+    """The schema `schemas/<name>.schema.json`."""
+    return json.loads((SCHEMA_DIR / f"{name}.schema.json").read_text(encoding="utf-8"))
+
+
+@lru_cache(maxsize=None)
+def validator(name: str) -> jsonschema.protocols.Validator:
+    """A cached validator for schema `name`."""
+    schema = load_schema(name)
+    cls = jsonschema.validators.validator_for(schema)
+    return cls(schema)
+
+
+def check_version(kind: str, data: Any, where: str) -> None:
+    """Refuse a record whose schema_version this release does not read."""
+    expected = SUPPORTED_VERSIONS[kind]
+    found = data.get("schema_version") if isinstance(data, dict) else None
+    if found is None:
+        raise SchemaVersionError(f"no schema_version in this {kind} file", where=where,
+                                 fix=f"add `schema_version: {expected}` at the top")
+    if found != expected:
+        raise SchemaVersionError(
+            f"schema_version {found!r} is not supported (this mage reads {kind} version {expected})",
+            where=where,
+            fix="upgrade mage, or convert the file to version "
+                f"{expected} (see docs/{kind}-format.md)" if isinstance(found, int) and found > expected
+            else f"set schema_version: {expected} (see docs/{kind}-format.md)",
+        )
+
+
+def iter_errors(name: str, data: Any) -> Iterator[tuple[tuple, str]]:
+    """Schema errors as (json path, message), in a stable order."""
+    errors = sorted(validator(name).iter_errors(data), key=lambda e: (list(map(str, e.absolute_path)), e.message))
+    for error in errors:
+        yield tuple(error.absolute_path), _describe(error)
+
+
+def _describe(error: jsonschema.ValidationError) -> str:
+    where = ".".join(str(p) for p in error.absolute_path) or "top level"
+    if error.validator == "required":
+        return f"{where}: {error.message}"
+    if error.validator == "additionalProperties":
+        return f"{where}: {error.message}"
+    if error.validator == "enum":
+        return f"{where}: {error.instance!r} is not one of {error.validator_value}"
+    if error.validator == "pattern":
+        return f"{where}: {error.instance!r} does not match the required form {error.validator_value}"
+    return f"{where}: {error.message}"

@@ -1,0 +1,1 @@
+"""Simulators: the symbolic reference simulator (and, later, the pybullet renderer)."""

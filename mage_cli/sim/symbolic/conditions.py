@@ -1,0 +1,28 @@
+"""Evaluating HAG conditions against a state mapping."""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Mapping
+
+
+def value_matches(actual: Any, spec: Any) -> bool:
+    """Whether one component value satisfies a condition spec (value, list, or {not: ...})."""
+    if isinstance(spec, dict):
+        inner = spec["not"]
+        return not value_matches(actual, inner)
+    if isinstance(spec, list):
+        return any(str(actual) == str(v) for v in spec)
+    return str(actual) == str(spec)
+
+
+def holds(condition: Mapping[str, Any], get: Callable[[str], Any]) -> bool:
+    """Whether every clause of `condition` holds; `get` reads a component's value."""
+    return all(value_matches(get(comp), spec) for comp, spec in condition.items())
+
+
+def first_failing(condition: Mapping[str, Any], get: Callable[[str], Any]) -> tuple[str, Any] | None:
+    """The first clause that does not hold, as (component, spec), or None."""
+    for comp, spec in condition.items():
+        if not value_matches(get(comp), spec):
+            return comp, spec
+    return None

@@ -1,0 +1,513 @@
+"""The symbolic simulator: a HAG's state, actions applied with typed refusals, goals, successors."""
+
+from __future__ import annotations
+
+import difflib
+import random
+from dataclasses import dataclass
+from typing import Any, Iterator, Mapping
+
+from mage_cli.errors import ResolveError
+from mage_cli.hag.model import Edge, Effects, Hag, Part, duration_seconds
+from mage_cli.plan.action import Action
+from mage_cli.plan.text import parse_action
+from mage_cli.plan.values import Rotation, parse_duration
+from mage_cli.sim.symbolic.conditions import first_failing, holds
+
+State = tuple  # one value per component, in Simulator.components order
+HELD = "held:"
+
+UNKNOWN_PART = "unknown_part"
+UNKNOWN_OBJECT = "unknown_object"
+UNKNOWN_LOCATION = "unknown_location"
+UNKNOWN_STATE = "unknown_state"
+ILLEGAL_TRANSITION = "illegal_transition"
+GUARD_VIOLATED = "guard_violated"
+NOT_REACHABLE = "not_reachable"
+BAD_PARAMETER = "bad_parameter"
+REFUSAL_KINDS = (UNKNOWN_PART, UNKNOWN_OBJECT, UNKNOWN_LOCATION, UNKNOWN_STATE, ILLEGAL_TRANSITION,
+                 GUARD_VIOLATED, NOT_REACHABLE, BAD_PARAMETER)
+
+
+@dataclass(frozen=True)
+class Refusal:
+    """Why an action was not applied."""
+
+    kind: str
+    message: str
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """The outcome of applying one action: the next state, or the unchanged state and a refusal."""
+
+    state: State
+    refusal: Refusal | None = None
+
+    @property
+    def ok(self) -> bool:
+        """True when the action was applied."""
+        return self.refusal is None
+
+
+class _Refused(Exception):
+    def __init__(self, kind: str, message: str) -> None:
+        super().__init__(message)
+        self.refusal = Refusal(kind, message)
+
+
+def _key(name: str) -> str:
+    return " ".join(str(name).lower().split())
+
+
+def _squash(name: str) -> str:
+    return "".join(str(name).lower().split())
+
+
+class Simulator:
+    """Reference semantics of one HAG. States are tuples; use to_dict/from_dict at the edges."""
+
+    def __init__(self, hag: Hag) -> None:
+        self.hag = hag
+        self.parts = {p.id: p for p in hag.parts}
+        self.variables = {v.id: v for v in hag.variables}
+        self.objects = {o.id: o for o in hag.objects}
+        self.locations = {loc.id: loc for loc in hag.locations}
+        self.components: tuple[str, ...] = (
+            tuple(p.id for p in hag.parts if p.stateful) + tuple(self.variables) + tuple(self.objects)
+        )
+        self.index = {c: i for i, c in enumerate(self.components)}
+        self._part_names = self._name_index([(p.id, p.name, p.aliases) for p in hag.parts])
+        self._object_names = self._name_index([(o.id, o.name, o.aliases) for o in hag.objects])
+        self._location_names = self._name_index([(l.id, l.name, ()) for l in hag.locations])
+        self._labels = {p.id: self._label_index(p) for p in hag.parts if p.stateful}
+        self._initial = tuple(self._initial_value(c) for c in self.components)
+
+    # ----- construction helpers
+    @staticmethod
+    def _name_index(entries: list[tuple[str, str, tuple[str, ...]]]) -> dict[str, str]:
+        index: dict[str, str] = {}
+        for ident, name, aliases in entries:
+            for text in (name, *aliases, ident, ident.replace("_", " ")):
+                index.setdefault(_key(text), ident)
+        return index
+
+    @staticmethod
+    def _label_index(part: Part) -> dict[str, str]:
+        index: dict[str, str] = {}
+        for node in part.nodes:
+            for text in (node.label, node.id):
+                index.setdefault(_squash(text), node.id)
+        return index
+
+    def _initial_value(self, comp: str) -> Any:
+        if comp in self.parts:
+            return self.parts[comp].initial
+        if comp in self.variables:
+            return self.variables[comp].initial
+        return self.objects[comp].initial
+
+    # ----- states
+    def initial_state(self) -> State:
+        """The state given by the HAG's initial values."""
+        return self._initial
+
+    def to_dict(self, state: State) -> dict[str, Any]:
+        """State as a mapping component -> value."""
+        return dict(zip(self.components, state))
+
+    def from_dict(self, values: Mapping[str, Any], base: State | None = None) -> State:
+        """A state from a (possibly partial) mapping; missing components come from `base` or the initial state."""
+        work = list(base if base is not None else self._initial)
+        for comp, value in values.items():
+            if comp not in self.index:
+                raise ResolveError(f"unknown component {comp!r}", where=self.hag.source,
+                                   fix=f"use one of: {', '.join(self.components)}")
+            allowed = self.domain(comp)
+            if allowed is not None and value not in allowed:
+                raise ResolveError(f"{comp!r} has no value {value!r}", where=self.hag.source,
+                                   fix=f"use one of: {', '.join(map(str, allowed))}")
+            work[self.index[comp]] = value
+        return tuple(work)
+
+    def domain(self, comp: str) -> tuple[Any, ...] | None:
+        """All values of a component (None for an open digits variable)."""
+        if comp in self.parts:
+            return tuple(n.id for n in self.parts[comp].nodes)
+        if comp in self.variables:
+            var = self.variables[comp]
+            return var.values if var.type == "enum" else None
+        locs = self.objects[comp].locations
+        return tuple(locs) + tuple(HELD + loc for loc in locs)
+
+    def satisfies(self, state: State, goal: Mapping[str, Any]) -> bool:
+        """Whether `state` meets every component of a (full or partial) goal."""
+        return all(state[self.index[c]] == v for c, v in goal.items())
+
+    def goal_progress(self, state: State, goal: Mapping[str, Any]) -> float:
+        """Share of the goal's conditions met in `state` (1.0 for an empty goal)."""
+        if not goal:
+            return 1.0
+        return sum(state[self.index[c]] == v for c, v in goal.items()) / len(goal)
+
+    def diff(self, a: State, b: State) -> dict[str, Any]:
+        """Components whose value differs, with their value in `b`."""
+        return {c: vb for c, va, vb in zip(self.components, a, b) if va != vb}
+
+    # ----- resolution
+    def _resolve(self, index: dict[str, str], name: str, what: str, kind: str) -> str:
+        ident = index.get(_key(name))
+        if ident is None:
+            close = difflib.get_close_matches(_key(name), list(index), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise _Refused(kind, f"no {what} called {name!r}{hint}")
+        return ident
+
+    def resolve_part(self, name: str) -> Part:
+        """The part called `name` (name, alias or id, any case); raises ResolveError."""
+        try:
+            return self.parts[self._resolve(self._part_names, name, "part", UNKNOWN_PART)]
+        except _Refused as err:
+            raise ResolveError(err.refusal.message, where=self.hag.id) from None
+
+    def _label(self, part: Part, label: str) -> str:
+        node = self._labels[part.id].get(_squash(label))
+        if node is None:
+            labels = [n.label for n in part.nodes]
+            close = difflib.get_close_matches(str(label), labels, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise _Refused(UNKNOWN_STATE, f"{part.name} has no position {label!r}{hint}")
+        return node
+
+    # ----- applying actions
+    def apply(self, state: State, action: Action | str) -> StepResult:
+        """Apply one action; a refused action returns the unchanged state and the reason."""
+        try:
+            if isinstance(action, str):
+                action = parse_action(action)
+            work = list(state)
+            self._execute(work, action)
+            return StepResult(tuple(work))
+        except _Refused as err:
+            return StepResult(state, err.refusal)
+
+    def run(self, state: State, actions: list[Action]) -> tuple[State, int, Refusal | None]:
+        """Execute actions in order, stopping at the first refusal: (state, steps applied, refusal)."""
+        for done, action in enumerate(actions):
+            result = self.apply(state, action)
+            if not result.ok:
+                return state, done, result.refusal
+            state = result.state
+        return state, len(actions), None
+
+    def _get(self, work: list[Any]):
+        index = self.index
+        return lambda comp: work[index[comp]]
+
+    def _execute(self, work: list[Any], action: Action) -> None:
+        name = action.name
+        if name == "wait":
+            self._wait(work, int(action.args[0]))
+        elif name in ("pick", "move", "place"):
+            self._object_action(work, action)
+        else:
+            part = self.parts[self._resolve(self._part_names, str(action.args[0]), "part", UNKNOWN_PART)]
+            self._part_action(work, part, action)
+        self._apply_rules(work)
+
+    def _check_interlocks(self, work: list[Any], part: Part) -> None:
+        get = self._get(work)
+        for lock in self.hag.interlocks:
+            if lock.blocks(part.id) and holds(lock.when, get):
+                raise _Refused(GUARD_VIOLATED, f"{part.name}: {lock.message}")
+
+    def _current(self, work: list[Any], part: Part) -> str | None:
+        return work[self.index[part.id]] if part.stateful else None
+
+    def _select(self, work: list[Any], part: Part, action: str, *, direction: str | None = None,
+                target: str | None = None) -> Edge | None:
+        current = self._current(work, part)
+        get = self._get(work)
+        for edge in part.edges:
+            if edge.action != action or (part.stateful and edge.source != current):
+                continue
+            if direction is not None and edge.direction != direction:
+                continue
+            if target is not None and edge.target != target:
+                continue
+            if holds(edge.when, get):
+                return edge
+        return None
+
+    def _fire(self, work: list[Any], part: Part, edge: Edge) -> None:
+        get = self._get(work)
+        failing = first_failing(edge.requires, get)
+        if failing is not None:
+            comp, spec = failing
+            reason = edge.message or f"needs {self._describe(comp, spec)}"
+            raise _Refused(GUARD_VIOLATED, f"{part.name}: {reason}")
+        self._apply_effects(work, edge.effects)
+        if part.stateful and edge.target is not None:
+            work[self.index[part.id]] = edge.target
+        self._apply_rules(work)
+
+    def _describe(self, comp: str, spec: Any) -> str:
+        label = comp
+        if comp in self.parts:
+            label = self.parts[comp].name
+            part = self.parts[comp]
+            if not isinstance(spec, (dict, list)):
+                spec = part.node(str(spec)).label
+        elif comp in self.variables:
+            label = self.variables[comp].name
+        elif comp in self.objects:
+            label = self.objects[comp].name
+        if isinstance(spec, dict):
+            return f"{label} not {spec['not']}"
+        if isinstance(spec, list):
+            return f"{label} one of {', '.join(map(str, spec))}"
+        return f"{label} {spec}"
+
+    def _apply_effects(self, work: list[Any], effects: Effects) -> None:
+        for comp, value in effects.set.items():
+            work[self.index[comp]] = value
+        for comp, digits in effects.append.items():
+            var = self.variables[comp]
+            current = work[self.index[comp]]
+            if len(current) + len(digits) <= var.max_length:
+                work[self.index[comp]] = current + digits
+        for comp in effects.clear:
+            work[self.index[comp]] = self._initial_value(comp) if comp in self.variables else ""
+
+    def _apply_rules(self, work: list[Any]) -> None:
+        if not self.hag.rules:
+            return
+        get = self._get(work)
+        for _ in range(8):
+            changed = False
+            for rule in self.hag.rules:
+                if holds(rule.when, get):
+                    before = list(work)
+                    self._apply_effects(work, rule.effects)
+                    changed |= before != work
+            if not changed:
+                return
+
+    def _illegal(self, work: list[Any], part: Part, verb: str) -> _Refused:
+        current = self._current(work, part)
+        if current is None:
+            return _Refused(ILLEGAL_TRANSITION, f"{verb} has no effect on {part.name} now")
+        label = part.node(current).label
+        return _Refused(ILLEGAL_TRANSITION, f"cannot {verb} {part.name} while it is at {label}")
+
+    def _part_action(self, work: list[Any], part: Part, action: Action) -> None:
+        name = action.name
+        self._check_interlocks(work, part)
+        if name == "press":
+            count = int(action.args[1])
+            for _ in range(count):
+                edge = self._select(work, part, "press")
+                if edge is None:
+                    raise self._illegal(work, part, "press")
+                self._check_interlocks(work, part)
+                self._fire(work, part, edge)
+        elif name == "hold":
+            edge = self._select(work, part, "hold")
+            if edge is None:
+                raise self._illegal(work, part, "hold")
+            held = int(action.args[1])
+            if edge.duration is not None and held < edge.duration:
+                raise _Refused(BAD_PARAMETER, f"{part.name} must be held at least {edge.duration}s, not {held}s")
+            self._fire(work, part, edge)
+        elif name == "rotate":
+            self._rotate(work, part, str(action.args[1]), action.args[2])
+        elif name == "set":
+            if not part.stateful:
+                raise self._illegal(work, part, "set")
+            target = self._label(part, str(action.args[1]))
+            edge = self._select(work, part, "set", target=target)
+            if edge is None:
+                if work[self.index[part.id]] == target:
+                    raise _Refused(ILLEGAL_TRANSITION, f"{part.name} is already at {part.node(target).label}")
+                raise self._illegal(work, part, "set")
+            self._fire(work, part, edge)
+        else:
+            edge = self._select(work, part, name)
+            if edge is None:
+                raise self._illegal(work, part, name)
+            self._fire(work, part, edge)
+
+    def _rotate(self, work: list[Any], part: Part, label: str, rotation: Any) -> None:
+        if not isinstance(rotation, Rotation):
+            raise _Refused(BAD_PARAMETER, f"bad rotation {rotation!r}")
+        if not part.stateful or not any(e.action == "rotate" for e in part.edges):
+            raise _Refused(ILLEGAL_TRANSITION, f"{part.name} does not rotate")
+        target = self._label(part, label)
+        start = work[self.index[part.id]]
+        remaining = rotation.degrees
+        last_angle = None
+        for _ in range(4 * len(part.nodes) + 4):
+            edge = self._select(work, part, "rotate", direction=rotation.direction)
+            if edge is None or edge.angle is None or remaining < edge.angle / 2:
+                if edge is None and remaining > (last_angle or 30.0) / 2:
+                    here = part.node(work[self.index[part.id]]).label
+                    raise _Refused(BAD_PARAMETER,
+                                   f"{part.name} stops at {here}; it cannot turn {rotation} from {part.node(start).label}")
+                break
+            self._fire(work, part, edge)
+            remaining -= edge.angle
+            last_angle = edge.angle
+        landed = work[self.index[part.id]]
+        if landed == start:
+            raise _Refused(BAD_PARAMETER, f"turning {part.name} {rotation} does not reach another position")
+        if landed != target:
+            raise _Refused(BAD_PARAMETER, f"turning {part.name} {rotation} from {part.node(start).label} "
+                                          f"reaches {part.node(landed).label}, not {part.node(target).label}")
+
+    def _object_action(self, work: list[Any], action: Action) -> None:
+        obj = self.objects[self._resolve(self._object_names, str(action.args[0]), "object", UNKNOWN_OBJECT)]
+        locs = [self._resolve(self._location_names, str(a), "location", UNKNOWN_LOCATION) for a in action.args[1:]]
+        value = work[self.index[obj.id]]
+        held = value.startswith(HELD)
+        where = value[len(HELD):] if held else value
+        if action.name == "pick":
+            if held:
+                raise _Refused(ILLEGAL_TRANSITION, f"{obj.name} is already held")
+            other = self.held_object(tuple(work))
+            if other is not None:
+                raise _Refused(ILLEGAL_TRANSITION, f"the gripper already holds {self.objects[other].name}")
+            self._check_access(work, obj.name, where)
+            work[self.index[obj.id]] = HELD + where
+            return
+        destination = locs[-1]
+        if not held:
+            raise _Refused(ILLEGAL_TRANSITION, f"{obj.name} is not held; pick it first")
+        if action.name == "move":
+            if where != locs[0]:
+                raise _Refused(ILLEGAL_TRANSITION, f"{obj.name} is at {self.locations[where].name}, not {self.locations[locs[0]].name}")
+            if destination not in obj.locations:
+                raise _Refused(ILLEGAL_TRANSITION, f"{obj.name} cannot go to {self.locations[destination].name}")
+            if destination == where:
+                raise _Refused(ILLEGAL_TRANSITION, f"{obj.name} is already at {self.locations[where].name}")
+            self._check_access(work, obj.name, destination)
+            work[self.index[obj.id]] = HELD + destination
+        else:
+            if destination != where:
+                raise _Refused(ILLEGAL_TRANSITION, f"{obj.name} is held at {self.locations[where].name}, not {self.locations[destination].name}; move it first")
+            self._check_access(work, obj.name, destination)
+            work[self.index[obj.id]] = destination
+
+    def _check_access(self, work: list[Any], what: str, loc_id: str) -> None:
+        location = self.locations[loc_id]
+        failing = first_failing(location.access, self._get(work))
+        if failing is not None:
+            raise _Refused(NOT_REACHABLE, f"{location.name} is not reachable for {what}: needs {self._describe(*failing)}")
+
+    def held_object(self, state: State) -> str | None:
+        """The id of the object in the gripper, if any."""
+        for obj in self.objects:
+            if str(state[self.index[obj]]).startswith(HELD):
+                return obj
+        return None
+
+    def program_duration(self, state: State) -> int | None:
+        """Seconds the current program runs for (None without a program)."""
+        program = self.hag.program
+        if program is None:
+            return None
+        spec = program.duration
+        if "value" in spec:
+            return parse_duration(spec["value"])
+        if "part" in spec:
+            part = self.parts[spec["part"]]
+            node = part.node(state[self.index[part.id]])
+            return duration_seconds(node.value or 0, part.unit)
+        digits = state[self.index[spec["variable"]]] or "0"
+        fmt = spec.get("format", "mmss")
+        if fmt == "minutes":
+            return int(digits) * 60
+        if fmt == "seconds":
+            return int(digits)
+        return int(digits[:-2] or "0") * 60 + int(digits[-2:])
+
+    def _wait(self, work: list[Any], seconds: int) -> None:
+        program = self.hag.program
+        if program is None or work[self.index[program.status]] != "running":
+            return
+        duration = self.program_duration(tuple(work)) or 0
+        if seconds >= duration:
+            self._apply_effects(work, program.on_finish)
+            if "status" not in program.on_finish.set and program.status not in program.on_finish.set:
+                work[self.index[program.status]] = "finished"
+
+    # ----- successors, for search and sampling
+    def candidate_actions(self, state: State) -> Iterator[Action]:
+        """Every action worth trying in `state` (macro actions: press N, rotate to any detent)."""
+        for part in self.hag.parts:
+            yield from self._part_candidates(state, part)
+        for obj in self.hag.objects:
+            value = state[self.index[obj.id]]
+            if value.startswith(HELD):
+                where = value[len(HELD):]
+                for loc in obj.locations:
+                    if loc != where:
+                        yield Action("move", (obj.name, self.locations[where].name, self.locations[loc].name))
+                yield Action("place", (obj.name, self.locations[where].name))
+            else:
+                yield Action("pick", (obj.name,))
+        program = self.hag.program
+        if program is not None and state[self.index[program.status]] == "running":
+            yield Action("wait", (self.program_duration(state) or 0,))
+
+    def _part_candidates(self, state: State, part: Part) -> Iterator[Action]:
+        current = state[self.index[part.id]] if part.stateful else None
+        edges = [e for e in part.edges if not part.stateful or e.source == current]
+        actions = dict.fromkeys(e.action for e in edges)
+        for action in actions:
+            if action == "press":
+                limit = max(1, len(part.nodes) - 1) if part.stateful else part.max_presses
+                for count in range(1, limit + 1):
+                    yield Action("press", (part.name, count))
+            elif action == "hold":
+                for duration in dict.fromkeys(e.duration or 0 for e in edges if e.action == "hold"):
+                    yield Action("hold", (part.name, duration))
+            elif action == "rotate":
+                yield from self._rotate_candidates(part, current)
+            elif action == "set":
+                for edge in edges:
+                    if edge.action == "set" and edge.target is not None:
+                        yield Action("set", (part.name, part.node(edge.target).label))
+            else:
+                yield Action(action, (part.name,))
+
+    def _rotate_candidates(self, part: Part, start: str | None) -> Iterator[Action]:
+        for direction in ("clockwise", "counterclockwise"):
+            node, total, seen = start, 0.0, {start}
+            while True:
+                edge = next((e for e in part.edges if e.action == "rotate" and e.source == node
+                             and e.direction == direction), None)
+                if edge is None or edge.target in seen or edge.angle is None:
+                    break
+                total += edge.angle
+                node = edge.target
+                seen.add(node)
+                yield Action("rotate", (part.name, part.node(node).label, Rotation(direction, total)))
+
+    def successors(self, state: State) -> Iterator[tuple[Action, State]]:
+        """(action, next state) for every applicable action that changes the state; first action per state."""
+        seen = {state}
+        for action in self.candidate_actions(state):
+            result = self.apply(state, action)
+            if result.ok and result.state not in seen:
+                seen.add(result.state)
+                yield action, result.state
+
+    def random_walk(self, rng: random.Random, steps: int, start: State | None = None) -> State:
+        """A reachable state: `steps` random applicable actions from `start` (default: initial)."""
+        state = start if start is not None else self._initial
+        for _ in range(steps):
+            options = list(self.successors(state))
+            if not options:
+                break
+            state = options[rng.randrange(len(options))][1]
+        return state

@@ -1,0 +1,182 @@
+"""Shortest plans over the lazily expanded product state space.
+
+A* with an admissible heuristic: parts that only their own actions change (and objects) need at
+least their own graph distance each, summed; the other components (variables, parts moved by
+effects) need at least one action each, taken as a max. Each macro action (press N, rotate to a
+detent, ...) costs 1, so a plan's length is its number of lines.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+from functools import lru_cache
+from typing import Any, Mapping
+
+import networkx as nx
+
+from mage_cli.errors import SearchLimitError
+from mage_cli.plan.action import Action
+from mage_cli.sim.symbolic.engine import HELD, Simulator, State
+
+DEFAULT_MAX_EXPANSIONS = 200_000
+
+
+class _Heuristic:
+    """Admissible lower bound on the number of actions from a state to a goal."""
+
+    def __init__(self, sim: Simulator) -> None:
+        self.sim = sim
+        touched = self._touched_by_effects(sim)
+        self.additive = [c for c in sim.components if (c in sim.parts or c in sim.objects) and c not in touched]
+        self.distances = {c: self._distances(c) for c in self.additive}
+
+    @staticmethod
+    def _touched_by_effects(sim: Simulator) -> set[str]:
+        touched: set[str] = set()
+        for part in sim.hag.parts:
+            for edge in part.edges:
+                touched |= edge.effects.touched()
+        for rule in sim.hag.rules:
+            touched |= rule.effects.touched()
+        if sim.hag.program is not None:
+            touched |= sim.hag.program.on_finish.touched()
+        return touched
+
+    def _distances(self, comp: str) -> dict[Any, dict[Any, int]]:
+        graph = nx.DiGraph()
+        sim = self.sim
+        if comp in sim.parts:
+            part = sim.parts[comp]
+            graph.add_nodes_from(n.id for n in part.nodes)
+            for node in part.nodes:
+                # One macro action reaches every node reachable by repeating one action kind.
+                for action in dict.fromkeys(e.action for e in part.edges):
+                    for target in nx.descendants(self._action_graph(part, action), node.id):
+                        graph.add_edge(node.id, target)
+        else:
+            locs = sim.objects[comp].locations
+            for loc in locs:
+                graph.add_edge(loc, HELD + loc)
+                graph.add_edge(HELD + loc, loc)
+                for other in locs:
+                    if other != loc:
+                        graph.add_edge(HELD + loc, HELD + other)
+        return {k: dict(v) for k, v in nx.all_pairs_shortest_path_length(graph)}
+
+    @staticmethod
+    def _action_graph(part, action: str) -> nx.DiGraph:
+        graph = nx.DiGraph()
+        graph.add_nodes_from(n.id for n in part.nodes)
+        for edge in part.edges:
+            if edge.action == action and edge.source is not None and edge.target is not None:
+                if action == "rotate":
+                    graph.add_edge(edge.source, edge.target, direction=edge.direction)
+                else:
+                    graph.add_edge(edge.source, edge.target)
+        if action != "rotate":
+            return graph
+        # A rotation goes one way; reachable = same-direction walks only.
+        directed = nx.DiGraph()
+        directed.add_nodes_from(graph.nodes)
+        for direction in ("clockwise", "counterclockwise"):
+            sub = nx.DiGraph([(u, v) for u, v, d in graph.edges(data=True) if d["direction"] == direction])
+            for u in sub.nodes:
+                for v in nx.descendants(sub, u):
+                    directed.add_edge(u, v)
+        return directed
+
+    def __call__(self, state: State, goal: Mapping[str, Any]) -> int:
+        index = self.sim.index
+        additive = 0
+        other = 0
+        for comp, want in goal.items():
+            have = state[index[comp]]
+            if have == want:
+                continue
+            if comp in self.distances:
+                additive += self.distances[comp].get(have, {}).get(want, 1)
+            else:
+                other = max(other, self._bound_other(comp, have, want))
+        return max(additive, other)
+
+    def _bound_other(self, comp: str, have: Any, want: Any) -> int:
+        var = self.sim.variables.get(comp)
+        if var is not None and var.type == "digits":
+            if want.startswith(have):
+                return len(want) - len(have)
+            return max(1, len(want))
+        return 1
+
+
+@lru_cache(maxsize=64)
+def _heuristic_for(sim: Simulator) -> _Heuristic:
+    return _Heuristic(sim)
+
+
+def _key(goal: Mapping[str, Any]) -> tuple:
+    return tuple(sorted(goal.items()))
+
+
+def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
+                  max_expansions: int = DEFAULT_MAX_EXPANSIONS) -> list[Action]:
+    """A shortest action sequence from `start` to any state meeting `goal` (deterministic)."""
+    for comp in goal:
+        if comp not in sim.index:
+            raise SearchLimitError(f"goal names unknown component {comp!r}", where=sim.hag.id,
+                                   fix=f"use one of: {', '.join(sim.components)}")
+    heuristic = _heuristic_for(sim)
+    if sim.satisfies(start, goal):
+        return []
+    counter = itertools.count()
+    best_g = {start: 0}
+    parent: dict[State, tuple[State, Action]] = {}
+    frontier = [(heuristic(start, goal), 0, next(counter), start)]
+    expansions = 0
+    while frontier:
+        _, g, _, state = heapq.heappop(frontier)
+        if g > best_g.get(state, g):
+            continue
+        if sim.satisfies(state, goal):
+            return _path(parent, state)
+        expansions += 1
+        if expansions > max_expansions:
+            raise SearchLimitError(f"no plan found within {max_expansions} expanded states", where=sim.hag.id,
+                                   fix="raise max_expansions, or check that the goal is reachable")
+        for action, nxt in sim.successors(state):
+            cost = g + 1
+            if cost < best_g.get(nxt, cost + 1):
+                best_g[nxt] = cost
+                parent[nxt] = (state, action)
+                heapq.heappush(frontier, (cost + heuristic(nxt, goal), -cost, next(counter), nxt))
+    raise SearchLimitError("the goal is unreachable from this state", where=sim.hag.id,
+                           fix="check irreversible edges and guards, or pick another goal")
+
+
+def _path(parent: dict[State, tuple[State, Action]], state: State) -> list[Action]:
+    actions: list[Action] = []
+    while state in parent:
+        state, action = parent[state]
+        actions.append(action)
+    return actions[::-1]
+
+
+def distance(sim: Simulator, start: State, goal: Mapping[str, Any], **kwargs: Any) -> int:
+    """Length of a shortest plan from `start` to `goal`."""
+    return len(shortest_plan(sim, start, goal, **kwargs))
+
+
+def reachable_graph(sim: Simulator, start: State | None = None, limit: int = 10_000) -> nx.DiGraph:
+    """The reachable product space from `start` as a networkx graph, expanded breadth-first up to `limit` states."""
+    start = start if start is not None else sim.initial_state()
+    graph = nx.DiGraph()
+    graph.add_node(start)
+    queue = [start]
+    for state in queue:
+        if graph.number_of_nodes() >= limit:
+            break
+        for action, nxt in sim.successors(state):
+            if nxt not in graph:
+                queue.append(nxt)
+            graph.add_edge(state, nxt, action=str(action))
+    return graph
