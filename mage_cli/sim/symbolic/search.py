@@ -134,7 +134,8 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
     frontier = [(heuristic(start, goal), 0, next(counter), start)]
     expansions = 0
     while frontier:
-        _, g, _, state = heapq.heappop(frontier)
+        _, neg_g, _, state = heapq.heappop(frontier)
+        g = -neg_g
         if g > best_g.get(state, g):
             continue
         if sim.satisfies(state, goal):
