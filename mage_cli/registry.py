@@ -18,8 +18,9 @@ T = TypeVar("T")
 class Registry(Generic[T]):
     """Named entries of one kind, built-ins plus entry-point plug-ins."""
 
-    def __init__(self, kind: str) -> None:
+    def __init__(self, kind: str, singular: str | None = None) -> None:
         self.kind = kind
+        self.singular = singular or kind.removesuffix("s")
         self._entries: dict[str, T] = {}
         self._loaded_plugins = False
 
@@ -52,7 +53,7 @@ class Registry(Generic[T]):
             return self._entries[key]
         close = difflib.get_close_matches(key, list(self._entries), n=1)
         hint = f"did you mean {close[0]!r}?" if close else f"choose one of: {', '.join(self._entries)}"
-        raise ResolveError(f"unknown {self.kind[:-1] if self.kind.endswith('s') else self.kind} {name!r}", fix=hint)
+        raise ResolveError(f"unknown {self.singular} {name!r}", fix=hint)
 
     def __iter__(self) -> Iterator[str]:
         return iter(self.names())

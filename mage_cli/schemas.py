@@ -34,7 +34,10 @@ def validator(name: str) -> jsonschema.protocols.Validator:
 def check_version(kind: str, data: Any, where: str) -> None:
     """Refuse a record whose schema_version this release does not read."""
     expected = SUPPORTED_VERSIONS[kind]
-    found = data.get("schema_version") if isinstance(data, dict) else None
+    if not isinstance(data, dict):
+        raise SchemaVersionError(f"a {kind} file must be a YAML mapping, not a {type(data).__name__}", where=where,
+                                 fix=f"start the file with `schema_version: {expected}` and the top-level keys")
+    found = data.get("schema_version")
     if found is None:
         raise SchemaVersionError(f"no schema_version in this {kind} file", where=where,
                                  fix=f"add `schema_version: {expected}` at the top")
@@ -55,6 +58,12 @@ def iter_errors(name: str, data: Any) -> Iterator[tuple[tuple, str]]:
         yield tuple(error.absolute_path), _describe(error)
 
 
+_PATTERN_RULES = {
+    "^[a-z0-9_]+$": "an id of lowercase letters, digits and _",
+    "^[^,()\\n]+$": "a name without commas, parentheses or line breaks",
+}
+
+
 def _describe(error: jsonschema.ValidationError) -> str:
     where = ".".join(str(p) for p in error.absolute_path) or "top level"
     if error.validator == "required":
@@ -64,5 +73,6 @@ def _describe(error: jsonschema.ValidationError) -> str:
     if error.validator == "enum":
         return f"{where}: {error.instance!r} is not one of {error.validator_value}"
     if error.validator == "pattern":
-        return f"{where}: {error.instance!r} does not match the required form {error.validator_value}"
+        rule = _PATTERN_RULES.get(error.validator_value, f"the form {error.validator_value}")
+        return f"{where}: {error.instance!r} must be {rule}"
     return f"{where}: {error.message}"

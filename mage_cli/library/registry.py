@@ -14,7 +14,7 @@ EXTRA_CATEGORIES = ("dishwasher", "clothes_dryer", "refrigerator", "induction_co
                     "air_purifier", "electric_fan", "waffle_maker")
 ALL_CATEGORIES = BENCHMARK_CATEGORIES + EXTRA_CATEGORIES
 
-categories: Registry[ModuleType] = Registry("categories")
+categories: Registry[ModuleType] = Registry("categories", "category")
 
 
 def _builtin(name: str) -> ModuleType:

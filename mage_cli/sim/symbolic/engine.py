@@ -179,6 +179,41 @@ class Simulator:
             raise _Refused(UNKNOWN_STATE, f"{part.name} has no position {label!r}{hint}")
         return node
 
+    def resolve_assignment(self, text: str) -> tuple[str, Any]:
+        """`door=open`, `timer knob=10min`, `cook_time=130`: (component id, value) by name or id, any case."""
+        name, sep, value = text.partition("=")
+        if not sep:
+            raise ResolveError(f"not an assignment: {text!r}", fix="write component=value, e.g. door=open")
+        name, value = name.strip(), value.strip()
+        key = _key(name)
+        comp = next((c for c in self.components if c == name or _key(c.replace("_", " ")) == key), None)
+        if comp is None and key in self._part_names:
+            comp = self._part_names[key]
+        if comp is None:
+            for table in (self.variables, self.objects):
+                comp = next((c for c, item in table.items() if _key(item.name) == key), comp)
+        if comp is None or comp not in self.index:
+            close = difflib.get_close_matches(key, [_key(c) for c in self.components], n=1)
+            raise ResolveError(f"no stateful part, variable or object called {name!r}", where=self.hag.id,
+                               fix=f"did you mean {close[0]!r}?" if close else f"use one of: {', '.join(self.components)}")
+        if comp in self.parts:
+            node = self._labels[comp].get(_squash(value))
+            if node is None:
+                labels = ", ".join(n.label for n in self.parts[comp].nodes)
+                raise ResolveError(f"{self.parts[comp].name} has no position {value!r}", where=self.hag.id,
+                                   fix=f"use one of: {labels}")
+            return comp, node
+        if comp in self.objects:
+            held = value.startswith(HELD)
+            loc = value[len(HELD):] if held else value
+            loc_id = self._location_names.get(_key(loc))
+            if loc_id is None or loc_id not in self.objects[comp].locations:
+                raise ResolveError(f"{self.objects[comp].name} cannot be at {loc!r}", where=self.hag.id,
+                                   fix=f"use one of: {', '.join(self.objects[comp].locations)} (or held:<location>)")
+            return comp, (HELD + loc_id) if held else loc_id
+        state = self.from_dict({comp: value})
+        return comp, state[self.index[comp]]
+
     # ----- applying actions
     def apply(self, state: State, action: Action | str) -> StepResult:
         """Apply one action; a refused action returns the unchanged state and the reason."""

@@ -1,0 +1,34 @@
+"""Subcommands of the design whose issue has not landed yet: each says so in one line and exits 2."""
+
+from __future__ import annotations
+
+import typer
+
+# command -> (issue number, what it will do)
+PENDING: dict[str, tuple[int | None, str]] = {
+    "collect": (None, "turn a real manual (PDF) into a HAG draft with proposed annotations"),
+    "annotate": (4, "render views and write part boxes into a HAG"),
+    "synth-plans": (3, "synthesize tasks and plans from HAGs"),
+    "inject": (3, "inject closed-loop disturbances into plans"),
+    "train": (6, "train the AppliancePlan model"),
+    "eval": (5, "evaluate a planner on mage-bench"),
+    "robot": (None, "drive a robot arm with a planner"),
+}
+
+
+def _pending(name: str, issue: int | None, what: str) -> typer.models.CommandFunctionType:
+    tracked = f"issue #{issue}" if issue else "no issue filed yet"
+
+    def command(ctx: typer.Context) -> int:
+        typer.echo(f"mage {name}: not landed yet ({what}; {tracked})", err=True)
+        return 2
+
+    command.__doc__ = f"{what[0].upper()}{what[1:]} [not landed yet: {tracked}]."
+    return command
+
+
+def register(app: typer.Typer) -> None:
+    """Add every pending command to the app."""
+    for name, (issue, what) in PENDING.items():
+        app.command(name, context_settings={"allow_extra_args": True, "ignore_unknown_options": True},
+                    add_help_option=False)(_pending(name, issue, what))

@@ -1,0 +1,38 @@
+"""`mage plan HAG --goal part=state ...`: the simulator's shortest plan, in the paper's plan text."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from mage_cli.hag.io import load_hag
+from mage_cli.plan.text import format_plan
+from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.search import DEFAULT_MAX_EXPANSIONS, shortest_plan
+
+
+def plan(
+    hag: Annotated[Path, typer.Argument(help="HAG YAML file.")],
+    goal: Annotated[list[str], typer.Option("--goal", "-g", help="Target, e.g. --goal door=open --goal 'timer knob=10min'.")],
+    start: Annotated[Optional[list[str]], typer.Option("--start", "-s", help="Start state changes from the initial state.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print structured actions as JSON lines.")] = False,
+    max_expansions: Annotated[int, typer.Option(help="Search budget in expanded states.")] = DEFAULT_MAX_EXPANSIONS,
+) -> None:
+    """Print a shortest plan from the start state to the goal, one action per line."""
+    sim = Simulator(load_hag(hag))
+    begin = sim.from_dict(dict(sim.resolve_assignment(s) for s in start or []))
+    target = dict(sim.resolve_assignment(g) for g in goal)
+    actions = shortest_plan(sim, begin, target, max_expansions=max_expansions)
+    if as_json:
+        for action in actions:
+            typer.echo(json.dumps(action.to_json(), ensure_ascii=False))
+    elif actions:
+        typer.echo(format_plan(actions))
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to the app."""
+    app.command("plan")(plan)

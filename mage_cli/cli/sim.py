@@ -1,0 +1,56 @@
+"""`mage sim HAG [PLAN]`: execute plan text in the symbolic simulator, printing each state as JSON."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from mage_cli.cli.console import log
+from mage_cli.errors import MageError
+from mage_cli.hag.io import load_hag
+from mage_cli.plan.text import parse_plan
+from mage_cli.sim.symbolic.engine import Simulator
+
+
+class PlanRefusedError(MageError):
+    """An action of the plan was refused by the simulator."""
+
+
+def sim(
+    hag: Annotated[Path, typer.Argument(help="HAG YAML file.")],
+    plan_file: Annotated[Optional[Path], typer.Argument(help="Plan text file, one action per line (default: stdin).")] = None,
+    start: Annotated[Optional[list[str]], typer.Option("--start", "-s", help="Start state changes, e.g. door=open.")] = None,
+    goal: Annotated[Optional[list[str]], typer.Option("--goal", "-g", help="Check the end state against a goal.")] = None,
+) -> int:
+    """Run a plan step by step; print {step, action, state} per line; exit 1 on a refusal or a missed goal."""
+    simulator = Simulator(load_hag(hag))
+    source = str(plan_file) if plan_file else "<stdin>"
+    text = plan_file.read_text(encoding="utf-8") if plan_file else sys.stdin.read()
+    actions = parse_plan(text, source=source)
+    state = simulator.from_dict(dict(simulator.resolve_assignment(s) for s in start or []))
+    typer.echo(json.dumps({"step": 0, "action": None, "state": simulator.to_dict(state)}))
+    for step, action in enumerate(actions, start=1):
+        result = simulator.apply(state, action)
+        if not result.ok:
+            raise PlanRefusedError(f"{action} refused ({result.refusal.kind}): {result.refusal.message}",
+                                   where=f"{source}:{step}", fix="correct this step of the plan")
+        state = result.state
+        typer.echo(json.dumps({"step": step, "action": str(action), "state": simulator.to_dict(state)},
+                              ensure_ascii=False))
+    if goal:
+        target = dict(simulator.resolve_assignment(g) for g in goal)
+        if not simulator.satisfies(state, target):
+            missing = {c: v for c, v in target.items() if state[simulator.index[c]] != v}
+            log(f"goal not reached: {missing}")
+            return 1
+        log("goal reached")
+    return 0
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to the app."""
+    app.command("sim")(sim)

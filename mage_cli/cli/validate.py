@@ -1,0 +1,31 @@
+"""`mage validate FILE...`: schema and semantic checks, one `file:line: message` per problem."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from mage_cli.cli.console import expand_paths, log
+from mage_cli.hag.io import problems_in_file
+
+
+def validate(
+    files: Annotated[list[str], typer.Argument(help="HAG YAML files, folders or glob patterns (examples/**/*.yaml).")],
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print problems only, no summary.")] = False,
+) -> int:
+    """Check HAG files; print `file:line: message` for each problem and exit 1 if there are any."""
+    paths = expand_paths(files)
+    total = 0
+    for path in paths:
+        for line in problems_in_file(path):
+            typer.echo(line)
+            total += 1
+    if not quiet:
+        log(f"{len(paths)} file(s) checked, {total} problem(s)")
+    return 1 if total else 0
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to the app."""
+    app.command("validate")(validate)

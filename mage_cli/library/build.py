@@ -1,0 +1,170 @@
+"""Building a library on disk: one folder per instance (HAG + manual), a manifest, resumable.
+
+Layout of a library folder::
+
+    library.json            # manifest: schema_version, config, counts (written first, then last)
+    index.jsonl             # one record per instance, in plan order
+    <instance id>/hag.yaml  # written last, so its presence marks a finished instance
+    <instance id>/manual.pdf, pages/page-NN.png, pages/page-NN.txt
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import multiprocessing
+from collections import Counter
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Iterator
+
+from mage_cli import __version__
+from mage_cli.errors import MageError
+from mage_cli.hag.io import save_hag, write_text_atomic
+from mage_cli.hag.validate import check_hag
+from mage_cli.hag.yamlio import dump_yaml
+from mage_cli.library.registry import ALL_CATEGORIES
+from mage_cli.library.variants import build_instance, instance_id, library_plan
+
+MANIFEST = "library.json"
+INDEX = "index.jsonl"
+MANIFEST_VERSION = 1
+
+
+class LibraryError(MageError):
+    """A library folder cannot be built or resumed."""
+
+
+@dataclass(frozen=True)
+class BuildConfig:
+    """What to build: `count` instances over `categories` from `seed`, with or without manuals."""
+
+    out: Path
+    count: int = 2120
+    seed: int = 0
+    categories: tuple[str, ...] = ALL_CATEGORIES
+    manuals: bool = True
+    images: bool = True
+    jobs: int = 1
+
+    def identity(self) -> dict[str, Any]:
+        """The fields that define the library's content (resuming requires them to match)."""
+        return {"count": self.count, "seed": self.seed, "categories": list(self.categories),
+                "manuals": self.manuals, "images": self.images}
+
+
+@dataclass(frozen=True)
+class InstanceRecord:
+    """One built instance, as listed in index.jsonl."""
+
+    id: str
+    category: str
+    index: int
+    split: str
+    style: str
+    pages: int
+    parts: int
+    hag: str
+    sha256: str
+    bytes: int
+    resumed: bool = field(default=False, compare=False)
+
+    def to_json(self) -> dict[str, Any]:
+        """The index.jsonl record (without run-dependent fields)."""
+        out = asdict(self)
+        out.pop("resumed")
+        return out
+
+
+def _folder_bytes(folder: Path) -> int:
+    return sum(p.stat().st_size for p in folder.rglob("*") if p.is_file() and not p.name.endswith(".tmp"))
+
+
+def _record(folder: Path, hag: dict[str, Any], text: str, resumed: bool) -> InstanceRecord:
+    return InstanceRecord(id=hag["id"], category=hag["category"], index=hag["instance"]["index"], split=hag["split"],
+                          style=hag["instance"]["style"], pages=len(hag["pages"]), parts=len(hag["parts"]),
+                          hag=f"{hag['id']}/hag.yaml", sha256=hashlib.sha256(text.encode()).hexdigest(),
+                          bytes=_folder_bytes(folder), resumed=resumed)
+
+
+def build_one(task: tuple[str, int, int, str, bool, bool]) -> InstanceRecord:
+    """Build (or, when its hag.yaml exists, resume) one instance folder."""
+    category, index, seed, out, manuals, images = task
+    folder = Path(out) / instance_id(category, index)
+    hag = build_instance(category, index, seed)
+    text = dump_yaml(hag)
+    target = folder / "hag.yaml"
+    if target.exists() and target.read_text(encoding="utf-8") == text:
+        return _record(folder, hag, text, resumed=True)
+    problems = check_hag(hag)
+    if problems:
+        raise LibraryError(f"generated instance is invalid: {problems[0].message}",
+                           where=f"{hag['id']}:{'.'.join(map(str, problems[0].path))}",
+                           fix=f"this is a bug in mage_cli/library/categories/{category}.py; please report it")
+    if manuals:
+        from mage_cli.library.manual import render_manual
+
+        render_manual(hag, folder, images=images)
+    save_hag(hag, target)
+    return _record(folder, hag, text, resumed=False)
+
+
+def _check_resume(config: BuildConfig) -> None:
+    path = config.out / MANIFEST
+    if not path.exists():
+        return
+    try:
+        previous = json.loads(path.read_text(encoding="utf-8"))
+    except json.JSONDecodeError:
+        return  # a manifest cut off mid-write; it is rewritten below
+    if previous.get("schema_version") != MANIFEST_VERSION:
+        raise LibraryError(f"library manifest schema_version {previous.get('schema_version')!r} is not supported",
+                           where=str(path), fix="build into a new folder with --out")
+    if previous.get("config") != config.identity():
+        raise LibraryError("this folder holds a library built with other settings", where=str(path),
+                           fix="use the same --count/--seed/--categories, a new --out folder, or --force")
+
+
+def _manifest(config: BuildConfig, records: list[InstanceRecord] | None) -> dict[str, Any]:
+    out: dict[str, Any] = {"schema_version": MANIFEST_VERSION, "generator": f"mage-library {__version__}",
+                           "config": config.identity(), "complete": records is not None}
+    if records is not None:
+        out["counts"] = {
+            "instances": len(records),
+            "by_split": dict(sorted(Counter(r.split for r in records).items())),
+            "by_category": {c: n for c, n in Counter(r.category for r in records).items()},
+            "pages": sum(r.pages for r in records),
+            "parts": sum(r.parts for r in records),
+        }
+        digest = hashlib.sha256("".join(r.sha256 for r in records).encode()).hexdigest()
+        out["sha256"] = digest
+    return out
+
+
+def iter_build(config: BuildConfig, *, force: bool = False) -> Iterator[InstanceRecord]:
+    """Build the library, yielding each instance record as it finishes (in plan order)."""
+    for cat in config.categories:
+        if cat not in ALL_CATEGORIES:
+            from mage_cli.library.registry import category_module
+
+            category_module(cat)  # raises ResolveError with a suggestion
+    config.out.mkdir(parents=True, exist_ok=True)
+    if not force:
+        _check_resume(config)
+    write_text_atomic(config.out / MANIFEST, json.dumps(_manifest(config, None), indent=2) + "\n")
+    tasks = [(cat, index, config.seed, str(config.out), config.manuals, config.images)
+             for cat, index in library_plan(config.count, config.categories)]
+    if config.jobs <= 1:
+        yield from map(build_one, tasks)
+        return
+    with multiprocessing.get_context("spawn").Pool(config.jobs) as pool:
+        yield from pool.imap(build_one, tasks, chunksize=4)
+
+
+def finish_build(config: BuildConfig, records: list[InstanceRecord]) -> dict[str, Any]:
+    """Write index.jsonl and the complete manifest; return the manifest."""
+    lines = "".join(json.dumps(r.to_json(), sort_keys=True) + "\n" for r in records)
+    write_text_atomic(config.out / INDEX, lines)
+    manifest = _manifest(config, records)
+    write_text_atomic(config.out / MANIFEST, json.dumps(manifest, indent=2) + "\n")
+    return manifest
