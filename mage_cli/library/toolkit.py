@@ -248,7 +248,8 @@ def rule(rid: str, when: dict[str, Any], set_: dict[str, Any], clear: Sequence[s
 
 def minutes_label(value: float) -> str:
     """Label of a time detent: 0min, 5min, 1min30s."""
-    return format_duration(int(round(value * 60)))
+    seconds = int(round(value * 60))
+    return format_duration(seconds) if seconds else "0min"
 
 
 def pick_name(rng: random.Random, options: Sequence[str]) -> str:

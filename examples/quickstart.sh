@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The main job on the shipped defaults, at small scale. Grows as pipeline stages land.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OUT="${MAGE_OUT:-build/quickstart}"
+mkdir -p "$OUT"
+
+echo "== 1. validate the shipped HAGs (22 categories)" >&2
+mage validate examples/hag/*.yaml
+
+echo "== 2. generate a small library: 44 instances (2 per category) with PDF manuals, page images and text" >&2
+mage library generate --count 44 --seed 0 --out "$OUT/library"
+mage validate "$OUT/library" --quiet
+
+echo "== 3. the symbolic simulator: a shortest plan, executed step by step" >&2
+mage plan examples/hag/microwave.yaml --goal "status=finished" | tee "$OUT/microwave_plan.txt"
+mage sim examples/hag/microwave.yaml "$OUT/microwave_plan.txt" --goal "status=finished" > "$OUT/microwave_states.jsonl"
+
+echo "== done: outputs in $OUT" >&2
