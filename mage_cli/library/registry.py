@@ -23,8 +23,8 @@ def _builtin(name: str) -> ModuleType:
 
 def category_module(name: str) -> ModuleType:
     """The module that builds instances of category `name` (built-in or plug-in)."""
-    if not categories._entries:
-        for cat in ALL_CATEGORIES:
+    for cat in ALL_CATEGORIES:
+        if cat not in categories._entries:
             try:
                 categories.register(cat, _builtin(cat))
             except ModuleNotFoundError as err:

@@ -249,7 +249,9 @@ def rule(rid: str, when: dict[str, Any], set_: dict[str, Any], clear: Sequence[s
 def minutes_label(value: float) -> str:
     """Label of a time detent: 0min, 5min, 1min30s."""
     seconds = int(round(value * 60))
-    return format_duration(seconds) if seconds else "0min"
+    if seconds % 60 == 0:
+        return f"{seconds // 60}min"  # one unit along a whole knob: 55min, 60min, 65min
+    return format_duration(seconds)
 
 
 def pick_name(rng: random.Random, options: Sequence[str]) -> str:

@@ -91,8 +91,8 @@ def plan_pages(parts: list[dict[str, Any]], rng: random.Random) -> list[dict[str
         for part in parts[start:start + per_page]:
             part["pages"] = [overview, len(kinds)]
             part["provenance"]["page"] = len(kinds)
+    programs = len(kinds) + 1
     kinds += ["programs_settings"] * rng.randint(1, 2)
-    programs = len(kinds)
     for part in parts:
         if part["states"]["type"] in ("discrete", "continuous"):
             part["pages"].append(programs)

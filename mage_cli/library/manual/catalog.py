@@ -6,7 +6,7 @@ is plain ASCII/latin-1 so that it survives the PDF core fonts unchanged.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
@@ -21,10 +21,8 @@ class CategoryText:
     maintenance: tuple[str, ...] = ()
     trouble: tuple[tuple[str, str, str], ...] = ()
     tips: tuple[str, ...] = ()
-    water: bool = False  # the appliance holds water (affects generic wording)
-    heat: bool = True  # the appliance gets hot
-    fixed: bool = False  # large, installed appliance (no carrying by the cord etc.)
-    extra: dict[str, str] = field(default_factory=dict)
+    heat: bool = True  # the appliance gets hot (cool-down advice)
+    fixed: bool = False  # large, installed appliance (no countertop placement advice)
 
 
 GENERIC_SAFETY = (
@@ -56,6 +54,15 @@ UNPACKING = (
     "Keep the packaging if you may need to transport the appliance later.",
     "Dispose of the packaging in accordance with local recycling regulations.",
 )
+
+COUNTERTOP_ONLY = (
+    "Place the appliance on a flat, stable and heat-resistant surface.",
+    "Keep the appliance away from the edge of the work surface and out of the reach of children.",
+    "Do not let the cord hang over the edge of a table or counter or touch hot surfaces.",
+    "Never immerse the main body in water or hold it under running water.",
+    "Do not immerse the cord, plug or main body in water or any other liquid.",
+)
+HEAT_ONLY = ("Let the appliance cool down completely before cleaning it.",)
 
 GENERIC_PLACEMENT = (
     "Place the appliance on a flat, stable and heat-resistant surface.",
@@ -314,7 +321,6 @@ CATEGORIES: dict[str, CategoryText] = {
     ),
     "washing_machine": CategoryText(
         activity="the wash cycle",
-        water=True,
         fixed=True,
         safety=(
             "Do not open the door while water is visible in the drum or while the drum is turning.",
@@ -361,7 +367,6 @@ CATEGORIES: dict[str, CategoryText] = {
     ),
     "ice_maker": CategoryText(
         activity="ice making",
-        water=True,
         heat=False,
         safety=(
             "Use only drinking water in the water reservoir.",
@@ -398,7 +403,6 @@ CATEGORIES: dict[str, CategoryText] = {
     ),
     "rice_cooker": CategoryText(
         activity="cooking",
-        water=True,
         safety=(
             "Steam escapes from the steam vent during cooking. Do not put your hands or face over the vent.",
             "Always use the inner pot; never put rice or water directly into the housing.",
@@ -428,7 +432,6 @@ CATEGORIES: dict[str, CategoryText] = {
     ),
     "hot_pot": CategoryText(
         activity="heating",
-        water=True,
         safety=(
             "The pot, the lid and the contents become very hot. Use the handles and keep children away.",
             "Never operate the hot pot empty.",
@@ -484,7 +487,6 @@ CATEGORIES: dict[str, CategoryText] = {
     ),
     "coffee_machine": CategoryText(
         activity="brewing",
-        water=True,
         safety=(
             "Hot water and steam come out of the spout and the steam wand. Keep your hands away from them.",
             "Never remove the filter holder or open the brewing unit during brewing.",
@@ -515,7 +517,6 @@ CATEGORIES: dict[str, CategoryText] = {
     ),
     "kettle": CategoryText(
         activity="boiling",
-        water=True,
         safety=(
             "Only use the kettle with its own power base, and only to heat water.",
             "Do not fill the kettle above the MAX mark or below the MIN mark; boiling water may splash out.",
@@ -595,7 +596,6 @@ CATEGORIES: dict[str, CategoryText] = {
     ),
     "dishwasher": CategoryText(
         activity="the wash programme",
-        water=True,
         fixed=True,
         safety=(
             "Knives and other sharp utensils must be loaded with their points down or placed horizontally.",
@@ -725,7 +725,6 @@ CATEGORIES: dict[str, CategoryText] = {
     ),
     "slow_cooker": CategoryText(
         activity="cooking",
-        water=True,
         safety=(
             "The pot, the lid and the base become hot during use. Use oven gloves when handling them.",
             "Never operate the slow cooker without the cooking pot in place.",
@@ -828,6 +827,11 @@ CATEGORIES: dict[str, CategoryText] = {
         tips=("Fill the lower plate so that the batter just covers it; too much batter overflows.",),
     ),
 }
+
+
+def suits(text: str, cat: CategoryText) -> bool:
+    """False for generic advice that does not fit the category (countertop advice for a fixed one...)."""
+    return not ((cat.fixed and text in COUNTERTOP_ONLY) or (not cat.heat and text in HEAT_ONLY))
 
 
 def category_text(category: str) -> CategoryText:

@@ -20,7 +20,7 @@ PARTICIPLE = {"open": "opened", "close": "closed", "lift": "lifted", "lower": "l
               "set": "set"}
 KIND_NOUN = {"door": "hinged door", "lid": "lid", "button": "push button", "knob": "rotary knob",
              "dial": "rotary dial", "switch": "switch", "lever": "lever", "slider": "slide control",
-             "drawer": "drawer", "handle": "handle", "key": "key", "display": "display", "other": "part"}
+             "drawer": "drawer", "handle": "handle", "key": "key", "display": "display", "other": "component"}
 UNIT_WORDS = {"min": ("minute", "minutes"), "s": ("second", "seconds"), "sec": ("second", "seconds"),
               "h": ("hour", "hours"), "W": ("watt", "watts"), "rpm": ("rpm", "rpm"), "L": ("litre", "litres"),
               "ml": ("ml", "ml"), "g": ("gram", "grams"), "kg": ("kg", "kg"), "cups": ("cup", "cups"),
@@ -55,6 +55,13 @@ def num(value: Any) -> str:
     return str(value)
 
 
+def value_words(value: Any) -> str:
+    """A variable value as words: 'long_coffee' -> 'long coffee', 2.0 -> '2'."""
+    if isinstance(value, str):
+        return value.replace("_", " ")
+    return num(value)
+
+
 def duration_words(text: str) -> str:
     """'3s' -> '3 seconds', '1min30s' -> '1 minute 30 seconds'."""
     try:
@@ -77,6 +84,7 @@ def degrees(value: float) -> str:
 
 def _matches(value: Any, spec: Any) -> bool:
     def eq(a: Any, b: Any) -> bool:
+        """Equality that also matches '5' and 5."""
         return a == b or str(a) == str(b)
 
     if isinstance(spec, dict) and "not" in spec:
@@ -117,7 +125,7 @@ class Lexicon:
         """'the door'."""
         return f"the {self.name(cid)}"
 
-    def names(self, cids: Iterable[str]) -> str:
+    def names(self, cids: Iterable[str], conj: str = "and") -> str:
         """'the door, the timer knob and the start button', grouping digit keys as 'the number keys'."""
         cids = list(cids)
         keys = [c for c in cids if self.parts.get(c, {}).get("kind") == "key"]
@@ -128,7 +136,7 @@ class Lexicon:
             if cid in keys and len(keys) >= 4:
                 continue
             out.append(self.the(cid))
-        return join_words(out)
+        return join_words(out, conj)
 
     def key_group(self, keys: Sequence[str]) -> str:
         """A collective name for several keys: 'number keys' when they are digits."""
@@ -186,6 +194,11 @@ class Lexicon:
         no = [v for v in dom if not _matches(v, spec)]
         return yes, no
 
+    def yes(self, cid: str, spec: Any) -> list[str]:
+        """The values (as text) of the component's domain that meet `spec` ([] when open-ended)."""
+        split = self.allowed(cid, spec)
+        return [str(v) for v in split[0]] if split is not None else []
+
     def is_digits(self, cid: str) -> bool:
         """True for a digit-entry variable."""
         return self.variables.get(cid, {}).get("type") == "digits"
@@ -216,6 +229,8 @@ class Lexicon:
             return self.status_phrase(no[0], negate=True)
         if {str(v) for v in no} == {"running", "paused"}:
             return f"{self.activity} is neither in progress nor paused"
+        if {str(v) for v in yes} == {"running", "paused"}:
+            return f"{self.activity} is in progress or paused"
         return join_words([self.status_phrase(v) for v in yes], "or")
 
     def atom(self, cid: str, spec: Any, negate: bool = False) -> str:
@@ -240,12 +255,14 @@ class Lexicon:
         if not no:
             return ""
         if cid in self.objects:
-            return join_words([self._object_at(cid, v) for v in yes], "or")
+            return self._object_clause(cid, yes, no)
         the = self.the(cid)
         if cid in self.parts:
             gtype = self.states(cid).get("type")
             labels_yes = [self.label(cid, v) for v in yes]
-            if gtype == "binary" or (len(yes) == 1 and labels_yes[0].lower() in ("on", "off", "open", "closed")):
+            rotary = self.part_kind(cid) in ("knob", "dial", "lever", "slider")
+            if gtype == "binary" or (not rotary and len(yes) == 1 and
+                                     labels_yes[0].lower() in ("on", "off", "open", "closed")):
                 return f"{the} is {join_words(labels_yes, 'or')}"
             prep = "at" if self.part_kind(cid) in ("knob", "dial", "lever", "slider") else "set to"
             if len(yes) == 1:
@@ -254,10 +271,25 @@ class Lexicon:
                 return f"{the} is not {prep} {self.label(cid, no[0])}"
             return f"{the} is {prep} {join_words(labels_yes, 'or')}"
         if len(yes) == 1:
-            return f"{the} is {num(yes[0])}"
+            return f"{the} is {value_words(yes[0])}"
         if len(no) == 1:
-            return f"{the} is not {num(no[0])}"
-        return f"{the} is {join_words([num(v) for v in yes], 'or')}"
+            return f"{the} is not {value_words(no[0])}"
+        return f"{the} is {join_words([value_words(v) for v in yes], 'or')}"
+
+    def _object_clause(self, oid: str, yes: list[Any], no: list[Any]) -> str:
+        placed_yes = [str(v) for v in yes if not str(v).startswith("held:")]
+        placed_no = [str(v) for v in no if not str(v).startswith("held:")]
+        held_yes = [str(v) for v in yes if str(v).startswith("held:")]
+        name = self.name(oid)
+        if placed_no and len(placed_no) < len(placed_yes):
+            where = join_words([f"{self.prep(v)} the {self.name(v)}" for v in placed_no], "or")
+            return f"the {name} is not {where}"
+        if placed_yes:
+            where = join_words([f"{self.prep(v)} the {self.name(v)}" for v in placed_yes], "or")
+            return f"the {name} is {where}"
+        if held_yes:
+            return join_words([self._object_at(oid, v) for v in held_yes], "or")
+        return ""
 
     def _object_at(self, oid: str, value: Any) -> str:
         text = str(value)
@@ -306,15 +338,18 @@ class Lexicon:
         if cid == self.status_var:
             value = str(value)
             was = (when or {}).get(cid)
-            was_paused = was is not None and self.allowed(cid, was) is not None and \
-                [str(v) for v in self.allowed(cid, was)[0]] == ["paused"]  # type: ignore[index]
+            was_paused = was is not None and self.yes(cid, was) == ["paused"]
             if value == "running":
                 return f"{act} resumes" if was_paused else f"{act} starts"
             if value == "paused":
                 return f"{act} pauses"
             if value == "idle":
-                return f"{act} is cancelled and the {self.appliance} returns to standby" \
-                    if was is not None else f"the {self.appliance} returns to standby"
+                before = self.yes(cid, was) if was is not None else []
+                if "running" in before:
+                    return f"{act} stops"
+                if "paused" in before:
+                    return f"{act} is cancelled"
+                return f"the {self.appliance} returns to standby"
             if value == "finished":
                 return f"{act} ends"
             return f"the {self.name(cid)} changes to {value}"
@@ -327,7 +362,7 @@ class Lexicon:
             return f"the {self.name(cid)} moves to the {self.name(str(value))}"
         if str(value) in ("on", "off"):
             return f"the {self.name(cid)} is switched {value}"
-        return f"the {self.name(cid)} changes to {num(value)}"
+        return f"the {self.name(cid)} changes to {value_words(value)}"
 
     # ----- actions and how to make a condition true ----------------------------------------------
 
@@ -388,13 +423,21 @@ class Lexicon:
             return f"make sure {self.atom(cid, spec)}"
         if cid == self.status_var and split is not None:
             yes, no = split
+            need = [str(v) for v in yes]
             if "running" in [str(v) for v in no]:
-                stops = [pid for pid, edge in self.setters(cid, ["paused", "idle"])
-                         if "running" in [str(v) for v in (self.allowed(cid, (edge.get("when") or {}).get(cid, "running"))
-                                                           or ([], []))[0]]]
-                if stops:
-                    return f"wait until {self.activity} has finished, or stop it with {self.the(stops[0])}"
-                return f"wait until {self.activity} has finished"
+                text = f"wait until {self.activity} has finished"
+                pause = self._status_changer(cid, "running", ["paused"] if "paused" in need else need)
+                if pause:
+                    verb = "pause" if "paused" in need else "stop"
+                    text += f", or {verb} it with {self.the(pause)}"
+                elif "paused" not in need:
+                    pause = self._status_changer(cid, "running", ["paused"])
+                    if pause:
+                        text += f", or pause it with {self.the(pause)}"
+                        cancel = self._status_changer(cid, "paused", need)
+                        if cancel:
+                            text += f" and then {cancel}"
+                return text
             starts = self.setters(cid, yes)
             if starts:
                 return f"start {self._bare_activity()} with {self.the(starts[0][0])}"
@@ -429,6 +472,30 @@ class Lexicon:
                 return self.action_phrase(pid, edge)
         return f"make sure {self.atom(cid, spec)}" if self.atom(cid, spec) else ""
 
+    def _status_changer(self, cid: str, before: str, after: Sequence[str]) -> str:
+        """A part whose edge takes the status from `before` into `after` ('' if none).
+
+        From 'paused' the answer is a phrase ('press the stop button', 'turn the dial to Off'),
+        since rules may do the cancelling; otherwise it is a part id.
+        """
+        for pid, edge in self.setters(cid, after):
+            when = (edge.get("when") or {}).get(cid)
+            ok = when is None or before in self.yes(cid, when)
+            if ok:
+                return self.action_phrase(pid, edge) if before == "paused" else pid
+        if before == "paused":
+            for rule in self.rules():
+                value = (rule.get("set") or {}).get(cid)
+                when = rule.get("when") or {}
+                if value is None or str(value) not in after or cid not in when:
+                    continue
+                if before in self.yes(cid, when[cid]):
+                    fixes = [self.fix(c, spec) for c, spec in when.items() if c in self.parts]
+                    fixes = [f for f in fixes if f]
+                    if fixes:
+                        return join_words(fixes)
+        return ""
+
     def _bare_activity(self) -> str:
         act = self.activity
         return act[4:] if act.startswith("the ") else act
@@ -461,6 +528,15 @@ class Lexicon:
             spared = [pid for pid in self.parts if pid in set(blocks.get("all_except") or [])]
             return "every control" + (f" except {self.names(spared)}" if spared else "")
         return self.names(self.blocked(lock))
+
+    def blocked_subject(self, lock: dict[str, Any]) -> tuple[str, bool]:
+        """(subject, plural) naming what an interlock blocks: 'the controls (except ...)'."""
+        blocks = lock.get("blocks") or {}
+        if "all_except" in blocks:
+            spared = [pid for pid in self.parts if pid in set(blocks.get("all_except") or [])]
+            return "the controls" + (f" (except {self.names(spared)})" if spared else ""), True
+        blocked = self.blocked(lock)
+        return self.names(blocked), len(blocked) > 1
 
     # ----- knobs -----------------------------------------------------------------------------------
 
