@@ -224,7 +224,8 @@ def _check_reachability(part: Mapping[str, Any], path: tuple, data: Mapping[str,
     for edge in graph["edges"]:
         if "from" not in edge or "to" not in edge or edge["from"] == edge["to"]:
             continue
-        back = any(o.get("from") == edge["to"] and o.get("to") == edge["from"] for o in graph["edges"])
+        back = (any(o.get("from") == edge["to"] and o.get("to") == edge["from"] for o in graph["edges"])
+                or edge["from"] in set_by_effects)  # e.g. a latched lid opened by its release button
         if graph["type"] == "binary" and not back and (edge["from"], edge["to"]) not in irreversible:
             yield Problem(path + ("edges", graph["edges"].index(edge)),
                           f"binary edge {edge['from']}->{edge['to']} has no complementary edge; add one or mark it irreversible")

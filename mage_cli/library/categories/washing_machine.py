@@ -60,12 +60,22 @@ TOP_PROGRAMS = [
     ("water_saving", ["Water Saving", "Eco"], 58),
     ("soak", ["Soak", "Soak Wash"], 90),
 ]
+SETTING_LOCKED = "settings can only be changed while the machine is stopped or paused"
+DELAY_LOCKED = "the delay can only be set before the programme starts"
 TEMPERATURES = [("cold", "Cold"), ("t20", "20°C"), ("t30", "30°C"), ("t40", "40°C"), ("t60", "60°C"),
                 ("t90", "90°C")]
 
 
 def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
     return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
+
+
+def _explain(part: dict[str, Any], message: str) -> dict[str, Any]:
+    """Give every guarded edge of `part` that has no message of its own the manual's reason."""
+    for edge in part["states"]["edges"]:
+        if edge.get("requires") and "message" not in edge:
+            edge["message"] = message
+    return part
 
 
 def _row(count: int, face: str, x0: float, x1: float, y: float, w: float, h: float) -> list[dict[str, Any]]:
@@ -108,7 +118,8 @@ def _start_button(rng: random.Random, door: str, ready: dict[str, Any], layout: 
         {"action": "press", "when": {"status": "paused"}, "requires": {door: "closed"},
          "message": f"close the {door_word} before resuming", "effects": {"set": {"status": "running"}}},
         {"action": "press", "when": {"status": ["idle", "finished"]}, "requires": {door: "closed", **ready},
-         "message": f"close the {door_word} and select a programme first", "effects": {"set": {"status": "running"}}},
+         "message": f"close the {door_word} and select a programme first" if ready else f"close the {door_word} first",
+         "effects": {"set": {"status": "running"}}},
     ], layout=layout)
 
 
@@ -154,8 +165,8 @@ def build(rng: random.Random) -> dict[str, Any]:
     return body
 
 
-def _front_common(rng: random.Random, programs: list[tuple[str, str, int]], dial_options: list[tuple[str, str]],
-                  dial_values: list[float], power: bool) -> dict[str, Any]:
+def _front_common(rng: random.Random, dial_options: list[tuple[str, str]], dial_values: list[float],
+                  power: bool) -> dict[str, Any]:
     """Door, drawer, dial and option buttons shared by both front-loader panels."""
     not_running = {"status": ["idle", "paused", "finished"]}
     door = tk.door("door", tk.pick_name(rng, DOOR_NAMES), layout=_lay("front", 0.2, 0.3, 0.6, 0.6))
@@ -168,7 +179,7 @@ def _front_common(rng: random.Random, programs: list[tuple[str, str, int]], dial
     dial = tk.dial("program_dial", tk.pick_name(rng, DIAL_NAMES), dial_options, step_angle=round(step, 3),
                    wrap=step * len(dial_options) >= 359.9, values=dial_values, unit="min", requires=not_running,
                    layout=_lay("front", 0.31, 0.03, 0.13, 0.13))
-    parts.append(dial)
+    parts.append(_explain(dial, "pause the programme before turning the dial"))
     temps = TEMPERATURES[:] if rng.random() < 0.5 else [t for t in TEMPERATURES if t[0] != "t90"]
     if rng.random() < 0.5:
         temps = [t for t in temps if t[0] != "t20"]
@@ -187,6 +198,8 @@ def _front_common(rng: random.Random, programs: list[tuple[str, str, int]], dial
     slots = _row(count, "front", 0.46, 0.98, 0.06, 0.07, 0.06)
     for part, slot in zip(options, slots):
         part["layout"] = slot
+    for part in options:
+        _explain(part, SETTING_LOCKED if part["id"] != "delay" else DELAY_LOCKED)
     parts += options
     rest = slots[len(options):]
     return {"parts": parts, "has_lock": has_lock, "slots": rest, "spin_max": int(spins[-1][0][1:])}
@@ -197,7 +210,7 @@ def _dial_off(rng: random.Random) -> dict[str, Any]:
     programs = _programs(rng, FRONT_PROGRAMS, 6, 9)
     options = [("off", "Off")] + [(pid, label) for pid, label, _ in programs]
     values = [0.0] + [float(m) for _, _, m in programs]
-    common = _front_common(rng, programs, options, values, power=False)
+    common = _front_common(rng, options, values, power=False)
     parts = common["parts"]
     slots = common["slots"]
     locks = [tk.interlock("dial_off_blocks_keys", {"program_dial": "off"},
@@ -232,7 +245,7 @@ def _dial_power(rng: random.Random) -> dict[str, Any]:
     programs = _programs(rng, FRONT_PROGRAMS, 5, 8)
     options = [(pid, label) for pid, label, _ in programs]
     values = [float(m) for _, _, m in programs]
-    common = _front_common(rng, programs, options, values, power=True)
+    common = _front_common(rng, options, values, power=True)
     parts = common["parts"]
     slots = common["slots"]
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES), effects_off={"set": {"status": "idle"}},
@@ -302,6 +315,11 @@ def _top_loader(rng: random.Random) -> dict[str, Any]:
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES), effects_off={"set": {"status": "idle"}})
     lock = _lock_button(rng, {})
     start = _start_button(rng, "lid", {}, {}, "lid")
+    _explain(program, SETTING_LOCKED)
+    for part in extras:
+        _explain(part, SETTING_LOCKED)
+    if delay:
+        _explain(delay, DELAY_LOCKED)
     panel = [power, program, *extras] + ([delay] if delay else []) + [lock, start]
     for part, slot in zip(panel, _row(len(panel), "top", 0.04, 0.96, 0.05, 0.08, 0.16)):
         part["layout"] = slot

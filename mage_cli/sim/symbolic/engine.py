@@ -5,7 +5,7 @@ from __future__ import annotations
 import difflib
 import random
 from dataclasses import dataclass
-from typing import Any, Iterator, Mapping
+from typing import Any, Iterable, Iterator, Mapping
 
 from mage_cli.errors import ResolveError
 from mage_cli.hag.model import Edge, Effects, Hag, Part, duration_seconds
@@ -35,6 +35,15 @@ class Refusal:
 
     kind: str
     message: str
+
+
+@dataclass(frozen=True)
+class Relevance:
+    """What can influence a goal: part ids, whether object actions and waiting matter."""
+
+    parts: frozenset[str]
+    objects: bool
+    wait: bool
 
 
 @dataclass(frozen=True)
@@ -82,6 +91,7 @@ class Simulator:
         self._location_names = self._name_index([(l.id, l.name, ()) for l in hag.locations])
         self._labels = {p.id: self._label_index(p) for p in hag.parts if p.stateful}
         self._initial = tuple(self._initial_value(c) for c in self.components)
+        self._relevance: dict[frozenset[str], Relevance] = {}
 
     # ----- construction helpers
     @staticmethod
@@ -476,11 +486,14 @@ class Simulator:
                 work[self.index[program.status]] = "finished"
 
     # ----- successors, for search and sampling
-    def candidate_actions(self, state: State) -> Iterator[Action]:
-        """Every action worth trying in `state` (macro actions: press N, rotate to any detent)."""
+    def candidate_actions(self, state: State, relevant: "Relevance | None" = None) -> Iterator[Action]:
+        """Every action worth trying in `state` (macro actions: press N, rotate to any detent).
+
+        With `relevant`, only actions that can matter for a goal (see `relevance`)."""
         for part in self.hag.parts:
-            yield from self._part_candidates(state, part)
-        for obj in self.hag.objects:
+            if relevant is None or part.id in relevant.parts:
+                yield from self._part_candidates(state, part)
+        for obj in (self.hag.objects if relevant is None or relevant.objects else ()):
             value = state[self.index[obj.id]]
             if value.startswith(HELD):
                 where = value[len(HELD):]
@@ -491,8 +504,50 @@ class Simulator:
             else:
                 yield Action("pick", (obj.name,))
         program = self.hag.program
-        if program is not None and state[self.index[program.status]] == "running":
+        if program is not None and state[self.index[program.status]] == "running" and (
+                relevant is None or relevant.wait):
             yield Action("wait", (self.program_duration(state) or 0,))
+
+    def relevance(self, goal_components: Iterable[str]) -> "Relevance":
+        """The parts, objects and waiting that can influence `goal_components`, directly or through the
+        conditions (guards, edge selectors, interlocks, rules, access) that govern them. Actions outside
+        this set change nothing a plan for the goal needs, so search may skip them without losing optimality."""
+        key = frozenset(goal_components)
+        if key in self._relevance:
+            return self._relevance[key]
+        needed, parts, objects, wait = set(key), set(), False, False
+        changed = True
+        while changed:
+            changed = False
+            for part in self.hag.parts:
+                if part.id in parts:
+                    continue
+                if (part.stateful and part.id in needed) or any(e.effects.touched() & needed for e in part.edges):
+                    parts.add(part.id)
+                    needed |= {part.id} if part.stateful else set()
+                    for edge in part.edges:
+                        needed |= set(edge.when) | set(edge.requires)
+                    for lock in self.hag.interlocks:
+                        if lock.blocks(part.id):
+                            needed |= set(lock.when)
+                    changed = True
+            for rule in self.hag.rules:
+                if rule.effects.touched() & needed and not set(rule.when) <= needed:
+                    needed |= set(rule.when)
+                    changed = True
+            program = self.hag.program
+            if program is not None and not wait and (program.status in needed or program.on_finish.touched() & needed):
+                wait = True
+                needed |= {program.status} | {v for k, v in program.duration.items() if k in ("part", "variable")}
+                changed = True
+            if not objects and needed & set(self.objects):
+                objects = True  # the gripper holds one object at a time, so every object matters
+                for loc in self.locations.values():
+                    needed |= set(loc.access)
+                changed = True
+        result = Relevance(frozenset(parts), objects, wait)
+        self._relevance[key] = result
+        return result
 
     def _part_candidates(self, state: State, part: Part) -> Iterator[Action]:
         current = state[self.index[part.id]] if part.stateful else None
@@ -528,10 +583,10 @@ class Simulator:
                 seen.add(node)
                 yield Action("rotate", (part.name, part.node(node).label, Rotation(direction, total)))
 
-    def successors(self, state: State) -> Iterator[tuple[Action, State]]:
+    def successors(self, state: State, relevant: "Relevance | None" = None) -> Iterator[tuple[Action, State]]:
         """(action, next state) for every applicable action that changes the state; first action per state."""
         seen = {state}
-        for action in self.candidate_actions(state):
+        for action in self.candidate_actions(state, relevant):
             result = self.apply(state, action)
             if result.ok and result.state not in seen:
                 seen.add(result.state)

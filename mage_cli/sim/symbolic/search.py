@@ -11,7 +11,7 @@ from __future__ import annotations
 import heapq
 import itertools
 from functools import lru_cache
-from typing import Any, Mapping
+from typing import Any, Callable, Hashable, Iterator, Mapping
 
 import networkx as nx
 
@@ -128,15 +128,17 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
     heuristic = _heuristic_for(sim)
     if sim.satisfies(start, goal):
         return []
+    relevant = sim.relevance(goal)
+    abstract = _abstraction(sim, goal)
     counter = itertools.count()
-    best_g = {start: 0}
+    best_g = {abstract(start): 0}
     parent: dict[State, tuple[State, Action]] = {}
     frontier = [(heuristic(start, goal), 0, next(counter), start)]
     expansions = 0
     while frontier:
         _, neg_g, _, state = heapq.heappop(frontier)
         g = -neg_g
-        if g > best_g.get(state, g):
+        if g > best_g.get(abstract(state), g):
             continue
         if sim.satisfies(state, goal):
             return _path(parent, state)
@@ -144,14 +146,53 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
         if expansions > max_expansions:
             raise SearchLimitError(f"no plan found within {max_expansions} expanded states", where=sim.hag.id,
                                    fix="raise max_expansions, or check that the goal is reachable")
-        for action, nxt in sim.successors(state):
+        for action, nxt in sim.successors(state, relevant):
             cost = g + 1
-            if cost < best_g.get(nxt, cost + 1):
-                best_g[nxt] = cost
+            key = abstract(nxt)
+            if cost < best_g.get(key, cost + 1):
+                best_g[key] = cost
                 parent[nxt] = (state, action)
                 heapq.heappush(frontier, (cost + heuristic(nxt, goal), -cost, next(counter), nxt))
     raise SearchLimitError("the goal is unreachable from this state", where=sim.hag.id,
                            fix="check irreversible edges and guards, or pick another goal")
+
+
+def _conditions(sim: Simulator) -> Iterator[Mapping[str, Any]]:
+    for part in sim.hag.parts:
+        for edge in part.edges:
+            yield edge.when
+            yield edge.requires
+    for lock in sim.hag.interlocks:
+        yield lock.when
+    for rule in sim.hag.rules:
+        yield rule.when
+    for loc in sim.hag.locations:
+        yield loc.access
+
+
+def _only_emptiness_tested(sim: Simulator, var: str) -> bool:
+    for cond in _conditions(sim):
+        spec = cond.get(var)
+        if spec is not None and spec not in ("", {"not": ""}):
+            return False
+    return True
+
+
+def _abstraction(sim: Simulator, goal: Mapping[str, Any]) -> Callable[[State], Hashable]:
+    """A bisimulation key for search: digits typed on a keypad that the goal does not name and that the
+    appliance only tests for emptiness differ only by their length (any digits start the program)."""
+    indices = [sim.index[v.id] for v in sim.hag.variables
+               if v.type == "digits" and v.id not in goal and _only_emptiness_tested(sim, v.id)]
+    if not indices:
+        return lambda state: state
+
+    def key(state: State) -> Hashable:
+        values = list(state)
+        for i in indices:
+            values[i] = len(values[i])
+        return tuple(values)
+
+    return key
 
 
 def _path(parent: dict[State, tuple[State, Action]], state: State) -> list[Action]:
