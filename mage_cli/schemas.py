@@ -14,7 +14,7 @@ from mage_cli.errors import SchemaVersionError
 SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
 
 # The schema_version each file kind of this release reads and writes.
-SUPPORTED_VERSIONS: dict[str, int] = {"hag": 1}
+SUPPORTED_VERSIONS: dict[str, int] = {"hag": 1, "templates": 1, "task": 1, "closed_loop": 1}
 
 
 @lru_cache(maxsize=None)
@@ -24,11 +24,24 @@ def load_schema(name: str) -> dict[str, Any]:
 
 
 @lru_cache(maxsize=None)
+def _registry() -> Any:
+    from referencing import Registry, Resource
+
+    resources = []
+    for path in sorted(SCHEMA_DIR.glob("*.schema.json")):
+        schema = json.loads(path.read_text(encoding="utf-8"))
+        resources.append((path.name, Resource.from_contents(schema)))
+        if "$id" in schema:
+            resources.append((schema["$id"], Resource.from_contents(schema)))
+    return Registry().with_resources(resources)
+
+
+@lru_cache(maxsize=None)
 def validator(name: str) -> jsonschema.protocols.Validator:
-    """A cached validator for schema `name`."""
+    """A cached validator for schema `name` (references to sibling schemas resolve)."""
     schema = load_schema(name)
     cls = jsonschema.validators.validator_for(schema)
-    return cls(schema)
+    return cls(schema, registry=_registry())
 
 
 def check_version(kind: str, data: Any, where: str) -> None:

@@ -35,6 +35,7 @@ class Refusal:
 
     kind: str
     message: str
+    needs: tuple[str, Any] | None = None  # (component, condition spec) that would lift a guard or access refusal
 
 
 @dataclass(frozen=True)
@@ -60,9 +61,9 @@ class StepResult:
 
 
 class _Refused(Exception):
-    def __init__(self, kind: str, message: str) -> None:
+    def __init__(self, kind: str, message: str, needs: tuple[str, Any] | None = None) -> None:
         super().__init__(message)
-        self.refusal = Refusal(kind, message)
+        self.refusal = Refusal(kind, message, needs)
 
 
 def _key(name: str) -> str:
@@ -264,7 +265,8 @@ class Simulator:
         get = self._get(work)
         for lock in self.hag.interlocks:
             if lock.blocks(part.id) and holds(lock.when, get):
-                raise _Refused(GUARD_VIOLATED, f"{part.name}: {lock.message}")
+                comp, spec = next(iter(lock.when.items()))
+                raise _Refused(GUARD_VIOLATED, f"{part.name}: {lock.message}", (comp, {"not": spec}))
 
     def _current(self, work: list[Any], part: Part) -> str | None:
         return work[self.index[part.id]] if part.stateful else None
@@ -290,7 +292,7 @@ class Simulator:
         if failing is not None:
             comp, spec = failing
             reason = edge.message or f"needs {self._describe(comp, spec)}"
-            raise _Refused(GUARD_VIOLATED, f"{part.name}: {reason}")
+            raise _Refused(GUARD_VIOLATED, f"{part.name}: {reason}", failing)
         self._apply_effects(work, edge.effects)
         if part.stateful and edge.target is not None:
             work[self.index[part.id]] = edge.target
@@ -323,6 +325,12 @@ class Simulator:
                 work[self.index[comp]] = current + digits
         for comp in effects.clear:
             work[self.index[comp]] = self._initial_value(comp) if comp in self.variables else ""
+
+    def settle(self, state: State) -> State:
+        """The state after the appliance's rules react to a change made outside any action (a disturbance)."""
+        work = list(state)
+        self._apply_rules(work)
+        return tuple(work)
 
     def _apply_rules(self, work: list[Any]) -> None:
         if not self.hag.rules:
@@ -446,7 +454,8 @@ class Simulator:
         location = self.locations[loc_id]
         failing = first_failing(location.access, self._get(work))
         if failing is not None:
-            raise _Refused(NOT_REACHABLE, f"{location.name} is not reachable for {what}: needs {self._describe(*failing)}")
+            raise _Refused(NOT_REACHABLE, f"{location.name} is not reachable for {what}: needs {self._describe(*failing)}",
+                           failing)
 
     def held_object(self, state: State) -> str | None:
         """The id of the object in the gripper, if any."""
@@ -591,6 +600,21 @@ class Simulator:
             if result.ok and result.state not in seen:
                 seen.add(result.state)
                 yield action, result.state
+
+    def random_steps(self, rng: random.Random, steps: int, start: State | None = None) -> State:
+        """Like `random_walk`, but draws candidate actions and keeps the first that applies (much cheaper:
+        it does not enumerate every successor)."""
+        state = start if start is not None else self._initial
+        for _ in range(steps):
+            options = list(self.candidate_actions(state))
+            for _ in range(8):
+                if not options:
+                    break
+                result = self.apply(state, options.pop(rng.randrange(len(options))))
+                if result.ok and result.state != state:
+                    state = result.state
+                    break
+        return state
 
     def random_walk(self, rng: random.Random, steps: int, start: State | None = None) -> State:
         """A reachable state: `steps` random applicable actions from `start` (default: initial)."""

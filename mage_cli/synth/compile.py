@@ -1,0 +1,211 @@
+"""Compiling subgoals into atomic actions with the simulator (fast means-ends, A* as a fallback).
+
+A template's plan skeleton is a list of subgoals ("the popcorn on the turntable", "the power knob
+at 80%", "cooking running"). Each is compiled against the current state: the action that moves
+the component there is found among the part's own macro actions, and when the simulator refuses
+it with a guard or access condition (`Refusal.needs`), that condition is achieved first. This
+fills every operation parameter (rotation direction and angle, press count, hold time, wait
+duration) from the state difference, in about a millisecond, where a full search would take far
+longer. Anything the means-ends step cannot do falls back to `shortest_plan` on that subgoal.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from mage_cli.errors import MageError, SearchLimitError
+from mage_cli.plan.action import Action
+from mage_cli.sim.symbolic.conditions import value_matches
+from mage_cli.sim.symbolic.engine import HELD, Simulator, State, StepResult
+from mage_cli.sim.symbolic.search import shortest_plan
+
+MAX_DEPTH = 4
+
+
+class CompileError(MageError):
+    """A subgoal could not be compiled into actions."""
+
+
+class Compiler:
+    """Turns subgoals into actions for one simulator, keeping counts of fallbacks."""
+
+    def __init__(self, sim: Simulator) -> None:
+        self.sim = sim
+        self.fallbacks = 0
+
+    # ----- public
+    def achieve(self, state: State, comp: str, value: Any) -> tuple[list[Action], State]:
+        """Actions that bring `comp` to `value` from `state`, and the state they lead to."""
+        try:
+            return self._achieve(state, comp, value, 0)
+        except CompileError:
+            self.fallbacks += 1
+            try:
+                actions = shortest_plan(self.sim, state, {comp: value}, max_expansions=20_000)
+            except SearchLimitError as err:
+                raise CompileError(f"cannot bring {comp} to {value!r}: {err.message}", where=self.sim.hag.id) from None
+            end, _, refusal = self.sim.run(state, actions)
+            assert refusal is None
+            return actions, end
+
+    def achieve_all(self, state: State, goal: dict[str, Any]) -> tuple[list[Action], State]:
+        """Achieve each clause in order, then repair any clause a later one undid (search)."""
+        actions: list[Action] = []
+        for comp, value in goal.items():
+            more, state = self.achieve(state, comp, value)
+            actions += more
+        if not self.sim.satisfies(state, goal):
+            self.fallbacks += 1
+            more = shortest_plan(self.sim, state, goal, max_expansions=20_000)
+            state = self.sim.run(state, more)[0]
+            actions += more
+        return actions, state
+
+    # ----- means-ends
+    def _achieve(self, state: State, comp: str, value: Any, depth: int) -> tuple[list[Action], State]:
+        sim = self.sim
+        if state[sim.index[comp]] == value:
+            return [], state
+        if depth > MAX_DEPTH:
+            raise CompileError(f"too deep achieving {comp}={value}")
+        if comp in sim.parts:
+            return self._first_that_works(state, self._part_moves(state, comp, value), comp, value, depth)
+        if comp in sim.objects:
+            return self._object(state, comp, value, depth)
+        var = sim.variables[comp]
+        if var.type == "digits":
+            return self._digits(state, comp, value, depth)
+        return self._first_that_works(state, self._variable_moves(state, comp, value), comp, value, depth)
+
+    def _first_that_works(self, state: State, candidates: list[Action], comp: str, value: Any,
+                          depth: int) -> tuple[list[Action], State]:
+        for action in candidates:
+            try:
+                prefix, result = self._apply(state, action, depth)
+            except CompileError:
+                continue
+            if result.state[self.sim.index[comp]] == value:
+                return prefix + [action], result.state
+        raise CompileError(f"no action brings {comp} to {value!r}")
+
+    def _apply(self, state: State, action: Action, depth: int) -> tuple[list[Action], StepResult]:
+        """Apply `action`, first achieving whatever guard or access condition refuses it."""
+        prefix: list[Action] = []
+        for _ in range(3):
+            result = self.sim.apply(state, action)
+            if result.ok:
+                return prefix, result
+            if result.refusal.needs is None:
+                raise CompileError(result.refusal.message)
+            comp, spec = result.refusal.needs
+            target = self._value_for(state, comp, spec)
+            more, state = self._achieve(state, comp, target, depth + 1)
+            prefix += more
+        raise CompileError(f"{action} stays refused")
+
+    def _value_for(self, state: State, comp: str, spec: Any) -> Any:
+        """A value of `comp` meeting `spec`: the initial value when it does, else the first that does."""
+        sim = self.sim
+        domain = sim.domain(comp)
+        if domain is None:  # digits: only emptiness is tested in practice
+            return "" if value_matches("", spec) else "1"
+        initial = sim.initial_state()[sim.index[comp]]
+        if value_matches(initial, spec):
+            return initial
+        for value in domain:
+            if value_matches(value, spec):
+                return value
+        raise CompileError(f"no value of {comp} meets {spec!r}")
+
+    def _part_moves(self, state: State, part_id: str, target: str) -> list[Action]:
+        """The part's macro actions from its current state that land on `target` (smallest turn first)."""
+        sim = self.sim
+        part = sim.parts[part_id]
+        label = part.node(target).label
+        moves = []
+        for action in sim._part_candidates(state, part):
+            if action.name in ("rotate", "set") and str(action.args[1]) != label:
+                continue
+            moves.append(action)
+        return sorted(moves, key=lambda a: (a.args[2].degrees if a.name == "rotate" else 0,
+                                            a.args[1] if a.name == "press" else 0))
+
+    def _variable_moves(self, state: State, var: str, value: str) -> list[Action]:
+        """Actions of parts whose edges set `var` to `value`, and waiting when the program's end does."""
+        sim = self.sim
+        moves: list[Action] = []
+        for part in sim.hag.parts:
+            for edge in part.edges:
+                if edge.effects.set.get(var) == value:
+                    if edge.action == "hold":
+                        moves.append(Action("hold", (part.name, edge.duration or 0)))
+                    elif edge.action == "press":
+                        moves.append(Action("press", (part.name, 1)))
+                    elif part.stateful and edge.target is not None:
+                        moves.extend(self._part_moves(state, part.id, edge.target))
+                    else:
+                        moves.append(Action(edge.action, (part.name,)))
+        program = sim.hag.program
+        if program is not None and var == program.status and value == "finished":
+            moves.append(Action("wait", (sim.program_duration(state) or 0,)))
+        if program is not None and var == program.status and value == "running":
+            for part in sim.hag.parts:  # rule-started programs: turning the duration part starts them
+                if part.id == program.duration.get("part") and part.stateful:
+                    moves.extend(self._part_moves(state, part.id, part.nodes[-1].id)[:1])
+        return list(dict.fromkeys(moves))
+
+    def _digits(self, state: State, var: str, value: str, depth: int) -> tuple[list[Action], State]:
+        sim = self.sim
+        actions: list[Action] = []
+        current = state[sim.index[var]]
+        if not value.startswith(current):
+            clear = [Action("press", (p.name, 1)) for p in sim.hag.parts for e in p.edges if var in e.effects.clear]
+            more, state = self._first_that_works(state, list(dict.fromkeys(clear)), var, "", depth + 1)
+            actions += more
+            current = ""
+        rest = value[len(current):]
+        keys = {e.effects.append[var]: p for p in sim.hag.parts for e in p.edges if var in e.effects.append}
+        k = 0
+        while k < len(rest):
+            digit = rest[k]
+            run = 1
+            while k + run < len(rest) and rest[k + run] == digit:
+                run += 1
+            if digit not in keys:
+                raise CompileError(f"no key types {digit!r} into {var}")
+            action = Action("press", (keys[digit].name, run))
+            prefix, result = self._apply(state, action, depth)
+            actions += prefix + [action]
+            state = result.state
+            k += run
+        return actions, state
+
+    def _object(self, state: State, obj: str, value: str, depth: int) -> tuple[list[Action], State]:
+        sim = self.sim
+        spec = sim.objects[obj]
+        actions: list[Action] = []
+        held = value.startswith(HELD)
+        destination = value[len(HELD):] if held else value
+        current = state[sim.index[obj]]
+        if not current.startswith(HELD):
+            other = sim.held_object(state)
+            if other is not None:  # free the gripper where the other object is
+                more, state = self._achieve(state, other, state[sim.index[other]][len(HELD):], depth + 1)
+                actions += more
+            step = Action("pick", (spec.name,))
+            prefix, result = self._apply(state, step, depth)
+            actions += prefix + [step]
+            state = result.state
+            current = state[sim.index[obj]]
+        where = current[len(HELD):]
+        if where != destination:
+            step = Action("move", (spec.name, sim.locations[where].name, sim.locations[destination].name))
+            prefix, result = self._apply(state, step, depth)
+            actions += prefix + [step]
+            state = result.state
+        if not held:
+            step = Action("place", (spec.name, sim.locations[destination].name))
+            prefix, result = self._apply(state, step, depth)
+            actions += prefix + [step]
+            state = result.state
+        return actions, state

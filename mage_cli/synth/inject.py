@@ -1,0 +1,115 @@
+"""Closed-loop interruption injection: disturb intermediate steps, compute the corrective next action.
+
+The paper's three disturbance kinds: a binary part flips unexpectedly, a button is pressed the wrong
+number of times, a knob lands at the wrong angle. The corrective action is the first action of a
+shortest plan (A*) from the disturbed state back to the state the reference plan expected, so that
+execution can continue with the plan. "none" records teach a model to keep going.
+"""
+
+from __future__ import annotations
+
+import random
+from typing import Any, Iterator
+
+from mage_cli.errors import MageError
+from mage_cli.hag.model import Hag
+from mage_cli.plan.action import Action
+from mage_cli.plan.values import Rotation
+from mage_cli.sim.symbolic.engine import Simulator, State
+from mage_cli.sim.symbolic.search import shortest_plan
+
+CLOSED_LOOP_VERSION = 1
+KINDS = ("binary_flip", "mis_touch", "rotation_deviation")
+
+
+class Injector:
+    """Disturbances and corrections for the tasks of one appliance."""
+
+    def __init__(self, hag: Hag, *, none_share: float = 0.3) -> None:
+        self.hag = hag
+        self.sim = Simulator(hag)
+        self.none_share = none_share
+
+    def _states(self, task: dict[str, Any]) -> tuple[list[Action], list[State]]:
+        actions = [Action.from_json(a) for a in task["plan"]]
+        states = [self.sim.from_dict(task["initial"])]
+        for action in actions:
+            result = self.sim.apply(states[-1], action)
+            if not result.ok:
+                raise ValueError(f"{task['id']}: reference plan refused at {action}: {result.refusal.message}")
+            states.append(result.state)
+        return actions, states
+
+    def disturbances(self, before: State, action: Action, expected: State) -> Iterator[tuple[str, str, str, State]]:
+        """(kind, part name, detail, disturbed state) for every disturbance applicable at this step."""
+        sim = self.sim
+        if action.name == "press":
+            count = int(action.args[1])
+            for wrong in (count + 1, count - 1):
+                if wrong >= 1:
+                    result = sim.apply(before, Action("press", (action.args[0], wrong)))
+                    if result.ok and result.state != expected:
+                        yield "mis_touch", str(action.args[0]), f"pressed {wrong} times instead of {count}", result.state
+        if action.name == "rotate":
+            part = sim.resolve_part(str(action.args[0]))
+            rotation: Rotation = action.args[2]
+            for other in sim._rotate_candidates(part, before[sim.index[part.id]]):
+                degrees = other.args[2].degrees
+                if other.args[2].direction == rotation.direction and degrees != rotation.degrees and \
+                        abs(degrees - rotation.degrees) <= max(rotation.degrees / 2, 45):
+                    result = sim.apply(before, other)
+                    if result.ok and result.state != expected:
+                        yield ("rotation_deviation", part.name,
+                               f"turned {other.args[2]} to {other.args[1]} instead of {rotation} to {action.args[1]}",
+                               result.state)
+        for part in sim.hag.parts:
+            if part.type == "binary":
+                current = expected[sim.index[part.id]]
+                other = next(n.id for n in part.nodes if n.id != current)
+                flipped = sim.settle(sim.from_dict({part.id: other}, base=expected))
+                if flipped != expected:
+                    yield ("binary_flip", part.name,
+                           f"{part.name} went from {part.node(current).label} to {part.node(other).label}", flipped)
+
+    def records(self, task: dict[str, Any], rng: random.Random) -> list[dict[str, Any]]:
+        """Closed-loop records for one task: at most one disturbed step and sometimes one undisturbed step."""
+        actions, states = self._states(task)
+        out = []
+        steps = list(range(1, len(actions)))  # intermediate steps: something remains to do afterwards
+        by_kind: dict[str, list[tuple[int, str, str, State]]] = {}
+        for t in steps:
+            for kind, part, detail, disturbed in self.disturbances(states[t - 1], actions[t - 1], states[t]):
+                by_kind.setdefault(kind, []).append((t, part, detail, disturbed))
+        kinds = sorted(by_kind)
+        rng.shuffle(kinds)  # every kind present in this plan is equally likely
+        for kind in kinds:
+            t, part, detail, disturbed = rng.choice(by_kind[kind])
+            try:
+                recovery = shortest_plan(self.sim, disturbed, self.sim.to_dict(states[t]), max_expansions=5_000)
+            except MageError:
+                continue  # not recoverable (e.g. an irreversible flip): no training triple
+            if recovery:
+                out.append(self._record(task, t, actions, states, kind, part, detail, disturbed, recovery))
+                break
+        if steps and rng.random() < self.none_share:
+            t = rng.choice(steps)
+            out.append(self._record(task, t, actions, states, "none", "", "", states[t], [actions[t]]))
+        return out
+
+    def _record(self, task: dict[str, Any], t: int, actions: list[Action], states: list[State], kind: str,
+                part: str, detail: str, disturbed: State, recovery: list[Action]) -> dict[str, Any]:
+        disturbance: dict[str, Any] = {"kind": kind}
+        if part:
+            disturbance.update(part=part, detail=detail)
+        record = {
+            "schema_version": CLOSED_LOOP_VERSION, "id": f"{task['id']}-s{t:02d}-{kind}", "task": task["id"],
+            "appliance": task["appliance"], "category": task["category"], "split": task["split"],
+            "instruction": task["instruction"], "reference_plan": task["plan_text"], "step": t,
+            "history": [str(a) for a in actions[:t]], "disturbance": disturbance,
+            "state": self.sim.to_dict(disturbed), "expected_state": self.sim.to_dict(states[t]),
+            "corrective_action": recovery[0].to_json(), "corrective_text": str(recovery[0]),
+            "recovery": [str(a) for a in recovery], "image": None,
+        }
+        if "hag" in task:
+            record["hag"] = task["hag"]
+        return record
