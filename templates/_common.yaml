@@ -64,9 +64,9 @@ templates:
     skeleton: [open_access]
     weight: 0.5
     task:
-      - "Open the {part}."
+      - "Get the {part} to {value}."
   - id: common.close
     skeleton: [open_access, close_access]
     weight: 0.2
     task:
-      - "Open the {part} and close it again."
+      - "Set the {part} to {value} and back again."

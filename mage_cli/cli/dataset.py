@@ -1,0 +1,48 @@
+"""`mage dataset build`: the UseAppliance-scale dataset (library, tasks, closed-loop steps) in one command."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+from tqdm import tqdm
+
+from mage_cli.cli.console import log
+from mage_cli.library.registry import ALL_CATEGORIES, category_module
+from mage_cli.synth.dataset import DatasetConfig, build_dataset
+
+dataset_app = typer.Typer(help="Build datasets from the appliance library.", no_args_is_help=True)
+
+
+@dataset_app.command("build")
+def build(
+    out: Annotated[Path, typer.Option("--out", "-o", help="Dataset folder (the library part resumes).")],
+    count: Annotated[int, typer.Option(help="Appliance instances (the paper: 2,120).")] = 2120,
+    tasks: Annotated[int, typer.Option(help="Tasks per appliance.")] = 26,
+    seed: Annotated[int, typer.Option(help="Seed; same seed, same bytes.")] = 0,
+    categories: Annotated[Optional[str], typer.Option(help="Comma-separated subset of categories.")] = None,
+    jobs: Annotated[int, typer.Option(help="Worker processes (default: CPU count).")] = 0,
+    manuals: Annotated[bool, typer.Option("--manuals/--no-manuals", help="Render manuals.")] = True,
+    images: Annotated[bool, typer.Option("--images/--no-images", help="Render page images.")] = True,
+) -> None:
+    """Build library + tasks.jsonl + closed_loop.jsonl + dataset.json (counts, seed, versions, checksums)."""
+    names = tuple(c.strip() for c in categories.split(",")) if categories else ALL_CATEGORIES
+    for name in names:
+        category_module(name)
+    config = DatasetConfig(out=out, count=count, tasks_per_appliance=tasks, seed=seed, categories=names,
+                           manuals=manuals, images=images, jobs=jobs or os.cpu_count() or 1)
+    bars = {"library": tqdm(total=count, desc="library", unit="inst"),
+            "tasks": tqdm(total=count, desc="tasks", unit="appl")}
+    manifest = build_dataset(config, lambda stage, n: bars[stage].update(n))
+    for bar in bars.values():
+        bar.close()
+    c = manifest["counts"]
+    log(f"{c['appliances']} appliances, {c['tasks']} tasks {c['tasks_by_split']}, "
+        f"{c['closed_loop']} closed-loop steps {c['disturbances']} -> {out}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command group to the app."""
+    app.add_typer(dataset_app, name="dataset")

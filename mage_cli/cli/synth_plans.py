@@ -1,0 +1,58 @@
+"""`mage synth-plans HAG...`: open-loop tasks with verified plans, one JSON record per line."""
+
+from __future__ import annotations
+
+import random
+import sys
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from mage_cli.cli.console import expand_paths, log
+from mage_cli.errors import MageError
+from mage_cli.synth.jsonl import write_records
+from mage_cli.synth.plans import SynthConfig, synthesize_files
+from mage_cli.synth.templates import TEMPLATE_DIR
+
+
+class NoInputError(MageError):
+    """No HAG files were given."""
+
+
+def synth_plans(
+    hags: Annotated[Optional[list[str]], typer.Argument(help="HAG files, folders or globs; none or '-': read paths from stdin.")] = None,
+    tasks: Annotated[int, typer.Option("--tasks", "-n", help="Tasks per appliance.")] = 25,
+    seed: Annotated[int, typer.Option(help="Seed; the same inputs and seed give the same bytes.")] = 0,
+    select: Annotated[Optional[list[str]], typer.Option(help="Only templates whose id matches (glob), repeatable.")] = None,
+    templates: Annotated[Path, typer.Option(help="Template folder.")] = TEMPLATE_DIR,
+    rewriter: Annotated[str, typer.Option(help="Instruction rewriter: none, builtin, openai.")] = "none",
+    endpoint: Annotated[Optional[str], typer.Option(help="OpenAI-compatible endpoint for --rewriter openai.")] = None,
+    model: Annotated[Optional[str], typer.Option(help="Model name for --rewriter openai.")] = None,
+    out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
+) -> None:
+    """Sample tasks per appliance, fill templates, verify every plan in the simulator, write JSONL."""
+    items = list(hags or [])
+    if not items or items == ["-"]:
+        items = [line.strip() for line in sys.stdin if line.strip()]
+    paths = expand_paths(items)
+    if not paths:
+        raise NoInputError("no HAG files given", fix="pass HAG paths, e.g. `mage synth-plans examples/hag/*.yaml`")
+    config = SynthConfig(tasks_per_appliance=tasks, seed=seed, templates_dir=templates, select=tuple(select or ()))
+    records = list(synthesize_files(paths, config))
+    if rewriter != "none":
+        from mage_cli.synth.rewrite import get_rewriter
+
+        options = {k: v for k, v in (("endpoint", endpoint), ("model", model)) if v}
+        chosen = get_rewriter(rewriter, **options)
+        for record in records:
+            record["instruction"] = chosen.rewrite(record, random.Random(f"rewrite:{seed}:{record['id']}"))
+            record["rewriter"] = rewriter
+    count = write_records(records, out)
+    steps = [r["steps"] for r in records]
+    log(f"{count} tasks from {len(paths)} appliance(s); mean {sum(steps) / max(1, len(steps)):.2f} steps")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to the app."""
+    app.command("synth-plans")(synth_plans)

@@ -1,0 +1,132 @@
+"""The UseAppliance-scale dataset in one call: library + tasks + closed-loop steps + manifest.
+
+Layout::
+
+    dataset.json        # manifest: schema_version, config, versions, counts, sha256 of every file
+    library/            # `mage library generate` output (HAGs and manuals), resumable
+    tasks.jsonl         # open-loop tasks (train / validation / bench)
+    closed_loop.jsonl   # disturbance steps with corrective actions
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import multiprocessing
+import platform
+import random
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterator
+
+from mage_cli import __version__
+from mage_cli.hag.io import load_hag_dict, write_text_atomic
+from mage_cli.library.build import BuildConfig, finish_build, iter_build
+from mage_cli.library.registry import ALL_CATEGORIES
+from mage_cli.library.variants import build_instance, library_plan
+from mage_cli.synth.inject import Injector
+from mage_cli.synth.jsonl import dumps
+from mage_cli.synth.plans import SynthConfig, tasks_for_hag
+
+DATASET_VERSION = 1
+VALIDATION_SHARE = 0.05
+
+
+@dataclass(frozen=True)
+class DatasetConfig:
+    """What to build (the defaults are the paper's scale)."""
+
+    out: Path
+    count: int = 2120
+    tasks_per_appliance: int = 26
+    seed: int = 0
+    categories: tuple[str, ...] = ALL_CATEGORIES
+    manuals: bool = True
+    images: bool = True
+    jobs: int = 1
+    none_share: float = 0.3
+
+
+def split_for(appliance: str, split: str, seed: int) -> str:
+    """Train appliances go to validation with probability 5%, fixed by (seed, appliance); bench stays bench."""
+    if split != "train":
+        return split
+    digest = hashlib.sha256(f"val:{seed}:{appliance}".encode()).digest()
+    return "validation" if digest[0] / 256 < VALIDATION_SHARE else "train"
+
+
+def _appliance_records(task: tuple[str, int, int, int, float]) -> tuple[list[dict], list[dict]]:
+    category, index, seed, per, none_share = task
+    data = build_instance(category, index, seed)
+    hag = load_hag_dict(data, data["id"])
+    split = split_for(hag.id, hag.split, seed)
+    tasks = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=per, seed=seed), f"library/{hag.id}/hag.yaml")
+    injector = Injector(hag, none_share=none_share)
+    steps = []
+    for record in tasks:
+        record["split"] = split
+        steps += injector.records(record, random.Random(f"inject:{seed}:{record['id']}"))
+    return tasks, steps
+
+
+def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[dict]]]:
+    """(tasks, closed-loop steps) per appliance, in library order."""
+    work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share)
+            for cat, index in library_plan(config.count, config.categories)]
+    if config.jobs <= 1:
+        yield from map(_appliance_records, work)
+        return
+    with multiprocessing.get_context("spawn").Pool(config.jobs) as pool:
+        yield from pool.imap(_appliance_records, work, chunksize=8)
+
+
+def _sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with path.open("rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | None = None) -> dict[str, Any]:
+    """Build (or resume) the dataset folder; returns the manifest. `progress(stage, n)` reports advances."""
+    out = Path(config.out)
+    lib = BuildConfig(out=out / "library", count=config.count, seed=config.seed, categories=config.categories,
+                      manuals=config.manuals, images=config.images, jobs=config.jobs)
+    records = []
+    for record in iter_build(lib):
+        records.append(record)
+        if progress:
+            progress("library", 1)
+    finish_build(lib, records)
+    tasks: list[str] = []
+    steps: list[str] = []
+    counts = {"tasks": {}, "closed_loop": {}, "kinds": {}}
+    for appliance_tasks, appliance_steps in iter_appliances(config):
+        for t in appliance_tasks:
+            counts["tasks"][t["split"]] = counts["tasks"].get(t["split"], 0) + 1
+        for s in appliance_steps:
+            s["split"] = s["split"]
+            counts["closed_loop"][s["split"]] = counts["closed_loop"].get(s["split"], 0) + 1
+            kind = s["disturbance"]["kind"]
+            counts["kinds"][kind] = counts["kinds"].get(kind, 0) + 1
+        tasks += [dumps(t) for t in appliance_tasks]
+        steps += [dumps(s) for s in appliance_steps]
+        if progress:
+            progress("tasks", 1)
+    write_text_atomic(out / "tasks.jsonl", "".join(line + "\n" for line in tasks))
+    write_text_atomic(out / "closed_loop.jsonl", "".join(line + "\n" for line in steps))
+    manifest = {
+        "schema_version": DATASET_VERSION,
+        "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(config).items()
+                   if k not in ("out", "jobs")},
+        "versions": {"mage": __version__, "python": platform.python_version()},
+        "counts": {"appliances": len(records), "pages": sum(r.pages for r in records),
+                   "parts": sum(r.parts for r in records), "tasks": len(tasks), "closed_loop": len(steps),
+                   "tasks_by_split": dict(sorted(counts["tasks"].items())),
+                   "closed_loop_by_split": dict(sorted(counts["closed_loop"].items())),
+                   "disturbances": dict(sorted(counts["kinds"].items()))},
+        "files": {name: _sha256(out / name) for name in ("tasks.jsonl", "closed_loop.jsonl", "library/index.jsonl")},
+    }
+    write_text_atomic(out / "dataset.json", json.dumps(manifest, indent=2) + "\n")
+    return manifest

@@ -1,0 +1,57 @@
+# Task and plan templates for washing machine; shared ones are in _common.yaml.
+schema_version: 1
+category: washing_machine
+words:
+  wash:
+  - wash
+  - clean
+  - launder
+templates:
+- id: washing_machine.full_cycle
+  skeleton:
+  - load
+  - settings
+  - duration
+  - start
+  - wait
+  - unload
+  settings:
+  - 1
+  - 2
+  weight: 4
+  task:
+  - '{wash} the {object} for {duration}{with_settings} and unload it when finished.'
+- id: washing_machine.load_and_set
+  skeleton:
+  - load
+  - settings
+  settings:
+  - 1
+  - 2
+  weight: 1.5
+  task:
+  - Load the {object} into the {location} and {wash} it{with_settings}.
+- id: washing_machine.nudge_up
+  skeleton:
+  - adjust
+  adjust:
+    direction: up
+    steps:
+    - 1
+    - 2
+  weight: 1
+  task:
+  - Turn the {part} up by {steps} position(s), to {value}.
+  - Increase the {part} setting to {value}.
+- id: washing_machine.nudge_down
+  skeleton:
+  - adjust
+  adjust:
+    direction: down
+    steps:
+    - 1
+    - 2
+  weight: 1
+  task:
+  - Turn the {part} down by {steps} position(s), to {value}.
+  - Lower the {part} setting to {value}.
