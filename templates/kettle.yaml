@@ -15,9 +15,9 @@ templates:
   - wait
   - unload
   settings:
-  - 1
+  - 0
   - 2
-  weight: 4
+  weight: 6
   task:
   - '{boil} the water{with_settings} and wait until it switches off.'
 - id: kettle.load_and_set
@@ -38,7 +38,7 @@ templates:
     steps:
     - 1
     - 2
-  weight: 1
+  weight: 0.5
   task:
   - Turn the {part} up by {steps} position(s), to {value}.
   - Increase the {part} setting to {value}.
@@ -50,7 +50,7 @@ templates:
     steps:
     - 1
     - 2
-  weight: 1
+  weight: 0.5
   task:
   - Turn the {part} down by {steps} position(s), to {value}.
   - Lower the {part} setting to {value}.

@@ -16,9 +16,9 @@ templates:
   - wait
   - unload
   settings:
-  - 1
+  - 0
   - 2
-  weight: 4
+  weight: 6
   task:
   - '{wash} the {object} for {duration}{with_settings} and unload it when finished.'
 - id: washing_machine.load_and_set
@@ -39,7 +39,7 @@ templates:
     steps:
     - 1
     - 2
-  weight: 1
+  weight: 0.5
   task:
   - Turn the {part} up by {steps} position(s), to {value}.
   - Increase the {part} setting to {value}.
@@ -51,7 +51,7 @@ templates:
     steps:
     - 1
     - 2
-  weight: 1
+  weight: 0.5
   task:
   - Turn the {part} down by {steps} position(s), to {value}.
   - Lower the {part} setting to {value}.

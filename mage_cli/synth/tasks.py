@@ -162,7 +162,10 @@ class TaskSynthesizer:
             nodes = self.sim.parts[r.duration_part].nodes[1:]
             target = rng.choice(nodes).id
             self._go(draft, r.duration_part, target, keep=False)
-            draft.fill["duration"] = self._label(r.duration_part, target)
+            part = self.sim.parts[r.duration_part]
+            label = self._label(r.duration_part, target)
+            timed = part.unit in ("s", "sec", "min", "h") or part.quantity == "time"
+            draft.fill["duration"] = label if timed else f"the {label} programme"
         else:
             var = self.sim.variables[r.duration_var]
             digits = rng.choice([d for d in DIGIT_TIMES if len(d) <= var.max_length])

@@ -103,10 +103,10 @@ def templates_for(category: str, folder: Path = TEMPLATE_DIR) -> TemplateSet:
     """The templates of `category`: `<folder>/<category>.yaml` plus the shared `_common.yaml`."""
     own = Path(folder) / f"{category}.yaml"
     common = Path(folder) / "_common.yaml"
-    sets = [load_templates(p) for p in (common, own) if p.exists()]
-    if not sets:
+    if not own.exists():
         raise TemplateError(f"no templates for category {category!r}", where=str(folder),
-                            fix=f"add {own.name} (see templates/microwave.yaml)")
+                            fix=f"add {own.name} to the template folder (see templates/microwave.yaml)")
+    sets = [load_templates(p) for p in (common, own) if p.exists()]
     words: dict[str, tuple[str, ...]] = {}
     templates: list[Template] = []
     for item in sets:
