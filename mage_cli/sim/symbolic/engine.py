@@ -106,9 +106,10 @@ class Simulator:
     @staticmethod
     def _label_index(part: Part) -> dict[str, str]:
         index: dict[str, str] = {}
+        for node in part.nodes:  # labels first: a label must never be shadowed by another state's id
+            index.setdefault(_squash(node.label), node.id)
         for node in part.nodes:
-            for text in (node.label, node.id):
-                index.setdefault(_squash(text), node.id)
+            index.setdefault(_squash(node.id), node.id)
         return index
 
     def _initial_value(self, comp: str) -> Any:
