@@ -43,6 +43,31 @@ def build(
         f"{c['closed_loop']} closed-loop steps {c['disturbances']} -> {out}")
 
 
+@dataset_app.command("export")
+def export(
+    dataset: Annotated[Path, typer.Argument(help="Dataset folder from `mage dataset build`.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="ShareGPT/LLaVA JSON file to write.")],
+    split: Annotated[str, typer.Option(help="Which split to export: train, validation, bench or all.")] = "train",
+    pages: Annotated[bool, typer.Option("--pages/--no-pages", help="Attach each appliance's manual page images.")] = True,
+) -> None:
+    """Export tasks, closed-loop steps and aux samples as the ShareGPT/LLaVA JSON list the authors release."""
+    from mage_cli.synth.export import export_sharegpt
+    from mage_cli.synth.jsonl import read_record_file
+
+    records = []
+    for name, schema in (("tasks.jsonl", "task"), ("closed_loop.jsonl", "closed_loop"), ("aux.jsonl", "aux")):
+        path = dataset / name
+        if path.exists():
+            records += [r for r in read_record_file(str(path), schema) if split == "all" or r["split"] == split]
+
+    def pages_for(record: dict) -> list[str]:
+        folder = dataset / "library" / record["appliance"] / "pages"
+        return [str(p) for p in sorted(folder.glob("page-*.png"))] if pages else []
+
+    count = export_sharegpt(records, out, pages_for=pages_for)
+    log(f"wrote {count} ShareGPT samples ({split}) to {out}")
+
+
 def register(app: typer.Typer) -> None:
     """Add the command group to the app."""
     app.add_typer(dataset_app, name="dataset")

@@ -20,7 +20,7 @@ import math
 import random
 from collections import Counter
 from dataclasses import dataclass
-from typing import Any, Iterable, Iterator
+from typing import Any, Iterable
 
 from mage_cli.errors import ResolveError
 from mage_cli.hag.model import Hag, Part
@@ -232,9 +232,3 @@ def aux_samples(hag: Hag, tasks: list[dict[str, Any]], closed_loop: list[dict[st
     sampler.alignment()
     return sampler.out.records
 
-
-def iter_kinds(records: Iterable[dict[str, Any]]) -> Iterator[tuple[str, int]]:
-    """(kind, count) over aux records, in KINDS order (kinds with no record included)."""
-    counts = Counter(r["kind"] for r in records)
-    for kind in KINDS:
-        yield kind, counts.get(kind, 0)

@@ -6,6 +6,7 @@ Layout::
     library/            # `mage library generate` output (HAGs and manuals), resumable
     tasks.jsonl         # open-loop tasks (train / validation / bench)
     closed_loop.jsonl   # disturbance steps with corrective actions
+    aux.jsonl           # auxiliary-objective samples (key steps, part states, alignment once boxes exist)
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from mage_cli.hag.io import load_hag_dict, write_text_atomic
 from mage_cli.library.build import BuildConfig, finish_build, iter_build
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance, library_plan
+from mage_cli.synth.aux import aux_samples
 from mage_cli.synth.inject import Injector
 from mage_cli.synth.jsonl import dumps
 from mage_cli.synth.plans import SynthConfig, tasks_for_hag
@@ -55,7 +57,7 @@ def split_for(appliance: str, split: str, seed: int) -> str:
     return "validation" if digest[0] / 256 < VALIDATION_SHARE else "train"
 
 
-def _appliance_records(task: tuple[str, int, int, int, float]) -> tuple[list[dict], list[dict]]:
+def _appliance_records(task: tuple[str, int, int, int, float]) -> tuple[list[dict], list[dict], list[dict]]:
     category, index, seed, per, none_share = task
     data = build_instance(category, index, seed)
     hag = load_hag_dict(data, data["id"])
@@ -66,11 +68,14 @@ def _appliance_records(task: tuple[str, int, int, int, float]) -> tuple[list[dic
     for record in tasks:
         record["split"] = split
         steps += injector.records(record, random.Random(f"inject:{seed}:{record['id']}"))
-    return tasks, steps
+    aux = aux_samples(hag, tasks, steps, random.Random(f"aux:{seed}:{hag.id}"))
+    for sample in aux:
+        sample["split"] = split
+    return tasks, steps, aux
 
 
-def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[dict]]]:
-    """(tasks, closed-loop steps) per appliance, in library order."""
+def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[dict], list[dict]]]:
+    """(tasks, closed-loop steps, auxiliary samples) per appliance, in library order."""
     work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share)
             for cat, index in library_plan(config.count, config.categories)]
     if config.jobs <= 1:
@@ -101,8 +106,9 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
     finish_build(lib, records)
     tasks: list[str] = []
     steps: list[str] = []
+    aux: list[str] = []
     counts = {"tasks": {}, "closed_loop": {}, "kinds": {}}
-    for appliance_tasks, appliance_steps in iter_appliances(config):
+    for appliance_tasks, appliance_steps, appliance_aux in iter_appliances(config):
         for t in appliance_tasks:
             counts["tasks"][t["split"]] = counts["tasks"].get(t["split"], 0) + 1
         for s in appliance_steps:
@@ -112,21 +118,24 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
             counts["kinds"][kind] = counts["kinds"].get(kind, 0) + 1
         tasks += [dumps(t) for t in appliance_tasks]
         steps += [dumps(s) for s in appliance_steps]
+        aux += [dumps(a) for a in appliance_aux]
         if progress:
             progress("tasks", 1)
     write_text_atomic(out / "tasks.jsonl", "".join(line + "\n" for line in tasks))
     write_text_atomic(out / "closed_loop.jsonl", "".join(line + "\n" for line in steps))
+    write_text_atomic(out / "aux.jsonl", "".join(line + "\n" for line in aux))
     manifest = {
         "schema_version": DATASET_VERSION,
         "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(config).items()
                    if k not in ("out", "jobs")},
         "versions": {"mage": __version__, "python": platform.python_version()},
         "counts": {"appliances": len(records), "pages": sum(r.pages for r in records),
-                   "parts": sum(r.parts for r in records), "tasks": len(tasks), "closed_loop": len(steps),
+                   "parts": sum(r.parts for r in records), "tasks": len(tasks), "closed_loop": len(steps), "aux": len(aux),
                    "tasks_by_split": dict(sorted(counts["tasks"].items())),
                    "closed_loop_by_split": dict(sorted(counts["closed_loop"].items())),
                    "disturbances": dict(sorted(counts["kinds"].items()))},
-        "files": {name: _sha256(out / name) for name in ("tasks.jsonl", "closed_loop.jsonl", "library/index.jsonl")},
+        "files": {name: _sha256(out / name) for name in ("tasks.jsonl", "closed_loop.jsonl", "aux.jsonl",
+                                                        "library/index.jsonl")},
     }
     write_text_atomic(out / "dataset.json", json.dumps(manifest, indent=2) + "\n")
     return manifest

@@ -226,7 +226,7 @@ def write_plots(stats: dict[str, Any], out_dir: Path) -> list[Path]:
     fig = _figure(8, 4)
     ax = fig.add_subplot()
     counts = [n for _, n in freq]
-    ax.bar(range(1, len(counts) + 1), counts, width=1.0, color="#4c72b0")
+    ax.bar(range(1, len(counts) + 1), counts, width=0.85, color="#4c72b0")
     if counts:
         ax.set_yscale("log")
     if 0 < len(freq) <= 40:

@@ -90,6 +90,9 @@ def build(rng: random.Random) -> dict[str, Any]:
     rules.insert(0, tk.rule("door_open_pauses", {"door": "open", "status": "running"}, {"status": "paused"}))
     rules.insert(1, tk.rule("door_open_ends_finished", {"door": "open", "status": "finished"}, {"status": "idle"}))
     laundry_id, laundry_name = rng.choice(LAUNDRY)
+    # Nor over an arm still reaching into the drum.
+    door["states"]["edges"][1]["requires"][laundry_id] = {"not": "held:drum"}
+    door["states"]["edges"][1]["message"] = "push the lint filter back in and clear the door opening before closing"
     body["objects"] = [{"id": laundry_id, "name": laundry_name, "initial": "basket", "locations": ["basket", "drum"]}]
     body["locations"] = [
         {"id": "basket", "name": tk.pick_name(rng, BASKET_NAMES)},
@@ -210,7 +213,7 @@ def _condenser_dial(rng: random.Random) -> dict[str, Any]:
 
 def _heat_pump_touch(rng: random.Random) -> dict[str, Any]:
     use_key = rng.random() < 0.4
-    count = rng.choice([5, 6, 7]) if use_key else rng.choice([8, 9, 10, 12])
+    count = rng.choice([5, 6, 7]) if use_key else rng.choice([8, 9, 10])
     options, minutes = _program_options(rng, dryness_on_dial=False, with_off=False, count=count)
     layout = _lay("front", 0.36, 0.03, 0.16, 0.15)
     if use_key:
@@ -281,8 +284,8 @@ def _vented_mechanical(rng: random.Random) -> dict[str, Any]:
     ], layout=_lay("front", 0.58, 0.05, 0.08, 0.09))
     parts = [timer, heat, start]
     if rng.random() < 0.5:
-        crease = tk.binary("anti_crease", tk.pick_name(rng, CREASE_NAMES), "button", states=("out", "in"),
-                           actions=("push", "pull"), labels=("off", "on"), layout=_lay("front", 0.06, 0.05, 0.08, 0.09))
+        crease = tk.binary("anti_crease", tk.pick_name(rng, CREASE_NAMES), "button", states=("off", "on"),
+                           actions=("press", "press"), layout=_lay("front", 0.06, 0.05, 0.08, 0.09))
         parts.insert(2, crease)
     return {
         "parts": parts,
