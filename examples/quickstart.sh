@@ -16,4 +16,9 @@ echo "== 3. the symbolic simulator: a shortest plan, executed step by step" >&2
 mage plan examples/hag/microwave.yaml --goal "status=finished" | tee "$OUT/microwave_plan.txt"
 mage sim examples/hag/microwave.yaml "$OUT/microwave_plan.txt" --goal "status=finished" > "$OUT/microwave_states.jsonl"
 
+echo "== 4. synthesize verified tasks and plans, then closed-loop disturbance steps" >&2
+mage synth-plans "$OUT/library" --tasks 10 --rewriter builtin --out "$OUT/plans.jsonl"
+mage inject "$OUT/plans.jsonl" --out "$OUT/closed_loop.jsonl"
+head -n 1 "$OUT/plans.jsonl" >&2
+
 echo "== done: outputs in $OUT" >&2
