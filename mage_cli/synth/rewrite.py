@@ -69,7 +69,7 @@ def get_rewriter(name: str, **options: Any) -> Rewriter:
 # ---------------------------------------------------------------------------------------------------------------------
 # The meaning check
 
-CHECKED_KEYS = ("object", "duration", "value", "location")
+CHECKED_KEYS = ("object", "duration", "value", "location", "source")
 NUMBER_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
 _NUMBER = re.compile(r"\d+(?:\.\d+)?")
 
@@ -97,9 +97,9 @@ def setting_pairs(settings: str) -> list[tuple[str, str]]:
 def required_values(record: dict[str, Any]) -> list[str]:
     """The goal-identifying values a rewrite of `record` must keep.
 
-    These are the attributes object, duration, value and location plus each setting's label. A value
-    the original instruction does not mention is not required (templates may leave the location or the
-    target label implicit), so the original instruction always passes its own check.
+    These are the attributes object, duration, value, location and source (where an object goes back
+    to) plus each setting's label. A value the original instruction does not mention is not required
+    (templates may leave the location or the target label implicit), so the original always passes.
     """
     attrs = record.get("attributes") or {}
     candidates = [str(attrs[k]) for k in CHECKED_KEYS if attrs.get(k) not in (None, "")]
@@ -493,7 +493,7 @@ def _only_relative(record: dict[str, Any]) -> bool:
             fields = {f for _, f, _, _ in string.Formatter().parse(template) if f}
         except ValueError:
             return False
-        return fields <= allowed and not re.search(r"[,;:]| and | then ", template)
+        return fields <= allowed and not re.search(r"[;:]| and | then ", template)
     return set(record.get("attributes") or {}) <= allowed
 
 

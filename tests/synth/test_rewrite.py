@@ -81,6 +81,7 @@ def test_builtin_gives_varied_phrasings_that_keep_the_meaning() -> None:
 
 
 def test_builtin_keeps_sequenced_steps_in_order() -> None:
+    assert required_values(SEQUENCED) == ["bowl of soup", "8min", "turntable", "counter", "MedHigh"]
     rewriter = BuiltinRewriter()
     for seed in range(20):
         text = rewriter.rewrite(SEQUENCED, random.Random(seed))
