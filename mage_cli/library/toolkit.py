@@ -277,3 +277,19 @@ def grid_layout(count: int, *, x0: float, y0: float, x1: float, y1: float, cols:
         out.append({"face": "front", "x": round(cx - size[0] / 2, 4), "y": round(cy - size[1] / 2, 4),
                     "w": size[0], "h": size[1]})
     return out
+
+
+def lay(face: str, x: float, y: float, w: float, h: float, behind: str | None = None) -> dict[str, Any]:
+    """A part layout on one face (normalised 0..1), optionally behind another part (e.g. a door)."""
+    out: dict[str, Any] = {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
+    if behind:
+        out["behind"] = behind
+    return out
+
+
+def explain(part: dict[str, Any], message: str) -> dict[str, Any]:
+    """Give every guarded edge of `part` that has no message of its own the manual's reason."""
+    for edge in part["states"]["edges"]:
+        if edge.get("requires") and "message" not in edge:
+            edge["message"] = message
+    return part

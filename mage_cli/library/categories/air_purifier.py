@@ -38,9 +38,6 @@ FILTERS = [("filter", "HEPA filter"), ("filter", "filter cartridge"), ("filter",
 COLORS = ["#f4f4f4", "#e9e9e6", "#3b3b3b", "#d8dde2", "#ffffff"]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": w, "h": h}
-
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One air purifier: panel style, names, speeds, timer steps drawn from `rng`."""
@@ -48,7 +45,7 @@ def build(rng: random.Random) -> dict[str, Any]:
     cover_name = tk.pick_name(rng, COVER_NAMES)
     cover_face = "front" if cover_name in ("front panel", "bottom cover") else "side"
     cover = tk.door("cover", cover_name, kind="lid" if cover_name == "bottom cover" else "door",
-                    layout=_lay(cover_face, 0.1, 0.35 if cover_face == "front" else 0.1, 0.8, 0.6 if cover_face == "front" else 0.85))
+                    layout=tk.lay(cover_face, 0.1, 0.35 if cover_face == "front" else 0.1, 0.8, 0.6 if cover_face == "front" else 0.85))
     filter_id, filter_name = rng.choice(FILTERS)
     close = cover["states"]["edges"][1]
     close["requires"] = {filter_id: {"not": "held:housing"}}
@@ -91,15 +88,15 @@ def _panel_keys(rng: random.Random) -> tuple[list[dict], list[dict], dict[str, A
     """Timer, lock and filter-reset keys with the timer programme; parts, variables, logic pieces."""
     hours = rng.choice([[2, 4, 8], [1, 4, 8], [1, 2, 4, 8], [2, 4, 6, 8, 12]])
     options = [("off", "off")] + [(f"t{h}", f"{h}h") for h in hours]
-    timer = tk.cyclic_button("timer", tk.pick_name(rng, TIMER_NAMES), options, layout=_lay("top", 0.62, 0.68, 0.14, 0.12))
+    timer = tk.cyclic_button("timer", tk.pick_name(rng, TIMER_NAMES), options, layout=tk.lay("top", 0.62, 0.68, 0.14, 0.12))
     timer["states"]["unit"] = "h"
     for node, h in zip(timer["states"]["nodes"], [0] + hours):
         node["value"] = h
     lock = tk.momentary("lock_key", tk.pick_name(rng, LOCK_NAMES), [
         {"action": "hold", "duration": "3s", "when": {"child_lock": "off"}, "effects": {"set": {"child_lock": "on"}}},
         {"action": "hold", "duration": "3s", "when": {"child_lock": "on"}, "effects": {"set": {"child_lock": "off"}}},
-    ], layout=_lay("top", 0.24, 0.68, 0.14, 0.12))
-    reset = _reset_key(rng, _lay("top", 0.43, 0.84, 0.14, 0.1))
+    ], layout=tk.lay("top", 0.24, 0.68, 0.14, 0.12))
+    reset = _reset_key(rng, tk.lay("top", 0.43, 0.84, 0.14, 0.1))
     variables = [tk.status_var(), tk.enum_var("child_lock", "child lock", ["off", "on"])]
     rules = [
         tk.rule("timer_starts_countdown", {"timer": {"not": "off"}, "power": "on", "status": ["idle", "finished"]},
@@ -122,7 +119,7 @@ def _reset_key(rng: random.Random, layout: dict[str, Any]) -> dict[str, Any]:
 def _power(rng: random.Random) -> dict[str, Any]:
     return tk.power_button("power", tk.pick_name(rng, POWER_NAMES),
                            effects_off={"set": {"timer": "off", "status": "idle"}},
-                           layout=_lay("top", 0.43, 0.5, 0.14, 0.12))
+                           layout=tk.lay("top", 0.43, 0.5, 0.14, 0.12))
 
 
 def _interlocks(keys: list[str]) -> list[dict[str, Any]]:
@@ -138,16 +135,16 @@ def _button_panel(rng: random.Random) -> dict[str, Any]:
                          [("low", "low"), ("medium", "medium"), ("high", "high")],
                          [("sleep", "sleep"), ("s1", "1"), ("s2", "2"), ("s3", "3")],
                          [("sleep", "sleep"), ("s1", "1"), ("s2", "2"), ("s3", "3"), ("turbo", "turbo")]])
-    speed = tk.cyclic_button("speed", tk.pick_name(rng, SPEED_NAMES), speeds, layout=_lay("top", 0.24, 0.5, 0.14, 0.12))
+    speed = tk.cyclic_button("speed", tk.pick_name(rng, SPEED_NAMES), speeds, layout=tk.lay("top", 0.24, 0.5, 0.14, 0.12))
     for edge in speed["states"]["edges"]:
         edge["effects"] = {"set": {"auto_mode": "off"}}
     auto = tk.binary("auto_mode", tk.pick_name(rng, AUTO_NAMES), "button", states=("off", "on"),
-                     actions=("press", "press"), layout=_lay("top", 0.62, 0.5, 0.14, 0.12))
+                     actions=("press", "press"), layout=tk.lay("top", 0.62, 0.5, 0.14, 0.12))
     keys, variables, logic = _panel_keys(rng)
     parts = [_power(rng), speed, auto, *keys]
     if rng.random() < 0.4:
         parts.append(tk.binary("display_light", tk.pick_name(rng, LIGHT_NAMES), "button", states=("on", "off"),
-                               actions=("press", "press"), layout=_lay("top", 0.43, 0.68, 0.14, 0.12)))
+                               actions=("press", "press"), layout=tk.lay("top", 0.43, 0.68, 0.14, 0.12)))
     blocked = [p["id"] for p in parts if p["id"] not in ("power", "lock_key")]
     logic["interlocks"] = _interlocks(blocked)
     return {"parts": parts, "variables": variables, "logic": logic}
@@ -157,11 +154,11 @@ def _touch_ring(rng: random.Random) -> dict[str, Any]:
     speeds = rng.choice([[("auto", "auto"), ("sleep", "sleep"), ("s1", "1"), ("s2", "2"), ("s3", "3"), ("turbo", "turbo")],
                          [("auto", "auto"), ("sleep", "sleep"), ("s1", "speed 1"), ("s2", "speed 2"), ("turbo", "turbo")],
                          [("auto", "general"), ("sleep", "sleep"), ("s1", "1"), ("s2", "2"), ("s3", "3")]])
-    speed = tk.cyclic_button("speed", tk.pick_name(rng, SPEED_NAMES), speeds, layout=_lay("top", 0.24, 0.5, 0.14, 0.12))
+    speed = tk.cyclic_button("speed", tk.pick_name(rng, SPEED_NAMES), speeds, layout=tk.lay("top", 0.24, 0.5, 0.14, 0.12))
     light = tk.cyclic_button("light", tk.pick_name(rng, LIGHT_NAMES),
                              rng.choice([[("bright", "100%"), ("dim", "50%"), ("dark", "off")],
                                          [("bright", "bright"), ("dark", "off")]]),
-                             layout=_lay("top", 0.62, 0.5, 0.14, 0.12))
+                             layout=tk.lay("top", 0.62, 0.5, 0.14, 0.12))
     keys, variables, logic = _panel_keys(rng)
     parts = [_power(rng), speed, light, *keys]
     blocked = [p["id"] for p in parts if p["id"] not in ("power", "lock_key")]
@@ -174,8 +171,8 @@ def _rotary(rng: random.Random) -> dict[str, Any]:
                           [("off", "off"), ("s1", "1"), ("s2", "2"), ("s3", "3")],
                           [("off", "off"), ("low", "low"), ("high", "high"), ("turbo", "turbo")]])
     knob = tk.dial("fan_knob", tk.pick_name(rng, KNOB_NAMES), options, step_angle=rng.choice([30, 45, 60]), wrap=False,
-                   layout=_lay("top", 0.38, 0.3, 0.24, 0.24))
-    reset = _reset_key(rng, _lay("top", 0.43, 0.7, 0.14, 0.1))
+                   layout=tk.lay("top", 0.38, 0.3, 0.24, 0.24))
+    reset = _reset_key(rng, tk.lay("top", 0.43, 0.7, 0.14, 0.1))
     reset["states"]["edges"][0]["when"]["fan_knob"] = {"not": "off"}
     fan = tk.enum_var("fan", "fan motor", ["stopped", "running"], "stopped")
     rules = [

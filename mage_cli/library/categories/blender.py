@@ -36,9 +36,6 @@ PROGRAMS = [("smoothie", ["Smoothie", "Smoothies"], 50), ("ice_crush", ["Ice Cru
 SAFETY = "the motor only runs with the jar locked on the base and the lid on"
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
-
 
 def _panel(parts: list[dict[str, Any]]) -> None:
     """Lay controls out in a row on the front of the motor base."""
@@ -46,14 +43,14 @@ def _panel(parts: list[dict[str, Any]]) -> None:
     for k, part in enumerate(parts):
         cx = 0.1 + 0.8 * (k + 0.5) / count
         size = 0.16 if part["kind"] == "dial" else 0.11
-        part["layout"] = _lay("front", cx - size / 2, 0.8, size, 0.12 if part["kind"] == "dial" else 0.08)
+        part["layout"] = tk.lay("front", cx - size / 2, 0.8, size, 0.12 if part["kind"] == "dial" else 0.08)
 
 
 def _jar_and_lid(rng: random.Random) -> list[dict[str, Any]]:
     jar = tk.binary("jar", tk.pick_name(rng, JAR_NAMES), "other", states=("seated", "lifted"), actions=("lift", "lower"),
-                    labels=("locked on base", "lifted off"), layout=_lay("front", 0.2, 0.08, 0.6, 0.62))
+                    labels=("locked on base", "lifted off"), layout=tk.lay("front", 0.2, 0.08, 0.6, 0.62))
     lid = tk.binary("lid", tk.pick_name(rng, LID_NAMES), "lid", states=("fitted", "removed"), actions=("lift", "lower"),
-                    labels=("fitted", "removed"), layout=_lay("top", 0.25, 0.25, 0.5, 0.5))
+                    labels=("fitted", "removed"), layout=tk.lay("top", 0.25, 0.25, 0.5, 0.5))
     return [jar, lid]
 
 

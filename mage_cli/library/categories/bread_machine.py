@@ -49,16 +49,6 @@ IDLE_ONLY = "settings cannot be changed while a programme runs; hold Start/Stop 
 CRUSTS = [("light", "light"), ("medium", "medium"), ("dark", "dark")]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
-
-
-def _explain(part: dict[str, Any], message: str) -> dict[str, Any]:
-    """Give every guarded edge of `part` that has no message of its own the manual's reason."""
-    for edge in part["states"]["edges"]:
-        if edge.get("requires") and "message" not in edge:
-            edge["message"] = message
-    return part
 
 
 def _menu(rng: random.Random, low: int, high: int) -> tuple[list[tuple[str, str]], list[float], list[str]]:
@@ -102,13 +92,13 @@ def _row(parts: list[dict[str, Any]], x0: float, x1: float, y: float) -> None:
     for k, part in enumerate(parts):
         cx = x0 + (x1 - x0) * (k + 0.5) / count
         w = 0.16 if part["kind"] == "dial" else 0.1
-        part["layout"] = _lay("top", cx - w / 2, y, w, 0.14 if part["kind"] == "dial" else 0.07)
+        part["layout"] = tk.lay("top", cx - w / 2, y, w, 0.14 if part["kind"] == "dial" else 0.07)
 
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One bread machine: panel style, programmes, loaf sizes and timer range drawn from `rng`."""
     style = rng.choice(["lcd_keys", "dial_slider", "compact"])
-    lid = tk.door("lid", tk.pick_name(rng, LID_NAMES), kind="lid", layout=_lay("top", 0.06, 0.04, 0.88, 0.6))
+    lid = tk.door("lid", tk.pick_name(rng, LID_NAMES), kind="lid", layout=tk.lay("top", 0.06, 0.04, 0.88, 0.6))
     body = {"lcd_keys": _lcd, "dial_slider": _dial, "compact": _compact}[style](rng)
     body["parts"].insert(0, lid)
     body["objects"] = [{"id": "bread_pan", "name": tk.pick_name(rng, PAN_NAMES), "initial": "counter",
@@ -155,7 +145,7 @@ def _lcd(rng: random.Random) -> dict[str, Any]:
     start = _start_stop(rng)
     panel = [menu, crust, size, down, up, start]
     for part in panel:
-        _explain(part, IDLE_ONLY)
+        tk.explain(part, IDLE_ONLY)
     _row(panel, 0.06, 0.94, 0.78)
     return {
         "parts": panel, "_max_loaf": sizes[-1][1],
@@ -185,7 +175,7 @@ def _dial(rng: random.Random) -> dict[str, Any]:
         max_loaf = rng.choice(["900 g", "1000 g"])
     panel.append(_start_stop(rng))
     for part in panel:
-        _explain(part, IDLE_ONLY)
+        tk.explain(part, IDLE_ONLY)
     _row(panel, 0.08, 0.92, 0.76)
     return {"parts": panel, "_max_loaf": max_loaf, "variables": [tk.status_var()], "logic": {"program": _program_logic()}}
 
@@ -199,7 +189,7 @@ def _compact(rng: random.Random) -> dict[str, Any]:
     _crust_guard(crust, no_crust, options, "menu")
     panel = [menu, crust, _start_stop(rng)]
     for part in panel:
-        _explain(part, IDLE_ONLY)
+        tk.explain(part, IDLE_ONLY)
     _row(panel, 0.2, 0.8, 0.78)
     return {"parts": panel, "_max_loaf": rng.choice(["500 g", "750 g"]), "variables": [tk.status_var()],
             "logic": {"program": _program_logic()}}

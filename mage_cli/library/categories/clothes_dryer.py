@@ -64,20 +64,14 @@ TIMED = [("timed_20", "timed 20 min", 20), ("timed_40", "timed 40 min", 40), ("t
 COLORS = ["#f5f5f3", "#e9eaec", "#c9ccd0", "#3a3d42", "#ffffff"]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float, behind: str | None = None) -> dict[str, Any]:
-    out: dict[str, Any] = {"face": face, "x": x, "y": y, "w": w, "h": h}
-    if behind:
-        out["behind"] = behind
-    return out
-
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One tumble dryer: style, names, programmes and ranges drawn from `rng`."""
     style = rng.choice(["condenser_dial", "heat_pump_touch", "vented_mechanical"])
-    door = tk.door("door", tk.pick_name(rng, DOOR_NAMES), layout=_lay("front", 0.2, 0.24, 0.6, 0.66))
+    door = tk.door("door", tk.pick_name(rng, DOOR_NAMES), layout=tk.lay("front", 0.2, 0.24, 0.6, 0.66))
     lint = tk.binary("lint_filter", tk.pick_name(rng, FILTER_NAMES), "other", states=("in", "out"),
                      actions=("pull", "push"), requires={"door": "open"},
-                     layout=_lay("inside", 0.38, 0.74, 0.24, 0.12, behind="door"))
+                     layout=tk.lay("inside", 0.38, 0.74, 0.24, 0.12, behind="door"))
     for edge in lint["states"]["edges"]:
         edge["message"] = "the filter sits in the door opening; open the door first"
     # The door cannot be shut over a pulled-out filter.
@@ -178,13 +172,13 @@ def _condenser_dial(rng: random.Random) -> dict[str, Any]:
     count = rng.choice([8, 9, 10, 12])
     options, minutes = _program_options(rng, dryness_on_dial=True, with_off=True, count=count)
     dial = tk.dial("program_dial", tk.pick_name(rng, DIAL_NAMES), options, step_angle=round(360 / count, 3),
-                   wrap=True, values=minutes, unit="min", layout=_lay("front", 0.42, 0.03, 0.16, 0.15))
+                   wrap=True, values=minutes, unit="min", layout=tk.lay("front", 0.42, 0.03, 0.16, 0.15))
     _dial_cancels(dial)
-    tank = _tank(rng, _lay("front", 0.03, 0.04, 0.3, 0.1))
+    tank = _tank(rng, tk.lay("front", 0.03, 0.04, 0.3, 0.1))
     start = _start_pause(rng, {"door": "closed", "water_tank": "in", "program_dial": {"not": "off"}},
                          "select a programme, close the door and push the water container in",
-                         _lay("front", 0.83, 0.06, 0.12, 0.08))
-    lock = _child_lock(rng, _lay("front", 0.68, 0.06, 0.1, 0.08))
+                         tk.lay("front", 0.83, 0.06, 0.12, 0.08))
+    lock = _child_lock(rng, tk.lay("front", 0.68, 0.06, 0.1, 0.08))
     parts = [dial, tank, start, lock]
     interlocks = [
         tk.interlock("child_lock_blocks_keys", {"child_lock": "on"},
@@ -196,7 +190,7 @@ def _condenser_dial(rng: random.Random) -> dict[str, Any]:
     if rng.random() < 0.5:
         low = tk.binary("low_heat", tk.pick_name(rng, LOW_HEAT_NAMES), "button", states=("off", "on"),
                         actions=("press", "press"), requires={"status": ["idle", "paused", "finished"]},
-                        layout=_lay("front", 0.6, 0.11, 0.07, 0.05))
+                        layout=tk.lay("front", 0.6, 0.11, 0.07, 0.05))
         parts.insert(3, low)
         interlocks[1]["blocks"]["parts"].append("low_heat")
     return {
@@ -215,10 +209,10 @@ def _heat_pump_touch(rng: random.Random) -> dict[str, Any]:
     use_key = rng.random() < 0.4
     count = rng.choice([5, 6, 7]) if use_key else rng.choice([8, 9, 10])
     options, minutes = _program_options(rng, dryness_on_dial=False, with_off=False, count=count)
-    layout = _lay("front", 0.36, 0.03, 0.16, 0.15)
+    layout = tk.lay("front", 0.36, 0.03, 0.16, 0.15)
     if use_key:
         program = tk.cyclic_button("program_dial", tk.pick_name(rng, PROGRAM_KEY_NAMES), options,
-                                   layout=_lay("front", 0.36, 0.06, 0.1, 0.08))
+                                   layout=tk.lay("front", 0.36, 0.06, 0.1, 0.08))
         for node, value in zip(program["states"]["nodes"], minutes):
             node["value"] = value
         program["states"]["unit"] = "min"
@@ -237,14 +231,14 @@ def _heat_pump_touch(rng: random.Random) -> dict[str, Any]:
     ])
     dryness = tk.cyclic_button("dryness", tk.pick_name(rng, DRYNESS_NAMES), levels,
                                requires={"status": ["idle", "paused", "finished"]},
-                               layout=_lay("front", 0.56, 0.06, 0.1, 0.08))
+                               layout=tk.lay("front", 0.56, 0.06, 0.1, 0.08))
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES), effects_off={"set": {"status": "idle"}},
-                            layout=_lay("front", 0.88, 0.06, 0.08, 0.08))
+                            layout=tk.lay("front", 0.88, 0.06, 0.08, 0.08))
     start = _start_pause(rng, {"power": "on", "door": "closed", "water_tank": "in"},
                          "switch on, close the door and push the water tank in first",
-                         _lay("front", 0.76, 0.06, 0.1, 0.08))
-    lock = _child_lock(rng, _lay("front", 0.67, 0.12, 0.07, 0.05))
-    tank = _tank(rng, _lay("front", 0.03, 0.04, 0.28, 0.1))
+                         tk.lay("front", 0.76, 0.06, 0.1, 0.08))
+    lock = _child_lock(rng, tk.lay("front", 0.67, 0.12, 0.07, 0.05))
+    tank = _tank(rng, tk.lay("front", 0.03, 0.04, 0.28, 0.1))
     return {
         "parts": [power, program, dryness, start, lock, tank],
         "variables": [tk.status_var(with_paused=True), tk.enum_var("child_lock", "child lock", ["off", "on"])],
@@ -270,22 +264,22 @@ def _vented_mechanical(rng: random.Random) -> dict[str, Any]:
     timer = tk.knob("timer", tk.pick_name(rng, TIMER_NAMES), values, unit="min", quantity="time",
                     step_angle=rng.choice([20, 24, 30]) if len(values) <= 11 else 20,
                     label=tk.minutes_label, one_way=True, kind="dial",
-                    layout=_lay("front", 0.72, 0.02, 0.16, 0.16))
+                    layout=tk.lay("front", 0.72, 0.02, 0.16, 0.16))
     zero = timer["states"]["nodes"][0]["id"]
     heat = tk.slider("heat", tk.pick_name(rng, HEAT_NAMES),
                      rng.choice([[("high", "high heat"), ("low", "low heat")],
                                  [("high", "high heat"), ("low", "low heat"), ("cool", "cool air")],
                                  [("normal", "normal"), ("delicate", "delicate"), ("air", "air only")]]),
-                     kind="switch", layout=_lay("front", 0.38, 0.06, 0.16, 0.07))
+                     kind="switch", layout=tk.lay("front", 0.38, 0.06, 0.16, 0.07))
     start = tk.momentary("start_pause", tk.pick_name(rng, PUSH_START_NAMES), [
         {"action": "press", "when": {"status": ["idle", "paused", "finished"]},
          "requires": {"door": "closed", "timer": {"not": zero}},
          "message": "close the door and turn the timer to a drying time first", "effects": {"set": {"status": "running"}}},
-    ], layout=_lay("front", 0.58, 0.05, 0.08, 0.09))
+    ], layout=tk.lay("front", 0.58, 0.05, 0.08, 0.09))
     parts = [timer, heat, start]
     if rng.random() < 0.5:
         crease = tk.binary("anti_crease", tk.pick_name(rng, CREASE_NAMES), "button", states=("off", "on"),
-                           actions=("press", "press"), layout=_lay("front", 0.06, 0.05, 0.08, 0.09))
+                           actions=("press", "press"), layout=tk.lay("front", 0.06, 0.05, 0.08, 0.09))
         parts.insert(2, crease)
     return {
         "parts": parts,

@@ -38,23 +38,13 @@ COUNTER_NAMES = ["counter", "worktop", "kitchen counter"]
 NOT_BREWING = "wait until the delivery has finished or stop it first"
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
-
-
-def _explain(part: dict[str, Any], message: str) -> dict[str, Any]:
-    """Give every guarded edge of `part` that has no message of its own the manual's reason."""
-    for edge in part["states"]["edges"]:
-        if edge.get("requires") and "message" not in edge:
-            edge["message"] = message
-    return part
 
 
 def _tank_and_tray(rng: random.Random) -> list[dict[str, Any]]:
     tank = tk.binary("water_tank", tk.pick_name(rng, TANK_NAMES), "other", states=("fitted", "removed"),
-                     actions=("lift", "lower"), labels=("fitted", "lifted out"), layout=_lay("side", 0.55, 0.1, 0.4, 0.6))
+                     actions=("lift", "lower"), labels=("fitted", "lifted out"), layout=tk.lay("side", 0.55, 0.1, 0.4, 0.6))
     tray = tk.binary("drip_tray", tk.pick_name(rng, TRAY_NAMES), "tray", states=("pushed_in", "pulled_out"),
-                     actions=("pull", "push"), labels=("pushed in", "pulled out"), layout=_lay("front", 0.25, 0.86, 0.5, 0.1))
+                     actions=("pull", "push"), labels=("pushed in", "pulled out"), layout=tk.lay("front", 0.25, 0.86, 0.5, 0.1))
     pull = tray["states"]["edges"][0]
     pull["requires"] = {"cup": {"not": "cup_grid"}}
     pull["message"] = "take the cup off the cup grid first"
@@ -66,7 +56,7 @@ def _row(parts: list[dict[str, Any]], y: float, x0: float = 0.08, x1: float = 0.
     for k, part in enumerate(parts):
         cx = x0 + (x1 - x0) * (k + 0.5) / count
         size = 0.12 if part["kind"] in ("dial", "knob") else 0.09
-        part["layout"] = _lay("front", cx - size / 2, y, size, 0.1 if part["kind"] in ("dial", "knob") else 0.06)
+        part["layout"] = tk.lay("front", cx - size / 2, y, size, 0.1 if part["kind"] in ("dial", "knob") else 0.06)
 
 
 def _brew_button(pid: str, name: str, cups: str, ready: dict[str, Any], message: str) -> dict[str, Any]:
@@ -132,7 +122,7 @@ def _dials(rng: random.Random) -> dict[str, Any]:
     quantity = tk.knob("quantity", tk.pick_name(rng, QUANTITY_NAMES), [float(v) for v in volumes], unit="ml",
                        quantity="volume", step_angle=rng.choice([30, 40]), label=lambda v: f"{v:g} ml",
                        initial_index=2, requires=not_brewing)
-    _explain(quantity, NOT_BREWING)
+    tk.explain(quantity, NOT_BREWING)
     steam = tk.dial("steam", tk.pick_name(rng, STEAM_NAMES), [("closed", "closed"), ("open", "steam open")],
                     step_angle=180, wrap=False, increase="counterclockwise")
     ready = _ready({"steam": "closed"})
@@ -144,9 +134,9 @@ def _dials(rng: random.Random) -> dict[str, Any]:
         panel.append(tk.binary("ground_coffee", rng.choice(["ground coffee button", "pre-ground button"]), "button",
                                states=("beans", "pre_ground"), actions=("press", "press"),
                                labels=("coffee beans", "pre-ground coffee"), requires={"status": ["idle", "finished"]}))
-        _explain(panel[-1], NOT_BREWING)
+        tk.explain(panel[-1], NOT_BREWING)
     _row(panel, 0.06)
-    steam["layout"] = _lay("side", 0.1, 0.1, 0.18, 0.14)
+    steam["layout"] = tk.lay("side", 0.1, 0.1, 0.18, 0.14)
     return {
         "parts": [*panel, steam, *_tank_and_tray(rng)],
         "variables": [tk.status_var(), tk.enum_var("cups", "cups being made", ["one", "two"])],
@@ -166,7 +156,7 @@ def _keys(rng: random.Random) -> dict[str, Any]:
                          [("extra_mild", "extra mild"), ("mild", "mild"), ("normal", "normal"), ("strong", "strong"),
                           ("extra_strong", "extra strong")]])
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES), effects_off={"set": {"status": "idle"}})
-    aroma = _explain(tk.cyclic_button("aroma", tk.pick_name(rng, AROMA_NAMES), levels,
+    aroma = tk.explain(tk.cyclic_button("aroma", tk.pick_name(rng, AROMA_NAMES), levels,
                                       requires={"status": ["idle", "finished"]}), NOT_BREWING)
     drinks = rng.choice([[("espresso", "espresso"), ("coffee", "coffee")],
                          [("espresso", "espresso"), ("coffee", "coffee"), ("lungo", "lungo")],

@@ -50,16 +50,6 @@ OPTIONS = [("extra_power", ["Extra Power button", "extra power key"], ("standard
            ("extra_dry", ["extra dry button", "extra drying key"], ("normal drying", "extra dry"))]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
-
-
-def _explain(part: dict[str, Any], message: str) -> dict[str, Any]:
-    """Give every guarded edge of `part` that has no message of its own the manual's reason."""
-    for edge in part["states"]["edges"]:
-        if edge.get("requires") and "message" not in edge:
-            edge["message"] = message
-    return part
 
 
 def _row(parts: list[dict[str, Any]], face: str, x0: float, x1: float, y: float, h: float) -> None:
@@ -67,7 +57,7 @@ def _row(parts: list[dict[str, Any]], face: str, x0: float, x1: float, y: float,
     for k, part in enumerate(parts):
         cx = x0 + (x1 - x0) * (k + 0.5) / count
         w = min(0.12 if part["kind"] == "dial" else 0.08, (x1 - x0) / count * 0.85)
-        part["layout"] = _lay(face, cx - w / 2, y, w, h * (1.4 if part["kind"] == "dial" else 1.0))
+        part["layout"] = tk.lay(face, cx - w / 2, y, w, h * (1.4 if part["kind"] == "dial" else 1.0))
 
 
 def _programs(rng: random.Random, low: int, high: int) -> tuple[list[tuple[str, str]], list[float]]:
@@ -93,7 +83,7 @@ def _delay(rng: random.Random, not_running: dict[str, Any]) -> dict[str, Any] | 
     if rng.random() < 0.3:
         return None
     hours = rng.choice([[3], [3, 6, 9], [1, 2, 3, 4], [3, 6, 9, 12]])
-    return _explain(tk.cyclic_button("delay", tk.pick_name(rng, DELAY_NAMES),
+    return tk.explain(tk.cyclic_button("delay", tk.pick_name(rng, DELAY_NAMES),
                                      [("no_delay", "no delay")] + [(f"d{h}h", f"delay {h}h") for h in hours],
                                      requires=not_running), "the delay can only be set before the programme starts")
 
@@ -116,11 +106,11 @@ def build(rng: random.Random) -> dict[str, Any]:
     style = rng.choice(["freestanding_button", "freestanding_dial", "integrated"])
     not_running = {"status": ["idle", "finished"]}
     integrated = style == "integrated"
-    door_box = _lay("front", 0.02, 0.02, 0.96, 0.96) if integrated else _lay("front", 0.02, 0.12, 0.96, 0.86)
+    door_box = tk.lay("front", 0.02, 0.02, 0.96, 0.96) if integrated else tk.lay("front", 0.02, 0.12, 0.96, 0.86)
     door = tk.door("door", tk.pick_name(rng, DOOR_NAMES), layout=door_box)
     basket = tk.binary("lower_basket", tk.pick_name(rng, BASKET_NAMES), "drawer", states=("pushed_in", "pulled_out"),
                        actions=("pull", "push"), labels=("pushed in", "pulled out"), requires={"door": "open"},
-                       layout={**_lay("front", 0.06, 0.5, 0.88, 0.42), "behind": "door"})
+                       layout={**tk.lay("front", 0.06, 0.5, 0.88, 0.42), "behind": "door"})
     for edge in basket["states"]["edges"]:
         edge["message"] = "open the door first"
     door["states"]["edges"][1]["requires"] = {"lower_basket": "pushed_in"}
@@ -136,7 +126,7 @@ def build(rng: random.Random) -> dict[str, Any]:
     program["states"]["unit"] = "min"
     for node, value in zip(program["states"]["nodes"], minutes):
         node["value"] = value
-    _explain(program, "the programme cannot be changed while it runs; hold Start to cancel it first")
+    tk.explain(program, "the programme cannot be changed while it runs; hold Start to cancel it first")
     panel = [power, program, *_options(rng, not_running)]
     delay = _delay(rng, not_running)
     if delay:

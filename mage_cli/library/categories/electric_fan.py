@@ -39,9 +39,6 @@ TIMER_KEY_NAMES = ["timer button", "timer key", "off timer button"]
 COLORS = ["#ffffff", "#e6e6e6", "#202020", "#5b6770", "#2f6db3"]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": w, "h": h}
-
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One fan: kind, names, speeds and timer range drawn from `rng`."""
@@ -144,13 +141,13 @@ def _pedestal(rng: random.Random) -> dict[str, Any]:
         name = off_name if k == 0 else template.format(k=k)
         keys.append(tk.momentary(f"key_{k}", name, [{"action": "press", "when": {"speed": {"not": str(k)}},
                                                      "effects": {"set": {"speed": str(k)}}}], kind="key",
-                                 layout=_lay("front", 0.2 + k * (width + 0.02), 0.9, width, 0.06)))
-    osc = _oscillation(rng, _lay("top", 0.44, 0.1, 0.12, 0.12), rocker=False)
-    tilt = _tilt(rng, _lay("side", 0.35, 0.2, 0.3, 0.25))
+                                 layout=tk.lay("front", 0.2 + k * (width + 0.02), 0.9, width, 0.06)))
+    osc = _oscillation(rng, tk.lay("top", 0.44, 0.1, 0.12, 0.12), rocker=False)
+    tilt = _tilt(rng, tk.lay("side", 0.35, 0.2, 0.3, 0.25))
     body: dict[str, Any] = {"parts": [*keys, osc, tilt],
                             "variables": [tk.enum_var("speed", "fan speed", [str(k) for k in range(speeds + 1)], "0")],
                             "logic": {}, "_speeds": speeds}
-    _mechanical_extras(rng, body, "speed", "0", _lay("front", 0.82, 0.86, 0.1, 0.1))
+    _mechanical_extras(rng, body, "speed", "0", tk.lay("front", 0.82, 0.86, 0.1, 0.1))
     return body
 
 
@@ -161,31 +158,31 @@ def _desk(rng: random.Random) -> dict[str, Any]:
         labels = [labels[0], labels[1], labels[3]]
     options = [(f"sp{k}", label) for k, label in enumerate(labels)]
     switch = tk.dial("speed_switch", tk.pick_name(rng, SPEED_SWITCH_NAMES), options, step_angle=rng.choice([30, 45]),
-                     wrap=False, layout=_lay("front", 0.3, 0.84, 0.14, 0.12))
-    osc = _oscillation(rng, _lay("top", 0.44, 0.1, 0.12, 0.12), rocker=rng.random() < 0.5)
-    tilt = _tilt(rng, _lay("side", 0.35, 0.25, 0.3, 0.25))
+                     wrap=False, layout=tk.lay("front", 0.3, 0.84, 0.14, 0.12))
+    osc = _oscillation(rng, tk.lay("top", 0.44, 0.1, 0.12, 0.12), rocker=rng.random() < 0.5)
+    tilt = _tilt(rng, tk.lay("side", 0.35, 0.25, 0.3, 0.25))
     body: dict[str, Any] = {"parts": [switch, osc, tilt], "variables": [], "logic": {}, "_speeds": speeds}
-    _mechanical_extras(rng, body, "speed_switch", "sp0", _lay("front", 0.56, 0.84, 0.14, 0.12))
+    _mechanical_extras(rng, body, "speed_switch", "sp0", tk.lay("front", 0.56, 0.84, 0.14, 0.12))
     return body
 
 
 def _tower(rng: random.Random) -> dict[str, Any]:
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES),
                             effects_off={"set": {"timer": "off", "status": "idle"}},
-                            layout=_lay("top", 0.1, 0.3, 0.14, 0.3))
+                            layout=tk.lay("top", 0.1, 0.3, 0.14, 0.3))
     speeds = rng.choice([[("low", "low"), ("medium", "medium"), ("high", "high")],
                          [("s1", "1"), ("s2", "2"), ("s3", "3")],
                          [("s1", "1"), ("s2", "2"), ("s3", "3"), ("s4", "4")]])
-    speed = tk.cyclic_button("speed", tk.pick_name(rng, SPEED_KEY_NAMES), speeds, layout=_lay("top", 0.28, 0.3, 0.14, 0.3))
+    speed = tk.cyclic_button("speed", tk.pick_name(rng, SPEED_KEY_NAMES), speeds, layout=tk.lay("top", 0.28, 0.3, 0.14, 0.3))
     parts = [power, speed]
     if rng.random() < 0.6:
         modes = rng.choice([[("normal", "normal"), ("natural", "natural"), ("sleep", "sleep")],
                             [("normal", "normal"), ("breeze", "breeze")]])
-        parts.append(tk.cyclic_button("mode", tk.pick_name(rng, MODE_NAMES), modes, layout=_lay("top", 0.46, 0.3, 0.14, 0.3)))
-    parts.append(tk.power_button("oscillation", tk.pick_name(rng, OSC_KEY_NAMES), layout=_lay("top", 0.64, 0.3, 0.14, 0.3)))
+        parts.append(tk.cyclic_button("mode", tk.pick_name(rng, MODE_NAMES), modes, layout=tk.lay("top", 0.46, 0.3, 0.14, 0.3)))
+    parts.append(tk.power_button("oscillation", tk.pick_name(rng, OSC_KEY_NAMES), layout=tk.lay("top", 0.64, 0.3, 0.14, 0.3)))
     hours = rng.choice([[1, 2, 4, 8], [0.5, 1, 2, 4], [1, 2, 3, 4, 5, 6, 7], [2, 4, 8]])
     options = [("off", "off")] + [(f"t{str(h).replace('.', '_')}", tk.minutes_label(h * 60)) for h in hours]
-    timer = tk.cyclic_button("timer", tk.pick_name(rng, TIMER_KEY_NAMES), options, layout=_lay("top", 0.82, 0.3, 0.14, 0.3))
+    timer = tk.cyclic_button("timer", tk.pick_name(rng, TIMER_KEY_NAMES), options, layout=tk.lay("top", 0.82, 0.3, 0.14, 0.3))
     timer["states"]["unit"] = "h"
     for node, h in zip(timer["states"]["nodes"], [0] + hours):
         node["value"] = h

@@ -35,16 +35,6 @@ SINK_NAMES = ["sink", "kitchen tap", "sink tap"]
 COUNTER_NAMES = ["counter", "worktop", "countertop"]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
-
-
-def _explain(part: dict[str, Any], message: str) -> dict[str, Any]:
-    """Give every guarded edge of `part` that has no message of its own the manual's reason."""
-    for edge in part["states"]["edges"]:
-        if edge.get("requires") and "message" not in edge:
-            edge["message"] = message
-    return part
 
 
 def _indicator_rules(power: str, container: str, in_place: str) -> list[dict[str, Any]]:
@@ -106,17 +96,17 @@ def build(rng: random.Random) -> dict[str, Any]:
 
 
 def _bullet_common(rng: random.Random, power: dict[str, Any], size: dict[str, Any]) -> dict[str, Any]:
-    lid = tk.door("lid", tk.pick_name(rng, LID_NAMES), kind="lid", layout=_lay("top", 0.1, 0.32, 0.8, 0.62))
+    lid = tk.door("lid", tk.pick_name(rng, LID_NAMES), kind="lid", layout=tk.lay("top", 0.1, 0.32, 0.8, 0.62))
     basket = tk.binary("ice_basket", tk.pick_name(rng, BASKET_NAMES), "tray", states=("in_place", "lifted_out"),
                        actions=("lift", "lower"), labels=("in place", "lifted out"), requires={"lid": "open"},
                        effects=({"set": {"ice": "empty"}}, None),
-                       layout={**_lay("top", 0.18, 0.4, 0.64, 0.5), "behind": "lid"})
-    _explain(basket, "open the lid to reach the ice basket")
+                       layout={**tk.lay("top", 0.18, 0.4, 0.64, 0.5), "behind": "lid"})
+    tk.explain(basket, "open the lid to reach the ice basket")
     parts = [power, size, lid, basket]
     rules = _indicator_rules("power", "ice_basket", "in_place")
     if rng.random() < 0.5:
         parts.append(tk.binary("drain_plug", tk.pick_name(rng, PLUG_NAMES), "other", states=("fitted", "pulled_out"),
-                               actions=("pull", "push"), layout=_lay("front", 0.44, 0.88, 0.12, 0.08)))
+                               actions=("pull", "push"), layout=tk.lay("front", 0.44, 0.88, 0.12, 0.08)))
         rules.insert(0, tk.rule("drain_open_empties", {"drain_plug": "pulled_out"}, {"water": "empty"}))
     rules.insert(0, tk.rule("jug_pours_water", {"water_jug": ["held:reservoir", "reservoir"]}, {"water": "filled"}))
     return {
@@ -137,10 +127,10 @@ def _sizes(rng: random.Random) -> tuple[list[tuple[str, str]], list[float]]:
 def _bullet_button(rng: random.Random) -> dict[str, Any]:
     """Bullet-ice machine with a power button and an ice size button on the top panel."""
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES), effects_off={"set": {"status": "idle"}},
-                            layout=_lay("top", 0.12, 0.06, 0.14, 0.12))
+                            layout=tk.lay("top", 0.12, 0.06, 0.14, 0.12))
     options, minutes = _sizes(rng)
     size = tk.cyclic_button("ice_size", tk.pick_name(rng, SIZE_NAMES), options,
-                            layout=_lay("top", 0.34, 0.06, 0.14, 0.12))
+                            layout=tk.lay("top", 0.34, 0.06, 0.14, 0.12))
     size["states"]["unit"] = "min"
     for node, value in zip(size["states"]["nodes"], minutes):
         node["value"] = value
@@ -155,10 +145,10 @@ def _bullet_slider(rng: random.Random) -> dict[str, Any]:
     """Bullet-ice machine with a rocker power switch and a cube size slide switch."""
     power = tk.binary("power", tk.pick_name(rng, ROCKER_NAMES), "switch", states=("off", "on"),
                       actions=("toggle", "toggle"), effects=(None, {"set": {"status": "idle"}}),
-                      layout=_lay("side", 0.7, 0.75, 0.12, 0.1))
+                      layout=tk.lay("side", 0.7, 0.75, 0.12, 0.1))
     options, minutes = _sizes(rng)
     size = tk.slider("ice_size", tk.pick_name(rng, SLIDER_NAMES), options, kind="slider",
-                     requires={"status": ["idle", "finished"]}, layout=_lay("top", 0.3, 0.07, 0.3, 0.1))
+                     requires={"status": ["idle", "finished"]}, layout=tk.lay("top", 0.3, 0.07, 0.3, 0.1))
     size["states"]["unit"] = "min"
     for node, value in zip(size["states"]["nodes"], minutes):
         node["value"] = value
@@ -172,20 +162,20 @@ def _bullet_slider(rng: random.Random) -> dict[str, Any]:
 def _nugget(rng: random.Random) -> dict[str, Any]:
     """Nugget-ice machine: power button, pull-out ice bin and a removable side water tank."""
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES), effects_off={"set": {"status": "idle"}},
-                            layout=_lay("top", 0.4, 0.08, 0.2, 0.14))
-    door = tk.door("bin_door", tk.pick_name(rng, BIN_DOOR_NAMES), layout=_lay("front", 0.1, 0.4, 0.8, 0.55))
+                            layout=tk.lay("top", 0.4, 0.08, 0.2, 0.14))
+    door = tk.door("bin_door", tk.pick_name(rng, BIN_DOOR_NAMES), layout=tk.lay("front", 0.1, 0.4, 0.8, 0.55))
     ice_bin = tk.binary("ice_bin", tk.pick_name(rng, BIN_NAMES), "drawer", states=("pushed_in", "pulled_out"),
                         actions=("pull", "push"), labels=("pushed in", "pulled out"), requires={"bin_door": "open"},
                         effects=({"set": {"ice": "empty"}}, None),
-                        layout={**_lay("front", 0.15, 0.45, 0.7, 0.45), "behind": "bin_door"})
-    _explain(ice_bin, "open the front door to reach the ice bin")
+                        layout={**tk.lay("front", 0.15, 0.45, 0.7, 0.45), "behind": "bin_door"})
+    tk.explain(ice_bin, "open the front door to reach the ice bin")
     door["states"]["edges"][1]["requires"] = {"ice_bin": "pushed_in"}
     door["states"]["edges"][1]["message"] = "push the ice bin back in before closing the door"
     parts = [power, door, ice_bin]
     if rng.random() < 0.5:
         parts.append(tk.binary("light", rng.choice(["night light button", "light ring button"]), "button",
                                states=("dark", "lit"), actions=("press", "press"),
-                               layout=_lay("top", 0.4, 0.3, 0.2, 0.1)))
+                               layout=tk.lay("top", 0.4, 0.3, 0.2, 0.1)))
     rules = [tk.rule("tank_filled_at_sink", {"water_tank": ["held:sink", "sink"]}, {"water": "filled"}),
              tk.rule("tank_removed_stops", {"water_tank": {"not": "tank_dock"}, "status": "running"}, {"status": "idle"})]
     rules += _indicator_rules("power", "ice_bin", "pushed_in")

@@ -52,9 +52,6 @@ PANS = [("frying_pan", "frying pan"), ("saucepan", "saucepan"), ("wok", "wok"), 
 COLORS = ["#111214", "#1c1d21", "#202326", "#f0f0f0"]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
-
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One induction hob: control concept, zones, levels and cookware drawn from `rng`."""
@@ -109,7 +106,7 @@ def _levels(boost: bool, boost_label: str = "P") -> list[tuple[str, str]]:
 def _main_switch(rng: random.Random, reset: dict[str, Any]) -> dict[str, Any]:
     """The main touch key; switching off clears every zone (and the timer)."""
     return tk.power_button("main", tk.pick_name(rng, MAIN_NAMES), effects_off={"set": reset},
-                           layout=_lay("top", 0.05, 0.86, 0.08, 0.1))
+                           layout=tk.lay("top", 0.05, 0.86, 0.08, 0.1))
 
 
 def _lock_key(rng: random.Random, x: float) -> dict[str, Any]:
@@ -118,13 +115,13 @@ def _lock_key(rng: random.Random, x: float) -> dict[str, Any]:
         {"action": "hold", "duration": duration, "when": {"child_lock": "off"}, "requires": {"main": "off"},
          "message": "switch the hob off before locking it", "effects": {"set": {"child_lock": "on"}}},
         {"action": "hold", "duration": duration, "when": {"child_lock": "on"}, "effects": {"set": {"child_lock": "off"}}},
-    ], layout=_lay("top", x, 0.86, 0.07, 0.1))
+    ], layout=tk.lay("top", x, 0.86, 0.07, 0.1))
 
 
 def _timer(rng: random.Random, x: float) -> dict[str, Any]:
     minutes = rng.choice([[5, 10, 15, 30, 60], [10, 20, 30, 60, 90], [1, 5, 10, 20, 30]])
     options = [("off", "off")] + [(f"t{m}", tk.minutes_label(m)) for m in minutes]
-    part = tk.cyclic_button("timer", tk.pick_name(rng, TIMER_NAMES), options, layout=_lay("top", x, 0.86, 0.07, 0.1))
+    part = tk.cyclic_button("timer", tk.pick_name(rng, TIMER_NAMES), options, layout=tk.lay("top", x, 0.86, 0.07, 0.1))
     part["states"]["unit"] = "min"
     for node, value in zip(part["states"]["nodes"], [0] + minutes):
         node["value"] = value
@@ -166,7 +163,7 @@ def _touch_select(rng: random.Random, zones: list[str], pan_of: dict[str, str], 
     template = rng.choice(SELECT_TEMPLATES)
     for z in zones:
         parts.append(tk.momentary(f"select_{z}", template.format(z=ZONES[z]), [
-            {"action": "press", "effects": {"set": {"selected": z}}}], kind="key", layout=_lay("top", x, 0.86, 0.07, 0.1)))
+            {"action": "press", "effects": {"set": {"selected": z}}}], kind="key", layout=tk.lay("top", x, 0.86, 0.07, 0.1)))
         x += 0.09
     jump_to_nine = rng.random() < 0.3
     plus, minus, boost_edges = [], [], []
@@ -188,13 +185,13 @@ def _touch_select(rng: random.Random, zones: list[str], pan_of: dict[str, str], 
             boost_edges.append({"action": "press", "when": {"selected": z, var: "P"}, "effects": {"set": {var: "9"}}})
     plus_name, minus_name = rng.choice(PLUS_MINUS_NAMES)
     parts.append(tk.momentary("minus", minus_name, minus, kind="key", max_presses=9,
-                              layout=_lay("top", x, 0.86, 0.07, 0.1)))
+                              layout=tk.lay("top", x, 0.86, 0.07, 0.1)))
     parts.append(tk.momentary("plus", plus_name, plus, kind="key", max_presses=9,
-                              layout=_lay("top", x + 0.09, 0.86, 0.07, 0.1)))
+                              layout=tk.lay("top", x + 0.09, 0.86, 0.07, 0.1)))
     x += 0.18
     if boost:
         parts.append(tk.momentary("boost_key", tk.pick_name(rng, BOOST_NAMES), boost_edges, kind="key",
-                                  layout=_lay("top", x, 0.86, 0.07, 0.1)))
+                                  layout=tk.lay("top", x, 0.86, 0.07, 0.1)))
         x += 0.09
     keys = [p["id"] for p in parts if p["id"] != "main"]
     variables = [tk.enum_var("selected", "selected zone", ["none", *zones], "none"), *level_vars,
@@ -229,7 +226,7 @@ def _zone_sliders(rng: random.Random, zones: list[str], pan_of: dict[str, str], 
     template = rng.choice(SLIDER_TEMPLATES)
     for k, z in enumerate(zones):
         slider = tk.slider(f"slider_{z}", template.format(z=ZONES[z]), options,
-                           layout=_lay("top", 0.15 + k * (width + 0.03), 0.76, width, 0.07))
+                           layout=tk.lay("top", 0.15 + k * (width + 0.03), 0.76, width, 0.07))
         for edge in slider["states"]["edges"]:
             if edge["to"] != "lv0":
                 edge["requires"] = {pan_of[z]: f"zone_{z}"}
@@ -262,7 +259,7 @@ def _knobs(rng: random.Random, zones: list[str], pan_of: dict[str, str], boost: 
     template = rng.choice(KNOB_TEMPLATES)
     for k, z in enumerate(zones):
         knob = tk.dial(f"knob_{z}", template.format(z=ZONES[z]), options, step_angle=step, wrap=False,
-                       layout=_lay("top", 0.08 + k * (width + 0.05), 0.84, width, 0.13))
+                       layout=tk.lay("top", 0.08 + k * (width + 0.05), 0.84, width, 0.13))
         parts.append(knob)
         disp = f"display_{z}"
         variables.append(tk.enum_var(disp, f"{ZONES[z]} zone display", ["off", "heating", "no_pan"], "off"))

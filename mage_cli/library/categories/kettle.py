@@ -31,26 +31,16 @@ FILTER_NAMES = ["limescale filter", "spout filter", "mesh filter"]
 SINK_NAMES = ["sink", "kitchen sink", "tap"]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
-
-
-def _explain(part: dict[str, Any], message: str) -> dict[str, Any]:
-    """Give every guarded edge of `part` that has no message of its own the manual's reason."""
-    for edge in part["states"]["edges"]:
-        if edge.get("requires") and "message" not in edge:
-            edge["message"] = message
-    return part
 
 
 def _lid(rng: random.Random, by_button: bool) -> list[dict[str, Any]]:
     """The lid, and where it is spring-latched, the button that releases it."""
-    lid = tk.door("lid", tk.pick_name(rng, LID_NAMES), kind="lid", layout=_lay("top", 0.2, 0.15, 0.6, 0.55))
+    lid = tk.door("lid", tk.pick_name(rng, LID_NAMES), kind="lid", layout=tk.lay("top", 0.2, 0.15, 0.6, 0.55))
     if not by_button:
         return [lid]
     button = tk.momentary("lid_button", tk.pick_name(rng, LID_BUTTON_NAMES), [
         {"action": "press", "when": {"lid": "closed"}, "effects": {"set": {"lid": "open"}}},
-    ], layout=_lay("top", 0.4, 0.78, 0.2, 0.12))
+    ], layout=tk.lay("top", 0.4, 0.78, 0.2, 0.12))
     # The lid is spring-latched: it cannot be pulled open by hand, only the release button opens it,
     # so its own graph keeps just the close edge (a discrete part: the validator's binary check would
     # otherwise ask for an open edge or an irreversible flag, and neither is true of this lid).
@@ -62,7 +52,7 @@ def _lid(rng: random.Random, by_button: bool) -> list[dict[str, Any]]:
 def _body(rng: random.Random) -> dict[str, Any]:
     return tk.binary("kettle", tk.pick_name(rng, BODY_NAMES), "other", states=("on_base", "lifted"),
                      actions=("lift", "lower"), labels=("on base", "lifted off base"),
-                     layout=_lay("front", 0.12, 0.04, 0.76, 0.72))
+                     layout=tk.lay("front", 0.12, 0.04, 0.76, 0.72))
 
 
 def _lever(rng: random.Random, layout: dict[str, Any]) -> dict[str, Any]:
@@ -119,7 +109,7 @@ def _classic(rng: random.Random) -> dict[str, Any]:
     """Classic kettle: lid, body on base and a lever switch that pops up when boiled."""
     parts = _lid(rng, rng.random() < 0.7)
     parts.append(_body(rng))
-    parts.append(_lever(rng, _lay("side", 0.78, 0.72, 0.12, 0.1)))
+    parts.append(_lever(rng, tk.lay("side", 0.78, 0.72, 0.12, 0.1)))
     return {"parts": parts, "variables": [tk.status_var()], "logic": _lever_logic([], _boil_time(rng))}
 
 
@@ -131,9 +121,9 @@ def _dial(rng: random.Random) -> dict[str, Any]:
     values = list(range(100, 39, -step))[::-1] if rng.random() < 0.5 else list(range(100, 59, -step))[::-1]
     dial = tk.knob("temperature", tk.pick_name(rng, DIAL_NAMES), [float(v) for v in values], unit="°C",
                    quantity="temperature", step_angle=rng.choice([30, 36, 45]), label=lambda v: f"{v:g}°C",
-                   initial_index=len(values) - 1, kind="dial", layout=_lay("side", 0.76, 0.3, 0.14, 0.14))
+                   initial_index=len(values) - 1, kind="dial", layout=tk.lay("side", 0.76, 0.3, 0.14, 0.14))
     parts.append(dial)
-    parts.append(_lever(rng, _lay("side", 0.78, 0.72, 0.12, 0.1)))
+    parts.append(_lever(rng, tk.lay("side", 0.78, 0.72, 0.12, 0.1)))
     return {"parts": parts, "variables": [tk.status_var()], "logic": _lever_logic([], _boil_time(rng))}
 
 
@@ -157,7 +147,7 @@ def _presets(rng: random.Random) -> dict[str, Any]:
                  "effects": {"set": {"target_temperature": f"t{t}"}}},
             ]))
     else:
-        keys.append(_explain(tk.cyclic_button("temperature", tk.pick_name(rng, TEMP_BUTTON_NAMES),
+        keys.append(tk.explain(tk.cyclic_button("temperature", tk.pick_name(rng, TEMP_BUTTON_NAMES),
                                               [(f"t{t}", f"{t}°C") for t in temps], initial=f"t{temps[-1]}",
                                               requires=not_heating), "stop heating before changing the temperature"))
     if rng.random() < 0.6:
@@ -172,7 +162,7 @@ def _presets(rng: random.Random) -> dict[str, Any]:
     count = len(keys)
     for k, part in enumerate(keys):
         cx = 0.1 + 0.8 * (k + 0.5) / count
-        part["layout"] = _lay("front", cx - 0.05, 0.82, 0.1, 0.1)
+        part["layout"] = tk.lay("front", cx - 0.05, 0.82, 0.1, 0.1)
     parts += keys
     return {
         "parts": parts, "variables": variables,

@@ -52,12 +52,6 @@ FOODS = {
 }
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float, behind: str | None = None) -> dict[str, Any]:
-    out: dict[str, Any] = {"face": face, "x": x, "y": y, "w": w, "h": h}
-    if behind:
-        out["behind"] = behind
-    return out
-
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One fridge-freezer: control style, freezer position, names, ranges and food drawn from `rng`."""
@@ -65,18 +59,18 @@ def build(rng: random.Random) -> dict[str, Any]:
     freezer_at = rng.choice(["bottom", "top"])
     top_strip = 0.1 if style == "door_display" else 0.0
     if freezer_at == "bottom":
-        fridge_box = _lay("front", 0.03, 0.02 + top_strip, 0.94, 0.6 - top_strip)
-        freezer_box = _lay("front", 0.03, 0.64, 0.94, 0.34)
+        fridge_box = tk.lay("front", 0.03, 0.02 + top_strip, 0.94, 0.6 - top_strip)
+        freezer_box = tk.lay("front", 0.03, 0.64, 0.94, 0.34)
     else:
-        freezer_box = _lay("front", 0.03, 0.02 + top_strip, 0.94, 0.28 - top_strip * 0.5)
-        fridge_box = _lay("front", 0.03, 0.34, 0.94, 0.64)
+        freezer_box = tk.lay("front", 0.03, 0.02 + top_strip, 0.94, 0.28 - top_strip * 0.5)
+        fridge_box = tk.lay("front", 0.03, 0.34, 0.94, 0.64)
     fridge_door = tk.door("fridge_door", tk.pick_name(rng, FRIDGE_DOOR_NAMES), layout=fridge_box)
     freezer_name = tk.pick_name(rng, FREEZER_DOOR_NAMES[freezer_at])
     freezer_door = tk.door("freezer_door", freezer_name, kind="drawer" if "drawer" in freezer_name else "door",
                            layout=freezer_box)
     crisper = tk.binary("crisper", tk.pick_name(rng, CRISPER_NAMES), "drawer", states=("closed", "open"),
                         actions=("open", "close"), requires={"fridge_door": "open"},
-                        layout=_lay("inside", 0.1, 0.8, 0.8, 0.16, behind="fridge_door"))
+                        layout=tk.lay("inside", 0.1, 0.8, 0.8, 0.16, behind="fridge_door"))
     for edge in crisper["states"]["edges"]:
         edge["message"] = "the crisper drawer is inside the fridge compartment; open the fridge door first"
 
@@ -152,7 +146,7 @@ def _mechanical(rng: random.Random, freezer_at: str) -> dict[str, Any]:
         options = [("min", "min"), ("setting_2", "2"), ("setting_3", "3"), ("setting_4", "4"), ("max", "max")]
         initial = "setting_3"
     dial = tk.dial("thermostat", tk.pick_name(rng, THERMOSTAT_NAMES), options, step_angle=rng.choice([30, 36, 40]),
-                   wrap=False, layout=_lay("inside", 0.78, 0.04, 0.14, 0.1, behind="fridge_door"))
+                   wrap=False, layout=tk.lay("inside", 0.78, 0.04, 0.14, 0.1, behind="fridge_door"))
     dial["states"]["initial"] = initial
     parts = [dial]
     locked = ["thermostat"]
@@ -160,7 +154,7 @@ def _mechanical(rng: random.Random, freezer_at: str) -> dict[str, Any]:
     if rng.random() < 0.4:
         fz = tk.dial("freezer_thermostat", tk.pick_name(rng, FREEZER_THERMOSTAT_NAMES),
                      [("fz_min", "min"), ("fz_normal", "normal"), ("fz_max", "max"), ("fz_fast", "fast freeze")],
-                     step_angle=45, wrap=False, layout=_lay("inside", 0.8, 0.05, 0.12, 0.1, behind="freezer_door"))
+                     step_angle=45, wrap=False, layout=tk.lay("inside", 0.8, 0.05, 0.12, 0.1, behind="freezer_door"))
         fz["states"]["initial"] = "fz_normal"
         parts.append(fz)
         interlocks.append(tk.interlock("freezer_dial_inside", {"freezer_door": "closed"},
@@ -210,12 +204,12 @@ def _alarm_key(rng: random.Random, layout: dict[str, Any]) -> dict[str, Any]:
 
 def _modes(rng: random.Random, y: float, x0: float, face: str, behind: str | None) -> list[dict[str, Any]]:
     super_cool = tk.binary("super_cool", tk.pick_name(rng, SUPER_NAMES), "button", states=("off", "on"),
-                           actions=("press", "press"), layout=_lay(face, x0, y, 0.1, 0.05, behind))
+                           actions=("press", "press"), layout=tk.lay(face, x0, y, 0.1, 0.05, behind))
     parts = [super_cool]
     if rng.random() < 0.7:
         eco = tk.binary("eco_mode", tk.pick_name(rng, ECO_NAMES), "button", states=("off", "on"),
                         actions=("press", "press"), effects=({"set": {"super_cool": "off"}}, None),
-                        layout=_lay(face, x0 + 0.12, y, 0.1, 0.05, behind))
+                        layout=tk.lay(face, x0 + 0.12, y, 0.1, 0.05, behind))
         super_cool["states"]["edges"][0]["effects"] = {"set": {"eco_mode": "off"}}
         parts.append(eco)
     return parts
@@ -226,11 +220,11 @@ def _inside_panel(rng: random.Random, freezer_at: str) -> dict[str, Any]:
     behind = "fridge_door"
     y = 0.04
     fridge_key = _temp_cycle(rng, "fridge_temp", FRIDGE_KEY_NAMES, fridge_vals, fridge_init,
-                             _lay("inside", 0.06, y, 0.1, 0.05, behind))
+                             tk.lay("inside", 0.06, y, 0.1, 0.05, behind))
     freezer_key = _temp_cycle(rng, "freezer_temp", FREEZER_KEY_NAMES, freezer_vals, freezer_init,
-                              _lay("inside", 0.18, y, 0.1, 0.05, behind))
+                              tk.lay("inside", 0.18, y, 0.1, 0.05, behind))
     modes = _modes(rng, y, 0.32, "inside", behind)
-    alarm = _alarm_key(rng, _lay("inside", 0.82, y, 0.1, 0.05, behind))
+    alarm = _alarm_key(rng, tk.lay("inside", 0.82, y, 0.1, 0.05, behind))
     parts = [fridge_key, freezer_key, *modes, alarm]
     var, rules, program = _alarm_logic(rng.choice(["1min", "2min"]))
     return {"parts": parts, "variables": [var],
@@ -246,8 +240,8 @@ def _plus_minus(rng: random.Random, comp: str, label: str, values: list[int], x:
         down_edges.append({"action": "press", "when": {comp: str(b)}, "effects": {"set": {comp: str(a)}}})
     word = rng.choice(["+", "warmer"])
     other = "-" if word == "+" else "colder"
-    layout_up = _lay("front", x, 0.03, 0.06, 0.05)
-    layout_down = _lay("front", x + 0.07, 0.03, 0.06, 0.05)
+    layout_up = tk.lay("front", x, 0.03, 0.06, 0.05)
+    layout_down = tk.lay("front", x + 0.07, 0.03, 0.06, 0.05)
     return [tk.momentary(f"{comp}_up", f"{label} {word} button", up_edges, max_presses=len(values) - 1, layout=layout_up),
             tk.momentary(f"{comp}_down", f"{label} {other} button", down_edges, max_presses=len(values) - 1,
                          layout=layout_down)]
@@ -258,9 +252,9 @@ def _door_display(rng: random.Random, freezer_at: str) -> dict[str, Any]:
     variables: list[dict[str, Any]] = []
     if rng.random() < 0.5:
         keys = [_temp_cycle(rng, "fridge_temp", FRIDGE_KEY_NAMES, fridge_vals, fridge_init,
-                            _lay("front", 0.06, 0.03, 0.1, 0.05)),
+                            tk.lay("front", 0.06, 0.03, 0.1, 0.05)),
                 _temp_cycle(rng, "freezer_temp", FREEZER_KEY_NAMES, freezer_vals, freezer_init,
-                            _lay("front", 0.18, 0.03, 0.1, 0.05))]
+                            tk.lay("front", 0.18, 0.03, 0.1, 0.05))]
     else:
         freezer_vals = list(range(-24, -15, 2))
         keys = _plus_minus(rng, "fridge_set", "fridge", fridge_vals, 0.04) + \
@@ -271,11 +265,11 @@ def _door_display(rng: random.Random, freezer_at: str) -> dict[str, Any]:
     if len(keys) == 4 and len(modes) == 2:
         modes = modes[:1]
         modes[0]["states"]["edges"][0].pop("effects", None)
-    alarm = _alarm_key(rng, _lay("front", 0.64, 0.03, 0.1, 0.05))
+    alarm = _alarm_key(rng, tk.lay("front", 0.64, 0.03, 0.1, 0.05))
     lock = tk.momentary("lock_key", tk.pick_name(rng, LOCK_NAMES), [
         {"action": "hold", "duration": "3s", "when": {"panel_lock": "off"}, "effects": {"set": {"panel_lock": "on"}}},
         {"action": "hold", "duration": "3s", "when": {"panel_lock": "on"}, "effects": {"set": {"panel_lock": "off"}}},
-    ], layout=_lay("front", 0.78, 0.03, 0.1, 0.05))
+    ], layout=tk.lay("front", 0.78, 0.03, 0.1, 0.05))
     var, rules, program = _alarm_logic(rng.choice(["1min", "2min"]))
     variables += [var, tk.enum_var("panel_lock", "control lock", ["off", "on"])]
     locked = [p["id"] for p in keys + modes]

@@ -40,14 +40,11 @@ KNOB_OPTIONS = [
 ]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": x, "y": y, "w": w, "h": h}
-
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One slow cooker: design, names, settings and food drawn from `rng`."""
     style = rng.choice(["manual_knob", "cook_and_carry", "programmable"])
-    lid = tk.lid_lift("lid", tk.pick_name(rng, LID_NAMES), layout=_lay("top", 0.1, 0.1, 0.8, 0.8))
+    lid = tk.lid_lift("lid", tk.pick_name(rng, LID_NAMES), layout=tk.lay("top", 0.1, 0.1, 0.8, 0.8))
     body = {"manual_knob": _manual_knob, "cook_and_carry": _cook_and_carry, "programmable": _programmable}[style](rng)
     body["parts"].insert(0, lid)
     if style == "cook_and_carry":
@@ -86,7 +83,7 @@ def _indicator() -> tuple[dict[str, Any], list[dict[str, Any]]]:
 def _knob(rng: random.Random) -> dict[str, Any]:
     options = rng.choice(KNOB_OPTIONS)
     return tk.dial("heat_knob", tk.pick_name(rng, KNOB_NAMES), options, step_angle=rng.choice([45, 60, 90]), wrap=False,
-                   layout=_lay("front", 0.42, 0.6, 0.16, 0.22))
+                   layout=tk.lay("front", 0.42, 0.6, 0.16, 0.22))
 
 
 def _manual_knob(rng: random.Random) -> dict[str, Any]:
@@ -98,7 +95,7 @@ def _manual_knob(rng: random.Random) -> dict[str, Any]:
 def _cook_and_carry(rng: random.Random) -> dict[str, Any]:
     knob = _knob(rng)
     clips = tk.binary("lid_clips", tk.pick_name(rng, CLIP_NAMES), "lever", states=("released", "locked"),
-                      actions=("push", "pull"), requires={"lid": "down"}, layout=_lay("side", 0.3, 0.05, 0.4, 0.12))
+                      actions=("push", "pull"), requires={"lid": "down"}, layout=tk.lay("side", 0.3, 0.05, 0.4, 0.12))
     for edge in clips["states"]["edges"]:
         edge["message"] = "lower the lid onto the pot first"
     var, rules = _indicator()
@@ -107,14 +104,14 @@ def _cook_and_carry(rng: random.Random) -> dict[str, Any]:
 
 def _programmable(rng: random.Random) -> dict[str, Any]:
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES), effects_off={"set": {"status": "idle"}},
-                            layout=_lay("front", 0.2, 0.62, 0.1, 0.08))
+                            layout=tk.lay("front", 0.2, 0.62, 0.1, 0.08))
     modes = rng.choice([[("high", "high"), ("low", "low"), ("warm", "warm")],
                         [("low", "low"), ("high", "high"), ("warm", "keep warm")]])
-    mode = tk.cyclic_button("mode", tk.pick_name(rng, MODE_NAMES), modes, layout=_lay("front", 0.34, 0.62, 0.1, 0.08))
+    mode = tk.cyclic_button("mode", tk.pick_name(rng, MODE_NAMES), modes, layout=tk.lay("front", 0.34, 0.62, 0.1, 0.08))
     hours = rng.choice([[4, 6, 8, 10], [2, 4, 6, 8, 10, 12], [0.5, 1, 1.5, 2, 3, 4, 6, 8]])
     time_options = [(f"h{str(h).replace('.', '_')}", tk.minutes_label(h * 60)) for h in hours]
     cook_time = tk.cyclic_button("cook_time", tk.pick_name(rng, TIME_NAMES), time_options,
-                                 requires={"status": ["idle", "finished"]}, layout=_lay("front", 0.48, 0.62, 0.1, 0.08))
+                                 requires={"status": ["idle", "finished"]}, layout=tk.lay("front", 0.48, 0.62, 0.1, 0.08))
     for edge in cook_time["states"]["edges"]:
         edge["message"] = "cancel the running programme before changing the time"
     cook_time["states"]["unit"] = "h"
@@ -124,7 +121,7 @@ def _programmable(rng: random.Random) -> dict[str, Any]:
         {"action": "press", "when": {"status": ["idle", "finished"]}, "requires": {"mode": ["high", "low"]},
          "message": "choose High or Low before starting", "effects": {"set": {"status": "running"}}},
         {"action": "press", "when": {"status": "running"}, "effects": {"set": {"status": "idle"}}},
-    ], layout=_lay("front", 0.66, 0.62, 0.12, 0.08))
+    ], layout=tk.lay("front", 0.66, 0.62, 0.12, 0.08))
     return {
         "parts": [power, mode, cook_time, start],
         "variables": [tk.status_var()],

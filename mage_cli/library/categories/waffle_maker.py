@@ -42,14 +42,11 @@ COLORS = ["#c0c0c0", "#1e1e1e", "#b22222", "#f2efe6", "#4a4a4a"]
 SHAPES = ["round", "square", "heart", "four-square Belgian"]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": x, "y": y, "w": w, "h": h}
-
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One waffle maker: design, names, browning scale, power control and batter drawn from `rng`."""
     style = rng.choice(["classic_dial", "belgian_flip", "digital"])
-    lid = tk.lid_lift("lid", tk.pick_name(rng, LID_NAMES), layout=_lay("top", 0.06, 0.06, 0.88, 0.88))
+    lid = tk.lid_lift("lid", tk.pick_name(rng, LID_NAMES), layout=tk.lay("top", 0.06, 0.06, 0.88, 0.88))
     parts: list[dict[str, Any]] = [lid]
     browning, levels = _browning(rng, digital=style == "digital")
     power = _power(rng, style)
@@ -57,7 +54,7 @@ def build(rng: random.Random) -> dict[str, Any]:
     bake_needs: dict[str, Any] = {}
     if style == "classic_dial":
         lock = tk.binary("lid_lock", tk.pick_name(rng, LOCK_NAMES), "lever", states=("unlocked", "locked"),
-                         actions=("push", "pull"), requires={"lid": "down"}, layout=_lay("front", 0.42, 0.72, 0.16, 0.1))
+                         actions=("push", "pull"), requires={"lid": "down"}, layout=tk.lay("front", 0.42, 0.72, 0.16, 0.1))
         for edge in lock["states"]["edges"]:
             edge["message"] = "close the lid before using the lock"
         lid["states"]["edges"][0]["requires"] = {"lid_lock": "unlocked"}
@@ -65,7 +62,7 @@ def build(rng: random.Random) -> dict[str, Any]:
         parts.append(lock)
     elif style == "belgian_flip":
         handle = tk.dial("housing", tk.pick_name(rng, HANDLE_NAMES), [("upright", "upright"), ("flipped", "flipped")],
-                         step_angle=180, wrap=False, requires={"lid": "down"}, layout=_lay("side", 0.3, 0.35, 0.4, 0.3))
+                         step_angle=180, wrap=False, requires={"lid": "down"}, layout=tk.lay("side", 0.3, 0.35, 0.4, 0.3))
         handle["kind"] = "handle"
         for edge in handle["states"]["edges"]:
             edge["message"] = "close the lid before turning the waffle maker"
@@ -137,21 +134,21 @@ def _browning(rng: random.Random, digital: bool) -> tuple[dict[str, Any], str]:
     minutes = [base + k * step for k in range(len(options))]
     if digital:
         part = tk.cyclic_button("browning", tk.pick_name(rng, SHADE_KEY_NAMES), options,
-                                layout=_lay("front", 0.58, 0.7, 0.12, 0.12))
+                                layout=tk.lay("front", 0.58, 0.7, 0.12, 0.12))
         for node, value in zip(part["states"]["nodes"], minutes):
             node["value"] = value
         part["states"]["unit"] = "min"
     else:
         part = tk.dial("browning", tk.pick_name(rng, DIAL_NAMES), options, step_angle=rng.choice([30, 36, 45]),
-                       wrap=False, values=minutes, unit="min", layout=_lay("front", 0.7, 0.66, 0.16, 0.2))
+                       wrap=False, values=minutes, unit="min", layout=tk.lay("front", 0.7, 0.66, 0.16, 0.2))
     part["states"]["initial"] = options[len(options) // 2][0]
     return part, scale.replace("-", " to ") if scale != "light-dark" else "light to dark"
 
 
 def _power(rng: random.Random, style: str) -> dict[str, Any]:
     if style == "digital":
-        return tk.power_button("power", tk.pick_name(rng, POWER_KEY_NAMES), layout=_lay("front", 0.3, 0.7, 0.12, 0.12))
+        return tk.power_button("power", tk.pick_name(rng, POWER_KEY_NAMES), layout=tk.lay("front", 0.3, 0.7, 0.12, 0.12))
     if rng.random() < 0.5:
-        return tk.rocker("power", tk.pick_name(rng, ROCKER_NAMES), layout=_lay("front", 0.12, 0.68, 0.14, 0.14))
+        return tk.rocker("power", tk.pick_name(rng, ROCKER_NAMES), layout=tk.lay("front", 0.12, 0.68, 0.14, 0.14))
     return tk.binary("power", tk.pick_name(rng, PLUG_NAMES), "other", states=("off", "on"), actions=("push", "pull"),
-                     labels=("unplugged", "plugged in"), layout=_lay("side", 0.05, 0.6, 0.12, 0.12))
+                     labels=("unplugged", "plugged in"), layout=tk.lay("side", 0.05, 0.6, 0.12, 0.12))

@@ -66,16 +66,6 @@ TEMPERATURES = [("cold", "Cold"), ("t20", "20°C"), ("t30", "30°C"), ("t40", "4
                 ("t90", "90°C")]
 
 
-def _lay(face: str, x: float, y: float, w: float, h: float) -> dict[str, Any]:
-    return {"face": face, "x": round(x, 4), "y": round(y, 4), "w": round(w, 4), "h": round(h, 4)}
-
-
-def _explain(part: dict[str, Any], message: str) -> dict[str, Any]:
-    """Give every guarded edge of `part` that has no message of its own the manual's reason."""
-    for edge in part["states"]["edges"]:
-        if edge.get("requires") and "message" not in edge:
-            edge["message"] = message
-    return part
 
 
 def _row(count: int, face: str, x0: float, x1: float, y: float, w: float, h: float) -> list[dict[str, Any]]:
@@ -83,7 +73,7 @@ def _row(count: int, face: str, x0: float, x1: float, y: float, w: float, h: flo
     out = []
     for k in range(count):
         cx = x0 + (x1 - x0) * (k + 0.5) / count
-        out.append(_lay(face, cx - w / 2, y, w, h))
+        out.append(tk.lay(face, cx - w / 2, y, w, h))
     return out
 
 
@@ -169,17 +159,17 @@ def _front_common(rng: random.Random, dial_options: list[tuple[str, str]], dial_
                   power: bool) -> dict[str, Any]:
     """Door, drawer, dial and option buttons shared by both front-loader panels."""
     not_running = {"status": ["idle", "paused", "finished"]}
-    door = tk.door("door", tk.pick_name(rng, DOOR_NAMES), layout=_lay("front", 0.2, 0.3, 0.6, 0.6))
+    door = tk.door("door", tk.pick_name(rng, DOOR_NAMES), layout=tk.lay("front", 0.2, 0.3, 0.6, 0.6))
     parts: list[dict[str, Any]] = [door]
     if rng.random() < 0.5:
         parts.append(tk.binary("detergent_drawer", tk.pick_name(rng, DRAWER_NAMES), "drawer",
                                states=("pushed_in", "pulled_out"), actions=("pull", "push"),
-                               layout=_lay("front", 0.03, 0.04, 0.24, 0.11)))
+                               layout=tk.lay("front", 0.03, 0.04, 0.24, 0.11)))
     step = 360 / len(dial_options) if rng.random() < 0.5 else 30
     dial = tk.dial("program_dial", tk.pick_name(rng, DIAL_NAMES), dial_options, step_angle=round(step, 3),
                    wrap=step * len(dial_options) >= 359.9, values=dial_values, unit="min", requires=not_running,
-                   layout=_lay("front", 0.31, 0.03, 0.13, 0.13))
-    parts.append(_explain(dial, "pause the programme before turning the dial"))
+                   layout=tk.lay("front", 0.31, 0.03, 0.13, 0.13))
+    parts.append(tk.explain(dial, "pause the programme before turning the dial"))
     temps = TEMPERATURES[:] if rng.random() < 0.5 else [t for t in TEMPERATURES if t[0] != "t90"]
     if rng.random() < 0.5:
         temps = [t for t in temps if t[0] != "t20"]
@@ -199,7 +189,7 @@ def _front_common(rng: random.Random, dial_options: list[tuple[str, str]], dial_
     for part, slot in zip(options, slots):
         part["layout"] = slot
     for part in options:
-        _explain(part, SETTING_LOCKED if part["id"] != "delay" else DELAY_LOCKED)
+        tk.explain(part, SETTING_LOCKED if part["id"] != "delay" else DELAY_LOCKED)
     parts += options
     rest = slots[len(options):]
     return {"parts": parts, "has_lock": has_lock, "slots": rest, "spin_max": int(spins[-1][0][1:])}
@@ -277,7 +267,7 @@ def _top_loader(rng: random.Random) -> dict[str, Any]:
     """Top loader with a lid, power button and a programme button (Samsung SW75V9W-like)."""
     not_running = {"status": ["idle", "paused", "finished"]}
     programs = _programs(rng, TOP_PROGRAMS, 4, 7)
-    lid = tk.door("lid", tk.pick_name(rng, LID_NAMES), kind="lid", layout=_lay("top", 0.08, 0.3, 0.84, 0.64))
+    lid = tk.door("lid", tk.pick_name(rng, LID_NAMES), kind="lid", layout=tk.lay("top", 0.08, 0.3, 0.84, 0.64))
     program = tk.cyclic_button("program", tk.pick_name(rng, PROGRAM_BUTTON_NAMES),
                                [(pid, label) for pid, label, _ in programs], requires=not_running)
     program["states"]["unit"] = "min"
@@ -315,11 +305,11 @@ def _top_loader(rng: random.Random) -> dict[str, Any]:
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES), effects_off={"set": {"status": "idle"}})
     lock = _lock_button(rng, {})
     start = _start_button(rng, "lid", {}, {}, "lid")
-    _explain(program, SETTING_LOCKED)
+    tk.explain(program, SETTING_LOCKED)
     for part in extras:
-        _explain(part, SETTING_LOCKED)
+        tk.explain(part, SETTING_LOCKED)
     if delay:
-        _explain(delay, DELAY_LOCKED)
+        tk.explain(delay, DELAY_LOCKED)
     panel = [power, program, *extras] + ([delay] if delay else []) + [lock, start]
     for part, slot in zip(panel, _row(len(panel), "top", 0.04, 0.96, 0.05, 0.08, 0.16)):
         part["layout"] = slot
