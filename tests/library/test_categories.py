@@ -39,6 +39,15 @@ def test_instances_validate(category: str) -> None:
         assert not problems, f"{category} #{index}: {problems[:3]}"
 
 
+def test_whole_paper_scale_library_validates() -> None:
+    """All 2,120 instances (not only the first few of each category) are valid HAGs."""
+    from mage_cli.library.variants import library_plan
+
+    for category, index in library_plan(2120):
+        problems = check_hag(build_instance(category, index))
+        assert not problems, f"{category} #{index}: {problems[0]}"
+
+
 @pytest.mark.parametrize("category", ALL_CATEGORIES)
 def test_styles_vary(category: str) -> None:
     hags = [build_instance(category, index) for index in range(12)]

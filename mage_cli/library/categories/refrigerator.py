@@ -74,12 +74,12 @@ def build(rng: random.Random) -> dict[str, Any]:
     for edge in crisper["states"]["edges"]:
         edge["message"] = "the crisper drawer is inside the fridge compartment; open the fridge door first"
 
-    body = {"mechanical": _mechanical, "inside_panel": _inside_panel, "door_display": _door_display}[style](rng, freezer_at)
+    body = {"mechanical": _mechanical, "inside_panel": _inside_panel, "door_display": _door_display}[style](rng)
     body["parts"] = [fridge_door, freezer_door, crisper, *body["parts"]]
 
     objects, locations = _food(rng)
     body["objects"], body["locations"] = objects, locations
-    _door_close_guards(fridge_door, freezer_door, crisper, objects, locations)
+    _door_close_guards(fridge_door, freezer_door, crisper, objects)
 
     height = rng.choice([1.76, 1.82, 1.86, 2.01, 2.03]) if freezer_at == "bottom" else rng.choice([1.44, 1.6, 1.72])
     body["appearance"] = {"shape": "box", "size": [rng.choice([0.55, 0.595, 0.6, 0.7]), round(rng.uniform(0.6, 0.67), 3), height],
@@ -111,8 +111,7 @@ def _food(rng: random.Random) -> tuple[list[dict[str, Any]], list[dict[str, Any]
     return objects, locations
 
 
-def _door_close_guards(fridge_door: dict, freezer_door: dict, crisper: dict, objects: list[dict],
-                       locations: list[dict]) -> None:
+def _door_close_guards(fridge_door: dict, freezer_door: dict, crisper: dict, objects: list[dict]) -> None:
     """Doors and drawers do not close over a pulled-out crisper or an arm reaching inside."""
     behind = {"door_shelf": fridge_door, "fridge_shelf": fridge_door, "crisper_bin": crisper,
               "freezer_basket": freezer_door}
@@ -131,7 +130,7 @@ def _inside_lock(parts: list[str]) -> dict[str, Any]:
                         "the controls are inside the fridge compartment; open the fridge door first", parts=parts)
 
 
-def _mechanical(rng: random.Random, freezer_at: str) -> dict[str, Any]:
+def _mechanical(rng: random.Random) -> dict[str, Any]:
     scale = rng.choice(["1-7", "0-7", "1-5", "min-max"])
     if scale == "1-7":
         options = [(f"setting_{k}", str(k)) for k in range(1, 8)]
@@ -215,7 +214,7 @@ def _modes(rng: random.Random, y: float, x0: float, face: str, behind: str | Non
     return parts
 
 
-def _inside_panel(rng: random.Random, freezer_at: str) -> dict[str, Any]:
+def _inside_panel(rng: random.Random) -> dict[str, Any]:
     fridge_vals, fridge_init, freezer_vals, freezer_init = _ranges(rng)
     behind = "fridge_door"
     y = 0.04
@@ -247,7 +246,7 @@ def _plus_minus(rng: random.Random, comp: str, label: str, values: list[int], x:
                          layout=layout_down)]
 
 
-def _door_display(rng: random.Random, freezer_at: str) -> dict[str, Any]:
+def _door_display(rng: random.Random) -> dict[str, Any]:
     fridge_vals, fridge_init, freezer_vals, freezer_init = _ranges(rng)
     variables: list[dict[str, Any]] = []
     if rng.random() < 0.5:

@@ -37,7 +37,7 @@ FUNCTION_NAMES = {
     "reheat": ["reheat button", "warm button", "reheat key"],
     "bagel": ["bagel button", "bagel key", "bagel function button"],
 }
-BREADS = [("bread", "slice of bread"), ("bagel", "bagel half"), ("crumpet", "crumpet"),
+BREADS = [("bread", "slice of bread"), ("bagel_half", "bagel half"), ("crumpet", "crumpet"),
           ("muffin", "english muffin"), ("waffle", "frozen waffle")]
 COLOURS = ["#c0c0c0", "#1e1e1e", "#f3efe6", "#b22222", "#2f4f7f", "#9fb8a0", "#e8d9b0"]
 
