@@ -260,7 +260,19 @@ class Simulator:
         else:
             part = self.parts[self._resolve(self._part_names, str(action.args[0]), "part", UNKNOWN_PART)]
             self._part_action(work, part, action)
+            self._check_gripper_clear(work, part)
         self._apply_rules(work)
+
+    def _check_gripper_clear(self, work: list[Any], part: Part) -> None:
+        """A door or lid cannot shut on the gripper: refuse a part action that closes off a held object's place."""
+        holder = self.held_object(tuple(work))
+        if holder is None:
+            return
+        where = work[self.index[holder]][len(HELD):]
+        failing = first_failing(self.locations[where].access, self._get(work))
+        if failing is not None:
+            raise _Refused(ILLEGAL_TRANSITION, f"{part.name} cannot do that while the gripper holds "
+                                               f"{self.objects[holder].name} at the {self.locations[where].name}")
 
     def _check_interlocks(self, work: list[Any], part: Part) -> None:
         get = self._get(work)
@@ -581,6 +593,11 @@ class Simulator:
                 yield Action(action, (part.name,))
 
     def _rotate_candidates(self, part: Part, start: str | None) -> Iterator[Action]:
+        """Turns to every reachable detent, smallest angle first (so an endless dial turns the short way)."""
+        found = list(self._rotate_walks(part, start))
+        yield from sorted(found, key=lambda a: a.args[2].degrees)
+
+    def _rotate_walks(self, part: Part, start: str | None) -> Iterator[Action]:
         for direction in ("clockwise", "counterclockwise"):
             node, total, seen = start, 0.0, {start}
             while True:
