@@ -20,6 +20,7 @@ from mage_cli.sim.symbolic.engine import HELD, Simulator, State, StepResult
 from mage_cli.sim.symbolic.search import shortest_plan
 
 MAX_DEPTH = 4
+FALLBACK_EXPANSIONS = 300  # a subgoal the means-ends step misses is near; do not search far
 
 
 class CompileError(MageError):
@@ -41,7 +42,7 @@ class Compiler:
         except CompileError:
             self.fallbacks += 1
             try:
-                actions = shortest_plan(self.sim, state, {comp: value}, max_expansions=20_000)
+                actions = shortest_plan(self.sim, state, {comp: value}, max_expansions=FALLBACK_EXPANSIONS)
             except SearchLimitError as err:
                 raise CompileError(f"cannot bring {comp} to {value!r}: {err.message}", where=self.sim.hag.id) from None
             end, _, refusal = self.sim.run(state, actions)
@@ -56,7 +57,7 @@ class Compiler:
             actions += more
         if not self.sim.satisfies(state, goal):
             self.fallbacks += 1
-            more = shortest_plan(self.sim, state, goal, max_expansions=20_000)
+            more = shortest_plan(self.sim, state, goal, max_expansions=FALLBACK_EXPANSIONS)
             state = self.sim.run(state, more)[0]
             actions += more
         return actions, state
@@ -69,7 +70,8 @@ class Compiler:
         if depth > MAX_DEPTH:
             raise CompileError(f"too deep achieving {comp}={value}")
         if comp in sim.parts:
-            return self._first_that_works(state, self._part_moves(state, comp, value), comp, value, depth)
+            moves = [(a, {}) for a in self._part_moves(state, comp, value)] + self._effect_moves(state, comp, value)
+            return self._first_that_works(state, moves, comp, value, depth)
         if comp in sim.objects:
             return self._object(state, comp, value, depth)
         var = sim.variables[comp]
@@ -77,16 +79,44 @@ class Compiler:
             return self._digits(state, comp, value, depth)
         return self._first_that_works(state, self._variable_moves(state, comp, value), comp, value, depth)
 
-    def _first_that_works(self, state: State, candidates: list[Action], comp: str, value: Any,
+    def _first_that_works(self, state: State, candidates: list[tuple[Action, dict[str, Any]]], comp: str, value: Any,
                           depth: int) -> tuple[list[Action], State]:
-        for action in candidates:
+        """The first candidate that, after its selecting conditions are achieved, brings `comp` to `value`."""
+        for action, when in candidates:
             try:
-                prefix, result = self._apply(state, action, depth)
+                prefix, here = self._meet(state, when, depth)
+                more, result = self._apply(here, action, depth)
             except CompileError:
                 continue
             if result.state[self.sim.index[comp]] == value:
-                return prefix + [action], result.state
+                return prefix + more + [action], result.state
         raise CompileError(f"no action brings {comp} to {value!r}")
+
+    def _meet(self, state: State, condition: dict[str, Any], depth: int) -> tuple[list[Action], State]:
+        """Achieve every clause of an edge's `when` that does not hold yet."""
+        actions: list[Action] = []
+        for comp, spec in condition.items():
+            if not value_matches(state[self.sim.index[comp]], spec):
+                more, state = self._achieve(state, comp, self._value_for(state, comp, spec), depth + 1)
+                actions += more
+        return actions, state
+
+    def _effect_moves(self, state: State, comp: str, value: str) -> list[tuple[Action, dict[str, Any]]]:
+        """Actions of other parts whose edges set `comp` to `value`, with the conditions that select them."""
+        moves: list[tuple[Action, dict[str, Any]]] = []
+        for part in self.sim.hag.parts:
+            for edge in part.edges:
+                if edge.effects.set.get(comp) != value:
+                    continue
+                if edge.action == "hold":
+                    moves.append((Action("hold", (part.name, edge.duration or 0)), dict(edge.when)))
+                elif edge.action == "press" and not part.stateful:
+                    moves.append((Action("press", (part.name, 1)), dict(edge.when)))
+                elif part.stateful and edge.target is not None and part.id != comp:
+                    moves.extend((a, dict(edge.when)) for a in self._part_moves(state, part.id, edge.target))
+                elif not part.stateful:
+                    moves.append((Action(edge.action, (part.name,)), dict(edge.when)))
+        return moves
 
     def _apply(self, state: State, action: Action, depth: int) -> tuple[list[Action], StepResult]:
         """Apply `action`, first achieving whatever guard or access condition refuses it."""
@@ -130,37 +160,27 @@ class Compiler:
         return sorted(moves, key=lambda a: (a.args[2].degrees if a.name == "rotate" else 0,
                                             a.args[1] if a.name == "press" else 0))
 
-    def _variable_moves(self, state: State, var: str, value: str) -> list[Action]:
-        """Actions of parts whose edges set `var` to `value`, and waiting when the program's end does."""
+    def _variable_moves(self, state: State, var: str, value: str) -> list[tuple[Action, dict[str, Any]]]:
+        """Actions whose edges set `var` to `value`, and waiting when the program's end does."""
         sim = self.sim
-        moves: list[Action] = []
-        for part in sim.hag.parts:
-            for edge in part.edges:
-                if edge.effects.set.get(var) == value:
-                    if edge.action == "hold":
-                        moves.append(Action("hold", (part.name, edge.duration or 0)))
-                    elif edge.action == "press":
-                        moves.append(Action("press", (part.name, 1)))
-                    elif part.stateful and edge.target is not None:
-                        moves.extend(self._part_moves(state, part.id, edge.target))
-                    else:
-                        moves.append(Action(edge.action, (part.name,)))
+        moves = self._effect_moves(state, var, value)
         program = sim.hag.program
         if program is not None and var == program.status and value == "finished":
-            moves.append(Action("wait", (sim.program_duration(state) or 0,)))
+            moves.append((Action("wait", (sim.program_duration(state) or 0,)), {}))
         if program is not None and var == program.status and value == "running":
             for part in sim.hag.parts:  # rule-started programs: turning the duration part starts them
                 if part.id == program.duration.get("part") and part.stateful:
-                    moves.extend(self._part_moves(state, part.id, part.nodes[-1].id)[:1])
-        return list(dict.fromkeys(moves))
+                    moves.extend((a, {}) for a in self._part_moves(state, part.id, part.nodes[-1].id)[:1])
+        return moves
 
     def _digits(self, state: State, var: str, value: str, depth: int) -> tuple[list[Action], State]:
         sim = self.sim
         actions: list[Action] = []
         current = state[sim.index[var]]
         if not value.startswith(current):
-            clear = [Action("press", (p.name, 1)) for p in sim.hag.parts for e in p.edges if var in e.effects.clear]
-            more, state = self._first_that_works(state, list(dict.fromkeys(clear)), var, "", depth + 1)
+            clear = [(Action("press", (p.name, 1)), dict(e.when)) for p in sim.hag.parts for e in p.edges
+                     if var in e.effects.clear]
+            more, state = self._first_that_works(state, clear, var, "", depth + 1)
             actions += more
             current = ""
         rest = value[len(current):]

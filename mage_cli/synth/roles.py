@@ -36,6 +36,11 @@ def roles_of(sim: Simulator) -> Roles:
     touched = set()
     for rule in hag.rules:
         touched |= rule.effects.touched()
+    if program is not None:  # parts that change what Start does (a delay timer) are not free settings
+        for part in hag.parts:
+            for edge in part.edges:
+                if program.status in edge.effects.set:
+                    touched |= set(edge.when) - {program.status}
     settings = tuple(p.id for p in hag.parts
                      if p.type in ("discrete", "continuous") and p.id != duration_part and p.id not in access
                      and p.kind != "display" and len(p.nodes) > 1 and p.id not in touched)

@@ -91,7 +91,7 @@ class TaskSynthesizer:
         sim = self.sim
         program = self.hag.program
         for _ in range(20):
-            state = sim.random_steps(rng, rng.randint(0, 6))
+            state = sim.random_steps(rng, rng.randint(0, 5))
             if program is not None and set(template.skeleton) & PROGRAM_OPS:
                 if state[sim.index[program.status]] not in ("idle", "finished"):
                     continue
@@ -120,13 +120,21 @@ class TaskSynthesizer:
         return self.sim.parts[part].name
 
     # ----- ops
+    def _outside(self, obj: str) -> list[str]:
+        spec = self.sim.objects[obj]
+        return [loc for loc in spec.locations if not self.sim.locations[loc].inside] or list(spec.locations)
+
     def _op_load(self, rng: random.Random, template: Template, draft: Draft, obj: str | None) -> None:
         assert obj is not None
         spec = self.sim.objects[obj]
         where = draft.state[self.sim.index[obj]]
-        destinations = [loc for loc in spec.locations if loc != where]
-        inside = [loc for loc in destinations if self.sim.locations[loc].inside] or destinations
-        destination = rng.choice(inside)
+        inside = [loc for loc in spec.locations if self.sim.locations[loc].inside]
+        if where in inside:  # already loaded (a rice cooker's inner pot): nothing to carry
+            draft.fill.update(object=spec.name, location=self.sim.locations[where].name,
+                              source=self.sim.locations[self._outside(obj)[0]].name)
+            draft.conditions[obj] = where
+            return
+        destination = rng.choice([loc for loc in (inside or spec.locations) if loc != where])
         draft.fill.update(object=spec.name, source=self.sim.locations[where].name,
                           location=self.sim.locations[destination].name)
         opened = [c for c in self.sim.locations[destination].access if c in self.sim.parts]
@@ -137,7 +145,8 @@ class TaskSynthesizer:
     def _op_unload(self, rng: random.Random, template: Template, draft: Draft, obj: str | None) -> None:
         assert obj is not None
         spec = self.sim.objects[obj]
-        back = spec.initial if draft.state[self.sim.index[obj]] != spec.initial else rng.choice(spec.locations)
+        outside = self._outside(obj)
+        back = spec.initial if spec.initial in outside else outside[0]
         draft.fill.setdefault("object", spec.name)
         draft.fill.setdefault("source", self.sim.locations[back].name)
         self._go(draft, obj, back)

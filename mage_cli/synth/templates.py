@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import string
+
+import yaml
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -62,9 +64,29 @@ def _placeholders(text: str) -> set[str]:
     return {name for _, name, _, _ in string.Formatter().parse(text) if name}
 
 
+def _read(path: Path) -> tuple[Any, dict[tuple, int]]:
+    """Fast C parse when the file is valid; the line-tracking parse only when a message needs lines."""
+    try:
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    except (OSError, yaml.YAMLError):
+        return read_yaml_with_lines(path)
+    if isinstance(data, dict) and data.get("schema_version") == 1 and not list(iter_errors("templates", data)):
+        return data, {}
+    return read_yaml_with_lines(path)
+
+
 def load_templates(path: Path) -> TemplateSet:
     """Read and validate one template file; errors name the file and line."""
-    data, lines = read_yaml_with_lines(path)
+    data, lines = _read(Path(path))
+    if lines:
+        return _load(path, data, lines)
+    try:
+        return _load(path, data, lines)
+    except TemplateError:
+        return _load(path, *read_yaml_with_lines(Path(path)))  # again, to name the line
+
+
+def _load(path: Path, data: Any, lines: dict[tuple, int]) -> TemplateSet:
     try:
         check_version("templates", data, str(path))
     except MageError as err:

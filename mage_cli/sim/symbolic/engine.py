@@ -16,6 +16,7 @@ from mage_cli.sim.symbolic.conditions import first_failing, holds
 
 State = tuple  # one value per component, in Simulator.components order
 HELD = "held:"
+MEMO_SIZE = 200_000
 
 UNKNOWN_PART = "unknown_part"
 UNKNOWN_OBJECT = "unknown_object"
@@ -93,6 +94,8 @@ class Simulator:
         self._labels = {p.id: self._label_index(p) for p in hag.parts if p.stateful}
         self._initial = tuple(self._initial_value(c) for c in self.components)
         self._relevance: dict[frozenset[str], Relevance] = {}
+        self._memo: dict[tuple[State, Action], StepResult] = {}
+        self._candidates: dict[State, tuple[Action, ...]] = {}
 
     # ----- construction helpers
     @staticmethod
@@ -229,14 +232,22 @@ class Simulator:
     # ----- applying actions
     def apply(self, state: State, action: Action | str) -> StepResult:
         """Apply one action; a refused action returns the unchanged state and the reason."""
+        if isinstance(action, str):
+            action = parse_action(action)
+        key = (state, action)
+        cached = self._memo.get(key)
+        if cached is not None:
+            return cached
         try:
-            if isinstance(action, str):
-                action = parse_action(action)
             work = list(state)
             self._execute(work, action)
-            return StepResult(tuple(work))
+            result = StepResult(tuple(work))
         except _Refused as err:
-            return StepResult(state, err.refusal)
+            result = StepResult(state, err.refusal)
+        if len(self._memo) >= MEMO_SIZE:  # the semantics are pure, so a bounded memo is safe
+            self._memo.clear()
+        self._memo[key] = result
+        return result
 
     def run(self, state: State, actions: list[Action]) -> tuple[State, int, Refusal | None]:
         """Execute actions in order, stopping at the first refusal: (state, steps applied, refusal)."""
@@ -512,6 +523,17 @@ class Simulator:
         """Every action worth trying in `state` (macro actions: press N, rotate to any detent).
 
         With `relevant`, only actions that can matter for a goal (see `relevance`)."""
+        if relevant is None:
+            cached = self._candidates.get(state)
+            if cached is None:
+                if len(self._candidates) >= MEMO_SIZE:
+                    self._candidates.clear()
+                cached = self._candidates[state] = tuple(self._all_candidates(state, None))
+            yield from cached
+            return
+        yield from self._all_candidates(state, relevant)
+
+    def _all_candidates(self, state: State, relevant: "Relevance | None") -> Iterator[Action]:
         for part in self.hag.parts:
             if relevant is None or part.id in relevant.parts:
                 yield from self._part_candidates(state, part)
