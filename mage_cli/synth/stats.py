@@ -96,7 +96,15 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     def groups(record: dict[str, Any]) -> tuple[_Group, ...]:
         return splits[str(record.get("split", "?"))], categories[str(record.get("category", "?"))], total
 
+    manifest_path = root / "dataset.json"
+    seed = None
+    if manifest_path.exists():
+        seed = json.loads(manifest_path.read_text(encoding="utf-8")).get("config", {}).get("seed")
     for record in _jsonl(index_path):
+        if seed is not None:  # a dataset moves some train appliances to validation; count their manuals there
+            from mage_cli.synth.dataset import split_for
+
+            record = {**record, "split": split_for(record["id"], record["split"], seed)}
         hag_path = index_path.parent / record["hag"]
         boxes = 0
         if hag_path.exists():
