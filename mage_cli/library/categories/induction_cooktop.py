@@ -197,11 +197,16 @@ def _touch_select(rng: random.Random, zones: list[str], pan_of: dict[str, str], 
     variables = [tk.enum_var("selected", "selected zone", ["none", *zones], "none"), *level_vars,
                  tk.enum_var("child_lock", "childproof lock", ["off", "on"])]
     logic: dict[str, Any] = {"rules": _pan_rules(zones, pan_of, "level_{z}", "0")}
-    if with_timer:
-        parts.append(_timer(rng, x))
+    return _touch_panel(rng, parts, variables, logic, keys, [f"level_{z}" for z in zones] if with_timer else None, x)
+
+
+def _touch_panel(rng: random.Random, parts: list[dict[str, Any]], variables: list[dict[str, Any]],
+                 logic: dict[str, Any], keys: list[str], timed: list[str] | None, timer_x: float) -> dict[str, Any]:
+    """The parts every touch hob shares: the optional switch-off timer, the lock key and the key interlocks."""
+    if timed is not None:
+        parts.append(_timer(rng, timer_x))
         keys.append("timer")
-        x += 0.09
-        rules, program = _timer_logic([f"level_{z}" for z in zones])
+        rules, program = _timer_logic(timed)
         logic["rules"] += rules
         logic["program"] = program
         variables.append(tk.status_var())
@@ -235,20 +240,7 @@ def _zone_sliders(rng: random.Random, zones: list[str], pan_of: dict[str, str], 
     keys = [p["id"] for p in parts if p["id"] != "main"]
     variables: list[dict[str, Any]] = [tk.enum_var("child_lock", "childproof lock", ["off", "on"])]
     logic: dict[str, Any] = {"rules": _pan_rules(zones, pan_of, "slider_{z}", "lv0")}
-    if with_timer:
-        parts.append(_timer(rng, 0.5))
-        keys.append("timer")
-        rules, program = _timer_logic([f"slider_{z}" for z in zones])
-        logic["rules"] += rules
-        logic["program"] = program
-        variables.append(tk.status_var())
-    parts.append(_lock_key(rng, 0.88))
-    logic["interlocks"] = [
-        tk.interlock("main_off_blocks_keys", {"main": "off"}, "the hob is off; touch the main switch first", parts=keys),
-        tk.interlock("childproof_lock", {"child_lock": "on"},
-                     "the childproof lock is on; hold the lock key to release it", all_except=["lock_key"]),
-    ]
-    return {"parts": parts, "variables": variables, "logic": logic}
+    return _touch_panel(rng, parts, variables, logic, keys, [f"slider_{z}" for z in zones] if with_timer else None, 0.5)
 
 
 def _knobs(rng: random.Random, zones: list[str], pan_of: dict[str, str], boost: bool) -> dict[str, Any]:
