@@ -21,4 +21,9 @@ mage synth-plans "$OUT/library" --tasks 10 --rewriter builtin --out "$OUT/plans.
 mage inject "$OUT/plans.jsonl" --out "$OUT/closed_loop.jsonl"
 head -n 1 "$OUT/plans.jsonl" >&2
 
+echo "== 5. the same in one command: a small UseAppliance-style dataset, its Table 1, plots and a ShareGPT export" >&2
+mage dataset build --out "$OUT/dataset" --count 44 --tasks 10
+mage stats "$OUT/dataset" --plots "$OUT/dataset/plots"
+mage dataset export "$OUT/dataset" --split train --out "$OUT/dataset/train.sharegpt.json"
+
 echo "== done: outputs in $OUT" >&2
