@@ -1,0 +1,100 @@
+"""mage-bench: a frozen benchmark built only from the library's held-out instances, with checksums.
+
+Rebuilt deterministically from (version, seed); `verify` compares the files with the committed
+lock (`mage_cli/eval/mage_bench.lock.json`) so results are comparable across machines and versions.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import random
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from mage_cli.errors import MageError
+from mage_cli.hag.io import load_hag, load_hag_dict, save_hag, write_text_atomic
+from mage_cli.hag.model import Hag
+from mage_cli.library.registry import BENCHMARK_CATEGORIES
+from mage_cli.library.variants import BENCH_EXTRA, BENCH_PER_CATEGORY, build_instance
+from mage_cli.synth.inject import Injector
+from mage_cli.synth.jsonl import dumps, read_record_file
+from mage_cli.synth.plans import SynthConfig, tasks_for_hag
+
+BENCH_VERSION = "mage-bench-1"
+BENCH_SEED = 1000  # a seed no training set uses by default
+TASKS_PER_APPLIANCE = 10
+LOCK = Path(__file__).with_name("mage_bench.lock.json")
+FILES = ("tasks.jsonl", "closed_loop.jsonl", "appliances.txt")
+
+
+class BenchError(MageError):
+    """The benchmark folder is missing, incomplete or differs from the lock."""
+
+
+@dataclass
+class Bench:
+    """A loaded benchmark: HAGs by id, open-loop tasks, closed-loop steps."""
+
+    root: Path
+    hags: dict[str, Hag]
+    tasks: list[dict[str, Any]]
+    steps: list[dict[str, Any]]
+
+
+def bench_instances() -> list[tuple[str, int]]:
+    """(category, index) of every held-out benchmark instance (100)."""
+    return [(cat, i) for cat in BENCHMARK_CATEGORIES for i in range(BENCH_PER_CATEGORY + BENCH_EXTRA.get(cat, 0))]
+
+
+def _digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def build_bench(out: Path) -> dict[str, str]:
+    """Write the benchmark into `out` (hags/, tasks.jsonl, closed_loop.jsonl); return file checksums."""
+    out = Path(out)
+    tasks: list[str] = []
+    steps: list[str] = []
+    ids = []
+    for cat, index in bench_instances():
+        data = build_instance(cat, index, 0)
+        save_hag(data, out / "hags" / f"{data['id']}.yaml")
+        hag = load_hag_dict(data, data["id"])
+        ids.append(hag.id)
+        records = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=TASKS_PER_APPLIANCE, seed=BENCH_SEED),
+                                f"hags/{hag.id}.yaml")
+        injector = Injector(hag, none_share=0.0)
+        for record in records:
+            tasks.append(dumps(record))
+            for step in injector.records(record, random.Random(f"bench:{record['id']}")):
+                steps.append(dumps(step))
+    write_text_atomic(out / "tasks.jsonl", "".join(t + "\n" for t in tasks))
+    write_text_atomic(out / "closed_loop.jsonl", "".join(s + "\n" for s in steps))
+    write_text_atomic(out / "appliances.txt", "".join(i + "\n" for i in ids))
+    sums = {name: _digest(out / name) for name in FILES}
+    write_text_atomic(out / "manifest.json", json.dumps({"version": BENCH_VERSION, "files": sums}, indent=2) + "\n")
+    return sums
+
+
+def verify(root: Path) -> None:
+    """Raise BenchError unless the folder's files match the committed lock."""
+    lock = json.loads(LOCK.read_text(encoding="utf-8"))
+    for name, expected in lock["files"].items():
+        path = Path(root) / name
+        if not path.exists():
+            raise BenchError(f"{name} is missing", where=str(root), fix="run `mage bench build --out DIR`")
+        if _digest(path) != expected:
+            raise BenchError(f"{name} differs from {lock['version']}", where=str(path),
+                             fix="rebuild with `mage bench build` from this version of mage")
+
+
+def load_bench(root: Path) -> Bench:
+    """Load a built benchmark (checked against the lock)."""
+    root = Path(root)
+    verify(root)
+    ids = (root / "appliances.txt").read_text(encoding="utf-8").split()
+    hags = {i: load_hag(root / "hags" / f"{i}.yaml") for i in ids}
+    return Bench(root, hags, read_record_file(str(root / "tasks.jsonl"), "task"),
+                 read_record_file(str(root / "closed_loop.jsonl"), "closed_loop"))

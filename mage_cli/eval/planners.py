@@ -1,0 +1,148 @@
+"""Planners, one registry: the small interface every track uses, and the built-in random and oracle.
+
+A planner answers three kinds of query with text, as a model would: a full plan (open loop), the next
+action (closed loop and sequential), a box (part grounding). Answers are parsed and scored by the
+tracks, so a planner never needs to be well-formed to be evaluated.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from typing import Any, Callable, Protocol, runtime_checkable
+
+from mage_cli.errors import MageError
+from mage_cli.hag.model import Hag
+from mage_cli.plan.text import format_plan, parse_plan
+from mage_cli.registry import Registry
+from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.search import shortest_plan
+
+
+@dataclass(frozen=True)
+class PlanQuery:
+    """Open-loop input: the manual, the first observation, the instruction, the action set."""
+
+    hag: Hag
+    instruction: str
+    manual_pages: tuple[str, ...] = ()      # page text, one string per page
+    manual_images: tuple[str, ...] = ()     # page image paths
+    observation: str | None = None          # image path of the initial state, when rendered
+    initial: dict[str, Any] = field(default_factory=dict)  # the true state (for simulator-backed planners)
+    goal: dict[str, Any] = field(default_factory=dict)     # hidden goal (only the oracle may read it)
+
+
+@dataclass(frozen=True)
+class StepQuery:
+    """Closed-loop input: the task, the reference plan, what was executed, the current observation."""
+
+    hag: Hag
+    instruction: str
+    reference_plan: str
+    history: tuple[str, ...]
+    manual_pages: tuple[str, ...] = ()
+    manual_images: tuple[str, ...] = ()
+    observation: str | None = None
+    initial: dict[str, Any] = field(default_factory=dict)
+    state: dict[str, Any] = field(default_factory=dict)    # the true current state
+    goal: dict[str, Any] = field(default_factory=dict)
+
+
+@runtime_checkable
+class Planner(Protocol):
+    """What a planner implements; `ground` may raise PlannerError when unsupported."""
+
+    name: str
+
+    def plan(self, query: PlanQuery) -> str: ...
+
+    def next_action(self, query: StepQuery) -> str: ...
+
+
+class PlannerError(MageError):
+    """A planner cannot serve a query (not supported, endpoint down, ...)."""
+
+
+planners: Registry[Callable[..., Planner]] = Registry("planners", "planner")
+
+
+def get_planner(name: str, **options: Any) -> Planner:
+    """The planner called `name`, built with `options` (did-you-mean on unknown names)."""
+    return planners.get(name)(**options)
+
+
+class _Cache:
+    def __init__(self) -> None:
+        self._sims: dict[str, Simulator] = {}
+
+    def sim(self, hag: Hag) -> Simulator:
+        if hag.id not in self._sims:
+            self._sims[hag.id] = Simulator(hag)
+        return self._sims[hag.id]
+
+
+class RandomPlanner(_Cache):
+    """Valid random actions: a random walk as long as the reference (open loop), one valid action (closed loop)."""
+
+    name = "random"
+
+    def __init__(self, seed: int = 0, length: int = 8) -> None:
+        super().__init__()
+        self.seed = seed
+        self.length = length
+
+    def _rng(self, *key: Any) -> random.Random:
+        return random.Random(f"random-planner:{self.seed}:{key}")
+
+    def plan(self, query: PlanQuery) -> str:
+        """A random valid action sequence from the initial state."""
+        sim = self.sim(query.hag)
+        rng = self._rng(query.hag.id, query.instruction)
+        state, actions = sim.from_dict(query.initial), []
+        for _ in range(self.length):
+            options = list(sim.successors(state))
+            if not options:
+                break
+            action, state = options[rng.randrange(len(options))]
+            actions.append(action)
+        return format_plan(actions)
+
+    def next_action(self, query: StepQuery) -> str:
+        """One random valid action from the current state."""
+        sim = self.sim(query.hag)
+        options = list(sim.successors(sim.from_dict(query.state)))
+        if not options:
+            return "wait(1s)"
+        rng = self._rng(query.hag.id, query.instruction, len(query.history))
+        return str(options[rng.randrange(len(options))][0])
+
+
+class OraclePlanner(_Cache):
+    """The simulator's shortest plans from the true state: scores 100% on every simulator metric."""
+
+    name = "oracle"
+
+    def plan(self, query: PlanQuery) -> str:
+        """A shortest plan from the initial state to the hidden goal."""
+        sim = self.sim(query.hag)
+        return format_plan(shortest_plan(sim, sim.from_dict(query.initial), query.goal))
+
+    def next_action(self, query: StepQuery) -> str:
+        """While the history follows the reference plan: back onto it if the state left it, else its next
+        step. Otherwise (execution already diverged): the first step of a shortest plan to the goal."""
+        sim = self.sim(query.hag)
+        state = sim.from_dict(query.state)
+        reference = [str(a) for a in parse_plan(query.reference_plan)]
+        done = len(query.history)
+        if list(query.history) == reference[:done] and done < len(reference):
+            expected, _, refusal = sim.run(sim.from_dict(query.initial), parse_plan("\n".join(reference[:done])))
+            if refusal is None:
+                if state == expected:
+                    return reference[done]
+                return str(shortest_plan(sim, state, sim.to_dict(expected))[0])
+        rest = shortest_plan(sim, state, query.goal)
+        return str(rest[0]) if rest else "wait(1s)"
+
+
+planners.register("random", RandomPlanner)
+planners.register("oracle", OraclePlanner)

@@ -1,0 +1,54 @@
+"""mage-bench and the tracks: deterministic benchmark, the oracle scores 100% on simulator metrics."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from mage_cli.eval.bench import BenchError, build_bench, load_bench, verify
+from mage_cli.eval.planners import PlanQuery, StepQuery, get_planner
+from mage_cli.eval.tracks import run_track, summarize
+
+
+@pytest.fixture(scope="module")
+def bench(tmp_path_factory: pytest.TempPathFactory):
+    root = tmp_path_factory.mktemp("bench")
+    build_bench(root)
+    return load_bench(root)
+
+
+def test_bench_matches_the_committed_lock_and_has_paper_scale(bench) -> None:
+    assert len(bench.hags) == 100 and all(h.split == "bench" for h in bench.hags.values())
+    assert len(bench.tasks) >= 950 and len(bench.steps) >= 800
+    (bench.root / "tasks.jsonl").write_text("tampered\n")
+    with pytest.raises(BenchError):
+        verify(bench.root)
+
+
+@pytest.mark.parametrize("track, keys", [("open_loop", ("sim_success", "sim_completion")),
+                                         ("closed_loop", ("sim_step_success",)),
+                                         ("sequential", ("task_success", "task_completion"))])
+def test_oracle_is_perfect_on_simulator_metrics_and_random_is_not(bench, track: str, keys: tuple[str, ...]) -> None:
+    oracle = summarize(run_track(track, bench, get_planner("oracle"), limit=60))["total"]
+    rand = summarize(run_track(track, bench, get_planner("random"), limit=60))["total"]
+    for key in keys:
+        assert oracle[key] == 100.0
+        assert rand[key] < 60.0
+
+
+class _Garbage:
+    name = "garbage"
+
+    def plan(self, query: PlanQuery) -> str:
+        return "I would open the door, then PRESS(start)!!\n<<>>"
+
+    def next_action(self, query: StepQuery) -> str:
+        return "rotate(no such knob, 5min, sideways)"
+
+
+def test_garbage_answers_are_failures_with_reasons(bench) -> None:
+    for track in ("open_loop", "closed_loop", "sequential"):
+        records = run_track(track, bench, _Garbage(), limit=10)
+        assert len(records) == 10
+        assert all(r["failure"] for r in records if not any(r["scores"].values()))
