@@ -8,8 +8,8 @@ import click
 import typer
 
 from mage_cli import __version__
-from mage_cli.cli import actions, dataset, inject, library, pending, plan, sim, stats, synth_plans, validate
-from mage_cli.errors import MageError
+from mage_cli.cli import actions, dataset, eval as eval_cmd, inject, library, pending, plan, sim, stats, synth_plans, validate
+from mage_cli.errors import MageError, NotLandedError
 
 app = typer.Typer(
     name="mage",
@@ -20,7 +20,7 @@ app = typer.Typer(
     rich_markup_mode=None,
 )
 
-for module in (validate, library, actions, plan, sim, synth_plans, inject, dataset, stats, pending):
+for module in (validate, library, actions, plan, sim, synth_plans, inject, dataset, stats, eval_cmd, pending):
     module.register(app)
 
 
@@ -40,6 +40,9 @@ def main(argv: list[str] | None = None) -> int:
     """Console entry point: run the app, turning library errors into one line on stderr."""
     try:
         result = app(args=argv, prog_name="mage", standalone_mode=False)
+    except NotLandedError as err:
+        typer.echo(f"not landed yet: {err.one_line()}", err=True)
+        return 2
     except MageError as err:
         typer.echo(f"error: {err.one_line()}", err=True)
         return 1

@@ -9,7 +9,6 @@ PENDING: dict[str, tuple[int | None, str]] = {
     "collect": (None, "turn a real manual (PDF) into a HAG draft with proposed annotations"),
     "annotate": (4, "render views and write part boxes into a HAG"),
     "train": (6, "train the AppliancePlan model"),
-    "eval": (5, "evaluate a planner on mage-bench"),
     "robot": (None, "drive a robot arm with a planner"),
 }
 

@@ -26,7 +26,13 @@ def test_help_lists_every_subcommand() -> None:
         assert f"  {name} " in result.stdout, name
 
 
-@pytest.mark.parametrize("stage", ["eval", "train"])
+def test_eval_with_a_checkpoint_says_not_landed() -> None:
+    result = run_mage("eval", "--track", "sequential", "--model", "ckpt/")
+    assert result.returncode == 2 and result.stdout == ""
+    assert result.stderr.strip().startswith("not landed yet: --model: the hf planner")
+
+
+@pytest.mark.parametrize("stage", ["train", "annotate"])
 def test_pending_stage_says_so_and_exits_2(stage: str) -> None:
     result = run_mage(stage, "--track", "sequential", "--model", "ckpt/")
     assert result.returncode == 2

@@ -21,9 +21,15 @@ def bench(tmp_path_factory: pytest.TempPathFactory):
 def test_bench_matches_the_committed_lock_and_has_paper_scale(bench) -> None:
     assert len(bench.hags) == 100 and all(h.split == "bench" for h in bench.hags.values())
     assert len(bench.tasks) >= 950 and len(bench.steps) >= 800
-    (bench.root / "tasks.jsonl").write_text("tampered\n")
-    with pytest.raises(BenchError):
-        verify(bench.root)
+    verify(bench.root)
+    path = bench.root / "tasks.jsonl"
+    original = path.read_bytes()
+    path.write_text("tampered\n")
+    try:
+        with pytest.raises(BenchError):
+            verify(bench.root)
+    finally:
+        path.write_bytes(original)
 
 
 @pytest.mark.parametrize("track, keys", [("open_loop", ("sim_success", "sim_completion")),
@@ -52,3 +58,16 @@ def test_garbage_answers_are_failures_with_reasons(bench) -> None:
         records = run_track(track, bench, _Garbage(), limit=10)
         assert len(records) == 10
         assert all(r["failure"] for r in records if not any(r["scores"].values()))
+
+
+def test_cli_eval_writes_report(bench, tmp_path: Path) -> None:
+    from mage_cli.cli.app import main
+
+    out = tmp_path / "report"
+    assert main(["eval", "--planner", "oracle", "--bench", str(bench.root), "--limit", "5", "--out", str(out),
+                 "--track", "closed_loop"]) in (0, None)
+    import json
+
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["benchmark"] == "mage-bench-1" and summary["tracks"]["closed_loop"]["total"]["sim_step_success"] == 100.0
+    assert "| **total** |" in (out / "report.md").read_text()

@@ -1,0 +1,1 @@
+"""A pybullet twin of HAG appliances: procedural scenes (`scene`) and canonical renders (`render`)."""
