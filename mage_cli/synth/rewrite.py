@@ -15,14 +15,11 @@ import os
 import random
 import re
 import string
-import time
-import urllib.error
-import urllib.parse
-import urllib.request
 from dataclasses import dataclass
 from typing import Any, Callable, Protocol, runtime_checkable
 
 from mage_cli.errors import MageError
+from mage_cli.llm import ChatClient, one_line
 from mage_cli.registry import Registry
 
 
@@ -545,11 +542,6 @@ _LABEL = re.compile(r"^(?:(?:rephrased|rewritten|paraphrased|new)\s+)?"
                     r"(?:instruction|version|rewrite|paraphrase)\s*:\s*", re.IGNORECASE)
 
 
-def _one_line(text: str, limit: int = 160) -> str:
-    text = " ".join(str(text).split())
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
 def parse_answer(content: str) -> str:
     """The instruction in a chat answer: first non-empty line, without quotes or a leading label."""
     for line in str(content).splitlines():
@@ -568,12 +560,8 @@ class OpenAIRewriter:
     def __init__(self, endpoint: str | None = None, model: str = "gpt-4o-mini", api_key: str | None = None,
                  timeout: float = 30.0, retries: int = 3, backoff: float = 1.0, temperature: float = 0.7,
                  fallback: bool = True) -> None:
-        self.endpoint = (endpoint or os.environ.get("OPENAI_BASE_URL") or "https://api.openai.com/v1").rstrip("/")
-        self.model = model
-        self.api_key = api_key if api_key is not None else os.environ.get("OPENAI_API_KEY") or None
-        self.timeout = float(timeout)
-        self.retries = max(0, int(retries))
-        self.backoff = max(0.0, float(backoff))
+        self.client = ChatClient(endpoint, model, api_key, timeout, retries, backoff, label="rewriter endpoint",
+                                 error=RewriteError)
         self.temperature = float(temperature)
         self.fallback = bool(fallback)
         self.failures = 0
@@ -582,7 +570,7 @@ class OpenAIRewriter:
     @property
     def url(self) -> str:
         """The chat-completions URL requests go to."""
-        return f"{self.endpoint}/chat/completions"
+        return self.client.url
 
     def messages(self, record: dict[str, Any]) -> list[dict[str, str]]:
         """The chat messages sent for `record`."""
@@ -594,78 +582,18 @@ class OpenAIRewriter:
         user += f"Attributes: {json.dumps(attrs, ensure_ascii=False)}"
         return [{"role": "system", "content": SYSTEM_PROMPT}, {"role": "user", "content": user}]
 
-    def _opener(self) -> urllib.request.OpenerDirector:
-        host = urllib.parse.urlsplit(self.endpoint).hostname or ""
-        if host in ("localhost", "127.0.0.1", "::1") or host.startswith("127."):
-            return urllib.request.build_opener(urllib.request.ProxyHandler({}))  # never proxy a local server
-        return urllib.request.build_opener()
-
-    def _error(self, record: dict[str, Any], message: str, fix: str) -> RewriteError:
-        return RewriteError(_one_line(message, 300), where=str(record.get("id", "<record>")), fix=fix)
-
-    def _post(self, record: dict[str, Any], payload: dict[str, Any]) -> dict[str, Any]:
-        data = json.dumps(payload).encode("utf-8")
-        headers = {"Content-Type": "application/json", "Accept": "application/json"}
-        if self.api_key:
-            headers["Authorization"] = f"Bearer {self.api_key}"
-        opener, last = self._opener(), ""
-        for attempt in range(self.retries + 1):
-            delay = self.backoff * (2 ** attempt)
-            request = urllib.request.Request(self.url, data=data, headers=headers, method="POST")
-            try:
-                with opener.open(request, timeout=self.timeout) as response:
-                    body = response.read()
-            except urllib.error.HTTPError as err:
-                try:
-                    detail = _one_line(err.read().decode("utf-8", "replace"), 120)
-                except OSError:
-                    detail = ""
-                finally:
-                    err.close()
-                if err.code != 429 and err.code < 500:
-                    raise self._error(record, f"rewriter endpoint {self.url} answered HTTP {err.code}"
-                                      + (f": {detail}" if detail else ""),
-                                      "check the model name and api_key (or OPENAI_API_KEY)") from None
-                last = f"HTTP {err.code}" + (f": {detail}" if detail else "")
-                retry_after = (err.headers or {}).get("Retry-After", "")
-                if str(retry_after).strip().isdigit():
-                    delay = max(delay, min(float(retry_after), 60.0))
-            except (urllib.error.URLError, TimeoutError, ConnectionError, OSError) as err:
-                last = f"{getattr(err, 'reason', err)}"
-            else:
-                try:
-                    answer = json.loads(body.decode("utf-8"))
-                except (UnicodeDecodeError, ValueError):
-                    raise self._error(record, f"rewriter endpoint {self.url} answered with something that is not "
-                                      f"JSON: {_one_line(body.decode('utf-8', 'replace'), 80)}",
-                                      "point endpoint= at an OpenAI-compatible /v1 base URL") from None
-                if not isinstance(answer, dict):
-                    raise self._error(record, f"rewriter endpoint {self.url} answered with a JSON "
-                                      f"{type(answer).__name__}",
-                                      "point endpoint= at an OpenAI-compatible /v1 base URL")
-                return answer
-            if attempt < self.retries:
-                time.sleep(delay)
-        raise self._error(record, f"rewriter endpoint {self.url} failed after {self.retries + 1} attempt(s): {last}",
-                          f"start the server or pass endpoint=<base URL ending in /v1>; fallback=True keeps the "
-                          f"original instructions")
-
     def request(self, record: dict[str, Any], rng: random.Random) -> str:
         """Ask the endpoint once (with retries) and return its checked rewrite; failures raise RewriteError."""
         _instruction(record)
-        payload = {"model": self.model, "messages": self.messages(record), "temperature": self.temperature,
-                   "seed": rng.getrandbits(31)}
-        answer = self._post(record, payload)
-        try:
-            content = answer["choices"][0]["message"]["content"]
-        except (KeyError, IndexError, TypeError):
-            raise self._error(record, f"rewriter endpoint {self.url} answered without choices[0].message.content",
-                              "point endpoint= at an OpenAI-compatible /v1 base URL") from None
-        text = parse_answer(str(content or ""))
+        where = str(record.get("id", "<record>"))
+        content = self.client.complete(self.messages(record), where, temperature=self.temperature,
+                                       seed=rng.getrandbits(31))
+        text = parse_answer(content)
         missing = missing_values(record, text) if text else ["(empty answer)"]
         if missing:
-            raise self._error(record, f"rewrite from {self.url} dropped {', '.join(repr(m) for m in missing)}: "
-                              f"{text!r}", "use a stronger model or a lower temperature, or keep fallback=True")
+            raise RewriteError(one_line(f"rewrite from {self.url} dropped {', '.join(repr(m) for m in missing)}: "
+                                        f"{text!r}", 300), where=where,
+                               fix="use a stronger model or a lower temperature, or keep fallback=True")
         return text
 
     def rewrite(self, record: dict[str, Any], rng: random.Random) -> str:
