@@ -41,6 +41,8 @@ def evaluate(
     out: Annotated[Optional[Path], typer.Option(help="Write records, summary.json and report.md here.")] = None,
     limit: Annotated[Optional[int], typer.Option(help="Only the first N queries per track.")] = None,
     categories: Annotated[Optional[str], typer.Option(help="Comma-separated categories.")] = None,
+    endpoint: Annotated[Optional[str], typer.Option(help="OpenAI-compatible base URL for --planner openai.")] = None,
+    model_name: Annotated[Optional[str], typer.Option("--model-name", help="Model name for --planner openai.")] = None,
 ) -> None:
     """Run the tracks; print the markdown tables (stdout) and write the report files."""
     if model is not None:
@@ -52,7 +54,8 @@ def evaluate(
     if track != "all":
         tracks.get(track)  # unknown names raise with "did you mean"
     names = LANDED_TRACKS if track == "all" else (track.strip().lower().replace("-", "_"),)
-    chosen = get_planner(planner)
+    options = {k: v for k, v in (("endpoint", endpoint), ("model", model_name)) if v and planner == "openai"}
+    chosen = get_planner(planner, **options)
     data = load_bench(bench)
     cats = tuple(c.strip() for c in categories.split(",")) if categories else ()
     results = {}

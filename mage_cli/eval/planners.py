@@ -68,6 +68,8 @@ planners: Registry[Callable[..., Planner]] = Registry("planners", "planner")
 
 def get_planner(name: str, **options: Any) -> Planner:
     """The planner called `name`, built with `options` (did-you-mean on unknown names)."""
+    import mage_cli.eval.openai_planner  # noqa: F401  (registers `openai`)
+
     return planners.get(name)(**options)
 
 
