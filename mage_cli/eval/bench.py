@@ -16,6 +16,7 @@ from typing import Any
 from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag, load_hag_dict, save_hag, write_text_atomic
 from mage_cli.hag.model import Hag
+from mage_cli.library.manual import render_manual
 from mage_cli.library.registry import BENCHMARK_CATEGORIES
 from mage_cli.library.variants import BENCH_EXTRA, BENCH_PER_CATEGORY, build_instance
 from mage_cli.synth.inject import Injector
@@ -26,7 +27,7 @@ BENCH_VERSION = "mage-bench-1"
 BENCH_SEED = 1000  # a seed no training set uses by default
 TASKS_PER_APPLIANCE = 10
 LOCK = Path(__file__).with_name("mage_bench.lock.json")
-FILES = ("tasks.jsonl", "closed_loop.jsonl", "appliances.txt")
+FILES = ("tasks.jsonl", "closed_loop.jsonl", "appliances.txt", "manuals.sha256")
 
 
 class BenchError(MageError):
@@ -35,7 +36,7 @@ class BenchError(MageError):
 
 @dataclass
 class Bench:
-    """A loaded benchmark: HAGs by id, open-loop tasks, closed-loop steps."""
+    """A loaded benchmark: HAGs by id, open-loop tasks, closed-loop steps; manuals under root/manuals/<id>/."""
 
     root: Path
     hags: dict[str, Hag]
@@ -58,9 +59,13 @@ def build_bench(out: Path) -> dict[str, str]:
     tasks: list[str] = []
     steps: list[str] = []
     ids = []
+    manual_sums: list[str] = []
     for cat, index in bench_instances():
         data = build_instance(cat, index, 0)
         save_hag(data, out / "hags" / f"{data['id']}.yaml")
+        written = render_manual(data, out / "manuals" / data["id"])
+        for item in sorted(written.files, key=lambda f: str(f.path)):
+            manual_sums.append(f"{_digest(Path(item.path))}  {Path(item.path).relative_to(out)}")
         hag = load_hag_dict(data, data["id"])
         ids.append(hag.id)
         records = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=TASKS_PER_APPLIANCE, seed=BENCH_SEED),
@@ -73,6 +78,7 @@ def build_bench(out: Path) -> dict[str, str]:
     write_text_atomic(out / "tasks.jsonl", "".join(t + "\n" for t in tasks))
     write_text_atomic(out / "closed_loop.jsonl", "".join(s + "\n" for s in steps))
     write_text_atomic(out / "appliances.txt", "".join(i + "\n" for i in ids))
+    write_text_atomic(out / "manuals.sha256", "".join(line + "\n" for line in manual_sums))
     sums = {name: _digest(out / name) for name in FILES}
     write_text_atomic(out / "manifest.json", json.dumps({"version": BENCH_VERSION, "files": sums}, indent=2) + "\n")
     return sums
@@ -87,6 +93,12 @@ def verify(root: Path) -> None:
             raise BenchError(f"{name} is missing", where=str(root), fix="run `mage bench build --out DIR`")
         if _digest(path) != expected:
             raise BenchError(f"{name} differs from {lock['version']}", where=str(path),
+                             fix="rebuild with `mage bench build` from this version of mage")
+    for line in (Path(root) / "manuals.sha256").read_text(encoding="utf-8").splitlines():
+        digest, rel = line.split("  ", 1)
+        path = Path(root) / rel
+        if not path.exists() or _digest(path) != digest:
+            raise BenchError("a manual file is missing or changed", where=str(path),
                              fix="rebuild with `mage bench build` from this version of mage")
 
 

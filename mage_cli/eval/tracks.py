@@ -47,6 +47,10 @@ class _Context:
             self._pages[appliance] = tuple(page_texts(dict(self.bench.hags[appliance].raw)))
         return self._pages[appliance]
 
+    def images(self, appliance: str) -> tuple[str, ...]:
+        folder = self.bench.root / "manuals" / appliance / "pages"
+        return tuple(str(p) for p in sorted(folder.glob("page-*.png")))
+
     def injector(self, appliance: str) -> Injector:
         if appliance not in self._injectors:
             self._injectors[appliance] = Injector(self.bench.hags[appliance])
@@ -89,7 +93,7 @@ def open_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[st
     for task in bench.tasks:
         hag = bench.hags[task["appliance"]]
         query = PlanQuery(hag=hag, instruction=task["instruction"], manual_pages=ctx.pages(hag.id),
-                          initial=task["initial"], goal=task["goal_conditions"])
+                          manual_images=ctx.images(hag.id), initial=task["initial"], goal=task["goal_conditions"])
         output, error = _ask(lambda: planner.plan(query))
         sim = ctx.sim(hag.id)
         _, _, failure = execute(sim, task["initial"], output)
@@ -110,7 +114,8 @@ def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[
         hag = bench.hags[step["appliance"]]
         task = tasks[step["task"]]
         query = StepQuery(hag=hag, instruction=step["instruction"], reference_plan=step["reference_plan"],
-                          history=tuple(step["history"]), manual_pages=ctx.pages(hag.id), initial=task["initial"],
+                          history=tuple(step["history"]), manual_pages=ctx.pages(hag.id),
+                          manual_images=ctx.images(hag.id), initial=task["initial"],
                           state=step["state"], goal=task["goal_conditions"])
         output, error = _ask(lambda: planner.next_action(query))
         action, why = _first_action(output)

@@ -2,7 +2,11 @@
 
 The body frame has its origin at the body centre, x to the right, y to the back (the front face
 looks along -y) and z up. Layout rectangles are normalised like an image of the face: `x` grows
-along the face's `u` direction and `y` along its `v` (downwards) direction.
+along the face's `u` direction and `y` along its `v` (downwards) direction:
+
+- front: u = +x, v = -z;  top: u = +x, v = -y (back edge at y = 0, front edge at y = 1);
+- side (the right-hand side): u = +y (front edge at x = 0), v = -z;
+- inside: relative to the opening of the part named by `behind`, on the back wall of its cavity.
 """
 
 from __future__ import annotations
