@@ -26,4 +26,10 @@ mage dataset build --out "$OUT/dataset" --count 44 --tasks 10
 mage stats "$OUT/dataset" --plots "$OUT/dataset/plots"
 mage dataset export "$OUT/dataset" --split train --out "$OUT/dataset/train.sharegpt.json"
 
+echo "== 6. mage-bench (100 held-out appliances, checksummed) and the random and oracle planners on three tracks" >&2
+mage bench build --out "$OUT/mage-bench"
+mage eval --bench "$OUT/mage-bench" --planner random --limit 40 --out "$OUT/eval-random" > "$OUT/eval-random.md"
+mage eval --bench "$OUT/mage-bench" --planner oracle --limit 40 --out "$OUT/eval-oracle" > "$OUT/eval-oracle.md"
+cat "$OUT/eval-oracle.md" >&2
+
 echo "== done: outputs in $OUT" >&2

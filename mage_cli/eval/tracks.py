@@ -183,12 +183,19 @@ def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) 
                "failure": None if success else (failure or "step budget used up")}
 
 
+def _spread(items: list[dict[str, Any]], limit: int | None) -> list[dict[str, Any]]:
+    """`limit` queries spread evenly over the list (so every category is represented), in order."""
+    if limit is None or limit >= len(items):
+        return items
+    return [items[k * len(items) // limit] for k in range(limit)]
+
+
 def run_track(name: str, bench: Bench, planner: Planner, *, limit: int | None = None,
               categories: tuple[str, ...] = ()) -> list[dict[str, Any]]:
-    """All records of one track, optionally limited to some categories and the first `limit` queries."""
+    """All records of one track, optionally limited to some categories and `limit` evenly spread queries."""
     subset = Bench(bench.root, bench.hags,
-                   [t for t in bench.tasks if not categories or t["category"] in categories][:limit],
-                   [s for s in bench.steps if not categories or s["category"] in categories][:limit])
+                   _spread([t for t in bench.tasks if not categories or t["category"] in categories], limit),
+                   _spread([s for s in bench.steps if not categories or s["category"] in categories], limit))
     return list(tracks.get(name)(subset, planner, _Context(subset, {t["id"]: t for t in bench.tasks})))
 
 

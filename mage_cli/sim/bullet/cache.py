@@ -1,0 +1,133 @@
+"""A render cache: each distinct (appliance, physical state, view, size) is drawn once, as a PNG.
+
+The key is the *physical* state the scene shows: the HAG's initial values overlaid with the given
+state, restricted to the stateful laid-out parts and the objects (variables such as `cook_time`
+are not drawn, so states that differ only there share one image). Files live at
+``root/<appliance>/<view>-<size>-<sha1 of canonical state json>.png`` and are written atomically;
+the same state always gives a byte-identical PNG.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import multiprocessing as mp
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from mage_cli.hag.io import load_hag_dict, write_bytes_atomic
+from mage_cli.hag.model import Hag
+from mage_cli.sim.bullet.render import render
+from mage_cli.sim.bullet.scene import ApplianceScene
+
+
+def canonical_json(state: Mapping[str, Any]) -> str:
+    """Sorted, compact, ASCII JSON of a state."""
+    return json.dumps(dict(state), sort_keys=True, separators=(",", ":"), ensure_ascii=True, default=str)
+
+
+def state_key(state: Mapping[str, Any]) -> str:
+    """sha1 hex digest of the canonical JSON of a state."""
+    return hashlib.sha1(canonical_json(state).encode("ascii")).hexdigest()
+
+
+def png_bytes(rgb: Any) -> bytes:
+    """Deterministic PNG encoding of an HxWx3 uint8 array (no metadata, fixed compression)."""
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.fromarray(rgb).save(buf, format="PNG", compress_level=6)
+    return buf.getvalue()
+
+
+def _as_hag(hag: Hag | Mapping[str, Any]) -> Hag:
+    return hag if isinstance(hag, Hag) else load_hag_dict(dict(hag), str(hag.get("id", "<memory>")))
+
+
+class RenderCache:
+    """PNG renders under `root`, one ApplianceScene per appliance for the life of the cache."""
+
+    def __init__(self, root: Path | str) -> None:
+        self.root = Path(root)
+        self.renders = 0  # images actually drawn by this cache (not found on disk)
+        self.hits = 0
+        self._scenes: dict[str, ApplianceScene] = {}
+
+    def scene(self, hag: Hag) -> ApplianceScene:
+        """The scene of an appliance, built once."""
+        scene = self._scenes.get(hag.id)
+        if scene is None:
+            scene = self._scenes[hag.id] = ApplianceScene(hag)
+        return scene
+
+    def physical_state(self, hag: Hag, state: Mapping[str, Any]) -> dict[str, Any]:
+        """The full physical state drawn for `state` (initial values fill the gaps)."""
+        scene = self.scene(hag)
+        full = scene.initial_state()
+        full.update({k: v for k, v in state.items() if k in full})
+        return full
+
+    def path(self, hag: Hag | Mapping[str, Any], state: Mapping[str, Any], view: str = "front",
+             size: int = 224) -> Path:
+        """Where the image of `state` lives (whether drawn yet or not)."""
+        hag = _as_hag(hag)
+        key = state_key(self.physical_state(hag, state))
+        return self.root / hag.id / f"{view}-{int(size)}-{key}.png"
+
+    def image(self, hag: Hag | Mapping[str, Any], state: Mapping[str, Any], view: str = "front",
+              size: int = 224) -> Path:
+        """The PNG of `state` seen from `view`, drawn only if not cached yet."""
+        hag = _as_hag(hag)
+        full = self.physical_state(hag, state)
+        out = self.root / hag.id / f"{view}-{int(size)}-{state_key(full)}.png"
+        if out.exists():
+            self.hits += 1
+            return out
+        scene = self.scene(hag)
+        scene.set_state(full)
+        write_bytes_atomic(out, png_bytes(render(scene, view, int(size)).rgb))
+        self.renders += 1
+        return out
+
+    def close(self) -> None:
+        """Close every scene."""
+        for scene in self._scenes.values():
+            scene.close()
+        self._scenes.clear()
+
+    def __enter__(self) -> "RenderCache":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _render_group(job: tuple[dict[str, Any], list[dict[str, Any]], str, str, int]) -> tuple[list[str], int]:
+    """Worker: render the states of one appliance; returns paths and how many were drawn."""
+    raw, states, root, view, size = job
+    with RenderCache(Path(root)) as cache:
+        hag = _as_hag(raw)
+        paths = [str(cache.image(hag, state, view, size)) for state in states]
+        return paths, cache.renders
+
+
+def render_many(items: Sequence[tuple[Mapping[str, Any], Mapping[str, Any]]], root: Path | str,
+                view: str = "front", size: int = 224, jobs: int = 1) -> list[Path]:
+    """Cached PNGs of many (raw HAG dict, state) pairs, in input order; appliances spread over a
+    spawn-context process pool when jobs > 1."""
+    groups: dict[str, tuple[dict[str, Any], list[int]]] = {}
+    for i, (raw, _) in enumerate(items):
+        ident = str(raw.get("id"))
+        groups.setdefault(ident, (dict(raw), []))[1].append(i)
+    work = [(raw, [dict(items[i][1]) for i in idx], str(root), view, int(size)) for raw, idx in groups.values()]
+    if jobs > 1 and len(work) > 1:
+        with mp.get_context("spawn").Pool(min(jobs, len(work))) as pool:
+            results = pool.map(_render_group, work, chunksize=1)
+    else:
+        results = [_render_group(job) for job in work]
+    out: list[Path | None] = [None] * len(items)
+    for (_, idx), (paths, _) in zip(groups.values(), results):
+        for i, path in zip(idx, paths):
+            out[i] = Path(path)
+    return out  # type: ignore[return-value]
