@@ -14,7 +14,7 @@ from mage_cli.errors import SchemaVersionError
 SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
 
 # The schema_version each file kind of this release reads and writes.
-SUPPORTED_VERSIONS: dict[str, int] = {"hag": 1, "templates": 1, "task": 1, "closed_loop": 1, "aux": 1}
+SUPPORTED_VERSIONS: dict[str, int] = {"hag": 1, "templates": 1, "task": 1, "closed_loop": 1, "aux": 1, "grounding": 1}
 
 
 @lru_cache(maxsize=None)

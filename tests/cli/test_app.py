@@ -32,7 +32,7 @@ def test_eval_with_a_checkpoint_says_not_landed() -> None:
     assert result.stderr.strip().startswith("not landed yet: --model: the hf planner")
 
 
-@pytest.mark.parametrize("stage", ["train", "annotate"])
+@pytest.mark.parametrize("stage", ["train", "robot"])
 def test_pending_stage_says_so_and_exits_2(stage: str) -> None:
     result = run_mage(stage, "--track", "sequential", "--model", "ckpt/")
     assert result.returncode == 2

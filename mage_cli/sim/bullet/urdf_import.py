@@ -7,8 +7,9 @@ lids to hinged door/lid links, knobs and dials to knob links, buttons and keys t
 drawers to slider drawer links), in layout order: left to right, then top to bottom.
 
 The body is placed like an `ApplianceScene`: centred on the origin, standing on z = 0, front towards
--y (pass `orientation`, e.g. `PARTNET_ORIENTATION` for y-up assets, to turn it so), so the canonical
-cameras of `render` and `render.part_boxes` work on an `ImportedScene` too.
+-y, so the canonical cameras of `render` and `render.part_boxes` work on an `ImportedScene` too.
+PartNet-Mobility URDFs load z-up with their front towards -x, so the default `orientation` is
+`PARTNET_ORIENTATION` (+90 degrees about z); pass (0, 0, 0, 1) for assets already facing -y.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from mage_cli.hag.model import Hag, Part
 
 URDF_NAME = "mobility.urdf"
 SEMANTICS_NAME = "semantics.txt"
-PARTNET_ORIENTATION = (0.7071067811865476, 0.0, 0.0, 0.7071067811865476)  # +90 deg about x: y-up -> z-up
+PARTNET_ORIENTATION = (0.0, 0.0, 0.7071067811865476, 0.7071067811865476)  # +90 deg about z: front -x -> -y
 COLUMN = 0.08  # parts whose normalised x centres differ by less than this count as one column
 
 
@@ -132,7 +133,7 @@ def map_links(hag: Hag, semantics: Sequence[Semantic],
 class ImportedScene:
     """A PartNet-Mobility asset in its own DIRECT client, with HAG parts mapped onto its links."""
 
-    def __init__(self, folder: Path | str, hag: Hag, *, orientation: Sequence[float] = (0, 0, 0, 1),
+    def __init__(self, folder: Path | str, hag: Hag, *, orientation: Sequence[float] = PARTNET_ORIENTATION,
                  client: int | None = None) -> None:
         self.folder = Path(folder)
         self.hag = hag

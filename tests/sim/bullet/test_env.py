@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-import gymnasium as gym
 import numpy as np
 import pytest
-from gymnasium.utils.env_checker import check_env
 
-from mage_cli.hag.io import load_hag_dict
+gym = pytest.importorskip("gymnasium")
+from gymnasium.utils.env_checker import check_env  # noqa: E402
+
+from mage_cli.hag.io import load_hag_dict  # noqa: E402
 from mage_cli.library.variants import build_instance
 from mage_cli.plan.text import parse_action
 from mage_cli.sim.bullet.env import ENV_ID, ApplianceEnv, register_envs

@@ -68,7 +68,7 @@ def test_parse_and_map_by_kind_in_layout_order(asset: Path, hag) -> None:
 
 
 def test_import_states_and_boxes(asset: Path, hag) -> None:
-    with ImportedScene(asset, hag) as scene:
+    with ImportedScene(asset, hag, orientation=(0, 0, 0, 1)) as scene:
         assert scene.mapping == {"door": "link_0", "power_knob": "link_1", "timer": "link_3"}
         assert set(scene.link_of) == {"door", "power_knob", "timer"}
         assert np.allclose(scene.dims, (0.5, 0.42, 0.3), atol=0.01)

@@ -1,0 +1,62 @@
+"""`mage annotate HAG...`: fill part boxes from pybullet renders and write grounding samples."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from mage_cli.cli.console import expand_paths, log
+from mage_cli.errors import HagError, MageError
+from mage_cli.hag.io import save_hag
+from mage_cli.hag.validate import check_hag
+from mage_cli.synth.jsonl import write_records
+
+
+class NoInputError(MageError):
+    """No HAG files were given."""
+
+
+def _read(path: Path) -> dict:
+    from mage_cli.hag.io import load_hag
+
+    if not path.is_file():
+        raise HagError("no such file", where=str(path), fix="check the path")
+    return dict(load_hag(path).raw)
+
+
+def annotate(
+    hags: Annotated[Optional[list[str]], typer.Argument(help="HAG files, folders or globs; none or '-': read paths from stdin.")] = None,
+    views: Annotated[str, typer.Option(help="Comma-separated views to render: front, oblique, top.")] = "front,oblique,top",
+    size: Annotated[int, typer.Option(help="Image side in pixels.")] = 224,
+    out: Annotated[Path, typer.Option("--out", "-o", help="Folder for images, grounding.jsonl and annotated HAGs.")] = Path("annotated"),
+    in_place: Annotated[bool, typer.Option("--in-place", help="Overwrite the input HAGs (atomically) instead of writing DIR/<id>.yaml.")] = False,
+) -> None:
+    """Render each appliance, write per-view part boxes into its HAG and grounding samples to DIR/grounding.jsonl."""
+    from mage_cli.sim.bullet.annotate import annotate_hag, parse_views
+
+    items = list(hags or [])
+    if not items or items == ["-"]:
+        items = [line.strip() for line in sys.stdin if line.strip()]
+    paths = expand_paths(items)
+    if not paths:
+        raise NoInputError("no HAG files given", fix="pass HAG paths, e.g. `mage annotate examples/hag/*.yaml --out out/`")
+    chosen = parse_views(views)
+    samples = []
+    for path in paths:
+        data, found = annotate_hag(_read(path), views=chosen, size=size, out_dir=out)
+        problems = check_hag(data)
+        if problems:
+            raise HagError(f"annotated HAG fails validation: {problems[0]}", where=str(path),
+                           fix="report this as a bug in mage annotate")
+        save_hag(data, path if in_place else out / f"{data['id']}.yaml")
+        samples.extend(found)
+    count = write_records(samples, out / "grounding.jsonl")
+    log(f"{count} grounding samples from {len(paths)} appliance(s) in {len(chosen)} view(s) -> {out}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to the app."""
+    app.command("annotate")(annotate)
