@@ -15,7 +15,7 @@ from mage_cli.eval.report import markdown, write_report
 from mage_cli.eval.tracks import run_track, summarize, tracks
 
 bench_app = typer.Typer(help="mage-bench: the frozen benchmark of held-out appliances.", no_args_is_help=True)
-LANDED_TRACKS = ("open_loop", "closed_loop", "sequential")
+LANDED_TRACKS = ("grounding", "open_loop", "closed_loop", "sequential")
 
 
 @bench_app.command("build")
@@ -34,7 +34,7 @@ def bench_verify(root: Annotated[Path, typer.Argument(help="A built mage-bench f
 
 
 def evaluate(
-    track: Annotated[str, typer.Option(help="open_loop, closed_loop, sequential, or all.")] = "all",
+    track: Annotated[str, typer.Option(help="grounding, open_loop, closed_loop, sequential, or all.")] = "all",
     planner: Annotated[str, typer.Option(help="Planner name: random, oracle, or a plug-in.")] = "oracle",
     model: Annotated[Optional[Path], typer.Option(help="A checkpoint directory (the `hf` planner).")] = None,
     bench: Annotated[Path, typer.Option(help="Built mage-bench folder (`mage bench build`).")] = Path("build/mage-bench"),
@@ -48,9 +48,6 @@ def evaluate(
     if model is not None:
         raise NotLandedError("the hf planner (a trained checkpoint) has not landed yet", where="--model",
                              fix="use --planner random or --planner oracle until issue #6 lands")
-    if track == "grounding":
-        raise NotLandedError("the part-grounding track needs rendered views (issue #4)", where="--track",
-                             fix=f"use one of: {', '.join(LANDED_TRACKS)}")
     if track != "all":
         tracks.get(track)  # unknown names raise with "did you mean"
     names = LANDED_TRACKS if track == "all" else (track.strip().lower().replace("-", "_"),)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import hashlib
 import json
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +27,7 @@ BENCH_VERSION = "mage-bench-1"
 BENCH_SEED = 1000  # a seed no training set uses by default
 TASKS_PER_APPLIANCE = 10
 LOCK = Path(__file__).with_name("mage_bench.lock.json")
-FILES = ("tasks.jsonl", "closed_loop.jsonl", "appliances.txt", "manuals.sha256")
+FILES = ("tasks.jsonl", "closed_loop.jsonl", "grounding.jsonl", "appliances.txt", "manuals.sha256")
 
 
 class BenchError(MageError):
@@ -36,12 +36,14 @@ class BenchError(MageError):
 
 @dataclass
 class Bench:
-    """A loaded benchmark: HAGs by id, open-loop tasks, closed-loop steps; manuals under root/manuals/<id>/."""
+    """A loaded benchmark: HAGs by id, open-loop tasks, closed-loop steps, grounding queries on rendered
+    views (root/views/<id>/<view>.png); manuals under root/manuals/<id>/."""
 
     root: Path
     hags: dict[str, Hag]
     tasks: list[dict[str, Any]]
     steps: list[dict[str, Any]]
+    grounding: list[dict[str, Any]] = field(default_factory=list)
 
 
 def bench_instances() -> list[tuple[str, int]]:
@@ -59,9 +61,15 @@ def build_bench(out: Path) -> dict[str, str]:
     tasks: list[str] = []
     steps: list[str] = []
     ids = []
+    from mage_cli.sim.bullet.annotate import annotate_hag  # pybullet: only needed to build the benchmark
+
     manual_sums: list[str] = []
+    grounding: list[str] = []
     for cat, index in bench_instances():
-        data = build_instance(cat, index, 0)
+        data, samples = annotate_hag(build_instance(cat, index, 0), out_dir=out / "views")
+        grounding += [dumps(sample) for sample in samples]
+        for view in sorted({sample["view"] for sample in samples}):
+            manual_sums.append(f"{_digest(out / 'views' / data['id'] / f'{view}.png')}  views/{data['id']}/{view}.png")
         save_hag(data, out / "hags" / f"{data['id']}.yaml")
         written = render_manual(data, out / "manuals" / data["id"])
         for item in sorted(written.files, key=lambda f: str(f.path)):
@@ -77,6 +85,7 @@ def build_bench(out: Path) -> dict[str, str]:
                 steps.append(dumps(step))
     write_text_atomic(out / "tasks.jsonl", "".join(t + "\n" for t in tasks))
     write_text_atomic(out / "closed_loop.jsonl", "".join(s + "\n" for s in steps))
+    write_text_atomic(out / "grounding.jsonl", "".join(g + "\n" for g in grounding))
     write_text_atomic(out / "appliances.txt", "".join(i + "\n" for i in ids))
     write_text_atomic(out / "manuals.sha256", "".join(line + "\n" for line in manual_sums))
     sums = {name: _digest(out / name) for name in FILES}
@@ -109,4 +118,5 @@ def load_bench(root: Path) -> Bench:
     ids = (root / "appliances.txt").read_text(encoding="utf-8").split()
     hags = {i: load_hag(root / "hags" / f"{i}.yaml") for i in ids}
     return Bench(root, hags, read_record_file(str(root / "tasks.jsonl"), "task"),
-                 read_record_file(str(root / "closed_loop.jsonl"), "closed_loop"))
+                 read_record_file(str(root / "closed_loop.jsonl"), "closed_loop"),
+                 read_record_file(str(root / "grounding.jsonl"), "grounding"))

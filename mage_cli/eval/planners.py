@@ -48,6 +48,19 @@ class StepQuery:
     goal: dict[str, Any] = field(default_factory=dict)
 
 
+@dataclass(frozen=True)
+class GroundQuery:
+    """Part-grounding input: manual pages, an observation image and a part name; answer a box."""
+
+    hag: Hag
+    part: str                                # the part's name, as the manual calls it
+    image: str                               # observation image path
+    size: tuple[int, int] = (224, 224)
+    manual_pages: tuple[str, ...] = ()
+    manual_images: tuple[str, ...] = ()
+    truth: tuple[float, ...] = ()            # the true box (only the oracle may read it)
+
+
 @runtime_checkable
 class Planner(Protocol):
     """What a planner implements; `ground` may raise PlannerError when unsupported."""
@@ -109,6 +122,13 @@ class RandomPlanner(_Cache):
             actions.append(action)
         return format_plan(actions)
 
+    def ground(self, query: GroundQuery) -> str:
+        """A random box inside the image."""
+        rng = self._rng(query.hag.id, query.part, query.image)
+        w, h = query.size
+        x1, y1 = rng.uniform(0, w * 0.8), rng.uniform(0, h * 0.8)
+        return f"[{x1:.0f}, {y1:.0f}, {rng.uniform(x1 + 1, w):.0f}, {rng.uniform(y1 + 1, h):.0f}]"
+
     def next_action(self, query: StepQuery) -> str:
         """One random valid action from the current state."""
         sim = self.sim(query.hag)
@@ -123,6 +143,10 @@ class OraclePlanner(_Cache):
     """The simulator's shortest plans from the true state: scores 100% on every simulator metric."""
 
     name = "oracle"
+
+    def ground(self, query: GroundQuery) -> str:
+        """The true box."""
+        return "[" + ", ".join(f"{v:g}" for v in query.truth) + "]"
 
     def plan(self, query: PlanQuery) -> str:
         """A shortest plan from the initial state to the hidden goal."""

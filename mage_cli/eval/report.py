@@ -15,6 +15,7 @@ from mage_cli.synth.jsonl import dumps
 
 # Column order per track, as the paper's tables print them.
 COLUMNS = {
+    "grounding": [("iou", "avg IoU"), ("iou_50", "IoU>=0.5 (paper mAP@0.5)")],
     "open_loop": [("task_completion", "TC (paper)"), ("task_success", "TS (paper)"),
                   ("sim_completion", "TC (sim)"), ("sim_success", "TS (sim)")],
     "closed_loop": [("step_success", "SS (paper)"), ("sim_step_success", "SS (sim)")],

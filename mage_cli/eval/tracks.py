@@ -8,13 +8,14 @@ Planner answers are parsed leniently and scored; garbage is a failure with a rea
 from __future__ import annotations
 
 import random
+import re
 from collections import defaultdict
 from typing import Any, Callable, Iterator
 
 from mage_cli.errors import MageError, PlanSyntaxError
 from mage_cli.eval.bench import Bench
-from mage_cli.eval.metrics import closed_loop_rule, exact_match, execute, sim_completion, sim_success, step_match
-from mage_cli.eval.planners import Planner, PlanQuery, StepQuery
+from mage_cli.eval.metrics import closed_loop_rule, exact_match, execute, iou, sim_completion, sim_success, step_match
+from mage_cli.eval.planners import GroundQuery, Planner, PlanQuery, StepQuery
 from mage_cli.library.manual import page_texts
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import find_actions, parse_action
@@ -190,12 +191,43 @@ def _spread(items: list[dict[str, Any]], limit: int | None) -> list[dict[str, An
     return [items[k * len(items) // limit] for k in range(limit)]
 
 
+_BOX = re.compile(r"\[?\(?\s*(-?\d+(?:\.\d+)?)\s*,\s*(-?\d+(?:\.\d+)?)\s*,\s*(-?\d+(?:\.\d+)?)\s*,"
+                  r"\s*(-?\d+(?:\.\d+)?)\s*[\])]?")
+
+
+def parse_box(text: str) -> list[float] | None:
+    """The first [x1, y1, x2, y2] in an answer, or None (scored as IoU 0, never dropped)."""
+    match = _BOX.search(text or "")
+    return [float(v) for v in match.groups()] if match else None
+
+
+@tracks.decorator("grounding")
+def grounding(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[str, Any]]:
+    """A box for a named part in a rendered view: IoU, and IoU >= 0.5 (the paper's "mAP@0.5")."""
+    for query in bench.grounding:
+        hag = bench.hags[query["appliance"]]
+        ask = GroundQuery(hag=hag, part=query["name"], image=str(bench.root / "views" / query["image"]),
+                          size=tuple(query.get("size", (224, 224))), manual_pages=ctx.pages(hag.id),
+                          manual_images=ctx.images(hag.id), truth=tuple(query["box"]))
+        if not hasattr(planner, "ground"):
+            output, error = "", f"planner {planner.name} does not ground parts"
+        else:
+            output, error = _ask(lambda: planner.ground(ask))
+        box = parse_box(output)
+        score = iou(box, query["box"])
+        yield {"track": "grounding", "id": query["id"], "appliance": hag.id, "category": query["category"],
+               "output": output, "parsed": [box] if box else [],
+               "scores": {"iou": score, "iou_50": float(score >= 0.5)},
+               "failure": error or (None if box else "no box in the answer")}
+
+
 def run_track(name: str, bench: Bench, planner: Planner, *, limit: int | None = None,
               categories: tuple[str, ...] = ()) -> list[dict[str, Any]]:
     """All records of one track, optionally limited to some categories and `limit` evenly spread queries."""
     subset = Bench(bench.root, bench.hags,
                    _spread([t for t in bench.tasks if not categories or t["category"] in categories], limit),
-                   _spread([s for s in bench.steps if not categories or s["category"] in categories], limit))
+                   _spread([s for s in bench.steps if not categories or s["category"] in categories], limit),
+                   _spread([g for g in bench.grounding if not categories or g["category"] in categories], limit))
     return list(tracks.get(name)(subset, planner, _Context(subset, {t["id"]: t for t in bench.tasks})))
 
 

@@ -20,7 +20,7 @@ def bench(tmp_path_factory: pytest.TempPathFactory):
 
 def test_bench_matches_the_committed_lock_and_has_paper_scale(bench) -> None:
     assert len(bench.hags) == 100 and all(h.split == "bench" for h in bench.hags.values())
-    assert len(bench.tasks) >= 950 and len(bench.steps) >= 800
+    assert len(bench.tasks) >= 950 and len(bench.steps) >= 800 and len(bench.grounding) >= 1000
     verify(bench.root)
     path = bench.root / "tasks.jsonl"
     original = path.read_bytes()
@@ -32,7 +32,8 @@ def test_bench_matches_the_committed_lock_and_has_paper_scale(bench) -> None:
         path.write_bytes(original)
 
 
-@pytest.mark.parametrize("track, keys", [("open_loop", ("sim_success", "sim_completion")),
+@pytest.mark.parametrize("track, keys", [("grounding", ("iou", "iou_50")),
+                                         ("open_loop", ("sim_success", "sim_completion")),
                                          ("closed_loop", ("sim_step_success",)),
                                          ("sequential", ("task_success", "task_completion"))])
 def test_oracle_is_perfect_on_simulator_metrics_and_random_is_not(bench, track: str, keys: tuple[str, ...]) -> None:
@@ -52,9 +53,12 @@ class _Garbage:
     def next_action(self, query: StepQuery) -> str:
         return "rotate(no such knob, 5min, sideways)"
 
+    def ground(self, query) -> str:
+        return "the door is at the left"
+
 
 def test_garbage_answers_are_failures_with_reasons(bench) -> None:
-    for track in ("open_loop", "closed_loop", "sequential"):
+    for track in ("grounding", "open_loop", "closed_loop", "sequential"):
         records = run_track(track, bench, _Garbage(), limit=10)
         assert len(records) == 10
         assert all(r["failure"] for r in records if not any(r["scores"].values()))

@@ -64,13 +64,13 @@ def quat_z_to(n: np.ndarray) -> tuple[float, float, float, float]:
 class ApplianceScene:
     """The pybullet twin of a HAG instance."""
 
-    def __init__(self, hag: Hag) -> None:
+    def __init__(self, hag: Hag, *, gui: bool = False) -> None:
         self.hag = hag
         self.appearance: Mapping[str, Any] = hag.raw.get("appearance", {}) or {}
         self.dims = g.body_dims(self.appearance)
         self.faces = g.faces(self.dims)
         self.color = hex_rgba(self.appearance.get("color"))
-        self.client = p.connect(p.DIRECT)
+        self.client = p.connect(p.GUI if gui else p.DIRECT)  # GUI: a window for a person (`mage view --gui`)
         self.cavities = self._cavities()
         self.joints: dict[str, g.JointSpec] = {}
         self.parts: dict[str, Part] = {part.id: part for part in hag.parts if part.layout.get("face")}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-gym = pytest.importorskip("gymnasium")
+import gymnasium as gym
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 from mage_cli.hag.io import load_hag_dict  # noqa: E402
