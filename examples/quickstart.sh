@@ -21,6 +21,11 @@ mage synth-plans "$OUT/library" --tasks 10 --rewriter builtin --out "$OUT/plans.
 mage inject "$OUT/plans.jsonl" --out "$OUT/closed_loop.jsonl"
 head -n 1 "$OUT/plans.jsonl" >&2
 
+echo "== 4b. pybullet: boxes for the grounding data, observation images, a contact sheet" >&2
+mage annotate examples/hag/microwave.yaml examples/hag/toaster.yaml --out "$OUT/annotated"
+mage observe "$OUT/closed_loop.jsonl" --images "$OUT/observations" --out "$OUT/closed_loop_images.jsonl"
+mage view examples/hag/microwave.yaml --sheet "$OUT/microwave_views.png"
+
 echo "== 5. the same in one command: a small UseAppliance-style dataset, its Table 1, plots and a ShareGPT export" >&2
 mage dataset build --out "$OUT/dataset" --count 44 --tasks 10
 mage stats "$OUT/dataset" --plots "$OUT/dataset/plots"
