@@ -2,21 +2,17 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import expand_paths, log
-from mage_cli.errors import HagError, MageError
+from mage_cli.cli.console import hag_inputs, log
+from mage_cli.errors import HagError
 from mage_cli.hag.io import save_hag
 from mage_cli.hag.validate import check_hag
 from mage_cli.synth.jsonl import write_records
 
-
-class NoInputError(MageError):
-    """No HAG files were given."""
 
 
 def _read(path: Path) -> dict:
@@ -37,12 +33,7 @@ def annotate(
     """Render each appliance, write per-view part boxes into its HAG and grounding samples to DIR/grounding.jsonl."""
     from mage_cli.sim.bullet.annotate import annotate_hag, parse_views
 
-    items = list(hags or [])
-    if not items or items == ["-"]:
-        items = [line.strip() for line in sys.stdin if line.strip()]
-    paths = expand_paths(items)
-    if not paths:
-        raise NoInputError("no HAG files given", fix="pass HAG paths, e.g. `mage annotate examples/hag/*.yaml --out out/`")
+    paths = hag_inputs(hags, "mage annotate examples/hag/*.yaml --out out/")
     chosen = parse_views(views)
     samples = []
     for path in paths:

@@ -3,10 +3,17 @@
 from __future__ import annotations
 
 import glob
+import sys
 from pathlib import Path
 from typing import Iterable
 
 import typer
+
+from mage_cli.errors import MageError
+
+
+class NoInputError(MageError):
+    """No input files were given."""
 
 
 def log(message: str) -> None:
@@ -29,3 +36,14 @@ def expand_paths(items: Iterable[str], suffixes: tuple[str, ...] = (".yaml", ".y
         else:
             out.append(path)
     return list(dict.fromkeys(out))
+
+
+def hag_inputs(items: list[str] | None, example: str) -> list[Path]:
+    """HAG paths from arguments, or from stdin when none (or '-') are given; refuses an empty input."""
+    given = list(items or [])
+    if not given or given == ["-"]:
+        given = [line.strip() for line in sys.stdin if line.strip()]
+    paths = expand_paths(given)
+    if not paths:
+        raise NoInputError("no HAG files given", fix=f"pass HAG paths, e.g. `{example}`")
+    return paths

@@ -3,21 +3,16 @@
 from __future__ import annotations
 
 import random
-import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import expand_paths, log
-from mage_cli.errors import MageError
+from mage_cli.cli.console import hag_inputs, log
 from mage_cli.synth.jsonl import write_records
 from mage_cli.synth.plans import SynthConfig, synthesize_files
 from mage_cli.synth.templates import TEMPLATE_DIR
 
-
-class NoInputError(MageError):
-    """No HAG files were given."""
 
 
 def synth_plans(
@@ -32,12 +27,7 @@ def synth_plans(
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
 ) -> None:
     """Sample tasks per appliance, fill templates, verify every plan in the simulator, write JSONL."""
-    items = list(hags or [])
-    if not items or items == ["-"]:
-        items = [line.strip() for line in sys.stdin if line.strip()]
-    paths = expand_paths(items)
-    if not paths:
-        raise NoInputError("no HAG files given", fix="pass HAG paths, e.g. `mage synth-plans examples/hag/*.yaml`")
+    paths = hag_inputs(hags, "mage synth-plans examples/hag/*.yaml")
     config = SynthConfig(tasks_per_appliance=tasks, seed=seed, templates_dir=templates, select=tuple(select or ()))
     records = list(synthesize_files(paths, config))
     if rewriter != "none":
