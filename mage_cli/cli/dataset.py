@@ -26,13 +26,14 @@ def build(
     jobs: Annotated[int, typer.Option(help="Worker processes (default: CPU count).")] = 0,
     manuals: Annotated[bool, typer.Option("--manuals/--no-manuals", help="Render manuals.")] = True,
     images: Annotated[bool, typer.Option("--images/--no-images", help="Render page images.")] = True,
+    boxes: Annotated[bool, typer.Option("--boxes/--no-boxes", help="Render views and write exact part boxes.")] = True,
 ) -> None:
     """Build library + tasks.jsonl + closed_loop.jsonl + dataset.json (counts, seed, versions, checksums)."""
     names = tuple(c.strip() for c in categories.split(",")) if categories else ALL_CATEGORIES
     for name in names:
         category_module(name)
     config = DatasetConfig(out=out, count=count, tasks_per_appliance=tasks, seed=seed, categories=names,
-                           manuals=manuals, images=images, jobs=jobs or os.cpu_count() or 1)
+                           manuals=manuals, images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes)
     bars = {"library": tqdm(total=count, desc="library", unit="inst"),
             "tasks": tqdm(total=count, desc="tasks", unit="appl")}
     manifest = build_dataset(config, lambda stage, n: bars[stage].update(n))
@@ -59,6 +60,11 @@ def export(
         path = dataset / name
         if path.exists():
             records += [r for r in read_record_file(str(path), schema) if split == "all" or r["split"] == split]
+
+    for record in records:  # alignment samples name a view; export the rendered image's path
+        view = record.get("image") if "kind" in record else None
+        if view and "/" not in view:
+            record["image"] = str(dataset / "library" / record["appliance"] / "views" / record["appliance"] / f"{view}.png")
 
     def pages_for(record: dict) -> list[str]:
         folder = dataset / "library" / record["appliance"] / "pages"

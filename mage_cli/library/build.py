@@ -46,11 +46,12 @@ class BuildConfig:
     manuals: bool = True
     images: bool = True
     jobs: int = 1
+    boxes: bool = False  # render the canonical views and write exact part boxes (needs pybullet)
 
     def identity(self) -> dict[str, Any]:
         """The fields that define the library's content (resuming requires them to match)."""
         return {"count": self.count, "seed": self.seed, "categories": list(self.categories),
-                "manuals": self.manuals, "images": self.images}
+                "manuals": self.manuals, "images": self.images, "boxes": self.boxes}
 
 
 @dataclass(frozen=True)
@@ -87,11 +88,17 @@ def _record(folder: Path, hag: dict[str, Any], text: str, resumed: bool) -> Inst
                           bytes=_folder_bytes(folder), resumed=resumed)
 
 
-def build_one(task: tuple[str, int, int, str, bool, bool]) -> InstanceRecord:
+def build_one(task: tuple[str, int, int, str, bool, bool, bool]) -> InstanceRecord:
     """Build (or, when its hag.yaml exists, resume) one instance folder."""
-    category, index, seed, out, manuals, images = task
+    category, index, seed, out, manuals, images, boxes = task
     folder = Path(out) / instance_id(category, index)
     hag = build_instance(category, index, seed)
+    if boxes:
+        from mage_cli.sim.bullet.annotate import annotate_hag
+        from mage_cli.synth.jsonl import dumps
+
+        hag, samples = annotate_hag(hag, out_dir=folder / "views")
+        write_text_atomic(folder / "grounding.jsonl", "".join(dumps(s) + "\n" for s in samples))
     text = dump_yaml(hag)
     target = folder / "hag.yaml"
     if target.exists() and target.read_text(encoding="utf-8") == text:
@@ -152,7 +159,7 @@ def iter_build(config: BuildConfig, *, force: bool = False) -> Iterator[Instance
     if not force:
         _check_resume(config)
     write_text_atomic(config.out / MANIFEST, json.dumps(_manifest(config, None), indent=2) + "\n")
-    tasks = [(cat, index, config.seed, str(config.out), config.manuals, config.images)
+    tasks = [(cat, index, config.seed, str(config.out), config.manuals, config.images, config.boxes)
              for cat, index in library_plan(config.count, config.categories)]
     if config.jobs <= 1:
         yield from map(build_one, tasks)

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterator
 
 from mage_cli import __version__
-from mage_cli.hag.io import load_hag_dict, write_text_atomic
+from mage_cli.hag.io import load_hag, load_hag_dict, write_text_atomic
 from mage_cli.library.build import BuildConfig, finish_build, iter_build
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance, library_plan
@@ -47,6 +47,7 @@ class DatasetConfig:
     images: bool = True
     jobs: int = 1
     none_share: float = 0.3
+    boxes: bool = True  # exact part boxes from rendered views (grounding and alignment data; needs pybullet)
 
 
 def split_for(appliance: str, split: str, seed: int) -> str:
@@ -57,10 +58,13 @@ def split_for(appliance: str, split: str, seed: int) -> str:
     return "validation" if digest[0] / 256 < VALIDATION_SHARE else "train"
 
 
-def _appliance_records(task: tuple[str, int, int, int, float]) -> tuple[list[dict], list[dict], list[dict]]:
-    category, index, seed, per, none_share = task
-    data = build_instance(category, index, seed)
-    hag = load_hag_dict(data, data["id"])
+def _appliance_records(task: tuple[str, int, int, int, float, str | None]) -> tuple[list[dict], list[dict], list[dict]]:
+    category, index, seed, per, none_share, library = task
+    if library is not None:  # the library's HAG carries the rendered boxes the alignment samples need
+        hag = load_hag(Path(library) / f"{category}_{index:05d}" / "hag.yaml")
+    else:
+        data = build_instance(category, index, seed)
+        hag = load_hag_dict(data, data["id"])
     split = split_for(hag.id, hag.split, seed)
     tasks = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=per, seed=seed), f"library/{hag.id}/hag.yaml")
     injector = Injector(hag, none_share=none_share)
@@ -76,7 +80,8 @@ def _appliance_records(task: tuple[str, int, int, int, float]) -> tuple[list[dic
 
 def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[dict], list[dict]]]:
     """(tasks, closed-loop steps, auxiliary samples) per appliance, in library order."""
-    work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share)
+    library = str(Path(config.out) / "library") if config.boxes else None
+    work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share, library)
             for cat, index in library_plan(config.count, config.categories)]
     if config.jobs <= 1:
         yield from map(_appliance_records, work)
@@ -97,7 +102,7 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
     """Build (or resume) the dataset folder; returns the manifest. `progress(stage, n)` reports advances."""
     out = Path(config.out)
     lib = BuildConfig(out=out / "library", count=config.count, seed=config.seed, categories=config.categories,
-                      manuals=config.manuals, images=config.images, jobs=config.jobs)
+                      manuals=config.manuals, images=config.images, jobs=config.jobs, boxes=config.boxes)
     records = []
     for record in iter_build(lib):
         records.append(record)
@@ -124,6 +129,9 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
     write_text_atomic(out / "tasks.jsonl", "".join(line + "\n" for line in tasks))
     write_text_atomic(out / "closed_loop.jsonl", "".join(line + "\n" for line in steps))
     write_text_atomic(out / "aux.jsonl", "".join(line + "\n" for line in aux))
+    grounding = "".join((out / "library" / r.id / "grounding.jsonl").read_text(encoding="utf-8")
+                        for r in records if (out / "library" / r.id / "grounding.jsonl").exists())
+    write_text_atomic(out / "grounding.jsonl", grounding)
     manifest = {
         "schema_version": DATASET_VERSION,
         "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(config).items()
@@ -131,11 +139,12 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
         "versions": {"mage": __version__, "python": platform.python_version()},
         "counts": {"appliances": len(records), "pages": sum(r.pages for r in records),
                    "parts": sum(r.parts for r in records), "tasks": len(tasks), "closed_loop": len(steps), "aux": len(aux),
+                   "grounding": grounding.count("\n"),
                    "tasks_by_split": dict(sorted(counts["tasks"].items())),
                    "closed_loop_by_split": dict(sorted(counts["closed_loop"].items())),
                    "disturbances": dict(sorted(counts["kinds"].items()))},
         "files": {name: _sha256(out / name) for name in ("tasks.jsonl", "closed_loop.jsonl", "aux.jsonl",
-                                                        "library/index.jsonl")},
+                                                        "grounding.jsonl", "library/index.jsonl")},
     }
     write_text_atomic(out / "dataset.json", json.dumps(manifest, indent=2) + "\n")
     return manifest

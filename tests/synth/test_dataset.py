@@ -24,7 +24,9 @@ def test_dataset_is_deterministic_and_never_mixes_bench(tmp_path: Path) -> None:
     manifest = json.loads((tmp_path / "a" / "dataset.json").read_text())
     counts = manifest["counts"]
     assert counts["appliances"] == 6 and counts["tasks"] == sum(counts["tasks_by_split"].values())
-    assert set(manifest["files"]) == {"tasks.jsonl", "closed_loop.jsonl", "aux.jsonl", "library/index.jsonl"}
+    assert set(manifest["files"]) == {"tasks.jsonl", "closed_loop.jsonl", "aux.jsonl", "grounding.jsonl",
+                                      "library/index.jsonl"}
+    assert counts["grounding"] > 0
     splits: dict[str, set[str]] = {}
     for name in ("tasks.jsonl", "closed_loop.jsonl", "aux.jsonl"):
         for line in (tmp_path / "a" / name).read_text().splitlines():
@@ -47,6 +49,8 @@ def test_export_and_stats(tmp_path: Path, capsys) -> None:
         assert human.count("<image>") == len(sample["image"])
         assert sample["conversations"][1]["from"] == "gpt" and sample["conversations"][1]["value"]
     assert any(len(s["image"]) > 5 for s in samples)  # open-loop samples carry the manual pages
+    aligned = [s for s in samples if "-box_to_name-" in s["id"]]  # boxes come from rendered views
+    assert aligned and all(Path(s["image"][0]).is_file() for s in aligned)
     capsys.readouterr()
     assert main(["stats", str(out)]) == 0
     table = capsys.readouterr().out
