@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import random
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -59,9 +60,23 @@ def camera(scene: ApplianceScene, view: str) -> Camera:
     return Camera(tuple(eye), tuple(target), (0.0, 0.0, 1.0), FOV, 0.02, dist * 4 + 2.0)
 
 
-def render(scene: ApplianceScene, view: str, size: int = 224) -> Observation:
-    """Render one canonical view with TinyRenderer: rgb, metric depth and object+link segmentation."""
-    cam = camera(scene, view)
+def random_camera(scene: ApplianceScene, rng: random.Random) -> Camera:
+    """A randomised camera in front of the appliance: azimuth within 60° of the front, elevation 0-45°,
+    distance and aim jittered, so training images are not all taken from three poses."""
+    w, d, h = scene.dims
+    azimuth, elevation = np.radians(rng.uniform(-60, 60)), np.radians(rng.uniform(0, 45))
+    direction = np.array([np.sin(azimuth) * np.cos(elevation), -np.cos(azimuth) * np.cos(elevation), np.sin(elevation)])
+    target = np.array([rng.uniform(-0.1, 0.1) * w, 0.0, h * rng.uniform(0.4, 0.6)])
+    reach = 0.5 / np.tan(np.radians(FOV / 2)) * MARGIN
+    dist = reach * float(np.linalg.norm([w, d, h])) * 0.85 * rng.uniform(0.9, 1.15) + d / 2
+    eye = target + direction * dist
+    return Camera(tuple(eye), tuple(target), (0.0, 0.0, 1.0), FOV, 0.02, dist * 4 + 2.0)
+
+
+def render(scene: ApplianceScene, view: str, size: int = 224, cam: Camera | None = None) -> Observation:
+    """Render one canonical view (or the given camera, e.g. `random_camera`) with TinyRenderer:
+    rgb, metric depth and object+link segmentation."""
+    cam = cam if cam is not None else camera(scene, view)
     view_m = p.computeViewMatrix(cam.eye, cam.target, cam.up, physicsClientId=scene.client)
     proj_m = p.computeProjectionMatrixFOV(cam.fov, 1.0, cam.near, cam.far, physicsClientId=scene.client)
     _, _, rgba, zbuf, seg = p.getCameraImage(
