@@ -3,7 +3,8 @@ synthesis): every intermediate state of a task's plan, the disturbed state of a 
 
 from __future__ import annotations
 
-import json
+import io
+import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -14,13 +15,17 @@ from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag
 from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import Simulator
-from mage_cli.synth.jsonl import read_record_file, write_records
+from mage_cli.synth.jsonl import read_records, write_records
 
 
-def _kind(path: str) -> str:
-    with (open(path, encoding="utf-8") if path != "-" else open(0, closefd=False)) as handle:
-        first = json.loads(next((line for line in handle if line.strip()), "{}"))
-    return "closed_loop" if "disturbance" in first else "task"
+def _read(path: str) -> tuple[str, list[dict]]:
+    """(record kind, records) of a task or closed-loop JSONL file or stdin, read once."""
+    text = sys.stdin.read() if path == "-" else Path(path).read_text(encoding="utf-8") if Path(path).exists() else None
+    if text is None:
+        raise MageError("no such file", where=path, fix="check the path")
+    first = next((line for line in text.splitlines() if line.strip()), "")
+    kind = "closed_loop" if '"disturbance"' in first else "task"
+    return kind, list(read_records(io.StringIO(text), "<stdin>" if path == "-" else path, kind))
 
 
 def observe(
@@ -33,8 +38,7 @@ def observe(
     """Render (cached: each distinct state once) and reference the observation image of every state."""
     from mage_cli.sim.bullet.cache import RenderCache
 
-    kind = _kind(records)
-    rows = read_record_file(records, kind)
+    kind, rows = _read(records)
     cache = RenderCache(images)
     hags: dict[str, tuple] = {}
     for row in rows:

@@ -7,6 +7,7 @@ tracks, so a planner never needs to be well-formed to be evaluated.
 
 from __future__ import annotations
 
+import importlib
 import random
 from dataclasses import dataclass, field
 from typing import Any, Callable, Protocol, runtime_checkable
@@ -81,7 +82,7 @@ planners: Registry[Callable[..., Planner]] = Registry("planners", "planner")
 
 def get_planner(name: str, **options: Any) -> Planner:
     """The planner called `name`, built with `options` (did-you-mean on unknown names)."""
-    import mage_cli.eval.openai_planner  # noqa: F401  (registers `openai`)
+    importlib.import_module("mage_cli.eval.openai_planner")  # registers `openai` (it imports this module)
 
     return planners.get(name)(**options)
 

@@ -16,7 +16,7 @@ import json
 import multiprocessing
 import platform
 import random
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
@@ -117,7 +117,6 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
         for t in appliance_tasks:
             counts["tasks"][t["split"]] = counts["tasks"].get(t["split"], 0) + 1
         for s in appliance_steps:
-            s["split"] = s["split"]
             counts["closed_loop"][s["split"]] = counts["closed_loop"].get(s["split"], 0) + 1
             kind = s["disturbance"]["kind"]
             counts["kinds"][kind] = counts["kinds"].get(kind, 0) + 1

@@ -24,6 +24,7 @@ import yaml
 
 from mage_cli.errors import MageError
 from mage_cli.hag.io import write_bytes_atomic
+from mage_cli.synth.dataset import split_for
 
 SPLIT_ORDER = ("train", "validation", "bench")
 TOTAL = "total"
@@ -102,8 +103,6 @@ def dataset_stats(root: Path) -> dict[str, Any]:
         seed = json.loads(manifest_path.read_text(encoding="utf-8")).get("config", {}).get("seed")
     for record in _jsonl(index_path):
         if seed is not None:  # a dataset moves some train appliances to validation; count their manuals there
-            from mage_cli.synth.dataset import split_for
-
             record = {**record, "split": split_for(record["id"], record["split"], seed)}
         hag_path = index_path.parent / record["hag"]
         boxes = 0

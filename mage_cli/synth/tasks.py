@@ -14,7 +14,7 @@ from mage_cli.hag.model import Hag
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import format_plan
 from mage_cli.plan.values import format_duration
-from mage_cli.sim.symbolic.engine import HELD, Simulator, State
+from mage_cli.sim.symbolic.engine import Simulator, State
 from mage_cli.synth.compile import CompileError, Compiler
 from mage_cli.synth.roles import DIGIT_TIMES, Roles, roles_of
 from mage_cli.synth.templates import Template, TemplateError, TemplateSet

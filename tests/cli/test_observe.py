@@ -24,3 +24,17 @@ def test_observe_adds_images_and_reuses_them(tiny_oven_path: Path, tmp_path: Pat
     assert main(["observe", str(steps), "--images", str(images), "--size", "64", "-o", str(tmp_path / "c.jsonl")]) in (0, None)
     records = [json.loads(line) for line in (tmp_path / "c.jsonl").read_text().splitlines()]
     assert records and all((images / r["image"]).is_file() for r in records)
+
+
+def test_observe_reads_stdin(tiny_oven_path: Path, tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    plans = tmp_path / "plans.jsonl"
+    assert main(["synth-plans", str(tiny_oven_path), "-n", "3", "-o", str(plans)]) in (0, None)
+    result = subprocess.run([sys.executable, "-m", "mage_cli", "observe", "-", "--images", str(tmp_path / "obs"),
+                             "--size", "48"], input=plans.read_text(), capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()  # data only: nothing else may reach stdout
+    assert len(lines) == len(plans.read_text().splitlines())
+    assert all(json.loads(line)["images"] for line in lines)
