@@ -8,7 +8,6 @@ from typing import Annotated, Optional
 import typer
 
 from mage_cli.cli.console import log
-from mage_cli.errors import NotLandedError
 from mage_cli.eval.bench import build_bench, load_bench, verify
 from mage_cli.eval.planners import get_planner
 from mage_cli.eval.report import markdown, write_report
@@ -43,15 +42,18 @@ def evaluate(
     categories: Annotated[Optional[str], typer.Option(help="Comma-separated categories.")] = None,
     endpoint: Annotated[Optional[str], typer.Option(help="OpenAI-compatible base URL for --planner openai.")] = None,
     model_name: Annotated[Optional[str], typer.Option("--model-name", help="Model name for --planner openai.")] = None,
+    constrain: Annotated[str, typer.Option(help="hf planner decoding: none, grammar or state (see `mage train`).")] = "state",
+    temperature: Annotated[float, typer.Option(help="hf planner sampling temperature (0 = greedy).")] = 0.1,
 ) -> None:
     """Run the tracks; print the markdown tables (stdout) and write the report files."""
-    if model is not None:
-        raise NotLandedError("the hf planner (a trained checkpoint) has not landed yet", where="--model",
-                             fix="use --planner random or --planner oracle until issue #6 lands")
+    if model is not None and planner == "oracle":
+        planner = "hf"  # `--model DIR` alone means the checkpoint planner
     if track != "all":
         tracks.get(track)  # unknown names raise with "did you mean"
     names = LANDED_TRACKS if track == "all" else (track.strip().lower().replace("-", "_"),)
     options = {k: v for k, v in (("endpoint", endpoint), ("model", model_name)) if v and planner == "openai"}
+    if planner == "hf":
+        options = {"path": str(model) if model else None, "constrain": constrain, "temperature": temperature}
     chosen = get_planner(planner, **options)
     data = load_bench(bench)
     cats = tuple(c.strip() for c in categories.split(",")) if categories else ()
@@ -61,7 +63,9 @@ def evaluate(
         results[name] = (records, summarize(records))
         typer.echo(markdown(name, results[name][1]))
     if out is not None:
-        path = write_report(out, planner, {"tracks": list(names), "limit": limit, "categories": list(cats)}, results)
+        path = write_report(out, planner, {"tracks": list(names), "limit": limit, "categories": list(cats),
+                                             **({"model": str(model), "constrain": constrain, "temperature": temperature}
+                                                if planner == "hf" else {})}, results)
         log(f"wrote {path}")
 
 

@@ -3,6 +3,15 @@
 A planner answers three kinds of query with text, as a model would: a full plan (open loop), the next
 action (closed loop and sequential), a box (part grounding). Answers are parsed and scored by the
 tracks, so a planner never needs to be well-formed to be evaluated.
+
+A grounding answer is `[x1, y1, x2, y2]` in pixels of the query image, optionally with a confidence for
+the ranked mAP@0.5: a fifth number, `[x1, y1, x2, y2, 0.83]`, or a number right after the box on the same
+line, `[x1, y1, x2, y2] 0.83`. Without one the confidence is 1.0, and boxes of equal confidence rank in
+query order. An answer without a box scores IoU 0 and counts as a missed part.
+
+A planner that reads observation images sets `uses_images = True` (the default when the attribute is
+missing); the tracks then render the states it is shown. Random and oracle read the true state instead,
+so they set it False and evaluation never renders for them.
 """
 
 from __future__ import annotations
@@ -14,9 +23,10 @@ from typing import Any, Callable, Protocol, runtime_checkable
 
 from mage_cli.errors import MageError
 from mage_cli.hag.model import Hag
+from mage_cli.plan.action import Action
 from mage_cli.plan.text import format_plan, parse_plan
 from mage_cli.registry import Registry
-from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.engine import Simulator, State
 from mage_cli.sim.symbolic.search import shortest_plan
 
 
@@ -67,6 +77,7 @@ class Planner(Protocol):
     """What a planner implements; `ground` may raise PlannerError when unsupported."""
 
     name: str
+    uses_images: bool
 
     def plan(self, query: PlanQuery) -> str: ...
 
@@ -83,6 +94,7 @@ planners: Registry[Callable[..., Planner]] = Registry("planners", "planner")
 def get_planner(name: str, **options: Any) -> Planner:
     """The planner called `name`, built with `options` (did-you-mean on unknown names)."""
     importlib.import_module("mage_cli.eval.openai_planner")  # registers `openai` (it imports this module)
+    importlib.import_module("mage_cli.eval.hf_planner")  # registers `hf` (torch is imported only when built)
 
     return planners.get(name)(**options)
 
@@ -101,6 +113,7 @@ class RandomPlanner(_Cache):
     """Valid random actions: a random walk as long as the reference (open loop), one valid action (closed loop)."""
 
     name = "random"
+    uses_images = False
 
     def __init__(self, seed: int = 0, length: int = 8) -> None:
         super().__init__()
@@ -141,9 +154,35 @@ class RandomPlanner(_Cache):
 
 
 class OraclePlanner(_Cache):
-    """The simulator's shortest plans from the true state: scores 100% on every simulator metric."""
+    """The simulator's shortest plans from the true state: scores 100% on every simulator metric.
+
+    Searches are memoised per appliance: a repeated query (the sequential track asks the open-loop
+    plans again) is answered from memory, and every state along a computed plan remembers the rest of
+    it, so `next_action` keeps following a plan it already found (any suffix of a shortest plan is a
+    shortest plan from where it starts). `plan` answers only from exact repeats, so open-loop answers
+    never depend on which other queries ran before."""
 
     name = "oracle"
+    uses_images = False
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._exact: dict[tuple[Any, ...], tuple[Action, ...]] = {}
+        self._suffix: dict[tuple[Any, ...], tuple[Action, ...]] = {}
+
+    def shortest(self, sim: Simulator, state: State, goal: dict[str, Any], *, continuing: bool = False) -> list[Action]:
+        """A shortest plan from `state` to `goal` (memoised; `continuing` also accepts a remembered suffix)."""
+        key = (sim.hag.id, state, tuple(sorted(goal.items(), key=lambda kv: kv[0])))
+        found = self._exact.get(key)
+        if found is None and continuing:
+            found = self._suffix.get(key)
+        if found is None:
+            found = self._exact[key] = tuple(shortest_plan(sim, state, goal))
+            here = state
+            for k, action in enumerate(found):
+                here = sim.apply(here, action).state
+                self._suffix.setdefault(key[:1] + (here,) + key[2:], found[k + 1:])
+        return list(found)
 
     def ground(self, query: GroundQuery) -> str:
         """The true box."""
@@ -152,7 +191,7 @@ class OraclePlanner(_Cache):
     def plan(self, query: PlanQuery) -> str:
         """A shortest plan from the initial state to the hidden goal."""
         sim = self.sim(query.hag)
-        return format_plan(shortest_plan(sim, sim.from_dict(query.initial), query.goal))
+        return format_plan(self.shortest(sim, sim.from_dict(query.initial), query.goal))
 
     def next_action(self, query: StepQuery) -> str:
         """While the history follows the reference plan: back onto it if the state left it, else its next
@@ -166,8 +205,8 @@ class OraclePlanner(_Cache):
             if refusal is None:
                 if state == expected:
                     return reference[done]
-                return str(shortest_plan(sim, state, sim.to_dict(expected))[0])
-        rest = shortest_plan(sim, state, query.goal)
+                return str(self.shortest(sim, state, sim.to_dict(expected), continuing=True)[0])
+        rest = self.shortest(sim, state, query.goal, continuing=True)
         return str(rest[0]) if rest else "wait(1s)"
 
 

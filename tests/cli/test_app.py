@@ -26,13 +26,14 @@ def test_help_lists_every_subcommand() -> None:
         assert f"  {name} " in result.stdout, name
 
 
-def test_eval_with_a_checkpoint_says_not_landed() -> None:
-    result = run_mage("eval", "--track", "sequential", "--model", "ckpt/")
-    assert result.returncode == 2 and result.stdout == ""
-    assert result.stderr.strip().startswith("not landed yet: --model: the hf planner")
+def test_eval_with_a_missing_checkpoint_is_one_clear_line() -> None:
+    result = run_mage("eval", "--track", "sequential", "--model", "no-such-ckpt/")
+    assert result.returncode == 1 and result.stdout == ""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "no-such-ckpt" in lines[0] and "fix:" in lines[0]
 
 
-@pytest.mark.parametrize("stage", ["train", "robot"])
+@pytest.mark.parametrize("stage", ["collect", "robot"])
 def test_pending_stage_says_so_and_exits_2(stage: str) -> None:
     result = run_mage(stage, "--track", "sequential", "--model", "ckpt/")
     assert result.returncode == 2

@@ -1,0 +1,102 @@
+"""`mage train`: the AppliancePlan model on a dataset from `mage dataset build` (resumable)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, List, Optional
+
+import typer
+
+from mage_cli.cli.console import log
+from mage_cli.errors import MageError
+
+
+class TrainSetupError(MageError):
+    """`mage train` cannot run here."""
+
+
+def _loss_curve(losses: list[float], path: Path) -> bool:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return False
+    window = max(1, len(losses) // 50)
+    smooth = [sum(losses[max(0, i - window + 1):i + 1]) / len(losses[max(0, i - window + 1):i + 1])
+              for i in range(len(losses))]
+    fig, ax = plt.subplots(figsize=(6, 3.5), dpi=100)
+    ax.plot(range(1, len(losses) + 1), losses, color="#bbbbbb", linewidth=0.6, label="loss per step")
+    ax.plot(range(1, len(losses) + 1), smooth, color="#1f5fa8", linewidth=1.5, label=f"mean of {window}")
+    ax.set_xlabel("step")
+    ax.set_ylabel("cross-entropy (answer tokens)")
+    ax.set_yscale("log")
+    ax.legend()
+    fig.tight_layout()
+    tmp = path.with_suffix(".tmp.png")
+    fig.savefig(tmp, metadata={"Software": None})
+    plt.close(fig)
+    tmp.replace(path)
+    return True
+
+
+def train(
+    dataset: Annotated[Path, typer.Argument(help="Dataset folder from `mage dataset build`.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Run folder; the checkpoint is out/last (resumes).")],
+    base: Annotated[Optional[Path], typer.Option(help="A local Qwen2.5-VL checkpoint to fine-tune (else a model from a config).")] = None,
+    size: Annotated[str, typer.Option(help="Config-built model size: micro, tiny or small.")] = "tiny",
+    manual: Annotated[str, typer.Option(help="Manual input: digest, text or both.")] = "digest",
+    observation: Annotated[str, typer.Option(help="Observation input: text (state caption) or image.")] = "text",
+    no_aux: Annotated[Optional[List[str]], typer.Option("--no-aux", help="Drop an auxiliary objective: alignment, key_steps, part_state (repeatable).")] = None,
+    steps: Annotated[int, typer.Option(help="Optimizer steps.")] = 1000,
+    batch_size: Annotated[int, typer.Option(help="Samples per step.")] = 16,
+    lr: Annotated[float, typer.Option(help="Peak learning rate (cosine decay after warm-up).")] = 1e-3,
+    warmup: Annotated[int, typer.Option(help="Warm-up steps.")] = 50,
+    max_length: Annotated[int, typer.Option(help="Longest sample in tokens (longer ones are skipped and counted).")] = 768,
+    vocab_size: Annotated[int, typer.Option(help="BPE vocabulary size of a config-built model.")] = 4096,
+    seed: Annotated[int, typer.Option(help="Seed of initialisation and sample order.")] = 0,
+    save_every: Annotated[int, typer.Option(help="Checkpoint every N steps.")] = 200,
+    threads: Annotated[int, typer.Option(help="CPU threads for torch.")] = 2,
+    freeze_vision: Annotated[bool, typer.Option("--freeze-vision/--train-vision", help="Freeze the vision encoder (default for --base).")] = False,
+    lora: Annotated[int, typer.Option(help="LoRA rank on a --base model (0 = full fine-tuning).")] = 0,
+    bf16: Annotated[bool, typer.Option(help="Load --base in bfloat16.")] = False,
+    max_minutes: Annotated[Optional[float], typer.Option(help="Stop (and checkpoint) after this many minutes; rerun to resume.")] = None,
+) -> None:
+    """Train on the six objectives (grounding, open loop, closed loop + alignment, key steps, part state)."""
+    try:
+        from tqdm import tqdm
+
+        from mage_cli.train.loop import TrainConfig, Trainer
+    except ImportError as err:
+        raise TrainSetupError(f"training needs torch and transformers ({err.name} is missing)",
+                              fix='pip install -e ".[train]"') from None
+    config = TrainConfig(dataset=str(dataset), out=str(out), base=str(base) if base else None, size=size,
+                         manual=manual, observation=observation, no_aux=tuple(no_aux or ()), steps=steps,
+                         batch_size=batch_size, lr=lr, warmup=warmup, max_length=max_length, vocab_size=vocab_size,
+                         seed=seed, save_every=save_every, threads=threads,
+                         freeze_vision=freeze_vision or base is not None, lora=lora, bf16=bf16)
+    trainer = Trainer(config)
+    trainer.setup()
+    params = sum(p.numel() for p in trainer.model.parameters())
+    log(f"{params / 1e6:.2f} M parameters, samples per objective {trainer.counts}"
+        + (f", resuming at step {trainer.state['step']}" if trainer.resumed else ""))
+    bar = tqdm(total=config.steps, initial=trainer.state["step"], desc="train", unit="step")
+
+    def report(progress) -> None:
+        bar.update(1)
+        bar.set_postfix(loss=f"{progress.loss:.3f}", lr=f"{progress.lr:.2e}", sps=f"{progress.samples_per_s:.1f}")
+
+    state = trainer.train(report, max_seconds=max_minutes * 60 if max_minutes else None)
+    bar.close()
+    curve = out / "loss.png"
+    drawn = _loss_curve(state["losses"], curve)
+    done = "finished" if state["step"] >= config.steps else "stopped early; rerun the same command to resume"
+    log(f"step {state['step']}/{config.steps} ({done}), {state['elapsed_s'] / 60:.1f} min of training, "
+        f"last loss {state['losses'][-1] if state['losses'] else float('nan'):.3f} -> {out / 'last'}"
+        + (f", loss curve {curve}" if drawn else ""))
+
+
+def register(app: typer.Typer) -> None:
+    """Add `mage train` to the app."""
+    app.command("train")(train)

@@ -1,0 +1,152 @@
+"""The `hf` planner: a transformers checkpoint directory (the model `mage train` writes, or a fine-tuned
+Qwen2.5-VL) serving every track, with the prompts it was trained on and optional grammar-constrained
+decoding (`constrain=none|grammar|state`, see `mage_cli.train.decode`).
+
+Generation samples at temperature 0.1 by default (the paper's setting), seeded per query so a run is
+reproducible; `temperature=0` decodes greedily.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Any
+
+from mage_cli.errors import MageError
+from mage_cli.eval.planners import GroundQuery, PlannerError, PlanQuery, StepQuery, planners
+from mage_cli.hag.model import Hag
+
+
+class HFPlanner:
+    """A checkpoint as a planner; `path` is a folder with config.json, safetensors weights and tokenizer."""
+
+    name = "hf"
+
+    def __init__(self, path: str | None = None, temperature: float = 0.1, constrain: str = "state",
+                 max_new_tokens: int = 320, seed: int = 0, threads: int = 2, grammar_states: int = 4000) -> None:
+        if not path:
+            raise PlannerError("the hf planner needs a checkpoint", fix="pass --model DIR (a `mage train` output folder)")
+        try:
+            import torch
+
+            from mage_cli.train.decode import CONSTRAINTS
+            from mage_cli.train.encode import Encoder
+            from mage_cli.train.model import ImageInputs, load_model
+            from mage_cli.train.tokenizer import load_tokenizer
+        except ImportError as err:
+            raise PlannerError(f"the hf planner needs torch and transformers ({err.name} is missing)",
+                               fix='pip install -e ".[train]"') from None
+        folder = self._folder(Path(path))
+        if constrain not in CONSTRAINTS:
+            raise PlannerError(f"unknown constraint {constrain!r}", fix=f"choose from {', '.join(CONSTRAINTS)}")
+        torch.set_num_threads(int(threads))
+        self.torch = torch
+        state = json.loads((folder / "trainer_state.json").read_text(encoding="utf-8")) \
+            if (folder / "trainer_state.json").exists() else {}
+        config = state.get("config", {})
+        self.manual_mode = config.get("manual", "digest")
+        self.observation_mode = config.get("observation", "text")
+        try:
+            self.model = load_model(folder)
+        except MageError as err:
+            raise PlannerError(err.message, fix=err.fix) from None
+        self.tok = load_tokenizer(folder)
+        self.model.eval()
+        self.encoder = Encoder(self.tok, ImageInputs(int(state.get("image_size", 112))), 1 << 16)
+        self.temperature = float(temperature)
+        # A model that reads images has not seen the true state, so the decoder must not track it either.
+        self.constrain = "grammar" if constrain == "state" and self.observation_mode == "image" else constrain
+        self.max_new_tokens = int(max_new_tokens)
+        self.seed = int(seed)
+        self.grammar_states = int(grammar_states)
+        self._sims: dict[str, Any] = {}
+        self._grammars: dict[str, list[str]] = {}
+        self._manuals: dict[str, str] = {}
+
+    @staticmethod
+    def _folder(path: Path) -> Path:
+        if (path / "last" / "config.json").exists():  # a `mage train --out` folder
+            return path / "last"
+        return path
+
+    # ----- helpers
+    def _sim(self, hag: Hag) -> Any:
+        from mage_cli.sim.symbolic.engine import Simulator
+
+        if hag.id not in self._sims:
+            self._sims[hag.id] = Simulator(hag)
+        return self._sims[hag.id]
+
+    def _grammar(self, hag: Hag) -> list[str]:
+        from mage_cli.train.decode import reachable_actions
+
+        if hag.id not in self._grammars:
+            sim = self._sim(hag)
+            self._grammars[hag.id] = reachable_actions(sim, sim.initial_state(), self.grammar_states)
+        return self._grammars[hag.id]
+
+    def _manual(self, hag: Hag, pages: tuple[str, ...]) -> str:
+        from mage_cli.train.prompts import manual_block
+
+        if hag.id not in self._manuals:
+            self._manuals[hag.id] = manual_block(hag, self.manual_mode, pages)
+        return self._manuals[hag.id]
+
+    def _observation(self, hag: Hag, state: dict[str, Any], image: str | None) -> tuple[str, str | None]:
+        from mage_cli.train.prompts import observation_block
+
+        use_image = self.observation_mode == "image" and image is not None
+        return observation_block(hag, state, use_image), (image if use_image else None)
+
+    def _generate(self, prompt: str, image: str | None, kind: str, hag: Hag | None = None,
+                  state: dict[str, Any] | None = None) -> str:
+        from mage_cli.train.decode import constraint_for
+
+        batch = self.encoder.prompt_batch(prompt, image)
+        length = batch["input_ids"].shape[1]
+        sim = self._sim(hag) if hag is not None else None
+        allowed = constraint_for(kind, self.tok, length, mode=self.constrain, sim=sim,
+                                 state=sim.from_dict(state or {}) if sim is not None else None,
+                                 grammar=self._grammar(hag) if hag is not None and self.constrain == "grammar" else None)
+        digest = hashlib.sha256(f"{self.seed}:{prompt}".encode()).digest()
+        self.torch.manual_seed(int.from_bytes(digest[:4], "little"))
+        sampling = {"do_sample": True, "temperature": self.temperature, "top_k": 0} if self.temperature > 0 \
+            else {"do_sample": False}
+        with self.torch.no_grad():
+            out = self.model.generate(**batch, max_new_tokens=self.max_new_tokens if kind == "plan" else 48,
+                                      prefix_allowed_tokens_fn=allowed, eos_token_id=self.tok.eos_token_id,
+                                      pad_token_id=self.tok.pad_token_id, **sampling)
+        new = out[0, length:].tolist()
+        text = self.tok.decode(new, skip_special_tokens=True).strip()
+        if allowed is not None and kind != "box" and (not new or new[-1] != self.tok.eos_token_id) and "\n" in text:
+            text = text.rsplit("\n", 1)[0]  # cut by the token limit: drop the unfinished last line
+        return text
+
+    # ----- the planner interface
+    def plan(self, query: PlanQuery) -> str:
+        """The whole plan for the instruction, one action per line."""
+        from mage_cli.train.prompts import plan_prompt
+
+        observation, image = self._observation(query.hag, query.initial, query.observation)
+        prompt = plan_prompt(self._manual(query.hag, query.manual_pages), observation, query.instruction)
+        return self._generate(prompt, image, "plan", query.hag, query.initial)
+
+    def next_action(self, query: StepQuery) -> str:
+        """The next action after the executed history, from the current observation."""
+        from mage_cli.train.prompts import step_prompt
+
+        observation, image = self._observation(query.hag, query.state, query.observation)
+        prompt = step_prompt(self._manual(query.hag, query.manual_pages), observation, query.instruction,
+                             query.reference_plan, query.history)
+        return self._generate(prompt, image, "action", query.hag, query.state)
+
+    def ground(self, query: GroundQuery) -> str:
+        """The box of the named part in the query's image."""
+        from mage_cli.train.prompts import ground_prompt
+
+        prompt = ground_prompt(self._manual(query.hag, query.manual_pages), query.part)
+        return self._generate(prompt, query.image, "box")
+
+
+planners.register("hf", HFPlanner)

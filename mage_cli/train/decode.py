@@ -1,0 +1,184 @@
+"""Grammar-constrained decoding: the model may only write well-formed actions over the appliance's parts,
+states, objects and locations, so no plan fails on syntax or on a part that does not exist.
+
+Three levels (`constrain=`):
+
+- `none`: free generation;
+- `grammar`: each line is one of the actions the manual's appliance allows in *some* state (gathered by
+  walking the appliance's state space), so names, labels and parameters are always well-formed;
+- `state`: each line is one of the actions allowed in the *current* state, tracked by applying the
+  lines already written to the state the observation shows; rotation angles and press counts then
+  always land on a position the manual defines.
+
+Each line is tokenized on its own (as in training, see `encode_lines`) and the allowed lines form a
+token trie; after a complete line the model may write a newline (another action) or end the answer.
+"""
+
+from __future__ import annotations
+
+import re
+from collections import deque
+from typing import Any, Callable, Sequence
+
+from transformers import PreTrainedTokenizerFast
+
+from mage_cli.errors import MageError
+from mage_cli.plan.text import parse_action
+from mage_cli.sim.symbolic.engine import Simulator, State
+from mage_cli.train.tokenizer import newline_id
+
+CONSTRAINTS = ("none", "grammar", "state")
+BOX = re.compile(r"\[\d{1,3}, \d{1,3}, \d{1,3}, \d{1,3}\]")
+
+
+class TokenTrie:
+    """Token sequences of allowed lines."""
+
+    def __init__(self) -> None:
+        self.root: dict[int, Any] = {}
+
+    def add(self, ids: Sequence[int]) -> None:
+        """Add one line's tokens."""
+        node = self.root
+        for token in ids:
+            node = node.setdefault(token, {})
+        node[-1] = {}  # end-of-line marker
+
+    def step(self, prefix: Sequence[int]) -> tuple[list[int], bool] | None:
+        """(next allowed tokens, whether `prefix` is a whole line), or None when `prefix` is off the trie."""
+        node = self.root
+        for token in prefix:
+            if token not in node:
+                return None
+            node = node[token]
+        return [t for t in node if t != -1], -1 in node
+
+
+def reachable_actions(sim: Simulator, start: State, limit: int = 4000) -> list[str]:
+    """Every action allowed in some state reachable from `start` (breadth first, at most `limit` states)."""
+    seen, queue, actions = {start}, deque([start]), set()
+    while queue and len(seen) <= limit:
+        state = queue.popleft()
+        for action, after in sim.successors(state):
+            actions.add(str(action))
+            if after not in seen:
+                seen.add(after)
+                queue.append(after)
+    return sorted(actions)
+
+
+class LineConstraint:
+    """`prefix_allowed_tokens_fn` for plan answers (one action per line)."""
+
+    def __init__(self, tok: PreTrainedTokenizerFast, sim: Simulator, state: State, prompt_length: int, *,
+                 mode: str, max_lines: int, grammar: list[str] | None = None) -> None:
+        if mode not in ("grammar", "state"):
+            raise MageError(f"unknown constraint {mode!r}", fix=f"choose from {', '.join(CONSTRAINTS)}")
+        self.tok, self.sim, self.mode = tok, sim, mode
+        self.prompt_length = prompt_length
+        self.max_lines = max_lines
+        self.newline, self.eos = newline_id(tok), tok.eos_token_id
+        self._tries: dict[Any, TokenTrie] = {}
+        self._states: dict[tuple[int, ...], State] = {(): state}
+        self.grammar = grammar
+
+    def _trie(self, state: State) -> TokenTrie:
+        key = state if self.mode == "state" else "grammar"
+        if key not in self._tries:
+            lines = self.grammar if self.mode == "grammar" and self.grammar is not None else \
+                sorted({str(a) for a, _ in self.sim.successors(state)})
+            trie = TokenTrie()
+            for line in lines:
+                trie.add(self.tok.encode(line, add_special_tokens=False))
+            self._tries[key] = trie
+        return self._tries[key]
+
+    def _state_after(self, lines: list[tuple[int, ...]]) -> State:
+        key: tuple[int, ...] = ()
+        state = self._states[()]
+        for line in lines:
+            key = key + line + (self.newline,)
+            if key not in self._states:
+                if self.mode == "state":
+                    result = self.sim.apply(state, parse_action(self.tok.decode(list(line))))
+                    self._states[key] = result.state if result.ok else state
+                else:
+                    self._states[key] = state
+            state = self._states[key]
+        return state
+
+    def __call__(self, batch_id: int, input_ids: Any) -> list[int]:
+        generated = [int(t) for t in input_ids[self.prompt_length:]]
+        lines: list[tuple[int, ...]] = []
+        current: list[int] = []
+        for token in generated:
+            if token == self.newline:
+                lines.append(tuple(current))
+                current = []
+            else:
+                current.append(token)
+        state = self._state_after(lines)
+        step = self._trie(state).step(current)
+        if step is None:  # cannot happen under the constraint; end rather than loop
+            return [self.eos]
+        allowed, whole = step
+        if whole:
+            allowed = allowed + ([self.newline] if len(lines) + 1 < self.max_lines else []) + [self.eos]
+        if not allowed:
+            return [self.eos]
+        return allowed
+
+
+class BoxConstraint:
+    """`prefix_allowed_tokens_fn` for box answers `[x1, y1, x2, y2]` (characters checked against the form)."""
+
+    def __init__(self, tok: PreTrainedTokenizerFast, prompt_length: int) -> None:
+        self.tok, self.prompt_length, self.eos = tok, prompt_length, tok.eos_token_id
+        self.pieces = {i: tok.decode([i]) for i in range(len(tok))}
+
+    @staticmethod
+    def _prefix_ok(text: str) -> bool:
+        """Whether `text` can still be completed to `[x1, y1, x2, y2]` (1-3 digits each)."""
+        if not text:
+            return True
+        if text[0] != "[":
+            return False
+        i, n = 1, len(text)
+        for k in range(4):
+            j = i
+            while j < n and text[j].isdigit() and j - i < 3:
+                j += 1
+            if j == n:
+                return True
+            if j == i or text[j].isdigit():
+                return False
+            separator = ", " if k < 3 else "]"
+            m = min(len(separator), n - j)
+            if text[j:j + m] != separator[:m]:
+                return False
+            i = j + m
+            if i == n:
+                return True
+        return False
+
+    def __call__(self, batch_id: int, input_ids: Any) -> list[int]:
+        text = self.tok.decode([int(t) for t in input_ids[self.prompt_length:]])
+        if BOX.fullmatch(text):
+            return [self.eos]
+        allowed = [i for i, piece in self.pieces.items() if piece and self._prefix_ok(text + piece)]
+        return allowed or [self.eos]
+
+
+def constraint_for(kind: str, tok: PreTrainedTokenizerFast, prompt_length: int, *, mode: str,
+                   sim: Simulator | None = None, state: State | None = None,
+                   grammar: list[str] | None = None) -> Callable[[int, Any], list[int]] | None:
+    """The constraint for an answer kind (`plan`, `action`, `box`), or None when `mode` is `none`."""
+    if mode == "none":
+        return None
+    if mode not in CONSTRAINTS:
+        raise MageError(f"unknown constraint {mode!r}", fix=f"choose from {', '.join(CONSTRAINTS)}")
+    if kind == "box":
+        return BoxConstraint(tok, prompt_length)
+    assert sim is not None and state is not None
+    return LineConstraint(tok, sim, state, prompt_length, mode=mode, max_lines=1 if kind == "action" else 40,
+                          grammar=grammar)

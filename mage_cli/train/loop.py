@@ -1,0 +1,291 @@
+"""Training: the objective mixture, AdamW with warm-up and cosine decay, checkpoints that resume.
+
+A run is fixed by its `TrainConfig`: the sample order is drawn once from the seed, so a resumed run
+continues with exactly the batches it would have seen. Checkpoints are `save_pretrained` folders
+(safetensors weights, config, tokenizer) plus `training_state.safetensors` (optimizer moments, no
+pickles) and `trainer_state.json` (step, losses, config, data manifest).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import shutil
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any, Callable
+
+import torch
+import transformers
+from safetensors.torch import load_file, save_file
+
+from mage_cli import __version__
+from mage_cli.errors import MageError
+from mage_cli.hag.io import write_text_atomic
+from mage_cli.train.encode import Encoded, Encoder
+from mage_cli.train.model import PRESETS, ImageInputs, build_model, load_model
+from mage_cli.train.samples import AUX_OBJECTIVES, OBJECTIVES, DatasetReader, InputConfig, build_samples, mixture
+from mage_cli.train.tokenizer import load_tokenizer, train_tokenizer
+
+STATE_FILE = "trainer_state.json"
+OPTIMIZER_FILE = "training_state.safetensors"
+DEFAULT_WEIGHTS = {"grounding": 1.0, "open_loop": 3.0, "closed_loop": 2.0,
+                   "alignment": 0.5, "key_steps": 1.5, "part_state": 0.5}
+
+
+class TrainError(MageError):
+    """A training run cannot start or resume."""
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything that fixes a training run."""
+
+    dataset: str
+    out: str
+    base: str | None = None             # a local Qwen2.5-VL checkpoint; None builds `size` from a config
+    size: str = "tiny"
+    manual: str = "digest"              # digest | text | both
+    observation: str = "text"           # text | image
+    no_aux: tuple[str, ...] = ()
+    weights: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_WEIGHTS))
+    steps: int = 1000
+    batch_size: int = 16
+    lr: float = 1e-3
+    warmup: int = 50
+    weight_decay: float = 0.01
+    max_length: int = 768
+    vocab_size: int = 4096
+    seed: int = 0
+    save_every: int = 200
+    threads: int = 2
+    freeze_vision: bool = False         # the paper freezes the vision encoder of a pretrained base
+    lora: int = 0                       # LoRA rank (peft) on a base model; 0 = full fine-tuning
+    bf16: bool = False
+
+    def objectives(self) -> tuple[str, ...]:
+        """The objectives this run trains (main ones always, auxiliary unless dropped)."""
+        return tuple(o for o in OBJECTIVES if o not in self.no_aux)
+
+    def check(self) -> None:
+        """Refuse settings that cannot work, naming the fix."""
+        bad = sorted(set(self.no_aux) - set(AUX_OBJECTIVES))
+        if bad:
+            raise TrainError(f"--no-aux {bad[0]!r} is not an auxiliary objective",
+                             fix=f"choose from {', '.join(AUX_OBJECTIVES)}")
+        if self.base is None and self.size not in PRESETS:
+            raise TrainError(f"unknown model size {self.size!r}", fix=f"choose from {', '.join(PRESETS)}")
+        if self.manual not in ("digest", "text", "both") or self.observation not in ("text", "image"):
+            raise TrainError("--manual is digest|text|both and --observation is text|image")
+
+
+@dataclass
+class Progress:
+    """What a step reports to the caller (the CLI's tqdm bar)."""
+
+    step: int
+    steps: int
+    loss: float
+    lr: float
+    samples_per_s: float
+
+
+def _manifest(root: Path) -> dict[str, Any]:
+    data = json.loads((root / "dataset.json").read_text(encoding="utf-8"))
+    return {"path": str(root), "files": data.get("files", {}), "counts": data.get("counts", {}),
+            "config": data.get("config", {})}
+
+
+def _lr_at(step: int, config: TrainConfig) -> float:
+    if step < config.warmup:
+        return config.lr * (step + 1) / config.warmup
+    progress = (step - config.warmup) / max(1, config.steps - config.warmup)
+    return config.lr * 0.5 * (1 + math.cos(math.pi * min(1.0, progress)))
+
+
+def answer_loss(model: Any, batch: dict[str, Any]) -> torch.Tensor:
+    """Cross-entropy on the answer tokens only; the vocabulary projection runs on those positions alone
+    (for a small model it would otherwise cost as much as the transformer)."""
+    labels = batch.pop("labels")
+    inner = model.get_base_model() if hasattr(model, "get_base_model") else model
+    hidden = inner.model(**batch).last_hidden_state
+    targets = labels[:, 1:]
+    keep = targets != -100
+    logits = inner.lm_head(hidden[:, :-1][keep])
+    return torch.nn.functional.cross_entropy(logits.float(), targets[keep])
+
+
+class Trainer:
+    """Builds data, tokenizer and model for a config, trains, checkpoints, resumes."""
+
+    def __init__(self, config: TrainConfig) -> None:
+        config.check()
+        self.config = config
+        self.out = Path(config.out)
+        self.reader = DatasetReader(config.dataset, InputConfig(config.manual, config.observation))
+        self.state: dict[str, Any] = {"step": 0, "losses": [], "elapsed_s": 0.0}
+        self.resumed = False
+
+    # ----- setup
+    def _resume_state(self) -> dict[str, Any] | None:
+        path = self.out / "last" / STATE_FILE
+        if not path.exists():
+            return None
+        state = json.loads(path.read_text(encoding="utf-8"))
+        saved = dict(state["config"])
+        mine = json.loads(json.dumps(asdict(self.config)))
+        ignore = {"steps", "save_every", "threads", "out"}
+        changed = sorted(k for k in mine if k not in ignore and saved.get(k) != mine[k])
+        if changed:
+            raise TrainError(f"{self.out} holds a run with other settings ({', '.join(changed)})",
+                             fix="use another --out, the same settings, or delete the folder")
+        return state
+
+    def setup(self) -> None:
+        """Samples, tokenizer, model and optimizer; from the last checkpoint when one exists."""
+        torch.set_num_threads(self.config.threads)
+        transformers.utils.logging.disable_progress_bar()  # our own bar is the one on stderr
+        samples = build_samples(self.reader, self.config.objectives())
+        self.counts = {name: len(items) for name, items in samples.items()}
+        previous = self._resume_state()
+        if previous is not None:
+            self.tok = load_tokenizer(self.out / "last")
+            self.model = load_model(self.out / "last")
+            self.state = previous
+            self.resumed = True
+        elif self.config.base:
+            self.tok = load_tokenizer(self.config.base)
+            self.model = load_model(self.config.base, torch.bfloat16 if self.config.bf16 else None)
+        else:
+            texts = [s.prompt + "\n" + s.answer for items in samples.values() for s in items]
+            self.tok = train_tokenizer(texts, self.config.vocab_size)
+            self.model = build_model(PRESETS[self.config.size], self.tok, self.config.seed)
+        image_size = PRESETS[self.config.size].image_size if not self.config.base else 224
+        self.encoder = Encoder(self.tok, ImageInputs(image_size), self.config.max_length)
+        self._freeze()
+        weights = {k: v for k, v in self.config.weights.items() if k in self.counts}
+        order = mixture(samples, weights, self.config.steps * self.config.batch_size, self.config.seed)
+        self.order = order
+        self.skipped = 0
+        params = [p for p in self.model.parameters() if p.requires_grad]
+        self.optimizer = torch.optim.AdamW(params, lr=self.config.lr, weight_decay=self.config.weight_decay,
+                                           betas=(0.9, 0.98))
+        if self.resumed:
+            self._load_optimizer(self.out / "last" / OPTIMIZER_FILE)
+
+    def _freeze(self) -> None:
+        if self.config.freeze_vision:
+            for name, param in self.model.named_parameters():
+                if ".visual." in f".{name}" or name.startswith("visual") or "model.visual" in name:
+                    param.requires_grad = False
+        if self.config.lora and self.config.base:
+            from peft import LoraConfig, get_peft_model
+
+            self.model = get_peft_model(self.model, LoraConfig(r=self.config.lora, lora_alpha=2 * self.config.lora,
+                                                               target_modules=["q_proj", "k_proj", "v_proj", "o_proj"]))
+
+    def _named_trainable(self) -> list[tuple[str, torch.nn.Parameter]]:
+        return [(n, p) for n, p in self.model.named_parameters() if p.requires_grad]
+
+    def _save_optimizer(self, path: Path) -> None:
+        tensors: dict[str, torch.Tensor] = {}
+        for name, param in self._named_trainable():
+            slot = self.optimizer.state.get(param)
+            if slot:
+                tensors[f"{name}::exp_avg"] = slot["exp_avg"].contiguous()
+                tensors[f"{name}::exp_avg_sq"] = slot["exp_avg_sq"].contiguous()
+                tensors[f"{name}::step"] = torch.as_tensor(slot["step"], dtype=torch.float64).reshape(1)
+        save_file(tensors, str(path))
+
+    def _load_optimizer(self, path: Path) -> None:
+        if not path.exists():
+            return
+        tensors = load_file(str(path))
+        for name, param in self._named_trainable():
+            if f"{name}::exp_avg" in tensors:
+                self.optimizer.state[param] = {"exp_avg": tensors[f"{name}::exp_avg"],
+                                               "exp_avg_sq": tensors[f"{name}::exp_avg_sq"],
+                                               "step": tensors[f"{name}::step"].reshape(()).float()}
+
+    # ----- training
+    def _encoded_batch(self, step: int) -> list[Encoded]:
+        size = self.config.batch_size
+        items = []
+        for sample in self.order[step * size:(step + 1) * size]:
+            encoded = self.encoder.sample(sample)
+            if encoded is None:
+                self.skipped += 1
+            else:
+                items.append(encoded)
+        return items
+
+    def train(self, report: Callable[[Progress], None] | None = None, max_seconds: float | None = None) -> dict[str, Any]:
+        """Train to `config.steps` (or until `max_seconds`), saving every `save_every` steps and at the end."""
+        self.model.train()
+        started = time.perf_counter()
+        last_save = self.state["step"]
+        while self.state["step"] < self.config.steps:
+            step = self.state["step"]
+            tick = time.perf_counter()
+            items = self._encoded_batch(step)
+            lr = _lr_at(step, self.config)
+            for group in self.optimizer.param_groups:
+                group["lr"] = lr
+            loss = float("nan")
+            if items:
+                loss_t = answer_loss(self.model, self.encoder.batch(items))
+                loss_t.backward()
+                torch.nn.utils.clip_grad_norm_(self.model.parameters(), 1.0)
+                self.optimizer.step()
+                self.optimizer.zero_grad(set_to_none=True)
+                loss = float(loss_t.detach())
+            self.state["step"] = step + 1
+            self.state["losses"].append(round(loss, 5))
+            self.state["elapsed_s"] += time.perf_counter() - tick
+            if report:
+                report(Progress(step + 1, self.config.steps, loss, lr, len(items) / max(1e-9, time.perf_counter() - tick)))
+            if self.state["step"] - last_save >= self.config.save_every:
+                self.save()
+                last_save = self.state["step"]
+            if max_seconds is not None and time.perf_counter() - started > max_seconds:
+                break
+        self.save()
+        return self.state
+
+    def save(self) -> Path:
+        """Write the checkpoint atomically to `out/last` (a new folder renamed over the old one)."""
+        target = self.out / "last"
+        work = self.out / ".last.tmp"
+        if work.exists():
+            shutil.rmtree(work)
+        work.mkdir(parents=True)
+        model = self.model.merge_and_unload() if hasattr(self.model, "merge_and_unload") and self.config.lora else self.model
+        model.save_pretrained(str(work), safe_serialization=True)
+        self.tok.save_pretrained(str(work))
+        self._save_optimizer(work / OPTIMIZER_FILE)
+        state = dict(self.state)
+        state.update(config=json.loads(json.dumps(asdict(self.config))), counts=self.counts,
+                     skipped_samples=self.skipped, data=_manifest(self.reader.root),
+                     versions={"mage": __version__, "torch": torch.__version__,
+                               "transformers": transformers.__version__},
+                     image_size=self.encoder.images.image_size)
+        write_text_atomic(work / STATE_FILE, json.dumps(state, indent=1) + "\n")
+        old = self.out / ".last.old"
+        if target.exists():
+            target.rename(old)
+        work.rename(target)
+        if old.exists():
+            shutil.rmtree(old)
+        return target
+
+
+def config_digest(config: TrainConfig) -> str:
+    """A short hash of the settings (for naming runs)."""
+    return hashlib.sha256(json.dumps(asdict(config), sort_keys=True).encode()).hexdigest()[:10]
+
+
+def with_steps(config: TrainConfig, steps: int) -> TrainConfig:
+    """The same run, longer or shorter."""
+    return replace(config, steps=steps)

@@ -1,0 +1,88 @@
+"""Prompt texts shared by training and inference, so that a checkpoint sees at test time exactly what it
+was trained on.
+
+Inputs follow the paper (manual, observation, instruction, history) in a compact written form a small
+model can read on a CPU: the manual as a *part digest* (every operable part with its states in their
+order and, for knobs, the angle of each position — what the manual's operating pages say) or as the
+extracted page text; the observation as a state caption or an image. Numbers the model must combine
+(current position, target position, degrees per position) sit side by side in one line per part.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, Sequence
+
+from mage_cli.hag.model import Hag, Part
+from mage_cli.plan.values import format_degrees
+from mage_cli.synth.export import describe_state
+
+IMAGE_SLOT = "<|image|>"  # replaced by the vision tokens of one image
+
+
+def _part_line(part: Part) -> str:
+    head = f"- {part.name} ({part.kind})"
+    if not part.nodes:
+        verbs = ", ".join(part.actions()) or "none"
+        return f"{head}: {verbs}"
+    states = []
+    for node in part.nodes:
+        angle = f" {format_degrees(node.angle)}°" if node.angle is not None else ""
+        states.append(f"{node.label}{angle}")
+    endless = " (endless)" if any(e.action == "rotate" and e.source == part.nodes[-1].id
+                                  and e.target == part.nodes[0].id for e in part.edges) else ""
+    return f"{head}: {', '.join(states)}{endless}"
+
+
+def manual_digest(hag: Hag) -> str:
+    """The manual as a part digest: parts with states (and knob angles), objects, locations."""
+    lines = [f"Appliance: {hag.raw.get('instance', {}).get('display_name', hag.category)}", "Parts:"]
+    lines += [_part_line(part) for part in hag.parts if part.actions()]  # displays and labels take no action
+    if hag.objects:
+        lines.append("Objects: " + "; ".join(o.name for o in hag.objects))
+    if hag.locations:
+        lines.append("Places: " + "; ".join(loc.name for loc in hag.locations))
+    return "\n".join(lines)
+
+
+def manual_block(hag: Hag, manual: str, pages: Sequence[str] = (), max_chars: int = 4000) -> str:
+    """The manual as the model reads it: `digest`, `text` (page text, truncated) or `both`."""
+    blocks = []
+    if manual in ("digest", "both"):
+        blocks.append(manual_digest(hag))
+    if manual in ("text", "both"):
+        blocks.append("Manual text:\n" + "\n".join(pages)[:max_chars])
+    return "\n".join(blocks)
+
+
+def observation_block(hag: Hag, state: Mapping[str, Any] | None, image: bool) -> str:
+    """The observation: an image slot, or the state caption when the model reads text."""
+    if image:
+        return f"Observation: {IMAGE_SLOT}"
+    return f"Observation: {describe_state(state or {}, hag)}"
+
+
+def _history(history: Sequence[str]) -> str:
+    return "\n".join(history) if history else "none"
+
+
+def plan_prompt(manual: str, observation: str, instruction: str) -> str:
+    """Open-loop planning: the whole plan, one action per line."""
+    return f"{manual}\n{observation}\nTask: {instruction}\nWrite the plan."
+
+
+def step_prompt(manual: str, observation: str, instruction: str, reference_plan: str,
+                history: Sequence[str]) -> str:
+    """Closed-loop adjustment: the next action after the executed history."""
+    return (f"{manual}\nTask: {instruction}\nPlan:\n{reference_plan}\nDone:\n{_history(history)}\n"
+            f"{observation}\nNext action?")
+
+
+def ground_prompt(manual: str, part: str) -> str:
+    """Part grounding: the box of a named part in the observation image."""
+    return f"{manual}\nObservation: {IMAGE_SLOT}\nWhere is the {part}? Answer with a box [x1, y1, x2, y2]."
+
+
+def aux_prompt(manual: str, observation: str | None, question: str) -> str:
+    """An auxiliary question (alignment, key step, part state), with its observation when it has one."""
+    seen = f"{observation}\n" if observation else ""
+    return f"{manual}\n{seen}{question}"

@@ -1,0 +1,188 @@
+"""Training samples of the six objectives, built from a `mage dataset build` folder.
+
+Main objectives: part grounding (image + name -> box), open-loop planning (-> the whole plan) and
+closed-loop adjustment (-> the corrective action). Auxiliary ones: manual-part alignment (box -> name,
+point -> name, name -> point), key-step action prediction (next step, remaining steps, press counts,
+rotations) and part-state judgement. Every sample is (prompt, answer, image or none); the loss is on
+the answer tokens only. Bench appliances are never read, whatever the dataset holds.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Iterator
+
+from mage_cli.errors import MageError
+from mage_cli.hag.io import load_hag
+from mage_cli.hag.model import Hag
+from mage_cli.library.manual import page_texts
+from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS, STATE_KINDS
+from mage_cli.train.prompts import (IMAGE_SLOT, aux_prompt, ground_prompt, manual_block, observation_block,
+                                    plan_prompt, step_prompt)
+
+MAIN_OBJECTIVES = ("grounding", "open_loop", "closed_loop")
+AUX_OBJECTIVES = ("alignment", "key_steps", "part_state")
+OBJECTIVES = MAIN_OBJECTIVES + AUX_OBJECTIVES
+AUX_FAMILY = {**{k: "alignment" for k in ALIGNMENT_KINDS}, **{k: "key_steps" for k in KEY_STEP_KINDS},
+              **{k: "part_state" for k in STATE_KINDS}}
+
+
+class DatasetError(MageError):
+    """A training dataset folder is missing or malformed."""
+
+
+@dataclass(frozen=True)
+class Sample:
+    """One next-token-prediction sample."""
+
+    id: str
+    objective: str
+    prompt: str
+    answer: str
+    image: str | None = None  # image path for the prompt's image slot
+
+
+@dataclass(frozen=True)
+class InputConfig:
+    """How inputs are written: manual as digest/text/both, observation as text or image."""
+
+    manual: str = "digest"
+    observation: str = "text"  # text | image
+    max_manual_chars: int = 4000
+
+
+class DatasetReader:
+    """Reads a dataset folder lazily (HAGs and page text cached per appliance)."""
+
+    def __init__(self, root: Path | str, inputs: InputConfig = InputConfig()) -> None:
+        self.root = Path(root)
+        self.inputs = inputs
+        if not (self.root / "dataset.json").exists():
+            raise DatasetError(f"{self.root} is not a dataset folder (no dataset.json)",
+                               fix="build one with `mage dataset build --out DIR`")
+        self._hags: dict[str, Hag] = {}
+        self._manuals: dict[str, str] = {}
+
+    def hag(self, appliance: str) -> Hag:
+        """The appliance's HAG from the dataset's library."""
+        if appliance not in self._hags:
+            self._hags[appliance] = load_hag(self.root / "library" / appliance / "hag.yaml")
+        return self._hags[appliance]
+
+    def manual(self, appliance: str) -> str:
+        """The manual block of an appliance, as the model reads it."""
+        if appliance not in self._manuals:
+            hag = self.hag(appliance)
+            pages = tuple(page_texts(dict(hag.raw))) if self.inputs.manual != "digest" else ()
+            self._manuals[appliance] = manual_block(hag, self.inputs.manual, pages, self.inputs.max_manual_chars)
+        return self._manuals[appliance]
+
+    def view_image(self, appliance: str, relative: str) -> str:
+        """The path of a rendered view named in a grounding or alignment record."""
+        return str(self.root / "library" / appliance / "views" / relative)
+
+    def records(self, name: str, splits: tuple[str, ...]) -> Iterator[dict[str, Any]]:
+        """Records of one JSONL file of the dataset, in the given splits (never `bench`)."""
+        path = self.root / name
+        if not path.exists():
+            raise DatasetError(f"{path} is missing", fix="rebuild the dataset with `mage dataset build`")
+        with path.open(encoding="utf-8") as handle:
+            for number, line in enumerate(handle, 1):
+                if not line.strip():
+                    continue
+                try:
+                    record = json.loads(line)
+                except json.JSONDecodeError as err:
+                    raise DatasetError(f"not JSON ({err.msg})", where=f"{path}:{number}",
+                                       fix="rebuild the dataset with `mage dataset build`") from None
+                if record.get("split") in splits and record.get("split") != "bench":
+                    yield record
+
+
+def _observation(reader: DatasetReader, hag: Hag, state: dict[str, Any], image: str | None) -> tuple[str, str | None]:
+    use_image = reader.inputs.observation == "image" and image is not None
+    return observation_block(hag, state, use_image), (image if use_image else None)
+
+
+def _open_loop(reader: DatasetReader, task: dict[str, Any]) -> Sample:
+    hag = reader.hag(task["appliance"])
+    observation, image = _observation(reader, hag, task["initial"], task.get("image"))
+    prompt = plan_prompt(reader.manual(hag.id), observation, task["instruction"])
+    return Sample(task["id"], "open_loop", prompt, task["plan_text"], image)
+
+
+def _closed_loop(reader: DatasetReader, step: dict[str, Any]) -> Sample:
+    hag = reader.hag(step["appliance"])
+    image = str(reader.root / step["image"]) if step.get("image") else None
+    observation, image = _observation(reader, hag, step["state"], image)
+    prompt = step_prompt(reader.manual(hag.id), observation, step["instruction"], step["reference_plan"],
+                         step["history"])
+    return Sample(step["id"], "closed_loop", prompt, step["corrective_text"], image)
+
+
+def _grounding(reader: DatasetReader, query: dict[str, Any]) -> Sample:
+    box = "[" + ", ".join(str(int(round(v))) for v in query["box"]) + "]"
+    return Sample(query["id"], "grounding", ground_prompt(reader.manual(query["appliance"]), query["name"]), box,
+                  reader.view_image(query["appliance"], query["image"]))
+
+
+def _aux(reader: DatasetReader, record: dict[str, Any], states: dict[str, dict[str, Any]]) -> Sample:
+    hag = reader.hag(record["appliance"])
+    family = AUX_FAMILY[record["kind"]]
+    image = None
+    if family == "alignment":
+        observation = f"Observation: {IMAGE_SLOT}"
+        image = reader.view_image(hag.id, f"{hag.id}/{record['image']}.png")
+    else:
+        state = record.get("state") or states.get(record.get("source", ""))
+        observation = observation_block(hag, state, False) if state else None
+    return Sample(record["id"], family, aux_prompt(reader.manual(hag.id), observation, record["question"]),
+                  record["answer"], image)
+
+
+def build_samples(reader: DatasetReader, objectives: tuple[str, ...], splits: tuple[str, ...] = ("train",),
+                  images: bool = True) -> dict[str, list[Sample]]:
+    """Samples per objective (only those asked for); `images=False` drops objectives that need images."""
+    unknown = sorted(set(objectives) - set(OBJECTIVES))
+    if unknown:
+        raise DatasetError(f"unknown objective {unknown[0]!r}", fix=f"choose from {', '.join(OBJECTIVES)}")
+    out: dict[str, list[Sample]] = {name: [] for name in objectives}
+    states: dict[str, dict[str, Any]] = {}
+    for task in reader.records("tasks.jsonl", splits):
+        states[task["id"]] = task["initial"]
+        if "open_loop" in out:
+            out["open_loop"].append(_open_loop(reader, task))
+    if "closed_loop" in out:
+        out["closed_loop"] = [_closed_loop(reader, step) for step in reader.records("closed_loop.jsonl", splits)]
+    if "grounding" in out and images:
+        out["grounding"] = [_grounding(reader, q) for q in reader.records("grounding.jsonl", splits)]
+    wanted = {family for family in AUX_OBJECTIVES if family in out}
+    if wanted:
+        for record in reader.records("aux.jsonl", splits):
+            family = AUX_FAMILY.get(record["kind"])
+            if family in wanted and (images or family != "alignment"):
+                out[family].append(_aux(reader, record, states))
+    return out
+
+
+def mixture(samples: dict[str, list[Sample]], weights: dict[str, float], count: int, seed: int) -> list[Sample]:
+    """`count` samples drawn objective by objective in proportion to `weights` (deterministic in `seed`)."""
+    rng = random.Random(f"mixture:{seed}")
+    names = [n for n in sorted(samples) if samples[n] and weights.get(n, 0) > 0]
+    if not names:
+        raise DatasetError("no training samples for the chosen objectives",
+                           fix="check the dataset's train split and the --objectives / --no-aux flags")
+    pools = {n: list(samples[n]) for n in names}
+    cursors = {n: len(pools[n]) for n in names}
+    chosen = []
+    for _ in range(count):
+        name = rng.choices(names, [weights[n] for n in names])[0]
+        if cursors[name] >= len(pools[name]):  # a new epoch of this objective: reshuffle
+            rng.shuffle(pools[name])
+            cursors[name] = 0
+        chosen.append(pools[name][cursors[name]])
+        cursors[name] += 1
+    return chosen

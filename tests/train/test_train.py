@@ -1,0 +1,163 @@
+"""`mage train` and the `hf` planner: a tiny model trains, its loss falls, it resumes exactly, and a
+reloaded checkpoint writes parseable (and, constrained, executable) actions."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from mage_cli.cli.app import main
+from mage_cli.eval.hf_planner import HFPlanner
+from mage_cli.eval.planners import GroundQuery, PlanQuery, StepQuery, get_planner
+from mage_cli.eval.tracks import parse_box
+from mage_cli.hag.io import load_hag
+from mage_cli.plan.text import parse_plan
+from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.train.decode import BoxConstraint, TokenTrie, reachable_actions
+from mage_cli.train.loop import TrainConfig, TrainError, Trainer
+from mage_cli.train.tokenizer import encode_lines, train_tokenizer
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("train") / "ds"
+    assert main(["dataset", "build", "--out", str(out), "--count", "6", "--tasks", "8", "--jobs", "1",
+                 "--categories", "microwave,toaster,dishwasher", "--no-manuals"]) == 0
+    return out
+
+
+def _config(dataset: Path, out: Path, steps: int, **extra) -> TrainConfig:
+    settings = dict(size="micro", batch_size=8, lr=3e-3, warmup=3, save_every=1000, vocab_size=1024)
+    return TrainConfig(dataset=str(dataset), out=str(out), steps=steps, **{**settings, **extra})
+
+
+@pytest.fixture(scope="module")
+def trained(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    out = tmp_path_factory.mktemp("run") / "run"
+    trainer = Trainer(_config(dataset, out, 40))
+    trainer.setup()
+    return out, trainer.train()
+
+
+def test_loss_falls_and_checkpoint_is_complete(trained: tuple[Path, dict]) -> None:
+    out, state = trained
+    losses = state["losses"]
+    assert len(losses) == 40
+    assert sum(losses[-5:]) / 5 < 0.7 * sum(losses[:5]) / 5
+    files = {p.name for p in (out / "last").iterdir()}
+    assert {"config.json", "model.safetensors", "tokenizer.json", "trainer_state.json",
+            "training_state.safetensors"} <= files
+    assert not any(name.endswith((".bin", ".pt", ".pkl")) for name in files)
+    saved = json.loads((out / "last" / "trainer_state.json").read_text())
+    assert saved["step"] == 40 and saved["data"]["files"] and saved["config"]["size"] == "micro"
+
+
+def test_resume_continues_exactly(dataset: Path, tmp_path: Path) -> None:
+    straight = Trainer(_config(dataset, tmp_path / "a", 6))
+    straight.setup()
+    straight.train()
+    first = Trainer(_config(dataset, tmp_path / "b", 6))
+    first.setup()
+    first.train(max_seconds=0.0)  # stops after one step, as an interrupted run would
+    again = Trainer(_config(dataset, tmp_path / "b", 6))
+    again.setup()
+    assert again.resumed and again.state["step"] == 1
+    again.train()
+    assert (tmp_path / "a" / "last" / "model.safetensors").read_bytes() == \
+        (tmp_path / "b" / "last" / "model.safetensors").read_bytes()
+
+
+def test_resume_refuses_other_settings(dataset: Path, tmp_path: Path) -> None:
+    trainer = Trainer(_config(dataset, tmp_path / "r", 2))
+    trainer.setup()
+    trainer.train()
+    with pytest.raises(TrainError, match="other settings"):
+        Trainer(_config(dataset, tmp_path / "r", 2, lr=1e-4)).setup()
+
+
+def test_no_aux_drops_objectives(dataset: Path, tmp_path: Path) -> None:
+    trainer = Trainer(_config(dataset, tmp_path / "n", 1, no_aux=("alignment", "part_state")))
+    trainer.setup()
+    assert set(trainer.counts) == {"grounding", "open_loop", "closed_loop", "key_steps"}
+    with pytest.raises(TrainError, match="not an auxiliary objective"):
+        _config(dataset, tmp_path / "x", 1, no_aux=("grounding",)).check()
+
+
+def test_cli_bad_no_aux_is_one_line(dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["train", str(dataset), "--out", str(tmp_path / "c"), "--no-aux", "alignmnt"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "alignmnt" in err[0] and "fix:" in err[0]
+
+
+def _hag(dataset: Path):
+    return load_hag(next((dataset / "library").glob("*/hag.yaml")))
+
+
+@pytest.mark.parametrize("constrain", ["state", "grammar"])
+def test_reloaded_checkpoint_writes_valid_actions(trained: tuple[Path, dict], dataset: Path, constrain: str) -> None:
+    out, _ = trained
+    planner = get_planner("hf", path=str(out), constrain=constrain, temperature=0.1, max_new_tokens=120)
+    hag = _hag(dataset)
+    sim = Simulator(hag)
+    initial = sim.to_dict(sim.initial_state())
+    text = planner.plan(PlanQuery(hag=hag, instruction="Start the appliance.", initial=initial))
+    actions = parse_plan(text)  # raises on any malformed line
+    assert actions
+    if constrain == "state":
+        _, done, refusal = sim.run(sim.initial_state(), actions)
+        assert refusal is None and done == len(actions)
+    else:
+        allowed = set(reachable_actions(sim, sim.initial_state()))
+        assert all(str(a) in allowed for a in actions)
+    step = planner.next_action(StepQuery(hag=hag, instruction="Start the appliance.", reference_plan=text,
+                                         history=(), state=initial, initial=initial))
+    assert len(parse_plan(step)) == 1
+
+
+def test_ground_answers_a_box(trained: tuple[Path, dict], dataset: Path) -> None:
+    out, _ = trained
+    planner = HFPlanner(str(out))
+    hag = _hag(dataset)
+    image = next((dataset / "library" / hag.id / "views").rglob("front.png"))
+    box = parse_box(planner.ground(GroundQuery(hag=hag, part=hag.parts[0].name, image=str(image))))
+    assert box is not None and len(box) == 4
+
+
+def test_unconstrained_output_never_crashes_the_planner(trained: tuple[Path, dict], dataset: Path) -> None:
+    out, _ = trained
+    planner = HFPlanner(str(out), constrain="none", temperature=0, max_new_tokens=30)
+    hag = _hag(dataset)
+    assert isinstance(planner.plan(PlanQuery(hag=hag, instruction="Do it.")), str)
+
+
+def test_tokenizer_spells_digits_one_by_one_and_lines_alone() -> None:
+    tok = train_tokenizer(["rotate(timer knob, 10min, clockwise 120°)\npress(start button, 12)"] * 20, 300)
+    pieces = tok.convert_ids_to_tokens(tok.encode("press(start button, 123)", add_special_tokens=False))
+    assert [p for p in pieces if any(c.isdigit() for c in p)] == ["1", "2", "3"]
+    two = "open(door)\nclose(door)"
+    assert encode_lines(tok, two) == tok.encode("open(door)", add_special_tokens=False) + \
+        tok.encode("\n", add_special_tokens=False) + tok.encode("close(door)", add_special_tokens=False)
+    assert tok.decode(encode_lines(tok, two)) == two
+
+
+def test_token_trie_and_box_form() -> None:
+    trie = TokenTrie()
+    trie.add([1, 2, 3])
+    trie.add([1, 2])
+    assert trie.step([1]) == ([2], False)
+    assert trie.step([1, 2]) == ([3], True)
+    assert trie.step([4]) is None
+    for text, ok in [("", True), ("[12, 3", True), ("[12, 3, 4, 5]", True), ("[1234", False),
+                     ("[12,3", False), ("[1, 2, 3, 4]]", False)]:
+        assert BoxConstraint._prefix_ok(text) is ok, text
+
+
+def test_hf_planner_without_checkpoint_is_a_clear_error(tmp_path: Path) -> None:
+    from mage_cli.eval.planners import PlannerError
+
+    with pytest.raises(PlannerError, match="needs a checkpoint"):
+        HFPlanner(None)
+    with pytest.raises(PlannerError, match="not a model directory"):
+        HFPlanner(str(tmp_path))
