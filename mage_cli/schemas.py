@@ -88,4 +88,8 @@ def _describe(error: jsonschema.ValidationError) -> str:
     if error.validator == "pattern":
         rule = _PATTERN_RULES.get(error.validator_value, f"the form {error.validator_value}")
         return f"{where}: {error.instance!r} must be {rule}"
+    if error.validator is None or error.validator == "false":  # a `false` subschema: the field is forbidden here
+        return f"{where}: not allowed on this part (only display parts have it)"
+    if error.validator == "not":
+        return f"{where}: {error.instance!r} is not allowed here (only display parts use it)"
     return f"{where}: {error.message}"

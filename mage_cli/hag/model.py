@@ -10,6 +10,7 @@ from mage_cli.plan.values import parse_duration
 PAGE_TYPES = ("cover", "safety", "product_overview", "installation", "operating_instructions",
               "programs_settings", "cleaning_maintenance", "troubleshooting", "specifications")
 STATEFUL_TYPES = ("binary", "discrete", "continuous")
+DISPLAY = "display"  # the state-graph type (and part kind) of a display: it shows state, nothing operates it
 UNIT_SECONDS = {"s": 1, "sec": 1, "min": 60, "h": 3600}
 
 Condition = Mapping[str, Any]
@@ -79,11 +80,18 @@ class Part:
     max_presses: int = 1
     pages: tuple[int, ...] = ()
     layout: Mapping[str, Any] = field(default_factory=dict)
+    shows: tuple[str, ...] = ()  # displays: the components shown, main reading first
+    lit: Condition = field(default_factory=dict)  # displays: lit while this holds
 
     @property
     def stateful(self) -> bool:
-        """True unless the part is a momentary control without own state."""
+        """True unless the part is a momentary control or a display, without own state."""
         return self.type in STATEFUL_TYPES
+
+    @property
+    def is_display(self) -> bool:
+        """True for a display: it shows other components' values and accepts no action."""
+        return self.type == DISPLAY
 
     def node(self, node_id: str) -> Node:
         """The node with this id."""
@@ -107,6 +115,7 @@ class Variable:
     values: tuple[str, ...]
     initial: str
     max_length: int = 4
+    display: Mapping[str, str] = field(default_factory=dict)  # value -> what a display shows for it
 
 
 @dataclass(frozen=True)
@@ -251,6 +260,8 @@ def _part(data: Mapping[str, Any]) -> Part:
         max_presses=int(graph.get("max_presses", 1)),
         pages=tuple(data.get("pages", ())),
         layout=dict(data.get("layout", {})),
+        shows=tuple(data.get("shows", ())),
+        lit=dict(data.get("lit", {})),
     )
 
 
@@ -268,7 +279,7 @@ def hag_from_dict(data: Mapping[str, Any], source: str = "<memory>") -> Hag:
         variables=tuple(
             Variable(v["id"], v["name"], v["type"], tuple(v.get("values", ())),
                      v.get("initial", v.get("values", [""])[0] if v["type"] == "enum" else ""),
-                     int(v.get("max_length", 4)))
+                     int(v.get("max_length", 4)), dict(v.get("display", {})))
             for v in data.get("variables", ())
         ),
         objects=tuple(ObjectSpec(o["id"], o["name"], tuple(o.get("aliases", ())), o["initial"], tuple(o["locations"]))

@@ -41,7 +41,7 @@ def _components(data: Mapping[str, Any]) -> dict[str, tuple[str, Any]]:
     """Component id -> (kind, definition) for parts with state, variables and objects."""
     out: dict[str, tuple[str, Any]] = {}
     for part in data["parts"]:
-        if part["states"]["type"] != "momentary":
+        if part["states"]["type"] not in ("momentary", "display"):
             out[part["id"]] = ("part", part)
     for var in data.get("variables", ()):
         out[var["id"]] = ("variable", var)
@@ -144,6 +144,9 @@ def _check_part(part: Mapping[str, Any], path: tuple, comps: Mapping[str, Any], 
     behind = part.get("layout", {}).get("behind")
     if behind is not None and behind not in {p["id"] for p in data["parts"]}:
         yield Problem(path + ("layout", "behind"), f"layout.behind names unknown part {behind!r}")
+    if graph["type"] == "display":
+        yield from _check_display(part, path, comps, data)
+        return
     if graph["type"] == "momentary":
         if nodes:
             yield Problem(gpath + ("nodes",), "a momentary part has no nodes; use type discrete for a part with states")
@@ -175,6 +178,28 @@ def _check_part(part: Mapping[str, Any], path: tuple, comps: Mapping[str, Any], 
         yield from _check_edge(edge, gpath + ("edges", k), graph, nodes, comps)
     if graph["type"] != "momentary" and nodes and graph.get("initial") in nodes:
         yield from _check_reachability(part, gpath, data)
+
+
+def _check_display(part: Mapping[str, Any], path: tuple, comps: Mapping[str, Any],
+                   data: Mapping[str, Any]) -> Iterator[Problem]:
+    """A display shows existing stateful parts and variables, has no state graph of its own, and no
+    interlock or edge acts on it (nothing operates a display)."""
+    graph = part["states"]
+    for key in ("nodes", "edges", "initial"):
+        if key in graph:
+            yield Problem(path + ("states", key), f"a display has no {key}; it shows the components named in `shows`")
+    for j, comp in enumerate(part.get("shows", ())):
+        if comp == part["id"]:
+            yield Problem(path + ("shows", j), "a display cannot show itself")
+        elif comp not in comps or comps[comp][0] == "object":
+            yield Problem(path + ("shows", j), f"display shows unknown component {comp!r}; name stateful parts or variables")
+    if Counter(part.get("shows", ())).most_common(1)[0][1] > 1:
+        yield Problem(path + ("shows",), "a display names a component twice")
+    yield from _check_condition(part.get("lit", {}), comps, path + ("lit",))
+    for i, lock in enumerate(data.get("logic", {}).get("interlocks", ())):
+        if part["id"] in lock["blocks"].get("parts", ()):
+            yield Problem(("logic", "interlocks", i, "blocks", "parts"),
+                          f"interlock blocks display {part['id']!r}; a display accepts no action to block")
 
 
 def _check_edge(edge: Mapping[str, Any], path: tuple, graph: Mapping[str, Any], nodes: list[str],
@@ -257,6 +282,9 @@ def _check_variables(data: Mapping[str, Any]) -> Iterator[Problem]:
                 yield Problem(path + ("initial",), f"initial {var['initial']!r} is not one of {var['values']}")
         elif var.get("initial", "") and not str(var["initial"]).isdigit():
             yield Problem(path + ("initial",), "a digits variable starts empty or with digits")
+        for value in var.get("display", {}):
+            if var["type"] != "enum" or value not in var.get("values", ()):
+                yield Problem(path + ("display", value), f"display text for {value!r}, which is not a value of {var['id']!r}")
 
 
 def _check_logic(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[Problem]:

@@ -190,6 +190,18 @@ def momentary(pid: str, name: str, edges: Iterable[dict[str, Any]], *, kind: str
     return _part(pid, name, kind, graph, **extra)
 
 
+def display(pid: str, name: str, shows: Sequence[str], *, lit: dict[str, Any] | None = None,
+            **extra: Any) -> dict[str, Any]:
+    """A display: no actions, it reads out `shows` (main reading first), lit while `lit` holds."""
+    part = _part(pid, name, "display", {"type": "display"}, **extra)
+    states = part.pop("states")
+    part["shows"] = list(shows)
+    if lit:
+        part["lit"] = dict(lit)
+    part["states"] = states  # keep `states` last, like every other part
+    return part
+
+
 def keypad(variable: str, *, max_length: int, names: dict[str, str] | None = None,
            requires: dict | None = None, layout_origin: tuple[float, float] = (0.72, 0.45),
            key_size: float = 0.06) -> list[dict[str, Any]]:

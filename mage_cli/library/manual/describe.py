@@ -511,14 +511,15 @@ class Lexicon:
         return list(self.logic.get("rules", []) or [])
 
     def blocked(self, lock: dict[str, Any]) -> list[str]:
-        """The parts an interlock blocks, in part order."""
+        """The controls an interlock blocks, in part order (a display is no control, so never blocked)."""
         blocks = lock.get("blocks") or {}
+        controls = [pid for pid, part in self.parts.items() if part.get("kind") != "display"]
         if "parts" in blocks:
             listed = set(blocks.get("parts") or [])
-            return [pid for pid in self.parts if pid in listed]
+            return [pid for pid in controls if pid in listed]
         if "all_except" in blocks:
             spared = set(blocks.get("all_except") or [])
-            return [pid for pid in self.parts if pid not in spared]
+            return [pid for pid in controls if pid not in spared]
         return []
 
     def blocked_phrase(self, lock: dict[str, Any]) -> str:

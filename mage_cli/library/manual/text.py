@@ -443,6 +443,8 @@ class Writer:
         states = part.get("states") or {}
         gtype = states.get("type")
         what = self.what_it_is(pid, rng)
+        if gtype == "display":
+            return [Heading(self.part_heading(pid), 2), Paragraph(" ".join([what] + self.display_sentences(pid, rng)))]
         settings = self.settings_sentences(pid, rng)
         self.part_voice = None
         self.part_voice = self.imperative(rng)
@@ -490,6 +492,27 @@ class Writer:
         if part.get("description"):
             text += " " + sentence(str(part["description"]))
         return text
+
+    def display_sentences(self, pid: str, rng: random.Random) -> list[str]:
+        """What a display shows and when it is lit; it has no action of its own."""
+        lex = self.lex
+        part = lex.parts[pid]
+        shown = []
+        for cid in part.get("shows") or []:
+            if cid == lex.status_var:
+                shown.append(f"the {lex.activity} status")
+            elif cid in lex.parts:
+                shown.append(f"the setting of {lex.the(cid)}")
+            else:
+                shown.append(lex.the(cid))
+        out = [rng.choice([f"It shows {join_words(shown)}.", f"{cap(lex.the(pid))} reads out {join_words(shown)}.",
+                           f"Here you can read {join_words(shown)}."])]
+        lit = lex.condition(part.get("lit") or {})
+        if lit:
+            out.append(rng.choice([f"It is lit only while {lit}.", f"The display stays dark unless {lit}."]))
+        out.append(rng.choice(["It only shows information; it is not a control.",
+                               "The display has no buttons of its own; use the controls described on these pages."]))
+        return out
 
     def where(self, part: dict[str, Any]) -> str:
         """Position words from the part's layout."""

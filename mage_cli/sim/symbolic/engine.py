@@ -379,6 +379,8 @@ class Simulator:
 
     def _part_action(self, work: list[Any], part: Part, action: Action) -> None:
         name = action.name
+        if part.is_display:  # before the interlocks: a display is never a control, locked or not
+            raise _Refused(ILLEGAL_TRANSITION, f"{part.name} only shows the appliance's state; nothing operates it")
         self._check_interlocks(work, part)
         if name == "press":
             count = int(action.args[1])
