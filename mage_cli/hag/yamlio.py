@@ -10,6 +10,22 @@ import yaml
 from mage_cli.errors import HagError
 
 Path_ = tuple  # a JSON path: tuple of keys and indices
+_FAST_LOADER = getattr(yaml, "CSafeLoader", None)  # libyaml, when PyYAML was built with it
+
+
+def _scalar(node: yaml.Node) -> Any:
+    """The value of a scalar node, as safe_load reads it (the composer already resolved its tag)."""
+    return yaml.constructor.SafeConstructor().construct_object(node, deep=True)
+
+
+def _compose(text: str) -> yaml.Node | None:
+    """The YAML node tree; libyaml when available, the pure parser for its error messages."""
+    if _FAST_LOADER is not None:
+        try:
+            return yaml.compose(text, Loader=_FAST_LOADER)
+        except yaml.YAMLError:
+            pass  # parse again below, so errors read the same with or without libyaml
+    return yaml.compose(text, Loader=yaml.SafeLoader)
 
 
 def _build(node: yaml.Node, path: tuple, lines: dict[tuple, int]) -> Any:
@@ -17,7 +33,7 @@ def _build(node: yaml.Node, path: tuple, lines: dict[tuple, int]) -> Any:
     if isinstance(node, yaml.MappingNode):
         out: dict[Any, Any] = {}
         for key_node, value_node in node.value:
-            key = yaml.safe_load(yaml.serialize(key_node))
+            key = _scalar(key_node) if isinstance(key_node, yaml.ScalarNode) else yaml.safe_load(yaml.serialize(key_node))
             if key in out:
                 raise HagError(f"duplicate key {key!r}", where=f"line {key_node.start_mark.line + 1}",
                                fix="remove one of the two entries")
@@ -26,13 +42,13 @@ def _build(node: yaml.Node, path: tuple, lines: dict[tuple, int]) -> Any:
         return out
     if isinstance(node, yaml.SequenceNode):
         return [_build(child, path + (i,), lines) for i, child in enumerate(node.value)]
-    return yaml.safe_load(yaml.serialize(node))
+    return _scalar(node) if isinstance(node, yaml.ScalarNode) else yaml.safe_load(yaml.serialize(node))
 
 
 def parse_yaml_with_lines(text: str, source: str) -> tuple[Any, dict[tuple, int]]:
     """Parse YAML text; return the data and a map from JSON path to 1-based line."""
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = _compose(text)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         line = mark.line + 1 if mark else 1
