@@ -47,6 +47,7 @@ class HFPlanner:
         config = state.get("config", {})
         self.manual_mode = config.get("manual", "digest")
         self.observation_mode = config.get("observation", "text")
+        self.uses_images = self.observation_mode == "image"  # grounding images come with the bench anyway
         try:
             self.model = load_model(folder)
         except MageError as err:
@@ -145,7 +146,7 @@ class HFPlanner:
         """The box of the named part in the query's image."""
         from mage_cli.train.prompts import ground_prompt
 
-        prompt = ground_prompt(self._manual(query.hag, query.manual_pages), query.part)
+        prompt = ground_prompt(query.part)
         return self._generate(prompt, query.image, "box")
 
 

@@ -61,8 +61,16 @@ def observation_block(hag: Hag, state: Mapping[str, Any] | None, image: bool) ->
     return f"Observation: {describe_state(state or {}, hag)}"
 
 
-def _history(history: Sequence[str]) -> str:
-    return "\n".join(history) if history else "none"
+def _marked_plan(reference_plan: str, history: Sequence[str]) -> str:
+    """The reference plan with done steps ticked when the history follows it, else plan and history apart.
+
+    A ticked plan puts the next step right after the last tick, where a small model can find it.
+    """
+    lines = [line.strip() for line in reference_plan.splitlines() if line.strip()]
+    done = len(history)
+    if list(history) == lines[:done]:
+        return "Plan:\n" + "\n".join(f"[{'x' if k < done else ' '}] {line}" for k, line in enumerate(lines))
+    return "Plan:\n" + "\n".join(f"[ ] {line}" for line in lines) + "\nDone:\n" + ("\n".join(history) or "none")
 
 
 def plan_prompt(manual: str, observation: str, instruction: str) -> str:
@@ -73,16 +81,20 @@ def plan_prompt(manual: str, observation: str, instruction: str) -> str:
 def step_prompt(manual: str, observation: str, instruction: str, reference_plan: str,
                 history: Sequence[str]) -> str:
     """Closed-loop adjustment: the next action after the executed history."""
-    return (f"{manual}\nTask: {instruction}\nPlan:\n{reference_plan}\nDone:\n{_history(history)}\n"
-            f"{observation}\nNext action?")
+    return f"{manual}\nTask: {instruction}\n{_marked_plan(reference_plan, history)}\n{observation}\nNext action?"
 
 
-def ground_prompt(manual: str, part: str) -> str:
-    """Part grounding: the box of a named part in the observation image."""
-    return f"{manual}\nObservation: {IMAGE_SLOT}\nWhere is the {part}? Answer with a box [x1, y1, x2, y2]."
+def ground_prompt(part: str) -> str:
+    """Part grounding: the box of a named part in the observation image.
+
+    The manual is left out: a part's name is what the manual contributes here, and leaving the rest out
+    keeps image samples short enough to train on a CPU.
+    """
+    return f"Observation: {IMAGE_SLOT}\nWhere is the {part}? Answer with a box [x1, y1, x2, y2]."
 
 
 def aux_prompt(manual: str, observation: str | None, question: str) -> str:
     """An auxiliary question (alignment, key step, part state), with its observation when it has one."""
+    head = f"{manual}\n" if manual else ""
     seen = f"{observation}\n" if observation else ""
-    return f"{manual}\n{seen}{question}"
+    return f"{head}{seen}{question}"

@@ -125,7 +125,7 @@ def _closed_loop(reader: DatasetReader, step: dict[str, Any]) -> Sample:
 
 def _grounding(reader: DatasetReader, query: dict[str, Any]) -> Sample:
     box = "[" + ", ".join(str(int(round(v))) for v in query["box"]) + "]"
-    return Sample(query["id"], "grounding", ground_prompt(reader.manual(query["appliance"]), query["name"]), box,
+    return Sample(query["id"], "grounding", ground_prompt(query["name"]), box,
                   reader.view_image(query["appliance"], query["image"]))
 
 
@@ -139,8 +139,8 @@ def _aux(reader: DatasetReader, record: dict[str, Any], states: dict[str, dict[s
     else:
         state = record.get("state") or states.get(record.get("source", ""))
         observation = observation_block(hag, state, False) if state else None
-    return Sample(record["id"], family, aux_prompt(reader.manual(hag.id), observation, record["question"]),
-                  record["answer"], image)
+    manual = "" if family == "alignment" else reader.manual(hag.id)  # as for grounding: image samples stay short
+    return Sample(record["id"], family, aux_prompt(manual, observation, record["question"]), record["answer"], image)
 
 
 def build_samples(reader: DatasetReader, objectives: tuple[str, ...], splits: tuple[str, ...] = ("train",),
