@@ -1,8 +1,8 @@
 """A render cache: each distinct (appliance, physical state, view, size) is drawn once, as a PNG.
 
 The key is the *physical* state the scene shows: the HAG's initial values overlaid with the given
-state, restricted to the stateful laid-out parts and the objects (variables such as `cook_time`
-are not drawn, so states that differ only there share one image). Files live at
+state, restricted to the stateful laid-out parts, the variables a display reads out and the objects
+(other variables are not drawn, so states that differ only there share one image). Files live at
 ``root/<appliance>/<view>-<size>-<sha1 of canonical state json>.png`` and are written atomically;
 the same state always gives a byte-identical PNG.
 """

@@ -3,6 +3,8 @@ and one small body per object.
 
 Each scene owns its own DIRECT client, so several scenes can coexist in one process. Joints are
 only ever *set* (`resetJointState`), never simulated, so `set_state` / `read_state` are exact.
+Display parts are flat textured panels whose image (`mage_cli.hag.display.display_lines`) follows
+the values of the parts and variables they show.
 """
 
 from __future__ import annotations
@@ -14,8 +16,10 @@ from typing import Any, Mapping
 import numpy as np
 import pybullet as p
 
+from mage_cli.hag.display import display_lines, initial_values
 from mage_cli.hag.model import Hag, Part
 from mage_cli.sim.bullet import geometry as g
+from mage_cli.sim.bullet.display import DisplayTextures, texture_size
 
 JOINT_TYPES = {"revolute": p.JOINT_REVOLUTE, "prismatic": p.JOINT_PRISMATIC, "fixed": p.JOINT_FIXED}
 HELD_LIFT = 0.08  # metres above the location while the gripper holds an object
@@ -74,6 +78,15 @@ class ApplianceScene:
         self.cavities = self._cavities()
         self.joints: dict[str, g.JointSpec] = {}
         self.parts: dict[str, Part] = {part.id: part for part in hag.parts if part.layout.get("face")}
+        self.displays: dict[str, Part] = {pid: part for pid, part in self.parts.items() if part.is_display}
+        self._initial_values = initial_values(hag)
+        read = {c for d in self.displays.values() for c in (*d.shows, *d.lit)}
+        # the variables a drawn display reads are drawn too, so they belong to the physical state
+        self.shown_variables: tuple[str, ...] = tuple(v.id for v in hag.variables if v.id in read)
+        self.values: dict[str, Any] = dict(self._initial_values)  # what the displays read, kept across set_state
+        self.textures = DisplayTextures(self.client)
+        self.display_text: dict[str, tuple[str, str]] = {}
+        self._texture_size: dict[str, tuple[int, int]] = {}
         self.floor = self._floor()
         self.body = self._body()
         self.link_of: dict[str, int] = {pid: i for i, pid in enumerate(self.parts)}
@@ -150,10 +163,27 @@ class ApplianceScene:
             return shade(self.color, -0.12)
         return contrast(self.color)
 
-    def _link_shapes(self, part: Part, spec: g.JointSpec) -> tuple[int, int]:
+    def _display_shape(self, part: Part, spec: g.JointSpec, face: g.Face) -> int:
+        """A flat quad on the face, texture coordinates upright (image top along -v, left along -u)."""
+        hu, hv = part.layout["w"] * face.su / 2, part.layout["h"] * face.sv / 2
+        front = spec.offset + face.n * float(np.max(spec.half * np.abs(face.n)))
+        corners = [front - face.u * hu - face.v * hv, front + face.u * hu - face.v * hv,
+                   front + face.u * hu + face.v * hv, front - face.u * hu + face.v * hv]
+        # pybullet's v runs up the image: the top corners get v = 1
+        uvs = [[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]]
+        facing = np.cross(corners[1] - corners[0], corners[2] - corners[0])
+        indices = [0, 1, 2, 0, 2, 3] if np.dot(facing, face.n) > 0 else [0, 2, 1, 0, 3, 2]  # face outwards
+        self._texture_size[part.id] = texture_size(2 * hu, 2 * hv)
+        return p.createVisualShape(p.GEOM_MESH, vertices=[c.tolist() for c in corners], indices=indices,
+                                   uvs=uvs, normals=[face.n.tolist()] * 4, rgbaColor=(1, 1, 1, 1),
+                                   physicsClientId=self.client)
+
+    def _link_shapes(self, part: Part, spec: g.JointSpec, face: g.Face) -> tuple[int, int]:
         """Visual and collision shapes of a part's link (knobs get a pointer so turning shows)."""
         cid, rgba = self.client, self._part_rgba(part)
-        if spec.kind == "revolute" and np.allclose(np.abs(spec.axis), np.abs(spec.normal)):
+        if part.is_display:
+            vis = self._display_shape(part, spec, face)
+        elif spec.kind == "revolute" and np.allclose(np.abs(spec.axis), np.abs(spec.normal)):
             normal = np.abs(spec.normal)
             r = float(np.max(spec.half * (1 - normal)))
             up = self._pointer_dir(spec)
@@ -187,7 +217,7 @@ class ApplianceScene:
             face, inset = self._face_for(part)
             spec = g.joint_for(part, face, self.hag.category, inset)
             self.joints[part.id] = spec
-            lvis, lcol = self._link_shapes(part, spec)
+            lvis, lcol = self._link_shapes(part, spec, face)
             for key, value in zip(links, (0.1, lcol, lvis, spec.origin.tolist(), JOINT_TYPES[spec.kind],
                                           spec.axis.tolist())):
                 links[key].append(value)
@@ -262,21 +292,35 @@ class ApplianceScene:
 
     # ----- state
     def initial_state(self) -> dict[str, Any]:
-        """The HAG's initial node of every stateful part and initial location of every object."""
+        """The HAG's initial node of every stateful part, initial value of every variable a display
+        shows, and initial location of every object: everything the scene draws."""
         parts = {pid: part.initial for pid, part in self.parts.items() if part.stateful}
-        return parts | {obj.id: obj.initial for obj in self.hag.objects}
+        shown = {vid: self._initial_values[vid] for vid in self.shown_variables}
+        return parts | shown | {obj.id: obj.initial for obj in self.hag.objects}
 
     def set_state(self, state: Mapping[str, Any]) -> None:
-        """Move joints and objects to the given HAG values; components not in `state` stay put,
-        momentary parts return to rest, variables are ignored."""
+        """Move joints and objects to the given HAG values and redraw the displays; components not in
+        `state` stay put, momentary parts return to rest, variables no display shows are ignored."""
+        self.values.update({k: v for k, v in state.items() if k in self.values})
         for pid, part in self.parts.items():
-            if pid in state or not part.stateful:
+            if part.is_display:
+                self._set_display(pid)
+            elif pid in state or not part.stateful:
                 self._set_joint(pid, state.get(pid))
         for obj in self.hag.objects:
             if obj.id in state:
                 pos = self.object_pose(obj.id, state[obj.id])
                 p.resetBasePositionAndOrientation(self.object_body[obj.id], pos.tolist(), [0, 0, 0, 1],
                                                   physicsClientId=self.client)
+
+    def _set_display(self, part_id: str) -> None:
+        """Show the display's current lines; the texture changes only when its text does."""
+        lines = display_lines(self.hag, self.displays[part_id], self.values)
+        if self.display_text.get(part_id) == lines:
+            return
+        texture = self.textures.texture(*lines, self._texture_size[part_id])
+        p.changeVisualShape(self.body, self.link_of[part_id], textureUniqueId=texture, physicsClientId=self.client)
+        self.display_text[part_id] = lines
 
     def _set_joint(self, part_id: str, node_id: str | None) -> None:
         """Reset a part's joint to a node's position (rest for momentary parts)."""
@@ -310,6 +354,7 @@ class ApplianceScene:
         if self.client is not None and p.isConnected(self.client):
             p.disconnect(self.client)
         self.client = None  # type: ignore[assignment]
+        self.textures.close()
 
     def __enter__(self) -> "ApplianceScene":
         return self
