@@ -8,103 +8,109 @@ instance:
   generator: mage-library 0.1.0
   style: dial_display
   display_name: air fryer
-  specs: {Rated power: 1700 W, Rated voltage: 220-240 V ~ 50/60 Hz, Basket capacity: 5.5 L, Temperature range: 40-200
-      °C, Timer: 1-45 min, Net weight: 6.2 kg}
-document: {id: manual_air_fryer_00012, brand: Lumea, model: LU-633M, language: en, source: 'mage-library 0.1.0 (seed
-    0, index 12)', file: manual.pdf, page_count: 14}
+  specs: {Rated power: 1500 W, Rated voltage: 120 V ~ 60 Hz, Basket capacity: 3.5 L, Temperature range: 40-200 °C,
+    Timer: 1-45 min, Net weight: 5.2 kg}
+document: {id: manual_air_fryer_00012, brand: Quintra, model: QU-122M, language: en, source: 'mage-library 0.1.0
+    (seed 0, index 12)', file: manual.pdf, page_count: 15}
 pages:
 - number: 1
   type: cover
-  title: Owner's manual
+  title: Instruction manual
   file: pages/page-01.png
   text_file: pages/page-01.txt
   provenance: {page: 1, status: verified, by: mage-library}
 - number: 2
   type: safety
-  title: Safety information
+  title: Important safety instructions
   file: pages/page-02.png
   text_file: pages/page-02.txt
   provenance: {page: 2, status: verified, by: mage-library}
 - number: 3
   type: safety
-  title: For your safety
+  title: Safety warnings
   file: pages/page-03.png
   text_file: pages/page-03.txt
   provenance: {page: 3, status: verified, by: mage-library}
 - number: 4
-  type: installation
-  title: Installation
+  type: safety
+  title: Important safety instructions
   file: pages/page-04.png
   text_file: pages/page-04.txt
   provenance: {page: 4, status: verified, by: mage-library}
 - number: 5
-  type: product_overview
-  title: Product overview
+  type: installation
+  title: Installation guide
   file: pages/page-05.png
   text_file: pages/page-05.txt
   provenance: {page: 5, status: verified, by: mage-library}
 - number: 6
-  type: operating_instructions
-  title: How to use
+  type: installation
+  title: Installation
   file: pages/page-06.png
   text_file: pages/page-06.txt
   provenance: {page: 6, status: verified, by: mage-library}
 - number: 7
-  type: operating_instructions
-  title: Operation
+  type: product_overview
+  title: Know your appliance
   file: pages/page-07.png
   text_file: pages/page-07.txt
   provenance: {page: 7, status: verified, by: mage-library}
 - number: 8
-  type: programs_settings
-  title: Programme chart
+  type: operating_instructions
+  title: Using your appliance
   file: pages/page-08.png
   text_file: pages/page-08.txt
   provenance: {page: 8, status: verified, by: mage-library}
 - number: 9
-  type: programs_settings
-  title: Programs and settings
+  type: operating_instructions
+  title: Using your appliance
   file: pages/page-09.png
   text_file: pages/page-09.txt
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
-  type: cleaning_maintenance
-  title: Cleaning
+  type: operating_instructions
+  title: Operating instructions
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
 - number: 11
-  type: cleaning_maintenance
-  title: Maintenance
+  type: programs_settings
+  title: Programme chart
   file: pages/page-11.png
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
 - number: 12
-  type: troubleshooting
-  title: Before calling for service
+  type: cleaning_maintenance
+  title: Cleaning and care
   file: pages/page-12.png
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
 - number: 13
   type: troubleshooting
-  title: Problems and solutions
+  title: Fault finding
   file: pages/page-13.png
   text_file: pages/page-13.txt
   provenance: {page: 13, status: verified, by: mage-library}
 - number: 14
-  type: specifications
-  title: Product data
+  type: troubleshooting
+  title: Before calling for service
   file: pages/page-14.png
   text_file: pages/page-14.txt
   provenance: {page: 14, status: verified, by: mage-library}
+- number: 15
+  type: specifications
+  title: Product data
+  file: pages/page-15.png
+  text_file: pages/page-15.txt
+  provenance: {page: 15, status: verified, by: mage-library}
 parts:
 - id: drawer
   name: frying drawer
   kind: drawer
-  pages: [5, 6]
+  pages: [7, 8]
   layout: {face: front, x: 0.12, y: 0.45, w: 0.76, h: 0.5}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
+  provenance: {status: verified, by: mage-library, page: 8}
   states:
     type: binary
     initial: in
@@ -117,10 +123,10 @@ parts:
 - id: power
   name: power button
   kind: button
-  pages: [5, 6]
+  pages: [7, 8]
   layout: {face: front, x: 0.78, y: 0.04, w: 0.12, h: 0.08}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
+  provenance: {status: verified, by: mage-library, page: 8}
   states:
     type: binary
     initial: 'off'
@@ -134,13 +140,23 @@ parts:
       action: press
       effects:
         set: {status: idle}
+- id: display
+  name: digital display
+  kind: display
+  pages: [7, 8]
+  layout: {face: front, x: 0.38, y: 0.26, w: 0.24, h: 0.14}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 8}
+  shows: [time_dial, set_temp, program, status]
+  lit: {power: 'on'}
+  states: {type: display}
 - id: program
   name: program key
   kind: button
-  pages: [5, 6, 8]
+  pages: [7, 9, 11]
   layout: {face: front, x: 0.08, y: 0.1, w: 0.14, h: 0.1}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: discrete
     initial: air_fry
@@ -181,10 +197,10 @@ parts:
 - id: temp_up
   name: temperature up arrow
   kind: button
-  pages: [5, 6]
+  pages: [7, 9]
   layout: {face: front, x: 0.24, y: 0.04, w: 0.12, h: 0.08}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: momentary
     edges:
@@ -224,10 +240,10 @@ parts:
 - id: temp_down
   name: temperature down arrow
   kind: button
-  pages: [5, 7]
+  pages: [7, 9]
   layout: {face: front, x: 0.24, y: 0.24, w: 0.12, h: 0.08}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: momentary
     edges:
@@ -267,10 +283,10 @@ parts:
 - id: time_dial
   name: time adjust dial
   kind: dial
-  pages: [5, 7, 8]
+  pages: [7, 10, 11]
   layout: {face: front, x: 0.42, y: 0.06, w: 0.16, h: 0.18}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 10}
   states:
     type: continuous
     quantity: time
@@ -309,10 +325,10 @@ parts:
 - id: start
   name: start/stop key
   kind: button
-  pages: [5, 7]
+  pages: [7, 10]
   layout: {face: front, x: 0.78, y: 0.24, w: 0.12, h: 0.1}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 10}
   states:
     type: momentary
     edges:
@@ -343,6 +359,7 @@ variables:
   values: [t40, t60, t80, t100, t120, t140, t160, t180, t200]
   initial: t200
   provenance: {status: verified, by: mage-library}
+  display: {t40: 40°C, t60: 60°C, t80: 80°C, t100: 100°C, t120: 120°C, t140: 140°C, t160: 160°C, t180: 180°C, t200: 200°C}
 logic:
   interlocks:
   - id: power_off_blocks_keys
@@ -362,22 +379,26 @@ logic:
     when: {drawer: out, status: running}
     set: {status: paused}
     provenance: {status: verified, by: mage-library}
+  - id: drawer_back_resumes
+    when: {drawer: in, status: paused}
+    set: {status: running}
+    provenance: {status: verified, by: mage-library}
   program:
     status: status
     duration: {part: time_dial}
 objects:
-- id: fries
-  name: frozen fries
+- id: vegetables
+  name: vegetable pieces
   initial: counter
   locations: [counter, basket]
 locations:
 - {id: counter, name: counter}
 - id: basket
-  name: cooking basket
+  name: basket
   access: {drawer: out}
   inside: true
 appearance:
-  shape: rounded_box
-  size: [0.326, 0.382, 0.334]
+  shape: cylinder
+  size: [0.302, 0.352, 0.318]
   color: '#f5f5f5'
   panel: front

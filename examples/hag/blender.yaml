@@ -8,97 +8,97 @@ instance:
   generator: mage-library 0.1.0
   style: program_dial
   display_name: blender
-  specs: {Rated power: 700 W, Jar capacity: 2 L, Rated voltage: 120 V ~ 60 Hz, Jar material: glass, Maximum continuous operation: 2
-      min}
-document: {id: manual_blender_00012, brand: Ardent, model: AR-300B, language: en, source: 'mage-library 0.1.0 (seed
+  specs: {Rated power: 1500 W, Jar capacity: 1.75 L, Rated voltage: 230 V ~ 50 Hz, Jar material: BPA-free plastic,
+    Maximum continuous operation: 1 min}
+document: {id: manual_blender_00012, brand: Aurelle, model: AU-631D, language: en, source: 'mage-library 0.1.0 (seed
     0, index 12)', file: manual.pdf, page_count: 13}
 pages:
 - number: 1
   type: cover
-  title: Instruction manual
+  title: User manual
   file: pages/page-01.png
   text_file: pages/page-01.txt
   provenance: {page: 1, status: verified, by: mage-library}
 - number: 2
   type: safety
-  title: Important safety instructions
+  title: For your safety
   file: pages/page-02.png
   text_file: pages/page-02.txt
   provenance: {page: 2, status: verified, by: mage-library}
 - number: 3
   type: safety
-  title: For your safety
+  title: Safety warnings
   file: pages/page-03.png
   text_file: pages/page-03.txt
   provenance: {page: 3, status: verified, by: mage-library}
 - number: 4
-  type: safety
-  title: For your safety
+  type: installation
+  title: Setting up your appliance
   file: pages/page-04.png
   text_file: pages/page-04.txt
   provenance: {page: 4, status: verified, by: mage-library}
 - number: 5
-  type: installation
-  title: Installation guide
+  type: product_overview
+  title: Product overview
   file: pages/page-05.png
   text_file: pages/page-05.txt
   provenance: {page: 5, status: verified, by: mage-library}
 - number: 6
-  type: product_overview
-  title: Product diagram
+  type: operating_instructions
+  title: Operation
   file: pages/page-06.png
   text_file: pages/page-06.txt
   provenance: {page: 6, status: verified, by: mage-library}
 - number: 7
   type: operating_instructions
-  title: Operation
+  title: Using your appliance
   file: pages/page-07.png
   text_file: pages/page-07.txt
   provenance: {page: 7, status: verified, by: mage-library}
 - number: 8
   type: operating_instructions
-  title: Operation
+  title: Operating instructions
   file: pages/page-08.png
   text_file: pages/page-08.txt
   provenance: {page: 8, status: verified, by: mage-library}
 - number: 9
   type: programs_settings
-  title: Settings table
+  title: Programs and settings
   file: pages/page-09.png
   text_file: pages/page-09.txt
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
-  type: cleaning_maintenance
-  title: Care and cleaning
+  type: programs_settings
+  title: Programme chart
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
 - number: 11
-  type: troubleshooting
-  title: Troubleshooting
+  type: cleaning_maintenance
+  title: Care and cleaning
   file: pages/page-11.png
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
 - number: 12
   type: troubleshooting
-  title: Fault finding
+  title: Problems and solutions
   file: pages/page-12.png
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
 - number: 13
   type: specifications
-  title: Technical specifications
+  title: Specifications
   file: pages/page-13.png
   text_file: pages/page-13.txt
   provenance: {page: 13, status: verified, by: mage-library}
 parts:
 - id: jar
-  name: jar
+  name: glass jar
   kind: other
-  pages: [6, 7]
+  pages: [5, 6]
   layout: {face: front, x: 0.2, y: 0.08, w: 0.6, h: 0.62}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 6}
   states:
     type: binary
     initial: seated
@@ -109,12 +109,12 @@ parts:
     - {from: seated, to: lifted, action: lift}
     - {from: lifted, to: seated, action: lower}
 - id: lid
-  name: jar lid
+  name: lid
   kind: lid
-  pages: [6, 7]
+  pages: [5, 6]
   layout: {face: top, x: 0.25, y: 0.25, w: 0.5, h: 0.5}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 6}
   states:
     type: binary
     initial: fitted
@@ -124,10 +124,19 @@ parts:
     edges:
     - {from: fitted, to: removed, action: lift}
     - {from: removed, to: fitted, action: lower}
+- id: display
+  name: display
+  kind: display
+  pages: [5, 7]
+  layout: {face: front, x: 0.3, y: 0.715, w: 0.4, h: 0.075}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 7}
+  shows: [program, status]
+  states: {type: display}
 - id: program
   name: program dial
   kind: dial
-  pages: [6, 7, 9]
+  pages: [5, 7, 9]
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 7}
   states:
@@ -175,7 +184,7 @@ parts:
 - id: start
   name: start key
   kind: button
-  pages: [6, 8]
+  pages: [5, 8]
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 8}
   states:
@@ -196,7 +205,7 @@ parts:
 - id: pulse
   name: pulse key
   kind: button
-  pages: [6, 8]
+  pages: [5, 8]
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 8}
   states:
@@ -242,13 +251,13 @@ objects:
   initial: counter
   locations: [counter, jar]
 locations:
-- {id: counter, name: chopping board}
+- {id: counter, name: worktop}
 - id: jar
-  name: inside the jar
+  name: jar opening
   access: {lid: removed}
   inside: true
 appearance:
   shape: box
-  size: [0.211, 0.203, 0.399]
+  size: [0.203, 0.179, 0.5]
   color: '#222222'
   panel: front

@@ -8,9 +8,9 @@ instance:
   generator: mage-library 0.1.0
   style: lcd_keys
   display_name: bread machine
-  specs: {Rated power: 850 W, Rated voltage: 230 V ~ 50 Hz, Maximum loaf weight: 2.0 lb, Keep warm: 60 min after
+  specs: {Rated power: 600 W, Rated voltage: 230 V ~ 50 Hz, Maximum loaf weight: 2.0 lb, Keep warm: 80 min after
       baking, Number of programmes: '10'}
-document: {id: manual_bread_machine_00012, brand: Verano, model: VE-848P, language: en, source: 'mage-library 0.1.0
+document: {id: manual_bread_machine_00012, brand: Aurelle, model: AU-142H, language: en, source: 'mage-library 0.1.0
     (seed 0, index 12)', file: manual.pdf, page_count: 16}
 pages:
 - number: 1
@@ -21,7 +21,7 @@ pages:
   provenance: {page: 1, status: verified, by: mage-library}
 - number: 2
   type: safety
-  title: For your safety
+  title: Safety information
   file: pages/page-02.png
   text_file: pages/page-02.txt
   provenance: {page: 2, status: verified, by: mage-library}
@@ -32,20 +32,20 @@ pages:
   text_file: pages/page-03.txt
   provenance: {page: 3, status: verified, by: mage-library}
 - number: 4
-  type: safety
-  title: For your safety
+  type: installation
+  title: Installation guide
   file: pages/page-04.png
   text_file: pages/page-04.txt
   provenance: {page: 4, status: verified, by: mage-library}
 - number: 5
   type: installation
-  title: Installation
+  title: Before first use
   file: pages/page-05.png
   text_file: pages/page-05.txt
   provenance: {page: 5, status: verified, by: mage-library}
 - number: 6
   type: product_overview
-  title: Parts and features
+  title: Know your appliance
   file: pages/page-06.png
   text_file: pages/page-06.txt
   provenance: {page: 6, status: verified, by: mage-library}
@@ -69,19 +69,19 @@ pages:
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
   type: operating_instructions
-  title: How to use
+  title: Operating instructions
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
 - number: 11
   type: programs_settings
-  title: Programs and settings
+  title: Programme chart
   file: pages/page-11.png
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
 - number: 12
-  type: cleaning_maintenance
-  title: Cleaning
+  type: programs_settings
+  title: Cooking guide
   file: pages/page-12.png
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
@@ -105,7 +105,7 @@ pages:
   provenance: {page: 15, status: verified, by: mage-library}
 - number: 16
   type: specifications
-  title: Technical specifications
+  title: Specifications
   file: pages/page-16.png
   text_file: pages/page-16.txt
   provenance: {page: 16, status: verified, by: mage-library}
@@ -354,6 +354,15 @@ parts:
       effects:
         set: {status: idle}
   layout: {face: top, x: 0.8167, y: 0.78, w: 0.1, h: 0.07}
+- id: display
+  name: LCD display
+  kind: display
+  pages: [6, 10]
+  layout: {face: top, x: 0.3, y: 0.655, w: 0.4, h: 0.09}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 10}
+  shows: [menu, crust, loaf_size, delay, status]
+  states: {type: display}
 variables:
 - id: status
   name: status
@@ -367,6 +376,7 @@ variables:
   values: [none, h1, h2, h3, h4]
   initial: none
   provenance: {status: verified, by: mage-library}
+  display: {h1: +1H, h2: +2H, h3: +3H, h4: +4H}
 logic:
   program:
     status: status
@@ -388,6 +398,6 @@ locations:
   inside: true
 appearance:
   shape: box
-  size: [0.281, 0.379, 0.339]
-  color: '#ffffff'
+  size: [0.275, 0.388, 0.316]
+  color: '#b5b5b5'
   panel: top

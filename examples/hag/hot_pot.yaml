@@ -8,10 +8,10 @@ instance:
   generator: mage-library 0.1.0
   style: digital
   display_name: electric hot pot
-  specs: {Rated power: 1500 W, Rated voltage: 220 V ~ 50 Hz, Capacity: 5.0 L, Pot diameter: 32 cm, Coating: ceramic
+  specs: {Rated power: 2100 W, Rated voltage: 120 V ~ 60 Hz, Capacity: 5.0 L, Pot diameter: 32 cm, Coating: ceramic
       non-stick}
-document: {id: manual_hot_pot_00012, brand: Belmora, model: BE-566R, language: en, source: 'mage-library 0.1.0 (seed
-    0, index 12)', file: manual.pdf, page_count: 15}
+document: {id: manual_hot_pot_00012, brand: Sorensen, model: SO-927R, language: en, source: 'mage-library 0.1.0
+    (seed 0, index 12)', file: manual.pdf, page_count: 16}
 pages:
 - number: 1
   type: cover
@@ -68,8 +68,8 @@ pages:
   text_file: pages/page-09.txt
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
-  type: programs_settings
-  title: Programme chart
+  type: operating_instructions
+  title: How to use
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
@@ -80,8 +80,8 @@ pages:
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
 - number: 12
-  type: cleaning_maintenance
-  title: Cleaning and care
+  type: programs_settings
+  title: Programs and settings
   file: pages/page-12.png
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
@@ -92,17 +92,23 @@ pages:
   text_file: pages/page-13.txt
   provenance: {page: 13, status: verified, by: mage-library}
 - number: 14
-  type: troubleshooting
-  title: Fault finding
+  type: cleaning_maintenance
+  title: Cleaning
   file: pages/page-14.png
   text_file: pages/page-14.txt
   provenance: {page: 14, status: verified, by: mage-library}
 - number: 15
-  type: specifications
-  title: Technical specifications
+  type: troubleshooting
+  title: Problems and solutions
   file: pages/page-15.png
   text_file: pages/page-15.txt
   provenance: {page: 15, status: verified, by: mage-library}
+- number: 16
+  type: specifications
+  title: Technical data
+  file: pages/page-16.png
+  text_file: pages/page-16.txt
+  provenance: {page: 16, status: verified, by: mage-library}
 parts:
 - id: lid
   name: lid
@@ -140,10 +146,20 @@ parts:
       action: press
       effects:
         set: {status: idle, timer: 'off'}
+- id: display
+  name: display
+  kind: display
+  pages: [6, 8]
+  layout: {face: front, x: 0.36, y: 0.32, w: 0.28, h: 0.2}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 8}
+  shows: [power_level, timer, function, status]
+  lit: {power: 'on'}
+  states: {type: display}
 - id: function
   name: menu key
   kind: button
-  pages: [6, 8, 10]
+  pages: [6, 8, 11]
   layout: {face: front, x: 0.16, y: 0.6, w: 0.12, h: 0.14}
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 8}
@@ -163,10 +179,10 @@ parts:
 - id: level_down
   name: power - key
   kind: button
-  pages: [6, 8]
+  pages: [6, 9]
   layout: {face: front, x: 0.32, y: 0.6, w: 0.1, h: 0.14}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: momentary
     edges:
@@ -225,15 +241,15 @@ parts:
 - id: timer
   name: timer button
   kind: button
-  pages: [6, 9, 10]
+  pages: [6, 10, 11]
   layout: {face: front, x: 0.58, y: 0.6, w: 0.1, h: 0.14}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 9}
+  provenance: {status: verified, by: mage-library, page: 10}
   states:
     type: discrete
     initial: 'off'
     nodes:
-    - {id: 'off', label: timer off, value: 0}
+    - {id: 'off', label: timer off, value: 0, display: ''}
     - {id: m30, label: 30min, value: 30}
     - {id: m60, label: 60min, value: 60}
     - {id: m90, label: 90min, value: 90}
@@ -263,6 +279,7 @@ variables:
   values: [p1, p2, p3, p4, p5, p6]
   initial: p4
   provenance: {status: verified, by: mage-library}
+  display: {p1: P1, p2: P2, p3: P3, p4: P4, p5: P5, p6: P6}
 logic:
   interlocks:
   - id: power_off_blocks_keys
@@ -289,12 +306,12 @@ logic:
     on_finish:
       set: {status: finished, power: 'off', timer: 'off'}
 objects:
-- id: beef
-  name: sliced beef
+- id: meatballs
+  name: fish balls
   initial: counter
   locations: [counter, pot]
 locations:
-- {id: counter, name: counter}
+- {id: counter, name: serving plate}
 - id: pot
   name: inner pot
   access: {lid: up}
@@ -302,5 +319,5 @@ locations:
 appearance:
   shape: round_pot
   size: [0.32, 0.32, 0.19]
-  color: '#e6e0d4'
+  color: '#b22222'
   panel: front

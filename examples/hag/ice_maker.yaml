@@ -8,7 +8,7 @@ instance:
   generator: mage-library 0.1.0
   style: bullet_slider
   display_name: ice maker
-  specs: {Ice production: 20 kg per 24 h, Water reservoir capacity: 2 L, Rated power: 120 W, Rated voltage: 120
+  specs: {Ice production: 18 kg per 24 h, Water reservoir capacity: 2.2 L, Rated power: 120 W, Rated voltage: 120
       V ~ 60 Hz, Refrigerant: R290, Ambient temperature: 10-32 °C}
 document: {id: manual_ice_maker_00012, brand: Morrow, model: MO-838D, language: en, source: 'mage-library 0.1.0
     (seed 0, index 12)', file: manual.pdf, page_count: 14}
@@ -118,6 +118,16 @@ parts:
       action: toggle
       effects:
         set: {status: idle}
+- id: indicators
+  name: LED indicator panel
+  kind: display
+  pages: [5, 6]
+  layout: {face: top, x: 0.64, y: 0.06, w: 0.24, h: 0.12}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 6}
+  shows: [ice_size, status, add_water_light, ice_full_light]
+  lit: {power: 'on'}
+  states: {type: display}
 - id: ice_size
   name: cube size selector
   kind: slider
@@ -164,10 +174,10 @@ parts:
 - id: ice_basket
   name: ice tray
   kind: tray
-  pages: [5, 6]
+  pages: [5, 7]
   layout: {face: top, x: 0.18, y: 0.4, w: 0.64, h: 0.5, behind: lid}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
+  provenance: {status: verified, by: mage-library, page: 7}
   states:
     type: binary
     initial: in_place
@@ -228,12 +238,14 @@ variables:
   values: ['off', 'on']
   initial: 'off'
   provenance: {status: verified, by: mage-library}
+  display: {'on': ADD WATER}
 - id: ice_full_light
   name: ice full indicator
   type: enum
   values: ['off', 'on']
   initial: 'off'
   provenance: {status: verified, by: mage-library}
+  display: {'on': ICE FULL}
 logic:
   rules:
   - id: jug_pours_water
@@ -290,7 +302,7 @@ logic:
       set: {status: finished, ice: full, water: empty}
 objects:
 - id: water_jug
-  name: water bottle
+  name: water jug
   initial: counter
   locations: [counter, reservoir]
 locations:
@@ -301,6 +313,6 @@ locations:
   inside: true
 appearance:
   shape: box
-  size: [0.225, 0.36, 0.321]
+  size: [0.225, 0.318, 0.348]
   panel: top
-  color: '#c0392b'
+  color: '#2e86c1'

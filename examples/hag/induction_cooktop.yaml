@@ -12,7 +12,7 @@ instance:
       + boost, Cookware: 'ferromagnetic base, minimum diameter 12 cm', Built-in dimensions: 360 x 500 mm, Left zone: '180
       mm, 1.8 kW / boost 2.5 kW', Right zone: '210 mm, 1.4 kW / boost 3.1 kW'}
 document: {id: manual_induction_cooktop_00012, brand: Tamura, model: TA-977N, language: en, source: 'mage-library
-    0.1.0 (seed 0, index 12)', file: manual.pdf, page_count: 14}
+    0.1.0 (seed 0, index 12)', file: manual.pdf, page_count: 15}
 pages:
 - number: 1
   type: cover
@@ -69,14 +69,14 @@ pages:
   text_file: pages/page-09.txt
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
-  type: programs_settings
-  title: Programs and settings
+  type: operating_instructions
+  title: Operation
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
 - number: 11
-  type: cleaning_maintenance
-  title: Cleaning and care
+  type: programs_settings
+  title: Programs and settings
   file: pages/page-11.png
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
@@ -87,17 +87,23 @@ pages:
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
 - number: 13
-  type: troubleshooting
-  title: Fault finding
+  type: cleaning_maintenance
+  title: Cleaning
   file: pages/page-13.png
   text_file: pages/page-13.txt
   provenance: {page: 13, status: verified, by: mage-library}
 - number: 14
-  type: specifications
-  title: Product data
+  type: troubleshooting
+  title: Fault finding
   file: pages/page-14.png
   text_file: pages/page-14.txt
   provenance: {page: 14, status: verified, by: mage-library}
+- number: 15
+  type: specifications
+  title: Technical data
+  file: pages/page-15.png
+  text_file: pages/page-15.txt
+  provenance: {page: 15, status: verified, by: mage-library}
 parts:
 - id: main
   name: on/off key
@@ -122,7 +128,7 @@ parts:
 - id: slider_l
   name: left zone slider
   kind: slider
-  pages: [6, 7, 10]
+  pages: [6, 7, 11]
   layout: {face: top, x: 0.15, y: 0.76, w: 0.32, h: 0.07}
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 7}
@@ -652,10 +658,20 @@ parts:
       action: set
       requires: {casserole: zone_l}
       message: no pan detected on the zone; put a pan on it first
+- id: level_display_l
+  name: left power level display
+  kind: display
+  pages: [6, 8]
+  layout: {face: top, x: 0.275, y: 0.675, w: 0.07, h: 0.07}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 8}
+  shows: [slider_l]
+  lit: {main: 'on'}
+  states: {type: display}
 - id: slider_r
   name: right zone slider
   kind: slider
-  pages: [6, 8, 10]
+  pages: [6, 8, 11]
   layout: {face: top, x: 0.5, y: 0.76, w: 0.32, h: 0.07}
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 8}
@@ -1185,13 +1201,23 @@ parts:
       action: set
       requires: {saucepan: zone_r}
       message: no pan detected on the zone; put a pan on it first
+- id: level_display_r
+  name: right power level display
+  kind: display
+  pages: [6, 9]
+  layout: {face: top, x: 0.625, y: 0.675, w: 0.07, h: 0.07}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 9}
+  shows: [slider_r]
+  lit: {main: 'on'}
+  states: {type: display}
 - id: timer
   name: switch-off timer key
   kind: button
-  pages: [6, 8, 10]
+  pages: [6, 9, 11]
   layout: {face: top, x: 0.5, y: 0.86, w: 0.07, h: 0.1}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: discrete
     initial: 'off'
@@ -1219,10 +1245,10 @@ parts:
 - id: lock_key
   name: key lock
   kind: button
-  pages: [6, 9]
+  pages: [6, 10]
   layout: {face: top, x: 0.88, y: 0.86, w: 0.07, h: 0.1}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 9}
+  provenance: {status: verified, by: mage-library, page: 10}
   states:
     type: momentary
     edges:

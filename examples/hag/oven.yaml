@@ -175,6 +175,15 @@ parts:
     edges:
     - {from: 'off', to: 'on', action: press}
     - {from: 'on', to: 'off', action: press}
+- id: display
+  name: display
+  kind: display
+  pages: [5, 7]
+  layout: {face: front, x: 0.42, y: 0.015, w: 0.22, h: 0.068}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 7}
+  shows: [oven_temp, mode, status, control_lock]
+  states: {type: display}
 - id: key_1
   name: number 1 key
   kind: key
@@ -194,10 +203,10 @@ parts:
 - id: key_2
   name: number 2 key
   kind: key
-  pages: [5, 7]
+  pages: [5, 8]
   layout: {face: front, x: 0.345, y: 0.09, w: 0.038, h: 0.05}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 8}
   states:
     type: momentary
     edges:
@@ -242,10 +251,10 @@ parts:
 - id: key_5
   name: number 5 key
   kind: key
-  pages: [5, 8]
+  pages: [5, 9]
   layout: {face: front, x: 0.48, y: 0.09, w: 0.038, h: 0.05}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: momentary
     edges:
@@ -290,10 +299,10 @@ parts:
 - id: key_8
   name: number 8 key
   kind: key
-  pages: [5, 9]
+  pages: [5, 10]
   layout: {face: front, x: 0.615, y: 0.09, w: 0.038, h: 0.05}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 9}
+  provenance: {status: verified, by: mage-library, page: 10}
   states:
     type: momentary
     edges:
@@ -338,10 +347,10 @@ parts:
 - id: start
   name: start pad
   kind: button
-  pages: [5, 10]
+  pages: [5, 11]
   layout: {face: front, x: 0.8, y: 0.04, w: 0.12, h: 0.06}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 10}
+  provenance: {status: verified, by: mage-library, page: 11}
   states:
     type: momentary
     edges:
@@ -398,12 +407,14 @@ variables:
   values: [idle, running, finished]
   initial: idle
   provenance: {status: verified, by: mage-library}
+  display: {running: PRE, finished: READY}
 - id: mode
   name: oven mode
   type: enum
   values: ['off', bake, broil_hi, broil_lo]
   initial: 'off'
   provenance: {status: verified, by: mage-library}
+  display: {'off': '', bake: BAKE, broil_hi: BROIL HI, broil_lo: BROIL LO}
 - id: oven_temp
   name: set temperature
   type: digits

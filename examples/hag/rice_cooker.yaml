@@ -127,6 +127,15 @@ parts:
       when: {lid: closed}
       effects:
         set: {lid: open}
+- id: display
+  name: digital display
+  kind: display
+  pages: [5, 6]
+  layout: {face: front, x: 0.3, y: 0.3, w: 0.4, h: 0.18}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 6}
+  shows: [menu, delay, status]
+  states: {type: display}
 - id: menu
   name: menu key
   kind: button
@@ -180,19 +189,19 @@ parts:
 - id: delay
   name: delay timer key
   kind: button
-  pages: [5, 6, 8]
+  pages: [5, 7, 8]
   layout: {face: front, x: 0.32, y: 0.6, w: 0.16, h: 0.08}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
+  provenance: {status: verified, by: mage-library, page: 7}
   states:
     type: discrete
     initial: 'off'
     nodes:
-    - {id: 'off', label: no delay}
-    - {id: h6, label: ready in 6h}
-    - {id: h8, label: ready in 8h}
-    - {id: h10, label: ready in 10h}
-    - {id: h13, label: ready in 13h}
+    - {id: 'off', label: no delay, display: ''}
+    - {id: h6, label: ready in 6h, display: +6H}
+    - {id: h8, label: ready in 8h, display: +8H}
+    - {id: h10, label: ready in 10h, display: +10H}
+    - {id: h13, label: ready in 13h, display: +13H}
     edges:
     - from: 'off'
       to: h6
@@ -271,6 +280,7 @@ variables:
   values: [idle, scheduled, running, finished, keep_warm]
   initial: idle
   provenance: {status: verified, by: mage-library}
+  display: {running: COOK, keep_warm: WARM, finished: DONE, scheduled: TIMER}
 logic:
   rules:
   - id: pot_removed_stops
@@ -292,7 +302,7 @@ objects:
 locations:
 - {id: counter, name: counter}
 - id: cooker
-  name: cooker body
+  name: inner housing
   access: {lid: open}
   inside: true
 appearance:

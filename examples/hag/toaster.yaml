@@ -8,9 +8,9 @@ instance:
   generator: mage-library 0.1.0
   style: digital
   display_name: toaster
-  specs: {Rated power: 850 W, Rated voltage: 220-240 V ~ 50/60 Hz, Number of slots: '2', Slot width: 30 mm, Cord length: 1.0
+  specs: {Rated power: 800 W, Rated voltage: 220-240 V ~ 50/60 Hz, Number of slots: '2', Slot width: 38 mm, Cord length: 1.0
       m, Net weight: 2.4 kg}
-document: {id: manual_toaster_00012, brand: Pellam, model: PE-442H, language: en, source: 'mage-library 0.1.0 (seed
+document: {id: manual_toaster_00012, brand: Castell, model: CA-781H, language: en, source: 'mage-library 0.1.0 (seed
     0, index 12)', file: manual.pdf, page_count: 14}
 pages:
 - number: 1
@@ -121,13 +121,22 @@ parts:
       requires:
         status: {not: running}
       message: the carriage is held down electronically; press Cancel to raise it
+- id: display
+  name: shade display
+  kind: display
+  pages: [5, 6]
+  layout: {face: side, x: 0.12, y: 0.55, w: 0.32, h: 0.12}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 6}
+  shows: [shade, status, bagel, defrost]
+  states: {type: display}
 - id: lighter
   name: lighter button
   kind: button
-  pages: [5, 6]
+  pages: [5, 7]
   layout: {face: side, x: 0.12, y: 0.42, w: 0.14, h: 0.08}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
+  provenance: {status: verified, by: mage-library, page: 7}
   states:
     type: momentary
     edges:
@@ -178,10 +187,10 @@ parts:
 - id: cancel
   name: stop button
   kind: button
-  pages: [5, 7]
+  pages: [5, 8]
   layout: {face: side, x: 0.12, y: 0.2, w: 0.32, h: 0.1}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 8}
   states:
     type: momentary
     edges:
@@ -200,29 +209,29 @@ parts:
     type: binary
     initial: 'off'
     nodes:
-    - {id: 'off', label: bagel light off}
-    - {id: 'on', label: bagel light on}
+    - {id: 'off', label: bagel light off, display: ''}
+    - {id: 'on', label: bagel light on, display: BAGEL}
     edges:
     - {from: 'off', to: 'on', action: press}
     - {from: 'on', to: 'off', action: press}
 - id: defrost
   name: frozen button
   kind: button
-  pages: [5, 8]
+  pages: [5, 9]
   layout: {face: side, x: 0.55, y: 0.42, w: 0.14, h: 0.08}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: binary
     initial: 'off'
     nodes:
-    - {id: 'off', label: defrost light off}
-    - {id: 'on', label: defrost light on}
+    - {id: 'off', label: defrost light off, display: ''}
+    - {id: 'on', label: defrost light on, display: DEFROST}
     edges:
     - {from: 'off', to: 'on', action: press}
     - {from: 'on', to: 'off', action: press}
 - id: crumb_tray
-  name: crumb tray
+  name: crumb drawer
   kind: tray
   pages: [5, 9]
   layout: {face: front, x: 0.2, y: 0.9, w: 0.6, h: 0.07}
@@ -250,6 +259,7 @@ variables:
   values: [s1, s2, s3, s4, s5]
   initial: s4
   provenance: {status: verified, by: mage-library}
+  display: {s1: '1', s2: '2', s3: '3', s4: '4', s5: '5'}
 logic:
   rules:
   - id: lever_down_starts_toasting
@@ -271,8 +281,8 @@ logic:
     on_finish:
       set: {status: finished, lever: up, bagel: 'off', defrost: 'off'}
 objects:
-- id: waffle
-  name: frozen waffle
+- id: bread
+  name: slice of bread
   initial: counter
   locations: [counter, toaster_slot]
 locations:
@@ -283,7 +293,7 @@ locations:
   inside: true
 appearance:
   shape: box
-  size: [0.309, 0.207, 0.219]
-  color: '#b22222'
+  size: [0.277, 0.218, 0.198]
+  color: '#2f4f7f'
   panel: front
   slots: 2

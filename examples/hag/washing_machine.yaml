@@ -9,37 +9,37 @@ instance:
   style: dial_off
   display_name: washing machine
   specs: {Washing capacity: 8 kg, Maximum spin speed: 1600 rpm, Rated voltage: 220-240 V ~ 50 Hz, Rated power: 1800
-      W, Water pressure: 0.05-0.8 MPa, Dimensions W x D x H: 600 x 575 x 846 mm, Energy efficiency class: A}
-document: {id: manual_washing_machine_00012, brand: Wexford, model: WE-399C, language: en, source: 'mage-library
-    0.1.0 (seed 0, index 12)', file: manual.pdf, page_count: 12}
+      W, Water pressure: 0.05-0.8 MPa, Dimensions W x D x H: 595 x 609 x 847 mm, Energy efficiency class: C}
+document: {id: manual_washing_machine_00012, brand: Lumea, model: LU-193G, language: en, source: 'mage-library 0.1.0
+    (seed 0, index 12)', file: manual.pdf, page_count: 15}
 pages:
 - number: 1
   type: cover
-  title: Owner's manual
+  title: Instruction manual
   file: pages/page-01.png
   text_file: pages/page-01.txt
   provenance: {page: 1, status: verified, by: mage-library}
 - number: 2
   type: safety
-  title: For your safety
+  title: Safety information
   file: pages/page-02.png
   text_file: pages/page-02.txt
   provenance: {page: 2, status: verified, by: mage-library}
 - number: 3
   type: safety
-  title: Important safety instructions
+  title: For your safety
   file: pages/page-03.png
   text_file: pages/page-03.txt
   provenance: {page: 3, status: verified, by: mage-library}
 - number: 4
   type: safety
-  title: Safety information
+  title: Safety warnings
   file: pages/page-04.png
   text_file: pages/page-04.txt
   provenance: {page: 4, status: verified, by: mage-library}
 - number: 5
   type: installation
-  title: Setting up your appliance
+  title: Before first use
   file: pages/page-05.png
   text_file: pages/page-05.txt
   provenance: {page: 5, status: verified, by: mage-library}
@@ -57,34 +57,52 @@ pages:
   provenance: {page: 7, status: verified, by: mage-library}
 - number: 8
   type: operating_instructions
-  title: How to use
+  title: Using your appliance
   file: pages/page-08.png
   text_file: pages/page-08.txt
   provenance: {page: 8, status: verified, by: mage-library}
 - number: 9
-  type: programs_settings
-  title: Settings table
+  type: operating_instructions
+  title: Using your appliance
   file: pages/page-09.png
   text_file: pages/page-09.txt
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
-  type: cleaning_maintenance
-  title: Maintenance
+  type: operating_instructions
+  title: Operation
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
 - number: 11
-  type: troubleshooting
-  title: Before calling for service
+  type: programs_settings
+  title: Cooking guide
   file: pages/page-11.png
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
 - number: 12
-  type: specifications
-  title: Specifications
+  type: cleaning_maintenance
+  title: Cleaning and care
   file: pages/page-12.png
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
+- number: 13
+  type: troubleshooting
+  title: Before calling for service
+  file: pages/page-13.png
+  text_file: pages/page-13.txt
+  provenance: {page: 13, status: verified, by: mage-library}
+- number: 14
+  type: troubleshooting
+  title: Troubleshooting
+  file: pages/page-14.png
+  text_file: pages/page-14.txt
+  provenance: {page: 14, status: verified, by: mage-library}
+- number: 15
+  type: specifications
+  title: Specifications
+  file: pages/page-15.png
+  text_file: pages/page-15.txt
+  provenance: {page: 15, status: verified, by: mage-library}
 parts:
 - id: door
   name: loading door
@@ -121,10 +139,10 @@ parts:
 - id: program_dial
   name: programme dial
   kind: dial
-  pages: [6, 7, 9]
+  pages: [6, 8, 11]
   layout: {face: front, x: 0.31, y: 0.03, w: 0.13, h: 0.13}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 8}
   states:
     type: discrete
     initial: 'off'
@@ -234,12 +252,23 @@ parts:
         status: *id001
       message: pause the programme before turning the dial
     unit: min
+- id: display
+  name: digital display
+  kind: display
+  pages: [6, 8]
+  layout: {face: front, x: 0.55, y: 0.14, w: 0.3, h: 0.1}
+  boxes: {}
+  provenance: {status: verified, by: mage-library, page: 8}
+  shows: [program_dial, temperature, spin, delay, status]
+  lit:
+    program_dial: {not: 'off'}
+  states: {type: display}
 - id: temperature
   name: temperature button
   kind: button
-  pages: [6, 7, 9]
+  pages: [6, 9, 11]
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: discrete
     initial: t40
@@ -291,9 +320,9 @@ parts:
 - id: spin
   name: spin speed button
   kind: button
-  pages: [6, 8, 9]
+  pages: [6, 9, 11]
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
+  provenance: {status: verified, by: mage-library, page: 9}
   states:
     type: discrete
     initial: s1600
@@ -331,17 +360,17 @@ parts:
 - id: delay
   name: delay end button
   kind: button
-  pages: [6, 8, 9]
+  pages: [6, 10, 11]
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
+  provenance: {status: verified, by: mage-library, page: 10}
   states:
     type: discrete
     initial: no_delay
     nodes:
-    - {id: no_delay, label: no delay}
-    - {id: d3h, label: 3h}
-    - {id: d6h, label: 6h}
-    - {id: d9h, label: 9h}
+    - {id: no_delay, label: no delay, display: ''}
+    - {id: d3h, label: 3h, display: +3H}
+    - {id: d6h, label: 6h, display: +6H}
+    - {id: d9h, label: 9h, display: +9H}
     edges:
     - from: no_delay
       to: d3h
@@ -371,10 +400,10 @@ parts:
 - id: start_pause
   name: start/pause button
   kind: button
-  pages: [6, 8]
+  pages: [6, 10]
   layout: {face: front, x: 0.88, y: 0.06, w: 0.07, h: 0.06}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
+  provenance: {status: verified, by: mage-library, page: 10}
   states:
     type: momentary
     edges:
@@ -436,18 +465,18 @@ logic:
       set: {status: finished}
 objects:
 - id: laundry
-  name: laundry
+  name: load of laundry
   initial: laundry_basket
   locations: [laundry_basket, drum]
 locations:
-- {id: laundry_basket, name: clothes basket}
+- {id: laundry_basket, name: laundry basket}
 - id: drum
-  name: drum
+  name: wash drum
   access: {door: open}
   inside: true
 appearance:
   shape: box
-  size: [0.6, 0.575, 0.846]
+  size: [0.595, 0.609, 0.847]
   panel: top
-  color: '#c9ccd0'
+  color: '#f5f5f3'
   door_shape: round

@@ -35,6 +35,7 @@ UP_NAMES = ["temperature + button", "temp up key", "temperature up arrow"]
 DOWN_NAMES = ["temperature - button", "temp down key", "temperature down arrow"]
 TIME_DIAL_NAMES = ["time dial", "control dial", "time adjust dial"]
 SHAKE_NAMES = ["shake reminder button", "shake alert key"]
+DISPLAY_NAMES = ["display", "digital display", "LED display", "touch panel display"]
 FOODS = [("fries", "frozen fries"), ("wings", "chicken wings"), ("nuggets", "chicken nuggets"),
          ("vegetables", "vegetable pieces"), ("fish_fingers", "fish fingers")]
 PRESETS = [("fries", "fries", 18, 200), ("chicken", "chicken", 25, 180), ("steak", "steak", 12, 200),
@@ -107,7 +108,9 @@ def _mechanical(rng: random.Random) -> dict[str, Any]:
 
 def _temperature(low: int, high: int, step: int) -> tuple[dict[str, Any], list[str]]:
     values = [f"t{v}" for v in range(low, high + 1, step)]
-    return tk.enum_var("set_temp", "set temperature", values, values[-1]), values
+    var = tk.enum_var("set_temp", "set temperature", values, values[-1])
+    var["display"] = {v: f"{v[1:]}°C" for v in values}
+    return var, values
 
 
 def _updown(rng: random.Random, values: list[str], layout_up: dict, layout_down: dict) -> list[dict[str, Any]]:
@@ -162,7 +165,9 @@ def _preset_touch(rng: random.Random) -> dict[str, Any]:
     keys = _updown(rng, temps, {"face": "top", "x": 0.62, "y": 0.35, "w": 0.14, "h": 0.14},
                    {"face": "top", "x": 0.24, "y": 0.35, "w": 0.14, "h": 0.14})
     start = _start(rng, {}, {"face": "top", "x": 0.42, "y": 0.72, "w": 0.16, "h": 0.16})
-    parts = [power, preset, *keys, start]
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["preset", "set_temp", "status"],
+                         lit={"power": "on"}, layout={"face": "top", "x": 0.4, "y": 0.34, "w": 0.2, "h": 0.14})
+    parts = [power, display, preset, *keys, start]
     if rng.random() < 0.5:
         parts.append(tk.binary("shake_reminder", tk.pick_name(rng, SHAKE_NAMES), "button", states=("off", "on"),
                                actions=("press", "press"), labels=("reminder off", "reminder on"),
@@ -201,8 +206,10 @@ def _dial_display(rng: random.Random) -> dict[str, Any]:
                    {"face": "front", "x": 0.24, "y": 0.24, "w": 0.12, "h": 0.08})
     start = _start(rng, {"time_dial": {"not": zero}}, {"face": "front", "x": 0.78, "y": 0.24, "w": 0.12, "h": 0.1})
     start["states"]["edges"][0]["message"] = "push the drawer in and set a cooking time first"
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["time_dial", "set_temp", "program", "status"],
+                         lit={"power": "on"}, layout={"face": "front", "x": 0.38, "y": 0.26, "w": 0.24, "h": 0.14})
     return {
-        "parts": [power, program, *keys, dial, start],
+        "parts": [power, display, program, *keys, dial, start],
         "variables": [temp_var],
         "logic": {
             "interlocks": [tk.interlock("power_off_blocks_keys", {"power": "off"},

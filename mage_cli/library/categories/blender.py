@@ -30,6 +30,8 @@ FOODS = [("fruit", ["strawberries", "banana slices", "frozen berries", "mango ch
          ("ice", ["ice cubes", "crushed ice"]),
          ("vegetables", ["chopped vegetables", "cooked vegetables"])]
 COUNTER_NAMES = ["counter", "worktop", "chopping board"]
+DISPLAY_NAMES = ["display", "LED display", "timer display", "control display"]
+DISPLAY_LAYOUT = tk.lay("front", 0.3, 0.715, 0.4, 0.075)  # between the jar and the control row
 PROGRAMS = [("smoothie", ["Smoothie", "Smoothies"], 50), ("ice_crush", ["Ice Crush", "Crush"], 30),
             ("frozen", ["Frozen Dessert", "Frozen Drink"], 55), ("soup", ["Hot Soup", "Soup"], 360),
             ("dips", ["Dips & Spreads", "Puree"], 60), ("clean", ["Self-Clean", "Clean"], 60)]
@@ -147,8 +149,10 @@ def _speed_buttons(rng: random.Random) -> dict[str, Any]:
         logic["program"] = {"status": "status", "duration": {"value": f"{seconds}s"},
                             "on_finish": {"set": {"status": "finished"}}}
     _panel(controls)
+    shows = ["speed"] + (["status"] if has_program else [])
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), shows, lit={"power": "on"}, layout=DISPLAY_LAYOUT)
     return {
-        "parts": _jar_and_lid(rng) + controls, "variables": variables,
+        "parts": _jar_and_lid(rng) + [display] + controls, "variables": variables,
         "logic": {"interlocks": [tk.interlock("power_off_blocks_keys", {"power": "off"},
                                               "the blender is in standby; press the power button first",
                                               all_except=["power", "jar", "lid"])], **logic},
@@ -173,8 +177,9 @@ def _program_dial(rng: random.Random) -> dict[str, Any]:
     ])
     controls = [dial, start, _pulse(rng, {"status": ["idle", "finished"]})]
     _panel(controls)
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["program", "status"], layout=DISPLAY_LAYOUT)
     return {
-        "parts": _jar_and_lid(rng) + controls,
+        "parts": _jar_and_lid(rng) + [display] + controls,
         "variables": [tk.status_var()],
         "logic": {
             "rules": [

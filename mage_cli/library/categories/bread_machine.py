@@ -31,6 +31,7 @@ START_NAMES = ["start/stop button", "start/stop key", "start/cancel button"]
 PAN_NAMES = ["bread pan", "baking pan", "bread tin"]
 CHAMBER_NAMES = ["baking chamber", "pan holder", "oven chamber"]
 COUNTER_NAMES = ["counter", "worktop", "kitchen counter"]
+DISPLAY_NAMES = ["LCD display", "display", "display window", "LCD panel"]
 
 # (id, label synonyms, minutes for the medium loaf, crust selectable)
 PROGRAMS = [
@@ -106,6 +107,11 @@ def build(rng: random.Random) -> dict[str, Any]:
     body["locations"] = [{"id": "counter", "name": tk.pick_name(rng, COUNTER_NAMES)},
                          {"id": "chamber", "name": tk.pick_name(rng, CHAMBER_NAMES),
                           "access": {"lid": "open", "status": ["idle", "finished"]}, "inside": True}]
+    ids = {p["id"] for p in body["parts"]} | {v["id"] for v in body["variables"]}
+    shows = [c for c in ("menu", "crust", "loaf_size", "delay", "status") if c in ids]
+    # the LCD sits between the lid and the key row; appended so that parts[1] stays the menu
+    body["parts"].append(tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), shows,
+                                    layout=tk.lay("top", 0.3, 0.655, 0.4, 0.09)))
     loaf = body.pop("_max_loaf")
     body["appearance"] = {"shape": "box", "size": [round(rng.uniform(0.24, 0.3), 3), round(rng.uniform(0.34, 0.4), 3),
                                                    round(rng.uniform(0.29, 0.34), 3)],
@@ -149,7 +155,8 @@ def _lcd(rng: random.Random) -> dict[str, Any]:
     _row(panel, 0.06, 0.94, 0.78)
     return {
         "parts": panel, "_max_loaf": sizes[-1][1],
-        "variables": [tk.status_var(), tk.enum_var("delay", "timer delay", delays, "none")],
+        "variables": [tk.status_var(), {**tk.enum_var("delay", "timer delay", delays, "none"),
+                                        "display": {d: f"+{d[1:]}H" for d in delays[1:]}}],
         "logic": {"program": {**_program_logic(),
                               "on_finish": {"set": {"status": "finished", "delay": "none"}}}},
     }

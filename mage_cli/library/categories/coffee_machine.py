@@ -35,6 +35,7 @@ PORTAFILTER_NAMES = ["portafilter", "filter holder"]
 GROUP_NAMES = ["group head", "boiler outlet"]
 CUP_PLACE_NAMES = ["cup grid", "cup support", "spout position"]
 COUNTER_NAMES = ["counter", "worktop", "kitchen counter"]
+DISPLAY_NAMES = ["display", "text display", "control panel display", "LCD display"]
 NOT_BREWING = "wait until the delivery has finished or stop it first"
 
 
@@ -168,9 +169,13 @@ def _keys(rng: random.Random) -> dict[str, Any]:
     keys = [_brew_button(f"{did}_button", f"{label} button", did, ready, message) for did, label in drinks]
     panel = [power, aroma, *keys]
     _row(panel, 0.06)
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["status", "aroma", "cups"], lit={"power": "on"},
+                         layout=tk.lay("front", 0.3, 0.2, 0.4, 0.12))
+    status = tk.status_var()
+    status["display"] = {"idle": "READY", "running": "BREWING", "finished": "ENJOY"}  # the text display's words
     return {
-        "parts": [*panel, *_tank_and_tray(rng)],
-        "variables": [tk.status_var(), tk.enum_var("cups", "drink being made", [d for d, _ in drinks])],
+        "parts": [*panel, display, *_tank_and_tray(rng)],
+        "variables": [status, tk.enum_var("cups", "drink being made", [d for d, _ in drinks])],
         "logic": {
             "interlocks": [_power_off_lock()],
             "rules": _delivery_rules(),

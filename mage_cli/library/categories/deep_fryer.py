@@ -35,6 +35,7 @@ POWER_NAMES = ["power key", "on/off button", "power button"]
 TEMP_KEY_NAMES = ["temperature button", "temp key", "temperature select key"]
 TIMER_KEY_NAMES = ["timer button", "timer key", "time key"]
 START_NAMES = ["start/stop button", "start key", "start/stop key"]
+DISPLAY_NAMES = ["display", "digital display", "timer display", "LED display"]
 FOODS = [("fries", "chips"), ("fries", "french fries"), ("chicken", "chicken pieces"), ("fish", "battered fish"),
          ("onion_rings", "onion rings"), ("doughnuts", "doughnuts")]
 COLOURS = ["#c0c0c0", "#1f1f1f", "#f0f0f0", "#8c8c8c", "#2f3e4e"]
@@ -150,8 +151,10 @@ def _digital(rng: random.Random) -> dict[str, Any]:
          "message": "close the lid and lower the basket first", "effects": {"set": {"status": "running"}}},
         {"action": "press", "when": {"status": "running"}, "effects": {"set": {"status": "idle"}}},
     ], max_presses=2, layout={"face": "front", "x": 0.74, "y": 0.32, "w": 0.16, "h": 0.14})
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["timer", "temp", "status"], lit={"power": "on"},
+                         layout={"face": "front", "x": 0.3, "y": 0.08, "w": 0.4, "h": 0.18})
     return {
-        "parts": [power, temp, timer, start],
+        "parts": [power, display, temp, timer, start],
         "variables": [tk.status_var()],
         "logic": {
             "interlocks": [tk.interlock("power_off_blocks_keys", {"power": "off"},

@@ -30,6 +30,7 @@ FUNCTION_NAMES = ["function button", "menu key", "mode key"]
 PLUS_NAMES = ["+ button", "level up key", "power + key"]
 MINUS_NAMES = ["- button", "level down key", "power - key"]
 TIMER_NAMES = ["timer button", "timer key", "countdown key"]
+DISPLAY_NAMES = ["display", "LED display", "power level display", "digital display"]
 FOODS = [("beef", "sliced beef"), ("noodles", "noodles"), ("tofu", "tofu cubes"), ("dumplings", "dumplings"),
          ("vegetables", "leafy vegetables"), ("meatballs", "fish balls")]
 COLOURS = ["#b22222", "#f2f2f2", "#222222", "#d4a017", "#6c7a89", "#e6e0d4"]
@@ -97,6 +98,7 @@ def _digital(rng: random.Random) -> dict[str, Any]:
     top = rng.choice([5, 6, 8])
     level_values = [f"p{k}" for k in range(1, top + 1)]
     level = tk.enum_var("power_level", "power level", level_values, level_values[top // 2])
+    level["display"] = {v: v.upper() for v in level_values}
     power = tk.power_button("power", tk.pick_name(rng, POWER_NAMES),
                             effects_off={"set": {"status": "idle", "timer": "off"}},
                             layout={"face": "front", "x": 0.72, "y": 0.6, "w": 0.12, "h": 0.14})
@@ -119,8 +121,11 @@ def _digital(rng: random.Random) -> dict[str, Any]:
     timer["states"]["quantity"] = "countdown"
     for node, m in zip(timer["states"]["nodes"], minutes):
         node["value"] = m
+    timer["states"]["nodes"][0]["display"] = ""  # no countdown shown while the timer is off
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["power_level", "timer", "function", "status"],
+                         lit={"power": "on"}, layout={"face": "front", "x": 0.36, "y": 0.32, "w": 0.28, "h": 0.2})
     return {
-        "parts": [power, function, minus, plus, timer],
+        "parts": [power, display, function, minus, plus, timer],
         "variables": [tk.status_var(), level],
         "logic": {
             "interlocks": [tk.interlock("power_off_blocks_keys", {"power": "off"},

@@ -33,6 +33,9 @@ TANK_NAMES = ["water tank", "side tank", "water reservoir tank"]
 RESERVOIR_NAMES = ["water reservoir", "reservoir", "water tank opening"]
 SINK_NAMES = ["sink", "kitchen tap", "sink tap"]
 COUNTER_NAMES = ["counter", "worktop", "countertop"]
+DISPLAY_NAMES = ["indicator panel", "display", "LED indicator panel", "control panel display"]
+DISPLAY_LAYOUT = {"bullet_button": (0.55, 0.06, 0.32, 0.14), "bullet_slider": (0.64, 0.06, 0.24, 0.12),
+                  "nugget_tank": (0.64, 0.08, 0.24, 0.14)}
 
 
 
@@ -55,17 +58,23 @@ def _indicator_rules(power: str, container: str, in_place: str) -> list[dict[str
 
 
 def _variables() -> list[dict[str, Any]]:
+    add_water = tk.enum_var("add_water_light", "add water indicator", ["off", "on"])
+    add_water["display"] = {"on": "ADD WATER"}
+    ice_full = tk.enum_var("ice_full_light", "ice full indicator", ["off", "on"])
+    ice_full["display"] = {"on": "ICE FULL"}
     return [tk.status_var(),
             tk.enum_var("water", "water in reservoir", ["empty", "filled"]),
             tk.enum_var("ice", "ice in basket", ["empty", "full"]),
-            tk.enum_var("add_water_light", "add water indicator", ["off", "on"]),
-            tk.enum_var("ice_full_light", "ice full indicator", ["off", "on"])]
+            add_water, ice_full]
 
 
 def build(rng: random.Random) -> dict[str, Any]:
     """One ice maker: machine type, controls and names drawn from `rng`."""
     style = rng.choice(["bullet_button", "bullet_slider", "nugget_tank"])
     body = {"bullet_button": _bullet_button, "bullet_slider": _bullet_slider, "nugget_tank": _nugget}[style](rng)
+    shows = (["ice_size"] if style != "nugget_tank" else []) + ["status", "add_water_light", "ice_full_light"]
+    body["parts"].insert(1, tk.display("indicators", tk.pick_name(rng, DISPLAY_NAMES), shows, lit={"power": "on"},
+                                       layout=tk.lay("top", *DISPLAY_LAYOUT[style])))
     counter = tk.pick_name(rng, COUNTER_NAMES)
     if style == "nugget_tank":
         body["objects"] = [{"id": "water_tank", "name": tk.pick_name(rng, TANK_NAMES), "initial": "tank_dock",

@@ -62,6 +62,7 @@ def build(rng: random.Random) -> dict[str, Any]:
     body = {"touch_select": _touch_select, "zone_sliders": _zone_sliders, "knobs": _knobs}[style](
         rng, zones, pan_of, boost)
     body["objects"], body["locations"] = objects, locations
+    _zone_displays(body, style, zones)
     domino = zones == ["l", "r"] or style == "knobs"
     width = rng.choice([0.29, 0.3, 0.38]) if domino else rng.choice([0.58, 0.6, 0.78, 0.8])
     body["appearance"] = {"shape": "slab", "size": [width, rng.choice([0.51, 0.52]), round(rng.uniform(0.045, 0.06), 3)],
@@ -79,6 +80,28 @@ def build(rng: random.Random) -> dict[str, Any]:
                                                           (f" / boost {rng.choice([2.0, 2.5, 3.1])} kW" if boost else ""))
     body["style"] = style
     return body
+
+
+def _zone_displays(body: dict[str, Any], style: str, zones: list[str]) -> None:
+    """One small power-level display above each zone's control; knob hobs flash U without a pan."""
+    parts = {p["id"]: p for p in body["parts"]}
+    control = {"touch_select": "select_{z}", "zone_sliders": "slider_{z}", "knobs": "knob_{z}"}[style]
+    for z in zones:
+        lay = parts[control.format(z=z)]["layout"]
+        x = lay["x"] + lay["w"] / 2 - 0.035
+        y = lay["y"] - 0.085
+        if style == "touch_select":
+            shows, lit = [f"level_{z}"], {"main": "on"}
+        elif style == "zone_sliders":
+            shows, lit = [f"slider_{z}"], {"main": "on"}
+        else:
+            shows, lit = [f"knob_{z}", f"display_{z}"], {f"display_{z}": {"not": "off"}}
+        display = tk.display(f"level_display_{z}", f"{ZONES[z]} power level display", shows, lit=lit,
+                             layout=tk.lay("top", x, y, 0.07, 0.07))
+        body["parts"].insert(body["parts"].index(parts[control.format(z=z)]) + 1, display)
+    for var in body["variables"]:
+        if var["id"].startswith("display_"):
+            var["display"] = {"heating": "", "no_pan": "U"}  # the flashing no-pan symbol
 
 
 def _cookware(rng: random.Random, zones: list[str]) -> tuple[list[dict], list[dict], dict[str, str]]:

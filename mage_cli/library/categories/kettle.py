@@ -29,6 +29,7 @@ WARM_NAMES = ["keep warm button", "keep-warm button", "warm button"]
 TEMP_BUTTON_NAMES = ["temperature button", "temp select button", "temperature key"]
 FILTER_NAMES = ["limescale filter", "spout filter", "mesh filter"]
 SINK_NAMES = ["sink", "kitchen sink", "tap"]
+DISPLAY_NAMES = ["temperature display", "display", "LED display", "base display"]
 
 
 
@@ -140,6 +141,7 @@ def _presets(rng: random.Random) -> dict[str, Any]:
         # One key per preset (Bosch TWK style), each selecting its temperature.
         variables.append(tk.enum_var("target_temperature", "target temperature", [f"t{t}" for t in temps],
                                      f"t{temps[-1]}"))
+        variables[-1]["display"] = {f"t{t}": f"{t}°C" for t in temps}
         for t in temps:
             keys.append(tk.momentary(f"preset_{t}", f"{t}°C button", [
                 {"action": "press", "when": {"target_temperature": {"not": f"t{t}"}}, "requires": not_heating,
@@ -153,6 +155,8 @@ def _presets(rng: random.Random) -> dict[str, Any]:
     if rng.random() < 0.6:
         keys.append(tk.binary("keep_warm", tk.pick_name(rng, WARM_NAMES), "button", states=("warm_off", "warm_on"),
                               actions=("press", "press"), labels=("keep warm off", "keep warm on")))
+        for node in keys[-1]["states"]["nodes"]:
+            node["display"] = "WARM" if node["id"] == "warm_on" else ""
     start = tk.momentary("start", tk.pick_name(rng, START_NAMES), [
         {"action": "press", "when": {"status": ["idle", "finished"]}, "requires": on_base,
          "message": "set the kettle on its base first", "effects": {"set": {"status": "running"}}},
@@ -162,7 +166,12 @@ def _presets(rng: random.Random) -> dict[str, Any]:
     count = len(keys)
     for k, part in enumerate(keys):
         cx = 0.1 + 0.8 * (k + 0.5) / count
-        part["layout"] = tk.lay("front", cx - 0.05, 0.82, 0.1, 0.1)
+        part["layout"] = tk.lay("front", cx - 0.05, 0.86, 0.1, 0.09)
+    ids = {p["id"] for p in keys} | {v["id"] for v in variables}
+    shows = [c for c in ("target_temperature", "temperature", "keep_warm", "status") if c in ids]
+    variables[0]["display"] = {"running": "HEATING", "finished": "DONE"}
+    parts.append(tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), shows,
+                            layout=tk.lay("front", 0.36, 0.775, 0.28, 0.075)))
     parts += keys
     return {
         "parts": parts, "variables": variables,

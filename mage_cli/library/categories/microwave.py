@@ -18,6 +18,7 @@ POWER_NAMES = ["power level button", "power button", "power/clock button"]
 TIMER_NAMES = ["timer knob", "time knob", "cooking time knob"]
 POWER_KNOB_NAMES = ["power knob", "power selector", "function knob"]
 TIME_DIAL_NAMES = ["time dial", "menu/time dial", "time selector"]
+DISPLAY_NAMES = ["display", "digital display", "LED display", "time display"]
 FOODS = [("popcorn", "popcorn bag"), ("soup", "bowl of soup"), ("plate", "dinner plate"), ("milk", "cup of milk")]
 
 
@@ -116,8 +117,10 @@ def _dial(rng: random.Random) -> dict[str, Any]:
     buttons = _start_stop(rng, {"time_dial": {"not": zero}},
                           {"face": "front", "x": 0.74, "y": 0.62, "w": 0.18, "h": 0.07},
                           {"face": "front", "x": 0.74, "y": 0.74, "w": 0.18, "h": 0.07}, [])
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["time_dial", "power_level", "status", "child_lock"],
+                         layout={"face": "front", "x": 0.74, "y": 0.07, "w": 0.18, "h": 0.11})
     return {
-        "parts": [power, dial, *buttons],
+        "parts": [display, power, dial, *buttons],
         "variables": [tk.status_var(with_paused=True), tk.enum_var("child_lock", "child lock", ["off", "on"])],
         "logic": {
             "interlocks": _child_lock_logic(rng),
@@ -135,8 +138,10 @@ def _keypad(rng: random.Random) -> dict[str, Any]:
     buttons = _start_stop(rng, {"cook_time": {"not": ""}},
                           {"face": "front", "x": 0.72, "y": 0.82, "w": 0.09, "h": 0.06},
                           {"face": "front", "x": 0.83, "y": 0.82, "w": 0.09, "h": 0.06}, ["cook_time"])
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["cook_time", "power_level", "status", "child_lock"],
+                         layout={"face": "front", "x": 0.72, "y": 0.06, "w": 0.2, "h": 0.11})
     return {
-        "parts": [power, *keys, *buttons],
+        "parts": [display, power, *keys, *buttons],
         "variables": [tk.status_var(with_paused=True), tk.enum_var("child_lock", "child lock", ["off", "on"]),
                       tk.digits_var("cook_time", "cooking time", keys[0]["states"]["max_presses"])],
         "logic": {

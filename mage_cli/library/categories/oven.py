@@ -33,6 +33,7 @@ TIME_KNOB_NAMES = ["time setting knob", "clock control knob", "cooking time knob
 LAMP_NAMES = ["oven light button", "lamp key", "light button"]
 RAPID_NAMES = ["rapid heat button", "quick heat key", "fast preheat button"]
 LOCK_KEY_NAMES = ["childproof lock key", "key lock button", "child lock button"]
+DISPLAY_NAMES = ["display", "clock display", "electronic clock display", "control panel display"]
 HEATING = [("conventional", ["conventional", "top and bottom heat", "static"]),
            ("fan", ["fan oven", "hot air", "true fan", "fan forced"]),
            ("fan_grill", ["fan grill", "turbo grill", "thermal grilling"]),
@@ -170,6 +171,12 @@ def _electronic(rng: random.Random) -> dict[str, Any]:
         logic["interlocks"] = [tk.interlock("childproof_lock", {"child_lock": "on"},
                                             "the childproof lock is on; hold the key symbol for 4 seconds",
                                             all_except=["door", "lock_key"])]
+    if fast:
+        for node in rapid["states"]["nodes"]:
+            node["display"] = "RAPID" if node["id"] == "on" else ""
+    shows = ["cook_time", "status"] + (["rapid_heat"] if fast else []) + [v["id"] for v in variables[1:]]
+    parts.insert(len(parts) - 1, tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), shows,
+                                            layout={"face": "front", "x": 0.68, "y": 0.05, "w": 0.13, "h": 0.1}))
     return {"parts": parts, "variables": variables, "logic": logic}
 
 
@@ -212,6 +219,10 @@ def _range_keypad(rng: random.Random) -> dict[str, Any]:
     logic: dict[str, Any] = {
         "program": {"status": "status", "duration": {"value": preheat}, "on_finish": {"set": {"status": "finished"}}},
     }
+    parts.insert(3, tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["oven_temp", "mode", "status"],
+                               layout={"face": "front", "x": 0.42, "y": 0.015, "w": 0.22, "h": 0.068}))
+    variables[1]["display"] = {"off": "", "bake": "BAKE", "broil_hi": "BROIL HI", "broil_lo": "BROIL LO"}
+    variables[0]["display"] = {"running": "PRE", "finished": "READY"}  # Start preheats, then signals
     if rng.random() < 0.5:
         lock = tk.momentary("lock_controls", rng.choice(["lock controls pad", "control lock key"]), [
             {"action": "hold", "duration": "3s", "when": {"control_lock": "off"}, "requires": {"mode": "off"},
@@ -221,6 +232,7 @@ def _range_keypad(rng: random.Random) -> dict[str, Any]:
         ], layout={"face": "front", "x": 0.2, "y": 0.12, "w": 0.08, "h": 0.05})
         parts.append(lock)
         variables.append(tk.enum_var("control_lock", "control lock", ["off", "on"]))
+        parts[3]["shows"].append("control_lock")
         logic["interlocks"] = [tk.interlock("controls_locked", {"control_lock": "on"},
                                             "the controls are locked; hold Lock Controls for 3 seconds",
                                             all_except=["door", "lock_controls"])]

@@ -32,6 +32,8 @@ COOK_NAMES = ["cook button", "start button", "start/cook key"]
 WARM_NAMES = ["keep warm/cancel button", "warm/off button", "cancel/keep warm key"]
 TIMER_NAMES = ["timer button", "delay timer key", "preset button"]
 DIAL_NAMES = ["menu dial", "function selector", "programme dial"]
+DISPLAY_NAMES = ["LCD display", "display", "LCD panel", "digital display"]
+STATUS_TEXT = {"running": "COOK", "scheduled": "TIMER", "keep_warm": "WARM", "finished": "DONE"}
 MENUS = [("white", "white rice", 50), ("mixed", "mixed rice", 55), ("brown", "brown rice", 100),
          ("porridge", "porridge", 90), ("quick", "quick cook", 35), ("sushi", "sushi rice", 50),
          ("steam", "steam", 30), ("gaba", "GABA brown", 120), ("jasmine", "jasmine rice", 45),
@@ -115,7 +117,9 @@ def _warm_cancel(rng: random.Random, layout: dict, extra_idle: list[str]) -> dic
 
 
 def _status() -> dict[str, Any]:
-    return tk.enum_var("status", "status", ["idle", "running", "finished", "keep_warm"], "idle")
+    status = tk.enum_var("status", "status", ["idle", "running", "finished", "keep_warm"], "idle")
+    status["display"] = {k: v for k, v in STATUS_TEXT.items() if k in status["values"]}
+    return status
 
 
 def _micom(rng: random.Random) -> dict[str, Any]:
@@ -150,8 +154,13 @@ def _micom(rng: random.Random) -> dict[str, Any]:
     warm = _warm_cancel(rng, {"face": "front", "x": 0.76, "y": 0.6, "w": 0.16, "h": 0.08}, ["scheduled"])
     status = _status()
     status["values"].insert(1, "scheduled")
+    status["display"]["scheduled"] = STATUS_TEXT["scheduled"]
+    for node in timer["states"]["nodes"]:  # the preset shows as the hours until the rice is ready
+        node["display"] = "" if node["id"] == "off" else f"+{node['id'][1:]}H"
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["menu", "delay", "status"],
+                         layout={"face": "front", "x": 0.3, "y": 0.3, "w": 0.4, "h": 0.18})
     return {
-        "parts": [lid, release, menu, timer, cook, warm],
+        "parts": [lid, release, display, menu, timer, cook, warm],
         "variables": [status],
         "logic": {
             "rules": [tk.rule("pot_removed_stops", {"inner_pot": {"not": "cooker"},
@@ -176,8 +185,10 @@ def _menu_dial(rng: random.Random) -> dict[str, Any]:
          "effects": {"set": {"status": "running"}}},
     ], layout={"face": "front", "x": 0.66, "y": 0.56, "w": 0.16, "h": 0.08})
     warm = _warm_cancel(rng, {"face": "front", "x": 0.18, "y": 0.56, "w": 0.16, "h": 0.08}, [])
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["menu", "status"],
+                         layout={"face": "front", "x": 0.32, "y": 0.26, "w": 0.36, "h": 0.16})
     return {
-        "parts": [lid, dial, start, warm],
+        "parts": [lid, display, dial, start, warm],
         "variables": [_status()],
         "logic": {
             "rules": [

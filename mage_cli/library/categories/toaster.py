@@ -32,6 +32,7 @@ TIMER_NAMES = ["timer knob", "toasting timer", "timer dial"]
 SELECTOR_NAMES = ["function selector", "toast selector", "mode lever"]
 LIGHTER_NAMES = ["lighter button", "shade - key", "lighter key"]
 DARKER_NAMES = ["darker button", "shade + key", "darker key"]
+DISPLAY_NAMES = ["shade display", "LED display", "display", "countdown display"]
 FUNCTION_NAMES = {
     "defrost": ["defrost button", "frozen button", "defrost key"],
     "reheat": ["reheat button", "warm button", "reheat key"],
@@ -178,6 +179,7 @@ def _digital(rng: random.Random) -> dict[str, Any]:
     shades = [f"s{k}" for k in range(1, top + 1)]
     initial = shades[rng.choice([2, 3]) if top > 4 else 2]
     shade = tk.enum_var("shade", "shade setting", shades, initial)
+    shade["display"] = {s: s[1:] for s in shades}
     lighter = tk.momentary("lighter", tk.pick_name(rng, LIGHTER_NAMES), [
         {"action": "press", "when": {"shade": shades[k]}, "effects": {"set": {"shade": shades[k - 1]}}}
         for k in range(1, top)
@@ -190,14 +192,19 @@ def _digital(rng: random.Random) -> dict[str, Any]:
                    lift_message="the carriage is held down electronically; press Cancel to raise it")
     kinds = rng.choice([["defrost", "reheat", "bagel"], ["bagel", "defrost"], ["defrost", "reheat"]])
     functions = _function_buttons(rng, kinds, 0.55, 0.3)
+    for part in functions:  # the function lights show on the display
+        for node in part["states"]["nodes"]:
+            node["display"] = part["id"].upper() if node["id"] == "on" else ""
     reset = {k: "off" for k in kinds}
     cancel = tk.momentary("cancel", tk.pick_name(rng, CANCEL_NAMES), [
         {"action": "press", "when": {"status": "running"},
          "effects": {"set": {"status": "idle", "lever": "up", **reset}}},
     ], layout={"face": "side", "x": 0.12, "y": 0.2, "w": 0.32, "h": 0.1})
     minutes = rng.choice(["2min30s", "3min", "3min30s"])
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["shade", "status", *kinds],
+                         layout={"face": "side", "x": 0.12, "y": 0.55, "w": 0.32, "h": 0.12})
     return {
-        "parts": [lever, lighter, darker, cancel, *functions],
+        "parts": [lever, display, lighter, darker, cancel, *functions],
         "variables": [tk.status_var(), shade],
         "logic": {
             "rules": [tk.rule("lever_down_starts_toasting", {"lever": "down", "status": ["idle", "finished"]},

@@ -35,6 +35,9 @@ RINSE_NAMES = ["rinse button", "rinse count button"]
 LEVEL_NAMES = ["water level button", "level button"]
 LAUNDRY_NAMES = ["laundry", "load of laundry", "clothes", "bundle of towels"]
 BASKET_NAMES = ["laundry basket", "laundry hamper", "clothes basket"]
+DISPLAY_NAMES = ["display", "digital display", "LED display", "programme display"]
+SHOWN = ("program_dial", "program", "temperature", "water_supply", "rinse", "water_level", "spin", "delay", "status",
+         "child_lock")
 
 # Front-loader programmes: (id, label synonyms, minutes at the default temperature).
 FRONT_PROGRAMS = [
@@ -128,6 +131,7 @@ def build(rng: random.Random) -> dict[str, Any]:
     style = rng.choice(["dial_off", "dial_power", "top_loader"])
     body = {"dial_off": _dial_off, "dial_power": _dial_power, "top_loader": _top_loader}[style](rng)
     top = style == "top_loader"
+    _add_display(rng, body, top)
     door = "lid" if top else "door"
     basket = tk.pick_name(rng, BASKET_NAMES)
     drum = rng.choice(["spin basket", "wash tub"]) if top else rng.choice(["drum", "wash drum"])
@@ -153,6 +157,21 @@ def build(rng: random.Random) -> dict[str, Any]:
         body["specs"]["Energy efficiency class"] = rng.choice(["A", "B", "C"])
     body["style"] = style
     return body
+
+
+def _add_display(rng: random.Random, body: dict[str, Any], top: bool) -> None:
+    """The programme display next to the programme control: time left, options, status and lock."""
+    ids = [p["id"] for p in body["parts"]] + [v["id"] for v in body["variables"]]
+    for part in body["parts"]:
+        if part["id"] == "delay":  # the delay shows as the hours still to wait
+            for node in part["states"]["nodes"]:
+                node["display"] = "" if node["id"] == "no_delay" else f"+{node['id'][1:].upper()}"
+    lit = {"power": "on"} if "power" in ids else {"program_dial": {"not": "off"}}
+    layout = tk.lay("top", 0.35, 0.215, 0.3, 0.075) if top else tk.lay("front", 0.55, 0.14, 0.3, 0.1)
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), [c for c in SHOWN if c in ids], lit=lit,
+                         layout=layout)
+    where = next(k for k, p in enumerate(body["parts"]) if p["id"] in ("program_dial", "program")) + 1
+    body["parts"].insert(where, display)
 
 
 def _front_common(rng: random.Random, dial_options: list[tuple[str, str]], dial_values: list[float],

@@ -1,0 +1,148 @@
+"""Display parts: the format (schema + semantic checks), what a display reads out, and that nothing
+operates one (simulator, search, synthesis, injection, aux samples, manual text)."""
+
+from __future__ import annotations
+
+import copy
+import random
+from pathlib import Path
+
+import pytest
+import yaml
+
+from mage_cli.hag.display import clock, digits_seconds, display_lines
+from mage_cli.hag.io import load_hag_dict
+from mage_cli.hag.validate import check_hag
+from mage_cli.library.manual.text import page_texts
+from mage_cli.library.registry import BENCHMARK_CATEGORIES
+from mage_cli.library.variants import build_instance
+from mage_cli.plan.action import Action
+from mage_cli.sim.symbolic.engine import ILLEGAL_TRANSITION, Simulator
+from mage_cli.synth.aux import aux_samples
+from mage_cli.synth.inject import Injector
+from mage_cli.synth.plans import SynthConfig, tasks_for_hag
+
+DISPLAY = {"id": "display", "name": "time display", "kind": "display", "pages": [2, 3],
+           "layout": {"face": "front", "x": 0.7, "y": 0.05, "w": 0.2, "h": 0.1},
+           "provenance": {"page": 3, "status": "verified", "by": "test"},
+           "shows": ["timer", "status"], "states": {"type": "display"}}
+
+
+@pytest.fixture
+def oven_data(tiny_oven_path: Path) -> dict:
+    data = yaml.safe_load(tiny_oven_path.read_text(encoding="utf-8"))
+    data["parts"].append(copy.deepcopy(DISPLAY))
+    return data
+
+
+def _messages(data: dict) -> list[str]:
+    return [f"{'.'.join(map(str, p.path))}: {p.message}" for p in check_hag(data)]
+
+
+def test_a_display_part_is_valid(oven_data: dict) -> None:
+    assert check_hag(oven_data) == []
+    hag = load_hag_dict(oven_data)
+    part = hag.part("display")
+    assert part.is_display and not part.stateful and part.shows == ("timer", "status") and not part.edges
+    assert "display" not in Simulator(hag).components
+
+
+@pytest.mark.parametrize("change, words", [
+    (lambda d: d["parts"][-1].update(shows=["grill"]), "display shows unknown component 'grill'"),
+    (lambda d: d["parts"][-1].update(shows=["tray"]), "display shows unknown component 'tray'"),
+    (lambda d: d["parts"][-1].update(shows=["display"]), "cannot show itself"),
+    (lambda d: d["parts"][-1].update(shows=["timer", "timer"]), "names a component twice"),
+    (lambda d: d["parts"][-1].update(lit={"door": "ajar"}), "'door' has no value 'ajar'"),
+    (lambda d: d["parts"][-1]["states"].update(edges=[{"action": "press"}]), "a display has no edges"),
+    (lambda d: d["parts"][-1].pop("shows"), "'shows' is a required property"),
+    (lambda d: d["parts"][-1]["states"].update(type="momentary"), "'display' was expected"),
+    (lambda d: d["parts"][0].update(shows=["timer"]), "only display parts have it"),
+    (lambda d: d["parts"][0]["states"].update(type="display"), "only display parts use it"),
+    (lambda d: d["logic"].setdefault("interlocks", []).append(
+        {"id": "lock", "when": {"status": "running"}, "blocks": {"parts": ["display"]}}), "interlock blocks display"),
+    (lambda d: d["logic"]["rules"][0]["when"].update(display="on"), "unknown component 'display'"),
+    (lambda d: d["variables"][0].update(display={"cooking": "COOK"}), "'cooking', which is not a value"),
+])
+def test_broken_displays_are_reported(oven_data: dict, change, words: str) -> None:
+    change(oven_data)
+    messages = _messages(oven_data)
+    assert any(words in m for m in messages), messages
+
+
+def test_display_lines_follow_the_state(oven_data: dict) -> None:
+    oven_data["parts"][-1]["lit"] = {"door": "closed"}
+    oven_data["variables"][0]["display"] = {"finished": "DONE"}
+    hag = load_hag_dict(oven_data)
+    part = hag.part("display")
+    assert display_lines(hag, part, {}) == ("0:00", "")
+    assert display_lines(hag, part, {"timer": "t10", "status": "running"}) == ("10:00", "RUN")
+    assert display_lines(hag, part, {"timer": "t5", "status": "finished"}) == ("5:00", "DONE")
+    assert display_lines(hag, part, {"timer": "t5", "door": "open"}) == ("", "")  # dark unless lit
+
+
+def test_clock_and_typed_times() -> None:
+    assert [clock(s) for s in (0, 45, 90, 720, 3600, 5400)] == ["0:00", "0:45", "1:30", "12:00", "1:00", "1:30"]
+    assert digits_seconds("130", "mmss") == 90 and digits_seconds("5", "mmss") == 5
+    assert digits_seconds("45", "minutes") == 2700 and digits_seconds("", "mmss") == 0
+
+
+def _keypad_microwave() -> dict:
+    for index in range(30):
+        raw = build_instance("microwave", index)
+        if raw["instance"]["style"] == "keypad":
+            return raw
+    raise AssertionError("no keypad microwave in 30 instances")
+
+
+def test_keypad_microwave_display_reads_the_typed_time() -> None:
+    hag = load_hag_dict(_keypad_microwave())
+    sim = Simulator(hag)
+    state = sim.initial_state()
+    for key in ("number 1 key", "number 3 key", "number 0 key"):
+        state = sim.apply(state, Action("press", (hag.part(f"key_{key.split()[1]}").name, 1))).state
+    main, detail = display_lines(hag, hag.part("display"), sim.to_dict(state))
+    assert main == "1:30" and detail.endswith("%")  # the power level; idle status and lock off stay dark
+    state = sim.apply(state, Action("press", (hag.part("start_button").name, 1))).state
+    assert display_lines(hag, hag.part("display"), sim.to_dict(state))[1].endswith("RUN")
+
+
+def test_every_action_on_a_display_is_refused_and_changes_nothing(oven_data: dict) -> None:
+    sim = Simulator(load_hag_dict(oven_data))
+    state = sim.initial_state()
+    for text in ("press(time display, 1)", "open(time display)", "hold(time display, 3s)", "set(time display, on)",
+                 "rotate(time display, 5min, clockwise 30°)"):
+        result = sim.apply(state, text)
+        assert result.refusal is not None and result.refusal.kind == ILLEGAL_TRANSITION, text
+        assert "nothing operates it" in result.refusal.message and result.state == state
+    assert all(action.target != "time display" for action in sim.candidate_actions(state))
+
+
+@pytest.mark.parametrize("category", sorted(BENCHMARK_CATEGORIES))
+def test_synthesis_never_acts_on_a_display(category: str) -> None:
+    """Over instances with a display: no plan step, correction or key-step sample targets it."""
+    for index in range(14):
+        raw = build_instance(category, index)
+        hag = load_hag_dict(raw)
+        names = {p.name for p in hag.parts if p.is_display}
+        if not names:
+            continue
+        tasks = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=6))
+        injector = Injector(hag)
+        steps = [s for t in tasks for s in injector.records(t, random.Random(t["id"]))]
+        targets = {Action.from_json(a).target for t in tasks for a in t["plan"]}
+        targets |= {Action.from_json(s["corrective_action"]).target for s in steps}
+        assert not targets & names
+        assert all(s["disturbance"].get("part") not in names for s in steps)
+        for sample in aux_samples(hag, tasks, steps, random.Random(0)):
+            for name in names:
+                assert f"({name}" not in sample["answer"], sample  # no step on the display
+                assert not (sample["kind"].startswith("part_state") and f"the {name} " in sample["question"])
+        texts = page_texts(raw)
+        overview = next(p["number"] for p in raw["pages"] if p["type"] == "product_overview")
+        for part in (p for p in raw["parts"] if p["kind"] == "display"):
+            assert part["name"] in texts[overview - 1]  # the overview's numbered legend names it
+            operating = texts[part["pages"][1] - 1]  # its section on an operating page
+            assert part["name"] in operating
+            assert "it is not a control" in operating or "has no buttons of its own" in operating
+        return
+    pytest.skip(f"no {category} instance with a display among the first 14")
