@@ -8,7 +8,7 @@ predicted plan from the task's initial state and compare states, so equivalent p
 from __future__ import annotations
 
 import re
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Mapping, Sequence
 
 from mage_cli.errors import PlanSyntaxError
 from mage_cli.plan.text import find_actions, parse_action
@@ -106,3 +106,31 @@ def iou(box: list[float] | None, reference: list[float]) -> float:
 
 
 metrics.register("iou", iou)
+
+
+@metrics.decorator("average_precision")
+def average_precision(predictions: Sequence[tuple[float | None, float]], threshold: float = 0.5) -> float:
+    """Ranked average precision at an IoU threshold (VOC/COCO style, all-point interpolation), in [0, 1].
+
+    `predictions` has one (confidence, IoU) pair per query, in query order; confidence None means the
+    answer held no box: it ranks nowhere but its ground truth still counts as missed (recall is over all
+    queries). Boxes rank by confidence, highest first; equal confidences keep query order (a stable sort),
+    so with no confidences at all the ranking is the query order. A box is a true positive when its
+    IoU >= `threshold` (each query has one ground-truth box and at most one answer). AP is the area under
+    the precision-recall curve with precision made monotone: the sum over true positives of the recall
+    step (1 / number of queries) times the best precision at that rank or any later rank.
+    """
+    total = len(predictions)
+    ranked = sorted((i for i, (conf, _) in enumerate(predictions) if conf is not None),
+                    key=lambda i: -float(predictions[i][0]))  # type: ignore[arg-type]
+    hits, precision, recall = 0, [], []
+    for rank, i in enumerate(ranked, start=1):
+        hits += predictions[i][1] >= threshold
+        precision.append(hits / rank)
+        recall.append(hits / total)
+    ap, best = 0.0, 0.0
+    for k in range(len(ranked) - 1, -1, -1):  # from the lowest rank up: best precision at rank >= k
+        best = max(best, precision[k])
+        before = recall[k - 1] if k else 0.0
+        ap += (recall[k] - before) * best
+    return ap

@@ -25,9 +25,11 @@ def _image(path: str) -> dict[str, Any]:
 
 
 class OpenAIPlanner:
-    """Chat-completions planner; `max_pages` bounds how much of the manual goes into one prompt."""
+    """Chat-completions planner; `max_pages` bounds how much of the manual goes into one prompt. It looks
+    at observation images (`uses_images`): with one, the state is shown as the image, else as text."""
 
     name = "openai"
+    uses_images = True
 
     def __init__(self, endpoint: str | None = None, model: str = "gpt-4o-mini", api_key: str | None = None,
                  temperature: float = 0.1, max_pages: int = 12, timeout: float = 60.0, retries: int = 3,

@@ -1,8 +1,11 @@
 """Tracks, one registry: open-loop planning, closed-loop adjustment, sequential planning and adjustment.
 
 Each track turns a benchmark and a planner into per-query records (input ids, output, parsed
-actions, scores, failure reason); `summarize` averages the scores per category and in total.
-Planner answers are parsed leniently and scored; garbage is a failure with a reason, never a crash.
+actions, scores, failure reason); `summarize` averages the scores per category and in total, and
+adds the ranked mAP@0.5 for grounding. Planner answers are parsed leniently and scored; garbage is
+a failure with a reason, never a crash. With an `Observations` in the context, planning queries
+carry rendered observation images (the initial state, the disturbed state, the state after every
+executed step); without, `observation` stays None and planners read the state as text.
 """
 
 from __future__ import annotations
@@ -14,8 +17,11 @@ from typing import Any, Callable, Iterator
 
 from mage_cli.errors import MageError, PlanSyntaxError
 from mage_cli.eval.bench import Bench
-from mage_cli.eval.metrics import closed_loop_rule, exact_match, execute, iou, sim_completion, sim_success, step_match
+from mage_cli.eval.images import Observations
+from mage_cli.eval.metrics import (average_precision, closed_loop_rule, exact_match, execute, iou, sim_completion,
+                                   sim_success, step_match)
 from mage_cli.eval.planners import GroundQuery, Planner, PlanQuery, StepQuery
+from mage_cli.hag.model import Hag
 from mage_cli.library.manual import page_texts
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import find_actions, parse_action
@@ -29,13 +35,16 @@ tracks: Registry[Track] = Registry("tracks", "track")
 
 
 class _Context:
-    """Per-run caches: one simulator, injector and manual text per appliance."""
+    """Per-run caches: one simulator, injector and manual text per appliance; observation images."""
 
-    def __init__(self, bench: Bench, tasks_by_id: dict[str, dict[str, Any]] | None = None) -> None:
+    def __init__(self, bench: Bench, tasks_by_id: dict[str, dict[str, Any]] | None = None,
+                 observations: Observations | None = None) -> None:
         self.bench = bench
         self.tasks_by_id = tasks_by_id or {t["id"]: t for t in bench.tasks}
+        self.observations = observations
         self._sims: dict[str, Simulator] = {}
         self._pages: dict[str, tuple[str, ...]] = {}
+        self._page_images: dict[str, tuple[str, ...]] = {}
         self._injectors: dict[str, Injector] = {}
 
     def sim(self, appliance: str) -> Simulator:
@@ -49,13 +58,23 @@ class _Context:
         return self._pages[appliance]
 
     def images(self, appliance: str) -> tuple[str, ...]:
-        folder = self.bench.root / "manuals" / appliance / "pages"
-        return tuple(str(p) for p in sorted(folder.glob("page-*.png")))
+        if appliance not in self._page_images:
+            folder = self.bench.root / "manuals" / appliance / "pages"
+            self._page_images[appliance] = tuple(str(p) for p in sorted(folder.glob("page-*.png")))
+        return self._page_images[appliance]
 
     def injector(self, appliance: str) -> Injector:
         if appliance not in self._injectors:
             self._injectors[appliance] = Injector(self.bench.hags[appliance])
         return self._injectors[appliance]
+
+    def observe(self, hag: Hag, state: dict[str, Any]) -> str | None:
+        """The image of `hag` in `state`, or None when images are off."""
+        return None if self.observations is None else self.observations.image(hag, state)
+
+    def stored(self, path: str | None) -> str | None:
+        """How a record names an observation image: relative to the image folder."""
+        return None if path is None or self.observations is None else self.observations.relative(path)
 
 
 def _ask(call: Callable[[], str]) -> tuple[str, str | None]:
@@ -93,13 +112,15 @@ def open_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[st
     """A full plan from manual and instruction: the paper's string metrics and our simulator metrics."""
     for task in bench.tasks:
         hag = bench.hags[task["appliance"]]
+        observation = ctx.observe(hag, task["initial"])
         query = PlanQuery(hag=hag, instruction=task["instruction"], manual_pages=ctx.pages(hag.id),
-                          manual_images=ctx.images(hag.id), initial=task["initial"], goal=task["goal_conditions"])
+                          manual_images=ctx.images(hag.id), observation=observation, initial=task["initial"],
+                          goal=task["goal_conditions"])
         output, error = _ask(lambda: planner.plan(query))
         sim = ctx.sim(hag.id)
         _, _, failure = execute(sim, task["initial"], output)
         yield {"track": "open_loop", "id": task["id"], "appliance": hag.id, "category": task["category"],
-               "output": output, "parsed": _parsed(output),
+               "observation": ctx.stored(observation), "output": output, "parsed": _parsed(output),
                "scores": {"task_success": exact_match(output, task["plan_text"]),
                           "task_completion": step_match(output, task["plan_text"]),
                           "sim_success": sim_success(sim, task["initial"], task["goal_conditions"], output),
@@ -114,9 +135,10 @@ def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[
     for step in bench.steps:
         hag = bench.hags[step["appliance"]]
         task = tasks[step["task"]]
+        observation = ctx.observe(hag, step["state"])  # the disturbed state the planner must react to
         query = StepQuery(hag=hag, instruction=step["instruction"], reference_plan=step["reference_plan"],
                           history=tuple(step["history"]), manual_pages=ctx.pages(hag.id),
-                          manual_images=ctx.images(hag.id), initial=task["initial"],
+                          manual_images=ctx.images(hag.id), observation=observation, initial=task["initial"],
                           state=step["state"], goal=task["goal_conditions"])
         output, error = _ask(lambda: planner.next_action(query))
         action, why = _first_action(output)
@@ -134,7 +156,7 @@ def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[
             else:
                 why = f"{result.refusal.kind}: {result.refusal.message}"
         yield {"track": "closed_loop", "id": step["id"], "appliance": hag.id, "category": step["category"],
-               "output": output, "parsed": _parsed(output)[:1],
+               "observation": ctx.stored(observation), "output": output, "parsed": _parsed(output)[:1],
                "scores": {"step_success": closed_loop_rule(output, step["corrective_text"]), "sim_step_success": on_path},
                "failure": error or (why if not on_path else None)}
 
@@ -146,8 +168,11 @@ def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) 
         hag = bench.hags[task["appliance"]]
         sim = ctx.sim(hag.id)
         rng = random.Random(f"sequential:{seed}:{task['id']}")
+        first = ctx.observe(hag, task["initial"])
+        observations = [ctx.stored(first)]
         query = PlanQuery(hag=hag, instruction=task["instruction"], manual_pages=ctx.pages(hag.id),
-                          initial=task["initial"], goal=task["goal_conditions"])
+                          manual_images=ctx.images(hag.id), observation=first, initial=task["initial"],
+                          goal=task["goal_conditions"])
         plan_text, error = _ask(lambda: planner.plan(query))
         state = sim.from_dict(task["initial"])
         history: list[str] = []
@@ -157,9 +182,13 @@ def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) 
         for turn in range(1, budget + 1):
             if sim.satisfies(state, task["goal_conditions"]):
                 break
+            current = sim.to_dict(state)
+            seen = ctx.observe(hag, current) if turn > 1 else first  # the state after the last executed step
+            if turn > 1:
+                observations.append(ctx.stored(seen))
             step = StepQuery(hag=hag, instruction=task["instruction"], reference_plan=plan_text, history=tuple(history),
-                             manual_pages=ctx.pages(hag.id), initial=task["initial"], state=sim.to_dict(state),
-                             goal=task["goal_conditions"])
+                             manual_pages=ctx.pages(hag.id), manual_images=ctx.images(hag.id), observation=seen,
+                             initial=task["initial"], state=current, goal=task["goal_conditions"])
             output, error = _ask(lambda: planner.next_action(step))
             action, why = _first_action(output)
             if action is None:
@@ -178,6 +207,7 @@ def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) 
                     state = rng.choice(options)[3]
         success = float(sim.satisfies(state, task["goal_conditions"]))
         yield {"track": "sequential", "id": task["id"], "appliance": hag.id, "category": task["category"],
+               "observations": observations if ctx.observations is not None else [], "plan": plan_text,
                "output": "\n".join(history), "parsed": history,
                "scores": {"task_success": success,
                           "task_completion": sim.goal_progress(state, task["goal_conditions"])},
@@ -191,19 +221,37 @@ def _spread(items: list[dict[str, Any]], limit: int | None) -> list[dict[str, An
     return [items[k * len(items) // limit] for k in range(limit)]
 
 
-_BOX = re.compile(r"\[?\(?\s*(-?\d+(?:\.\d+)?)\s*,\s*(-?\d+(?:\.\d+)?)\s*,\s*(-?\d+(?:\.\d+)?)\s*,"
-                  r"\s*(-?\d+(?:\.\d+)?)\s*[\])]?")
+_NUM = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)"
+_BOX = re.compile(rf"[\[(]?\s*({_NUM})\s*,\s*({_NUM})\s*,\s*({_NUM})\s*,\s*({_NUM})\s*(?:,\s*({_NUM})\s*)?[\])]?")
+_TRAILING = re.compile(rf"[ \t]*[,;:]?[ \t]*(?:(?:confidence|conf|score)[ \t]*[:=]?[ \t]*)?({_NUM})(?!\w)", re.I)
+
+
+def parse_answer(text: str) -> tuple[list[float] | None, float]:
+    """(box, confidence) of a grounding answer; (None, 0.0) when it holds no box.
+
+    The box is the first `[x1, y1, x2, y2]` (brackets or parentheses optional). A confidence may follow
+    as a fifth number inside the brackets, `[x1, y1, x2, y2, 0.83]`, or as a number right after them on
+    the same line, `[x1, y1, x2, y2] 0.83` (also `, 0.83`, `confidence: 0.83`, `score=0.83`); any
+    number works, only the order matters. Without one the confidence is 1.0."""
+    match = _BOX.search(text or "")
+    if match is None:
+        return None, 0.0
+    box = [float(v) for v in match.groups()[:4]]
+    if match.group(5) is not None:
+        return box, float(match.group(5))
+    trailing = _TRAILING.match(text, match.end())
+    return box, float(trailing.group(1)) if trailing else 1.0
 
 
 def parse_box(text: str) -> list[float] | None:
     """The first [x1, y1, x2, y2] in an answer, or None (scored as IoU 0, never dropped)."""
-    match = _BOX.search(text or "")
-    return [float(v) for v in match.groups()] if match else None
+    return parse_answer(text)[0]
 
 
 @tracks.decorator("grounding")
 def grounding(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[str, Any]]:
-    """A box for a named part in a rendered view: IoU, and IoU >= 0.5 (the paper's "mAP@0.5")."""
+    """A box for a named part in a rendered view: IoU, IoU >= 0.5 (the paper's "mAP@0.5") and, over all
+    records (`summarize`), the ranked mAP@0.5 from each answer's confidence."""
     for query in bench.grounding:
         hag = bench.hags[query["appliance"]]
         ask = GroundQuery(hag=hag, part=query["name"], image=str(bench.root / "views" / query["image"]),
@@ -213,32 +261,61 @@ def grounding(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[st
             output, error = "", f"planner {planner.name} does not ground parts"
         else:
             output, error = _ask(lambda: planner.ground(ask))
-        box = parse_box(output)
+        box, confidence = parse_answer(output)
         score = iou(box, query["box"])
         yield {"track": "grounding", "id": query["id"], "appliance": hag.id, "category": query["category"],
-               "output": output, "parsed": [box] if box else [],
+               "output": output, "parsed": [box] if box else [], "confidence": confidence if box else None,
                "scores": {"iou": score, "iou_50": float(score >= 0.5)},
                "failure": error or (None if box else "no box in the answer")}
 
 
+TRACK_ITEMS = {"grounding": "grounding", "closed_loop": "steps"}  # the benchmark list a track walks (else tasks)
+
+
+def track_items(name: str, bench: Bench) -> list[dict[str, Any]]:
+    """The benchmark records a track turns into one record each (grounding queries, steps or tasks)."""
+    return getattr(bench, TRACK_ITEMS.get(name, "tasks"))
+
+
+def select(bench: Bench, *, limit: int | None = None, categories: tuple[str, ...] = ()) -> Bench:
+    """The benchmark restricted to some categories and to `limit` evenly spread queries per list."""
+    def pick(items: list[dict[str, Any]]) -> list[dict[str, Any]]:
+        return _spread([i for i in items if not categories or i["category"] in categories], limit)
+
+    return Bench(bench.root, bench.hags, pick(bench.tasks), pick(bench.steps), pick(bench.grounding))
+
+
+def only(bench: Bench, name: str, ids: set[str] | frozenset[str]) -> Bench:
+    """The benchmark with only the queries `ids` in the list that track `name` walks."""
+    lists = {"tasks": bench.tasks, "steps": bench.steps, "grounding": bench.grounding}
+    key = TRACK_ITEMS.get(name, "tasks")
+    lists[key] = [i for i in lists[key] if i["id"] in ids]
+    return Bench(bench.root, bench.hags, lists["tasks"], lists["steps"], lists["grounding"])
+
+
 def run_track(name: str, bench: Bench, planner: Planner, *, limit: int | None = None,
-              categories: tuple[str, ...] = ()) -> list[dict[str, Any]]:
-    """All records of one track, optionally limited to some categories and `limit` evenly spread queries."""
-    subset = Bench(bench.root, bench.hags,
-                   _spread([t for t in bench.tasks if not categories or t["category"] in categories], limit),
-                   _spread([s for s in bench.steps if not categories or s["category"] in categories], limit),
-                   _spread([g for g in bench.grounding if not categories or g["category"] in categories], limit))
-    return list(tracks.get(name)(subset, planner, _Context(subset, {t["id"]: t for t in bench.tasks})))
+              categories: tuple[str, ...] = (), observations: Observations | None = None) -> list[dict[str, Any]]:
+    """All records of one track, optionally limited to some categories and `limit` evenly spread queries;
+    with `observations`, planning queries carry rendered images."""
+    subset = select(bench, limit=limit, categories=categories)
+    ctx = _Context(subset, {t["id"]: t for t in bench.tasks}, observations)
+    return list(tracks.get(name)(subset, planner, ctx))
 
 
 def summarize(records: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
-    """Mean of every score, in percent, per category and in total (key `total`)."""
-    groups: dict[str, list[dict[str, float]]] = defaultdict(list)
+    """Mean of every score, in percent, per category and in total (key `total`); for grounding records
+    also `map_50`, the ranked average precision at IoU 0.5 over the group's queries in record order
+    (the total pools every query; it is not a mean of the categories' APs)."""
+    groups: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for record in records:
-        groups[record["category"]].append(record["scores"])
-        groups["total"].append(record["scores"])
+        groups[record["category"]].append(record)
+        groups["total"].append(record)
     out = {}
     for name in sorted(groups, key=lambda g: (g == "total", g)):
         rows = groups[name]
-        out[name] = {k: round(100 * sum(r[k] for r in rows) / len(rows), 2) for k in rows[0]} | {"n": len(rows)}
+        scores = [r["scores"] for r in rows]
+        row = {k: round(100 * sum(s[k] for s in scores) / len(scores), 2) for k in scores[0]}
+        if all("confidence" in r for r in rows):
+            row["map_50"] = round(100 * average_precision([(r["confidence"], r["scores"]["iou"]) for r in rows]), 2)
+        out[name] = row | {"n": len(rows)}
     return out

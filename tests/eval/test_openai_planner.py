@@ -6,7 +6,7 @@ import json
 import threading
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
-from typing import Iterator
+from typing import Callable, Iterator
 
 import pytest
 
@@ -15,7 +15,7 @@ from mage_cli.hag.io import load_hag
 
 
 class _Server:
-    def __init__(self, answers: list[str]) -> None:
+    def __init__(self, answers: list[str] | Callable[[dict], str]) -> None:
         self.answers = answers
         self.requests: list[dict] = []
         outer = self
@@ -24,7 +24,8 @@ class _Server:
             def do_POST(self) -> None:  # noqa: N802
                 body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
                 outer.requests.append({"path": self.path, "body": body})
-                reply = json.dumps({"choices": [{"message": {"content": outer.answers.pop(0)}}]}).encode()
+                answer = outer.answers(body) if callable(outer.answers) else outer.answers.pop(0)
+                reply = json.dumps({"choices": [{"message": {"content": answer}}]}).encode()
                 self.send_response(200)
                 self.send_header("Content-Type", "application/json")
                 self.send_header("Content-Length", str(len(reply)))
@@ -71,3 +72,107 @@ def test_unreachable_endpoint_is_a_planner_error(tiny_oven_path: Path) -> None:
     with pytest.raises(PlannerError) as info:
         planner.plan(PlanQuery(hag=load_hag(tiny_oven_path), instruction="x"))
     assert "planner endpoint http://127.0.0.1:9/v1/chat/completions failed" in info.value.one_line()
+
+
+def _small_bench(hag, root: Path):
+    """A one-appliance benchmark in memory: synthesized tasks and disturbance steps."""
+    import random
+
+    from mage_cli.eval.bench import Bench
+    from mage_cli.synth.inject import Injector
+    from mage_cli.synth.plans import SynthConfig, tasks_for_hag
+
+    tasks = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=2, seed=5), "appliance.yaml")
+    steps = [s for t in tasks for s in Injector(hag, none_share=0.0).records(t, random.Random(t["id"]))]
+    return Bench(root, {hag.id: hag}, tasks, steps, [])
+
+
+def _sent_images(request: dict) -> list[bytes]:
+    import base64
+
+    content = request["body"]["messages"][1]["content"]
+    return [base64.b64decode(c["image_url"]["url"].split(",", 1)[1]) for c in content if c["type"] == "image_url"]
+
+
+def _text(request: dict) -> str:
+    return request["body"]["messages"][1]["content"][-1]["text"]
+
+
+def test_planning_tracks_send_rendered_observations(tmp_path: Path) -> None:
+    pytest.importorskip("pybullet")
+    import io
+
+    from PIL import Image
+
+    from mage_cli.eval.images import Observations
+    from mage_cli.eval.tracks import run_track
+    from mage_cli.hag.io import load_hag_dict
+    from mage_cli.library.variants import build_instance
+    from mage_cli.sim.bullet.cache import RenderCache
+
+    hag = load_hag_dict(build_instance("kettle", 0, 0))  # a laid-out appliance: its parts are drawn
+    bench = _small_bench(hag, tmp_path / "bench")
+
+    def follow_reference(body: dict) -> str:
+        """The task's reference plan (plan queries) or its next step after the executed history."""
+        text = body["messages"][1]["content"][-1]["text"]
+        task = next(t for t in bench.tasks if f"Instruction: {t['instruction']}\n" in text)
+        plan = task["plan_text"].splitlines()
+        if "Executed so far:" not in text:
+            return task["plan_text"]
+        history = text.split("Executed so far:\n", 1)[1].split("\nAvailable actions:", 1)[0].splitlines()
+        done = 0 if history == ["(nothing yet)"] else len(history)
+        return plan[min(done, len(plan) - 1)]
+
+    srv = _Server(follow_reference)
+    try:
+        planner = get_planner("openai", endpoint=srv.url, model="vl")
+        assert planner.uses_images
+        with Observations(tmp_path / "obs") as obs:
+            open_loop = run_track("open_loop", bench, planner, observations=obs)
+            closed = run_track("closed_loop", bench, planner, observations=obs)
+            sequential = run_track("sequential", bench, planner, observations=obs)
+        with RenderCache(tmp_path / "check") as cache:  # a second cache: the same states give the same PNGs
+            initial = cache.image(hag, bench.tasks[0]["initial"]).read_bytes()
+            disturbed = cache.image(hag, bench.steps[0]["state"]).read_bytes()
+    finally:
+        srv.httpd.shutdown()
+    saved = lambda rel: (tmp_path / "obs" / rel).read_bytes()  # noqa: E731
+    # Open loop: one request per task, its only image the rendered initial state (the state is not in the text).
+    first = srv.requests[0]
+    assert _sent_images(first) == [initial] == [saved(open_loop[0]["observation"])]
+    assert Image.open(io.BytesIO(initial)).size == (224, 224)
+    assert "Observation:" not in _text(first)
+    assert open_loop[0]["scores"]["sim_success"] == 1.0
+    # Closed loop: the image of the disturbed state.
+    request = srv.requests[len(open_loop)]
+    assert _sent_images(request) == [disturbed] == [saved(closed[0]["observation"])]
+    assert "Current observation:" not in _text(request)
+    # Sequential: per task a plan query (initial image), then a step query per turn with the image of the
+    # state it was asked in, as the record lists them.
+    asked = srv.requests[len(open_loop) + len(closed):]
+    sent: list[bytes] = []
+    for record in sequential:
+        count = len(record["observations"])  # one step query per turn; the first turn sees the initial state
+        plan_query, turns = asked[0], asked[1:1 + count]
+        assert "Write the complete plan" in _text(plan_query) and _sent_images(plan_query) == [saved(record["observations"][0])]
+        assert [_sent_images(t) for t in turns] == [[saved(rel)] for rel in record["observations"]]
+        sent += [img for t in turns for img in _sent_images(t)]
+        asked = asked[1 + len(turns):]
+    assert len(set(sent)) >= 2  # the states changed, and so did the images
+    assert _sent_images(srv.requests[len(open_loop) + len(closed) + 1]) == [initial]
+
+
+def test_without_observations_the_state_goes_as_text(tiny_oven_path: Path, tmp_path: Path) -> None:
+    from mage_cli.eval.tracks import run_track
+
+    hag = load_hag(tiny_oven_path)
+    bench = _small_bench(hag, tmp_path / "bench")
+    srv = _Server(["open(oven door)"] * 10)
+    try:
+        records = run_track("open_loop", bench, get_planner("openai", endpoint=srv.url), limit=1)
+    finally:
+        srv.httpd.shutdown()
+    assert records[0]["observation"] is None and _sent_images(srv.requests[0]) == []
+    state = "open" if bench.tasks[0]["initial"].get("door") == "open" else "closed"
+    assert f"Observation: oven door: {state}" in _text(srv.requests[0])
