@@ -27,13 +27,22 @@ def build(
     manuals: Annotated[bool, typer.Option("--manuals/--no-manuals", help="Render manuals.")] = True,
     images: Annotated[bool, typer.Option("--images/--no-images", help="Render page images.")] = True,
     boxes: Annotated[bool, typer.Option("--boxes/--no-boxes", help="Render views and write exact part boxes.")] = True,
+    observations: Annotated[Optional[bool], typer.Option(
+        "--observations/--no-observations",
+        help="Render the observation image of every task's initial state and closed-loop state into "
+             "DIR/observations (default: on when pybullet is installed and page images are on).")] = None,
 ) -> None:
     """Build library + tasks.jsonl + closed_loop.jsonl + dataset.json (counts, seed, versions, checksums)."""
+    from mage_cli.synth.dataset import pybullet_available
+
     names = tuple(c.strip() for c in categories.split(",")) if categories else ALL_CATEGORIES
     for name in names:
         category_module(name)
+    if observations is None:
+        observations = images and pybullet_available()
     config = DatasetConfig(out=out, count=count, tasks_per_appliance=tasks, seed=seed, categories=names,
-                           manuals=manuals, images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes)
+                           manuals=manuals, images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes,
+                           observations=observations)
     bars = {"library": tqdm(total=count, desc="library", unit="inst"),
             "tasks": tqdm(total=count, desc="tasks", unit="appl")}
     manifest = build_dataset(config, lambda stage, n: bars[stage].update(n))
@@ -41,7 +50,7 @@ def build(
         bar.close()
     c = manifest["counts"]
     log(f"{c['appliances']} appliances, {c['tasks']} tasks {c['tasks_by_split']}, "
-        f"{c['closed_loop']} closed-loop steps {c['disturbances']} -> {out}")
+        f"{c['closed_loop']} closed-loop steps {c['disturbances']}, {c['observations']} observation images -> {out}")
 
 
 @dataset_app.command("export")
@@ -62,9 +71,11 @@ def export(
             records += [r for r in read_record_file(str(path), schema) if split == "all" or r["split"] == split]
 
     for record in records:  # alignment samples name a view; export the rendered image's path
-        view = record.get("image") if "kind" in record else None
-        if view and "/" not in view:
-            record["image"] = str(dataset / "library" / record["appliance"] / "views" / record["appliance"] / f"{view}.png")
+        image = record.get("image")
+        if image and "kind" in record and "/" not in image:
+            record["image"] = str(dataset / "library" / record["appliance"] / "views" / record["appliance"] / f"{image}.png")
+        elif image and not Path(image).is_absolute():  # observations are stored relative to the dataset
+            record["image"] = str(dataset / image)
 
     def pages_for(record: dict) -> list[str]:
         folder = dataset / "library" / record["appliance"] / "pages"

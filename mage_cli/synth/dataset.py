@@ -7,6 +7,13 @@ Layout::
     tasks.jsonl         # open-loop tasks (train / validation / bench)
     closed_loop.jsonl   # disturbance steps with corrective actions
     aux.jsonl           # auxiliary-objective samples (key steps, part states, alignment once boxes exist)
+    observations/       # rendered observation images (pybullet): <appliance>/front-224-<state sha1>.png
+
+With `observations`, every task's initial state and every closed-loop record's disturbed state is
+rendered from the front (each distinct drawn state once, by the worker of its appliance) and the
+records name their image by its path relative to the dataset folder (`image`); part-state aux
+samples about one of those states get the same image. Images already on disk are reused, so an
+interrupted build resumes, and the same state always gives the same bytes.
 """
 
 from __future__ import annotations
@@ -21,7 +28,9 @@ from pathlib import Path
 from typing import Any, Callable, Iterator
 
 from mage_cli import __version__
+from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag, load_hag_dict, write_text_atomic
+from mage_cli.hag.model import Hag
 from mage_cli.library.build import BuildConfig, finish_build, iter_build
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance, library_plan
@@ -48,6 +57,9 @@ class DatasetConfig:
     jobs: int = 1
     none_share: float = 0.3
     boxes: bool = True  # exact part boxes from rendered views (grounding and alignment data; needs pybullet)
+    observations: bool = True  # observation images of task and closed-loop states (needs pybullet)
+    observation_view: str = "front"
+    observation_size: int = 224
 
 
 def split_for(appliance: str, split: str, seed: int) -> str:
@@ -58,8 +70,44 @@ def split_for(appliance: str, split: str, seed: int) -> str:
     return "validation" if digest[0] / 256 < VALIDATION_SHARE else "train"
 
 
-def _appliance_records(task: tuple[str, int, int, int, float, str | None]) -> tuple[list[dict], list[dict], list[dict]]:
-    category, index, seed, per, none_share, library = task
+OBSERVATIONS = "observations"
+
+
+def pybullet_available() -> bool:
+    """Whether the pybullet simulator (the `sim` extra) can be imported."""
+    import importlib.util
+
+    return importlib.util.find_spec("pybullet") is not None
+
+
+def _observe(hag: Hag, tasks: list[dict], steps: list[dict], aux: list[dict], root: Path, view: str,
+             size: int) -> None:
+    """Render the initial state of every task and the state of every closed-loop record (cached), and
+    put each image's dataset-relative path into the records; part-state aux samples about one of
+    those states get its image too."""
+    from mage_cli.sim.bullet.cache import RenderCache
+
+    drawn: set[Path] = set()
+    with RenderCache(root / OBSERVATIONS) as cache:
+        def image(state: dict) -> str:
+            path = cache.image(hag, state, view, size)
+            drawn.add(path)
+            return path.relative_to(root).as_posix()
+
+        for task in tasks:
+            task["image"] = image(task["initial"])
+        for step in steps:
+            step["image"] = image(step["state"])
+        for sample in aux:
+            if sample.get("state") and sample.get("image") is None:
+                path = cache.path(hag, sample["state"], view, size)
+                if path in drawn:  # only states drawn above: aux samples add no renders
+                    sample["image"] = path.relative_to(root).as_posix()
+
+
+def _appliance_records(task: tuple[str, int, int, int, float, str | None, tuple | None]
+                       ) -> tuple[list[dict], list[dict], list[dict]]:
+    category, index, seed, per, none_share, library, observe = task
     if library is not None:  # the library's HAG carries the rendered boxes the alignment samples need
         hag = load_hag(Path(library) / f"{category}_{index:05d}" / "hag.yaml")
     else:
@@ -75,13 +123,17 @@ def _appliance_records(task: tuple[str, int, int, int, float, str | None]) -> tu
     aux = aux_samples(hag, tasks, steps, random.Random(f"aux:{seed}:{hag.id}"))
     for sample in aux:
         sample["split"] = split
+    if observe is not None:
+        root, view, size = observe
+        _observe(hag, tasks, steps, aux, Path(root), view, size)
     return tasks, steps, aux
 
 
 def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[dict], list[dict]]]:
     """(tasks, closed-loop steps, auxiliary samples) per appliance, in library order."""
     library = str(Path(config.out) / "library") if config.boxes else None
-    work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share, library)
+    observe = (str(config.out), config.observation_view, config.observation_size) if config.observations else None
+    work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share, library, observe)
             for cat, index in library_plan(config.count, config.categories)]
     if config.jobs <= 1:
         yield from map(_appliance_records, work)
@@ -101,6 +153,9 @@ def _sha256(path: Path) -> str:
 def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | None = None) -> dict[str, Any]:
     """Build (or resume) the dataset folder; returns the manifest. `progress(stage, n)` reports advances."""
     out = Path(config.out)
+    if (config.observations or config.boxes) and not pybullet_available():
+        raise MageError("rendering boxes and observation images needs pybullet, which is not installed",
+                        fix="pip install 'mage-cli[sim]', or pass --no-boxes --no-observations")
     lib = BuildConfig(out=out / "library", count=config.count, seed=config.seed, categories=config.categories,
                       manuals=config.manuals, images=config.images, jobs=config.jobs, boxes=config.boxes)
     records = []
@@ -113,6 +168,7 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
     steps: list[str] = []
     aux: list[str] = []
     counts = {"tasks": {}, "closed_loop": {}, "kinds": {}}
+    images: set[str] = set()
     for appliance_tasks, appliance_steps, appliance_aux in iter_appliances(config):
         for t in appliance_tasks:
             counts["tasks"][t["split"]] = counts["tasks"].get(t["split"], 0) + 1
@@ -120,6 +176,7 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
             counts["closed_loop"][s["split"]] = counts["closed_loop"].get(s["split"], 0) + 1
             kind = s["disturbance"]["kind"]
             counts["kinds"][kind] = counts["kinds"].get(kind, 0) + 1
+        images.update(r["image"] for r in (*appliance_tasks, *appliance_steps) if r.get("image"))
         tasks += [dumps(t) for t in appliance_tasks]
         steps += [dumps(s) for s in appliance_steps]
         aux += [dumps(a) for a in appliance_aux]
@@ -138,7 +195,7 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
         "versions": {"mage": __version__, "python": platform.python_version()},
         "counts": {"appliances": len(records), "pages": sum(r.pages for r in records),
                    "parts": sum(r.parts for r in records), "tasks": len(tasks), "closed_loop": len(steps), "aux": len(aux),
-                   "grounding": grounding.count("\n"),
+                   "grounding": grounding.count("\n"), "observations": len(images),
                    "tasks_by_split": dict(sorted(counts["tasks"].items())),
                    "closed_loop_by_split": dict(sorted(counts["closed_loop"].items())),
                    "disturbances": dict(sorted(counts["kinds"].items()))},
