@@ -52,7 +52,8 @@ class TrainConfig:
     no_aux: tuple[str, ...] = ()
     weights: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_WEIGHTS))
     steps: int = 1000
-    batch_size: int = 16
+    batch_size: int = 16                # samples per optimizer step on each process
+    grad_accum: int = 1                 # micro-batches per optimizer step (batch_size is split into them)
     lr: float = 1e-3
     warmup: int = 50
     weight_decay: float = 0.01
@@ -117,6 +118,17 @@ def answer_loss(model: Any, batch: dict[str, Any]) -> torch.Tensor:
     return torch.nn.functional.cross_entropy(logits.float(), targets[keep])
 
 
+def _accelerator() -> Any:
+    """An `accelerate.Accelerator` when the run was started by `accelerate launch`, else None."""
+    import os
+
+    if int(os.environ.get("WORLD_SIZE", "1")) <= 1 and not os.environ.get("ACCELERATE_USE_DEEPSPEED"):
+        return None
+    from accelerate import Accelerator
+
+    return Accelerator()
+
+
 class Trainer:
     """Builds data, tokenizer and model for a config, trains, checkpoints, resumes."""
 
@@ -152,7 +164,8 @@ class Trainer:
         previous = self._resume_state()
         if previous is not None:
             self.tok = load_tokenizer(self.out / "last")
-            self.model = load_model(self.out / "last")
+            # a LoRA run resumes from its base plus the saved adapter (see `_freeze`)
+            self.model = load_model(self.config.base if self.config.lora and self.config.base else self.out / "last")
             self.state = previous
             self.resumed = True
         elif self.config.base:
@@ -174,17 +187,28 @@ class Trainer:
                                            betas=(0.9, 0.98))
         if self.resumed:
             self._load_optimizer(self.out / "last" / OPTIMIZER_FILE)
+        self.accelerator = _accelerator()
+        if self.accelerator is not None:  # launched by `accelerate launch` (multi-GPU, DeepSpeed ZeRO-3)
+            self.model, self.optimizer = self.accelerator.prepare(self.model, self.optimizer)
 
     def _freeze(self) -> None:
         if self.config.freeze_vision:
             for name, param in self.model.named_parameters():
                 if ".visual." in f".{name}" or name.startswith("visual") or "model.visual" in name:
                     param.requires_grad = False
-        if self.config.lora and self.config.base:
-            from peft import LoraConfig, get_peft_model
+        if self.config.lora:
+            adapter = self.out / "last" / "adapter"
+            self.model = self._lora_wrap(self.model, adapter if self.resumed and adapter.exists() else None)
 
-            self.model = get_peft_model(self.model, LoraConfig(r=self.config.lora, lora_alpha=2 * self.config.lora,
-                                                               target_modules=["q_proj", "k_proj", "v_proj", "o_proj"]))
+    def _lora_wrap(self, model: Any, adapter: Path | None) -> Any:
+        """LoRA on the language model's attention projections (peft); from a saved adapter when resuming."""
+        from peft import LoraConfig, PeftModel, get_peft_model
+
+        if adapter is not None:
+            return PeftModel.from_pretrained(model, str(adapter), is_trainable=True)
+        target = r".*language_model.*\.(q_proj|k_proj|v_proj|o_proj)"
+        return get_peft_model(model, LoraConfig(r=self.config.lora, lora_alpha=2 * self.config.lora,
+                                                target_modules=target))
 
     def _named_trainable(self) -> list[tuple[str, torch.nn.Parameter]]:
         return [(n, p) for n, p in self.model.named_parameters() if p.requires_grad]
@@ -212,8 +236,10 @@ class Trainer:
     # ----- training
     def _encoded_batch(self, step: int) -> list[Encoded]:
         size = self.config.batch_size
+        rank, world = (self.accelerator.process_index, self.accelerator.num_processes) if self.accelerator else (0, 1)
         items = []
-        for sample in self.order[step * size:(step + 1) * size]:
+        # every process trains on its own slice of the same global batch
+        for sample in self.order[step * size:(step + 1) * size][rank::world]:
             encoded = self.encoder.sample(sample)
             if encoded is None:
                 self.skipped += 1
@@ -235,12 +261,7 @@ class Trainer:
                 group["lr"] = lr
             loss = float("nan")
             if items:
-                loss_t = answer_loss(self.model, self.encoder.batch(items))
-                loss_t.backward()
-                torch.nn.utils.clip_grad_norm_(self.model.parameters(), 1.0)
-                self.optimizer.step()
-                self.optimizer.zero_grad(set_to_none=True)
-                loss = float(loss_t.detach())
+                loss = self._optimizer_step(items)
             self.state["step"] = step + 1
             self.state["losses"].append(round(loss, 5))
             self.state["elapsed_s"] += time.perf_counter() - tick
@@ -251,20 +272,49 @@ class Trainer:
                 last_save = self.state["step"]
             if max_seconds is not None and time.perf_counter() - started > max_seconds:
                 break
-        self.save()
+        self.save(final=self.state["step"] >= self.config.steps)
         return self.state
 
-    def save(self) -> Path:
+    def _optimizer_step(self, items: list[Encoded]) -> float:
+        """Forward and backward over `grad_accum` micro-batches, then one clipped AdamW step."""
+        parts = max(1, min(self.config.grad_accum, len(items)))
+        chunks = [items[k::parts] for k in range(parts)]
+        total = 0.0
+        for chunk in chunks:
+            loss = answer_loss(self.model, self.encoder.batch(chunk)) * (len(chunk) / len(items))
+            if self.accelerator is not None:
+                self.accelerator.backward(loss)
+            else:
+                loss.backward()
+            total += float(loss.detach())
+        torch.nn.utils.clip_grad_norm_([p for p in self.model.parameters() if p.requires_grad], 1.0)
+        self.optimizer.step()
+        self.optimizer.zero_grad(set_to_none=True)
+        return total
+
+    def save(self, final: bool = False) -> Path:
         """Write the checkpoint atomically to `out/last` (a new folder renamed over the old one)."""
         target = self.out / "last"
         work = self.out / ".last.tmp"
         if work.exists():
             shutil.rmtree(work)
         work.mkdir(parents=True)
-        model = self.model.merge_and_unload() if hasattr(self.model, "merge_and_unload") and self.config.lora else self.model
-        model.save_pretrained(str(work), safe_serialization=True)
+        if self.accelerator is not None:
+            self.accelerator.wait_for_everyone()
+            model = self.accelerator.unwrap_model(self.model)
+            weights = self.accelerator.get_state_dict(self.model)  # gathers ZeRO-3 shards
+            if not self.accelerator.is_main_process:
+                return target
+            model.save_pretrained(str(work), state_dict=weights, safe_serialization=True)
+        elif self.config.lora:  # the adapter to resume from; merged weights any loader reads, at the end
+            self.model.save_pretrained(str(work / "adapter"))
+            if final:
+                self.model = self.model.merge_and_unload(safe_merge=True)
+                self.model.save_pretrained(str(work), safe_serialization=True)
+        else:
+            self.model.save_pretrained(str(work), safe_serialization=True)
+            self._save_optimizer(work / OPTIMIZER_FILE)
         self.tok.save_pretrained(str(work))
-        self._save_optimizer(work / OPTIMIZER_FILE)
         state = dict(self.state)
         state.update(config=json.loads(json.dumps(asdict(self.config))), counts=self.counts,
                      skipped_samples=self.skipped, data=_manifest(self.reader.root),

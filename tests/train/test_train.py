@@ -161,3 +161,17 @@ def test_hf_planner_without_checkpoint_is_a_clear_error(tmp_path: Path) -> None:
         HFPlanner(None)
     with pytest.raises(PlannerError, match="not a model directory"):
         HFPlanner(str(tmp_path))
+
+
+def test_base_checkpoint_with_lora_and_frozen_vision(trained: tuple[Path, dict], dataset: Path, tmp_path: Path) -> None:
+    base, _ = trained
+    config = _config(dataset, tmp_path / "lora", 3, base=str(base / "last"), lora=4, freeze_vision=True)
+    trainer = Trainer(config)
+    trainer.setup()
+    trainable = {n for n, p in trainer.model.named_parameters() if p.requires_grad}
+    assert trainable and all("lora_" in n for n in trainable)
+    trainer.train()
+    assert (tmp_path / "lora" / "last" / "adapter").is_dir()
+    planner = HFPlanner(str(tmp_path / "lora"), max_new_tokens=40)
+    hag = _hag(dataset)
+    assert isinstance(planner.plan(PlanQuery(hag=hag, instruction="Start it.")), str)
