@@ -1,19 +1,27 @@
-"""`mage eval` and `mage bench`: evaluate a planner on mage-bench; build and verify the benchmark."""
+"""`mage eval` and `mage bench`: evaluate a planner on mage-bench (resumable, optionally in worker
+processes, with rendered observations for planners that look at images), compare runs; build and
+verify the benchmark."""
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, List, Optional
 
 import typer
 
 from mage_cli.cli.console import log
-from mage_cli.eval.bench import build_bench, load_bench, verify
+from mage_cli.eval.bench import BENCH_VERSION, build_bench, load_bench, verify
+from mage_cli.eval.images import Observations, rendering_available
 from mage_cli.eval.planners import get_planner
-from mage_cli.eval.report import markdown, write_report
-from mage_cli.eval.tracks import run_track, summarize, tracks
+from mage_cli.eval.report import (compare_text, markdown, paper_table, read_summary, run_labels, write_charts,
+                                  write_report)
+from mage_cli.eval.runner import EvalError, Progress, TrackRunner, open_run
+from mage_cli.eval.tracks import summarize, tracks
+from mage_cli.hag.io import write_text_atomic
 
 bench_app = typer.Typer(help="mage-bench: the frozen benchmark of held-out appliances.", no_args_is_help=True)
+eval_app = typer.Typer(help="Evaluate a planner on mage-bench, or compare runs.", invoke_without_command=True)
 LANDED_TRACKS = ("grounding", "open_loop", "closed_loop", "sequential")
 
 
@@ -32,7 +40,26 @@ def bench_verify(root: Annotated[Path, typer.Argument(help="A built mage-bench f
     log(f"{root}: matches the committed checksums")
 
 
+def _progress() -> Progress:
+    """A progress callback that logs each track's count to stderr, at most every 5 s and when done."""
+    last: dict[str, float] = {}
+
+    def report(track: str, done: int, total: int) -> None:
+        now = time.monotonic()
+        if track not in last:
+            last[track] = now
+            if done:
+                log(f"{track}: resuming, {done}/{total} records already done")
+            return
+        if done == total or now - last[track] >= 5.0:
+            last[track] = now
+            log(f"{track}: {done}/{total}")
+
+    return report
+
+
 def evaluate(
+    ctx: typer.Context,
     track: Annotated[str, typer.Option(help="grounding, open_loop, closed_loop, sequential, or all.")] = "all",
     planner: Annotated[str, typer.Option(help="Planner name: random, oracle, or a plug-in.")] = "oracle",
     model: Annotated[Optional[Path], typer.Option(help="A checkpoint directory (the `hf` planner).")] = None,
@@ -44,8 +71,15 @@ def evaluate(
     model_name: Annotated[Optional[str], typer.Option("--model-name", help="Model name for --planner openai.")] = None,
     constrain: Annotated[str, typer.Option(help="hf planner decoding: none, grammar or state (see `mage train`).")] = "state",
     temperature: Annotated[float, typer.Option(help="hf planner sampling temperature (0 = greedy).")] = 0.1,
+    no_images: Annotated[bool, typer.Option("--no-images", help="Never render observations (planners get the state as text).")] = False,
+    images: Annotated[Optional[Path], typer.Option(help="Observation image cache (default OUT/observations, else BENCH/observations).")] = None,
+    jobs: Annotated[int, typer.Option(help="Worker processes (appliances split between them; same records).")] = 1,
+    fresh: Annotated[bool, typer.Option("--fresh", help="Discard the records of an earlier run in --out instead of resuming.")] = False,
 ) -> None:
-    """Run the tracks; print the markdown tables (stdout) and write the report files."""
+    """Run the tracks; print the tables (stdout) and write records, summary.json, report.md and charts to
+    --out. A run killed midway resumes when started again with the same options and --out."""
+    if ctx.invoked_subcommand is not None:
+        return
     if model is not None and planner == "oracle":
         planner = "hf"  # `--model DIR` alone means the checkpoint planner
     if track != "all":
@@ -57,19 +91,56 @@ def evaluate(
     chosen = get_planner(planner, **options)
     data = load_bench(bench)
     cats = tuple(c.strip() for c in categories.split(",")) if categories else ()
+    render = not no_images and getattr(chosen, "uses_images", True)
+    if render and not rendering_available():
+        log("pybullet is not installed: observations go to the planner as text (pip install 'mage-cli[sim]')")
+        render = False
+    folder = (images or (out or bench) / "observations") if render else None
+    if out is not None:
+        run = {"planner": planner, "options": {k: str(v) for k, v in options.items()}, "limit": limit,
+               "categories": list(cats), "images": render, "benchmark": BENCH_VERSION}
+        if open_run(out, run, fresh=fresh):
+            log(f"{out}: resuming the earlier run (--fresh to start over)")
     results = {}
-    for name in names:
-        records = run_track(name, data, chosen, limit=limit, categories=cats)
-        results[name] = (records, summarize(records))
-        typer.echo(markdown(name, results[name][1]))
+    with TrackRunner(data, chosen, jobs=jobs, observations=Observations(folder) if folder else None) as runner:
+        for name in names:
+            records = runner.run(name, limit=limit, categories=cats, progress=_progress(),
+                                 journal=out / f"{name}.records.jsonl" if out is not None else None)
+            results[name] = (records, summarize(records))
+            typer.echo(paper_table(name, [(planner, results[name][1])]))
+            typer.echo(markdown(name, results[name][1]))
+        if runner.observations is not None:
+            runner.observations.close()
+            log(f"observation images in {folder}: {runner.observations.renders} drawn in this process, "
+                f"{runner.observations.hits} reused")
     if out is not None:
         path = write_report(out, planner, {"tracks": list(names), "limit": limit, "categories": list(cats),
+                                           "images": str(folder) if folder else None, "jobs": jobs,
                                              **({"model": str(model), "constrain": constrain, "temperature": temperature}
                                                 if planner == "hf" else {})}, results)
         log(f"wrote {path}")
 
 
+def compare(
+    runs: Annotated[List[Path], typer.Argument(help="summary.json files (or eval --out folders), two or more.")],
+    out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Also write compare.md and charts here.")] = None,
+) -> None:
+    """Print runs side by side in the paper's layout, with the change of every total from the first run."""
+    if len(runs) < 2:
+        raise EvalError("compare needs at least two summaries", fix="mage eval compare A/summary.json B/summary.json")
+    summaries = [read_summary(path) for path in runs]
+    labels = run_labels(summaries, runs)
+    text = compare_text(summaries, labels)
+    typer.echo(text)
+    if out is not None:
+        write_text_atomic(out / "compare.md", text)
+        charts = write_charts(out, [(label, s["tracks"]) for label, s in zip(labels, summaries)], prefix="compare-")
+        log(f"wrote {out / 'compare.md'}" + (f" and {len(charts)} charts" if charts else ""))
+
+
 def register(app: typer.Typer) -> None:
-    """Add `mage eval` and `mage bench` to the app."""
-    app.command("eval")(evaluate)
+    """Add `mage eval` (and `mage eval compare`) and `mage bench` to the app."""
+    eval_app.callback(invoke_without_command=True)(evaluate)
+    eval_app.command("compare")(compare)
+    app.add_typer(eval_app, name="eval")
     app.add_typer(bench_app, name="bench")

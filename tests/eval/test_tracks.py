@@ -6,16 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from mage_cli.eval.bench import BenchError, build_bench, load_bench, verify
+from mage_cli.eval.bench import BenchError, verify
 from mage_cli.eval.planners import PlanQuery, StepQuery, get_planner
 from mage_cli.eval.tracks import run_track, summarize
-
-
-@pytest.fixture(scope="module")
-def bench(tmp_path_factory: pytest.TempPathFactory):
-    root = tmp_path_factory.mktemp("bench")
-    build_bench(root)
-    return load_bench(root)
 
 
 def test_bench_matches_the_committed_lock_and_has_paper_scale(bench) -> None:
@@ -32,7 +25,7 @@ def test_bench_matches_the_committed_lock_and_has_paper_scale(bench) -> None:
         path.write_bytes(original)
 
 
-@pytest.mark.parametrize("track, keys", [("grounding", ("iou", "iou_50")),
+@pytest.mark.parametrize("track, keys", [("grounding", ("iou", "iou_50", "map_50")),
                                          ("open_loop", ("sim_success", "sim_completion")),
                                          ("closed_loop", ("sim_step_success",)),
                                          ("sequential", ("task_success", "task_completion"))])

@@ -1,0 +1,222 @@
+"""Running tracks for `mage eval`: resumable record files and optional worker processes.
+
+Records are appended to a track's record file (`<out>/<track>.records.jsonl`, one JSON object a line,
+flushed after each) as they are made. A rerun in the same folder with the same run config (`run.json`)
+reads them back and asks the planner only the queries not answered yet; a torn last line (a run killed
+while writing) is dropped. When a track is complete its file is rewritten atomically in benchmark order.
+
+With `jobs > 1` the appliances are dealt to forked worker processes, each keeping its appliances for
+the whole run (a planner's per-appliance memo stays warm across tracks); every appliance's queries
+are still answered in benchmark order by one process, so the records equal a one-process run's.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing as mp
+import os
+import queue
+import traceback
+from pathlib import Path
+from typing import Any, Callable, Iterator
+
+from mage_cli.errors import MageError
+from mage_cli.eval.bench import Bench
+from mage_cli.eval.images import Observations
+from mage_cli.eval.planners import Planner
+from mage_cli.eval.tracks import _Context, only, select, track_items, tracks
+from mage_cli.hag.io import write_text_atomic
+from mage_cli.synth.jsonl import dumps
+
+RUN_FILE = "run.json"
+Progress = Callable[[str, int, int], None]  # (track, records done, records in the track)
+
+
+class EvalError(MageError):
+    """An evaluation run cannot start, resume or finish."""
+
+
+def open_run(out: Path, config: dict[str, Any], *, fresh: bool = False) -> bool:
+    """Start a run in `out`, or resume the one there; True when resuming. A folder holding another run's
+    records (a different config) raises EvalError unless `fresh`, which discards them."""
+    out = Path(out)
+    path = out / RUN_FILE
+    if fresh:
+        for old in (*out.glob("*.records.jsonl"), path):
+            old.unlink(missing_ok=True)
+    if path.exists():
+        try:
+            previous = json.loads(path.read_text(encoding="utf-8")).get("config")
+        except (json.JSONDecodeError, AttributeError):
+            previous = None
+        if previous != config:
+            changed = sorted(k for k in set(config) | set(previous or {}) if (previous or {}).get(k) != config.get(k))
+            raise EvalError(f"this folder holds records of another run (differs in: {', '.join(changed) or 'run.json'})",
+                            where=str(out), fix="pass another --out, or --fresh to discard the earlier records")
+        return True
+    write_text_atomic(path, json.dumps({"config": config}, indent=2) + "\n")
+    return False
+
+
+def read_journal(path: Path) -> dict[str, dict[str, Any]]:
+    """Records already in a record file, by id; a torn last line is cut off the file."""
+    path = Path(path)
+    if not path.exists():
+        return {}
+    data = path.read_bytes()
+    done: dict[str, dict[str, Any]] = {}
+    offset = 0
+    for line in data.splitlines(keepends=True):
+        try:
+            record = json.loads(line)
+            if not line.endswith(b"\n"):
+                raise ValueError("unterminated")
+        except ValueError:
+            if offset + len(line) < len(data):
+                raise EvalError("a record line is not JSON", where=f"{path}:{len(done) + 1}",
+                                fix="delete the file (or pass --fresh) to redo that track") from None
+            with path.open("r+b") as handle:  # the run was killed while writing this line
+                handle.truncate(offset)
+            break
+        if isinstance(record, dict) and "id" in record:
+            done[record["id"]] = record
+        offset += len(line)
+    return done
+
+
+def _serve(worker: int, inbox: Any, outbox: Any, bench: Bench, planner: Planner,
+           observations: Observations | None, parent: int) -> None:
+    """Worker loop: run (track, ids) requests on this process's appliances, send records back."""
+    if observations is not None:
+        observations.detach()
+    tasks_by_id = {t["id"]: t for t in bench.tasks}
+    while True:
+        try:
+            request = inbox.get(timeout=2.0)
+        except queue.Empty:
+            if os.getppid() != parent:
+                return
+            continue
+        if request is None:
+            if observations is not None:
+                observations.close()
+            return
+        name, ids = request
+        try:
+            subset = only(bench, name, ids)
+            for record in tracks.get(name)(subset, planner, _Context(subset, tasks_by_id, observations)):
+                outbox.put(("record", worker, record))
+                if os.getppid() != parent:  # the parent is gone: stop working for nobody
+                    os._exit(1)
+            outbox.put(("done", worker, None))
+        except MageError as err:
+            outbox.put(("error", worker, err.one_line()))
+        except Exception:  # noqa: BLE001 - an unexpected failure must reach the parent, not hang it
+            outbox.put(("error", worker, traceback.format_exc(limit=4).strip().splitlines()[-1]))
+
+
+class TrackRunner:
+    """Runs tracks for one planner on one benchmark, in this process or in `jobs` forked workers."""
+
+    def __init__(self, bench: Bench, planner: Planner, *, jobs: int = 1,
+                 observations: Observations | None = None) -> None:
+        self.bench = bench
+        self.planner = planner
+        self.observations = observations
+        self.jobs = max(1, int(jobs)) if "fork" in mp.get_all_start_methods() else 1
+        self._tasks_by_id = {t["id"]: t for t in bench.tasks}
+        self._shard = {appliance: k % self.jobs for k, appliance in enumerate(bench.hags)}
+        self._workers: list[tuple[Any, Any]] = []
+        self._outbox: Any = None
+
+    def run(self, name: str, *, limit: int | None = None, categories: tuple[str, ...] = (),
+            journal: Path | None = None, progress: Progress | None = None) -> list[dict[str, Any]]:
+        """The records of track `name` in benchmark order; with `journal`, resumed from and saved to it."""
+        tracks.get(name)
+        subset = select(self.bench, limit=limit, categories=categories)
+        items = track_items(name, subset)
+        wanted = {item["id"] for item in items}
+        done = {k: v for k, v in read_journal(journal).items() if k in wanted} if journal else {}
+        pending = [item for item in items if item["id"] not in done]
+        if progress:
+            progress(name, len(done), len(items))
+        if pending:
+            if journal is not None:
+                Path(journal).parent.mkdir(parents=True, exist_ok=True)
+            handle = Path(journal).open("a", encoding="utf-8") if journal is not None else None
+            try:
+                for record in self._records(name, subset, pending):
+                    done[record["id"]] = record
+                    if handle is not None:
+                        handle.write(dumps(record) + "\n")
+                        handle.flush()
+                    if progress:
+                        progress(name, len(done), len(items))
+            finally:
+                if handle is not None:
+                    handle.close()
+        records = [done[item["id"]] for item in items]
+        if journal is not None:
+            write_text_atomic(Path(journal), "".join(dumps(r) + "\n" for r in records))
+        return records
+
+    def _records(self, name: str, subset: Bench, pending: list[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        if self.jobs == 1:
+            part = only(subset, name, {item["id"] for item in pending})
+            yield from tracks.get(name)(part, self.planner, _Context(part, self._tasks_by_id, self.observations))
+            return
+        self._start()
+        shards: dict[int, set[str]] = {}
+        for item in pending:
+            shards.setdefault(self._shard[item["appliance"]], set()).add(item["id"])
+        for worker, ids in shards.items():
+            self._workers[worker][1].put((name, frozenset(ids)))
+        waiting = set(shards)
+        while waiting:
+            try:
+                kind, worker, payload = self._outbox.get(timeout=1.0)
+            except queue.Empty:
+                dead = [k for k in waiting if not self._workers[k][0].is_alive()]
+                if dead:
+                    raise EvalError(f"worker process {dead[0]} died during track {name}",
+                                    fix="rerun: finished records are kept; or use --jobs 1") from None
+                continue
+            if kind == "record":
+                yield payload
+            elif kind == "done":
+                waiting.discard(worker)
+            else:
+                raise EvalError(f"worker {worker}, track {name}: {payload}")
+
+    def _start(self) -> None:
+        if self._workers:
+            return
+        context = mp.get_context("fork")
+        self._outbox = context.Queue()
+        for worker in range(self.jobs):
+            inbox = context.Queue()
+            process = context.Process(target=_serve, name=f"mage-eval-{worker}", daemon=True,
+                                      args=(worker, inbox, self._outbox, self.bench, self.planner,
+                                            self.observations, os.getpid()))
+            process.start()
+            self._workers.append((process, inbox))
+
+    def close(self) -> None:
+        """Stop the worker processes (if any) and close the open render scene."""
+        for process, inbox in self._workers:
+            if process.is_alive():
+                inbox.put(None)
+        for process, _ in self._workers:
+            process.join(timeout=5)
+            if process.is_alive():
+                process.terminate()
+                process.join(timeout=5)
+        self._workers.clear()
+        if self.observations is not None:
+            self.observations.close()
+
+    def __enter__(self) -> "TrackRunner":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
