@@ -2,9 +2,13 @@
 its links to the parts of a HAG.
 
 `semantics.txt` has one line per link: `link_name joint_type semantic_label`, e.g. `link_0 hinge door`,
-`link_1 slider drawer`, `link_2 hinge rotation_knob`. Parts are matched to links by kind (doors and
-lids to hinged door/lid links, knobs and dials to knob links, buttons and keys to button links,
-drawers to slider drawer links), in layout order: left to right, then top to bottom.
+`link_1 slider drawer`, `link_2 hinge rotation_knob`. A link's label says which HAG part kinds it can
+be (`link_kinds`: a `toggle_button` or `rocker_switch` is a switch, a `slider` a slide control, a
+`lever` a lever or handle, a `rotation_knob` a knob or dial, a `pressing_button` a button or key,
+a `slider_drawer` a drawer, ...), its joint type which motions it has; parts are matched to links of their kind whose joint
+fits (`JOINTS`), links of the part's own kind before links that can stand in for it (a lid on a
+`door` link), each in layout order: left to right, then top to bottom. Display parts have no
+moving link and stay unmatched.
 
 The body is placed like an `ApplianceScene`: centred on the origin, standing on z = 0, front towards
 -y, so the canonical cameras of `render` and `render.part_boxes` work on an `ImportedScene` too.
@@ -41,16 +45,38 @@ class Semantic(NamedTuple):
     label: str  # door, drawer, rotation_knob, button, ...
 
 
-# part kinds -> (joint types accepted, label words accepted)
-KIND_RULES: dict[str, tuple[set[str], tuple[str, ...]]] = {
-    "door": ({"hinge"}, ("door", "lid")),
-    "lid": ({"hinge"}, ("lid", "door")),
-    "knob": ({"hinge", "slider"}, ("knob", "dial")),
-    "dial": ({"hinge", "slider"}, ("knob", "dial")),
-    "button": ({"slider", "hinge"}, ("button", "key")),
-    "key": ({"slider", "hinge"}, ("button", "key")),
-    "drawer": ({"slider"}, ("drawer",)),
+# label words -> the HAG part kinds such a link can be, best first; the first rule whose word is one
+# of the label's `_`-separated words decides (so `toggle_button` is a switch, not a push button)
+LABEL_RULES: tuple[tuple[frozenset[str], tuple[str, ...]], ...] = (
+    (frozenset({"toggle", "switch", "rocker", "flip"}), ("switch",)),
+    (frozenset({"lever"}), ("lever", "handle")),
+    (frozenset({"knob", "dial"}), ("knob", "dial")),
+    (frozenset({"button", "key", "pad"}), ("button", "key")),
+    (frozenset({"drawer"}), ("drawer", "tray")),
+    (frozenset({"lid", "cover"}), ("lid", "door")),
+    (frozenset({"door"}), ("door", "lid")),
+    (frozenset({"handle"}), ("handle", "lever")),
+    (frozenset({"tray", "basket"}), ("tray", "drawer")),
+    (frozenset({"slider", "fader", "slide"}), ("slider", "switch")),  # last: `slider_drawer` is a drawer
+)
+# part kinds -> the semantics.txt joint types (hinge: revolute, slider: prismatic) that can move like it
+JOINTS: dict[str, frozenset[str]] = {
+    "door": frozenset({"hinge"}), "lid": frozenset({"hinge", "slider"}),
+    "knob": frozenset({"hinge", "slider"}), "dial": frozenset({"hinge", "slider"}),
+    "button": frozenset({"slider", "hinge"}), "key": frozenset({"slider", "hinge"}),
+    "switch": frozenset({"hinge", "slider"}), "slider": frozenset({"slider"}),
+    "lever": frozenset({"hinge", "slider"}), "handle": frozenset({"hinge", "slider"}),
+    "drawer": frozenset({"slider"}), "tray": frozenset({"slider"}),
 }
+
+
+def link_kinds(sem: "Semantic") -> tuple[str, ...]:
+    """The part kinds a link can be, best first (() for bodies, turntables and unknown labels)."""
+    words = set(sem.label.lower().replace("-", "_").split("_"))
+    for rule_words, kinds in LABEL_RULES:
+        if words & rule_words:
+            return tuple(k for k in kinds if sem.joint in JOINTS[k])
+    return ()
 
 
 def parse_semantics(path: Path | str) -> list[Semantic]:
@@ -74,10 +100,6 @@ def parse_semantics(path: Path | str) -> list[Semantic]:
     return out
 
 
-def _label_matches(sem: Semantic, kind: str) -> bool:
-    joints, words = KIND_RULES[kind]
-    return sem.joint in joints and any(word in sem.label.lower() for word in words)
-
 
 def _part_key(part: Part) -> tuple[float, float]:
     lay = part.layout
@@ -99,6 +121,7 @@ def match_links(hag: Hag, semantics: Sequence[Semantic],
     `positions` gives each link's normalised (x right, y down) centre on the front; without it links
     keep their semantics.txt order."""
     order = {s.link: i for i, s in enumerate(semantics)}
+    kinds = {s.link: link_kinds(s) for s in semantics}
     link_keys = dict(positions or {})
     taken: set[str] = set()
     mapping: dict[str, str] = {}
@@ -106,15 +129,14 @@ def match_links(hag: Hag, semantics: Sequence[Semantic],
     parts = {part.id: part for part in hag.parts}
     for pid in layout_order({pid: _part_key(part) for pid, part in parts.items()}):
         kind = parts[pid].kind
-        if kind not in KIND_RULES:
-            unmatched.append(pid)
-            continue
-        candidates = [s.link for s in semantics if s.link not in taken and _label_matches(s, kind)]
+        candidates = [s.link for s in semantics if s.link not in taken and kind in kinds[s.link]]
         if positions is not None:
             known = {c: link_keys[c] for c in candidates if c in link_keys}
             candidates = layout_order(known) + [c for c in candidates if c not in known]
         else:
             candidates.sort(key=order.__getitem__)
+        # a link of the part's own kind before one that can stand in for it; stable keeps layout order
+        candidates.sort(key=lambda link: kinds[link].index(kind))
         if not candidates:
             unmatched.append(pid)
             continue
