@@ -6,7 +6,8 @@
 Part 1 renders 224x224 images with segmentation masks in one process (TinyRenderer, CPU).
 Part 2 renders every observation of N synthesized tasks (the initial state and the state after
 each reference-plan action), once directly (one render per step) and once through `RenderCache`
-(one render + PNG per distinct physical state), and prints total steps vs distinct states.
+(one render + PNG per distinct physical state), and prints total steps vs distinct states, and
+how many distinct states there would be if displays did not show the variables they read.
 Prints one figure per line and a JSON summary; nothing here is asserted.
 """
 
@@ -132,14 +133,22 @@ def main() -> None:
         warm_s = time.perf_counter() - t0
         disk = sum(p.stat().st_size for p in Path(tmp).rglob("*.png"))
 
+    # what the cache would draw if displays did not show the variables they read (joints and objects only)
+    joints = {raw["id"]: {p.id for p in hags[raw["id"]].parts if p.stateful} | {o.id for o in hags[raw["id"]].objects}
+              for raw, _ in work}
+    no_display = {(raw["id"], canonical_json({k: v for k, v in s.items() if k in joints[raw["id"]]}))
+                  for raw, states in work for s in states}
     print(f"observations (initial + each step): {steps}")
     print(f"distinct symbolic states: {len(symbolic)}; distinct physical states drawn: {drawn} "
           f"({steps / max(drawn, 1):.2f} observations per render)")
+    print(f"without drawing what displays show: {len(no_display)} distinct states "
+          f"({steps / max(len(no_display), 1):.2f} observations per render)")
     print(f"time without cache: {uncached_s:.2f}s ({steps / uncached_s:.1f} obs/s)")
     print(f"time with cache (cold, PNG written): {cached_s:.2f}s ({steps / cached_s:.1f} obs/s); "
           f"speed-up x{uncached_s / cached_s:.2f}")
     print(f"time with cache (warm, all hits): {warm_s:.2f}s; cache size {disk / 1e6:.1f} MB")
     summary.update(tasks=len(work), observations=steps, distinct_symbolic=len(symbolic), drawn=drawn,
+                   distinct_without_displays=len(no_display),
                    uncached_s=round(uncached_s, 3), cached_cold_s=round(cached_s, 3),
                    cached_warm_s=round(warm_s, 3), cache_mb=round(disk / 1e6, 2))
     print(json.dumps(summary))
