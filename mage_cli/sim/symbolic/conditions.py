@@ -17,12 +17,23 @@ def value_matches(actual: Any, spec: Any) -> bool:
 
 def holds(condition: Mapping[str, Any], get: Callable[[str], Any]) -> bool:
     """Whether every clause of `condition` holds; `get` reads a component's value."""
-    return all(value_matches(get(comp), spec) for comp, spec in condition.items())
+    for comp, spec in condition.items():  # a plain string spec (the common case) inline: search calls this a lot
+        actual = get(comp)
+        if spec.__class__ is str:
+            if (actual if actual.__class__ is str else str(actual)) != spec:
+                return False
+        elif not value_matches(actual, spec):
+            return False
+    return True
 
 
 def first_failing(condition: Mapping[str, Any], get: Callable[[str], Any]) -> tuple[str, Any] | None:
     """The first clause that does not hold, as (component, spec), or None."""
     for comp, spec in condition.items():
-        if not value_matches(get(comp), spec):
+        actual = get(comp)
+        if spec.__class__ is str:
+            if (actual if actual.__class__ is str else str(actual)) != spec:
+                return comp, spec
+        elif not value_matches(actual, spec):
             return comp, spec
     return None

@@ -96,6 +96,14 @@ class Simulator:
         self._relevance: dict[frozenset[str], Relevance] = {}
         self._memo: dict[tuple[State, Action], StepResult] = {}
         self._candidates: dict[State, tuple[Action, ...]] = {}
+        # Lookup tables for the hot path (search applies actions millions of times); pure functions of the HAG.
+        self._stateful = {p.id: p.stateful for p in hag.parts}
+        self._locks = {p.id: tuple(lock for lock in hag.interlocks if lock.blocks(p.id)) for p in hag.parts}
+        self._edges: dict[tuple[str, str, str | None], tuple[Edge, ...]] = {}
+        for part in hag.parts:
+            for edge in part.edges:
+                key = (part.id, edge.action, edge.source if part.stateful else None)
+                self._edges[key] = self._edges.get(key, ()) + (edge,)
 
     # ----- construction helpers
     @staticmethod
@@ -287,21 +295,19 @@ class Simulator:
 
     def _check_interlocks(self, work: list[Any], part: Part) -> None:
         get = self._get(work)
-        for lock in self.hag.interlocks:
-            if lock.blocks(part.id) and holds(lock.when, get):
+        for lock in self._locks[part.id]:
+            if holds(lock.when, get):
                 comp, spec = next(iter(lock.when.items()))
                 raise _Refused(GUARD_VIOLATED, f"{part.name}: {lock.message}", (comp, {"not": spec}))
 
     def _current(self, work: list[Any], part: Part) -> str | None:
-        return work[self.index[part.id]] if part.stateful else None
+        return work[self.index[part.id]] if self._stateful[part.id] else None
 
     def _select(self, work: list[Any], part: Part, action: str, *, direction: str | None = None,
                 target: str | None = None) -> Edge | None:
         current = self._current(work, part)
         get = self._get(work)
-        for edge in part.edges:
-            if edge.action != action or (part.stateful and edge.source != current):
-                continue
+        for edge in self._edges.get((part.id, action, current), ()):  # this action's edges from the current node
             if direction is not None and edge.direction != direction:
                 continue
             if target is not None and edge.target != target:
