@@ -46,11 +46,13 @@ def train(
     out: Annotated[Path, typer.Option("--out", "-o", help="Run folder; the checkpoint is out/last (resumes).")],
     base: Annotated[Optional[Path], typer.Option(help="A local Qwen2.5-VL checkpoint to fine-tune (else a model from a config).")] = None,
     size: Annotated[str, typer.Option(help="Config-built model size: micro, tiny or small.")] = "tiny",
-    manual: Annotated[str, typer.Option(help="Manual input: digest, text or both.")] = "digest",
+    manual: Annotated[str, typer.Option(help="Manual input, a comma list: digest (parts and states), text (page text), pages (page images).")] = "digest",
+    max_pages: Annotated[int, typer.Option(help="Page images per prompt with --manual pages.")] = 4,
     observation: Annotated[str, typer.Option(help="Observation input: text (state caption) or image.")] = "text",
     no_aux: Annotated[Optional[List[str]], typer.Option("--no-aux", help="Drop an auxiliary objective: alignment, key_steps, part_state (repeatable).")] = None,
     steps: Annotated[int, typer.Option(help="Optimizer steps.")] = 1000,
-    batch_size: Annotated[int, typer.Option(help="Samples per step.")] = 16,
+    batch_size: Annotated[int, typer.Option(help="Samples per optimizer step (global, split over processes).")] = 16,
+    grad_accum: Annotated[int, typer.Option(help="Micro-batches per optimizer step.")] = 1,
     lr: Annotated[float, typer.Option(help="Peak learning rate (cosine decay after warm-up).")] = 1e-3,
     warmup: Annotated[int, typer.Option(help="Warm-up steps.")] = 50,
     max_length: Annotated[int, typer.Option(help="Longest sample in tokens (longer ones are skipped and counted).")] = 768,
@@ -72,8 +74,8 @@ def train(
         raise TrainSetupError(f"training needs torch and transformers ({err.name} is missing)",
                               fix='pip install -e ".[train]"') from None
     config = TrainConfig(dataset=str(dataset), out=str(out), base=str(base) if base else None, size=size,
-                         manual=manual, observation=observation, no_aux=tuple(no_aux or ()), steps=steps,
-                         batch_size=batch_size, lr=lr, warmup=warmup, max_length=max_length, vocab_size=vocab_size,
+                         manual=manual, max_pages=max_pages, observation=observation, no_aux=tuple(no_aux or ()), steps=steps,
+                         batch_size=batch_size, grad_accum=grad_accum, lr=lr, warmup=warmup, max_length=max_length, vocab_size=vocab_size,
                          seed=seed, save_every=save_every, threads=threads,
                          freeze_vision=freeze_vision or base is not None, lora=lora, bf16=bf16)
     trainer = Trainer(config)

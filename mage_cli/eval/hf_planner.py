@@ -47,6 +47,7 @@ class HFPlanner:
         config = state.get("config", {})
         self.manual_mode = config.get("manual", "digest")
         self.observation_mode = config.get("observation", "text")
+        self.max_pages = int(config.get("max_pages", 4))
         self.uses_images = self.observation_mode == "image"  # grounding images come with the bench anyway
         try:
             self.model = load_model(folder)
@@ -63,7 +64,7 @@ class HFPlanner:
         self.grammar_states = int(grammar_states)
         self._sims: dict[str, Any] = {}
         self._grammars: dict[str, list[str]] = {}
-        self._manuals: dict[str, str] = {}
+        self._manuals: dict[str, tuple[str, tuple[str, ...]]] = {}
 
     @staticmethod
     def _folder(path: Path) -> Path:
@@ -87,24 +88,31 @@ class HFPlanner:
             self._grammars[hag.id] = reachable_actions(sim, sim.initial_state(), self.grammar_states)
         return self._grammars[hag.id]
 
-    def _manual(self, hag: Hag, pages: tuple[str, ...]) -> str:
-        from mage_cli.train.prompts import manual_block
+    def _manual(self, hag: Hag, pages: tuple[str, ...], page_images: tuple[str, ...]) -> tuple[str, tuple[str, ...]]:
+        from mage_cli.train.prompts import manual_block, manual_modes, manual_page_numbers
 
         if hag.id not in self._manuals:
-            self._manuals[hag.id] = manual_block(hag, self.manual_mode, pages)
+            images: tuple[str, ...] = ()
+            if "pages" in manual_modes(self.manual_mode):
+                numbers = manual_page_numbers(hag, self.max_pages)
+                images = tuple(page_images[n - 1] for n in numbers if n - 1 < len(page_images))
+                if len(images) != len(numbers):
+                    raise PlannerError(f"{hag.id}: this checkpoint reads manual page images, the query has too few",
+                                       fix="evaluate on a benchmark built with its manuals")
+            self._manuals[hag.id] = (manual_block(hag, self.manual_mode, pages, page_images=len(images)), images)
         return self._manuals[hag.id]
 
-    def _observation(self, hag: Hag, state: dict[str, Any], image: str | None) -> tuple[str, str | None]:
+    def _observation(self, hag: Hag, state: dict[str, Any], image: str | None) -> tuple[str, tuple[str, ...]]:
         from mage_cli.train.prompts import observation_block
 
         use_image = self.observation_mode == "image" and image is not None
-        return observation_block(hag, state, use_image), (image if use_image else None)
+        return observation_block(hag, state, use_image), ((image,) if use_image and image else ())
 
-    def _generate(self, prompt: str, image: str | None, kind: str, hag: Hag | None = None,
+    def _generate(self, prompt: str, images: tuple[str, ...], kind: str, hag: Hag | None = None,
                   state: dict[str, Any] | None = None) -> str:
         from mage_cli.train.decode import constraint_for
 
-        batch = self.encoder.prompt_batch(prompt, image)
+        batch = self.encoder.prompt_batch(prompt, images)
         length = batch["input_ids"].shape[1]
         sim = self._sim(hag) if hag is not None else None
         allowed = constraint_for(kind, self.tok, length, mode=self.constrain, sim=sim,
@@ -129,25 +137,25 @@ class HFPlanner:
         """The whole plan for the instruction, one action per line."""
         from mage_cli.train.prompts import plan_prompt
 
-        observation, image = self._observation(query.hag, query.initial, query.observation)
-        prompt = plan_prompt(self._manual(query.hag, query.manual_pages), observation, query.instruction)
-        return self._generate(prompt, image, "plan", query.hag, query.initial)
+        observation, seen = self._observation(query.hag, query.initial, query.observation)
+        manual, pages = self._manual(query.hag, query.manual_pages, query.manual_images)
+        return self._generate(plan_prompt(manual, observation, query.instruction), pages + seen, "plan",
+                              query.hag, query.initial)
 
     def next_action(self, query: StepQuery) -> str:
         """The next action after the executed history, from the current observation."""
         from mage_cli.train.prompts import step_prompt
 
-        observation, image = self._observation(query.hag, query.state, query.observation)
-        prompt = step_prompt(self._manual(query.hag, query.manual_pages), observation, query.instruction,
-                             query.reference_plan, query.history)
-        return self._generate(prompt, image, "action", query.hag, query.state)
+        observation, seen = self._observation(query.hag, query.state, query.observation)
+        manual, pages = self._manual(query.hag, query.manual_pages, query.manual_images)
+        prompt = step_prompt(manual, observation, query.instruction, query.reference_plan, query.history)
+        return self._generate(prompt, pages + seen, "action", query.hag, query.state)
 
     def ground(self, query: GroundQuery) -> str:
         """The box of the named part in the query's image."""
         from mage_cli.train.prompts import ground_prompt
 
-        prompt = ground_prompt(query.part)
-        return self._generate(prompt, query.image, "box")
+        return self._generate(ground_prompt(query.part), (query.image,), "box")
 
 
 planners.register("hf", HFPlanner)

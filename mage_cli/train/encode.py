@@ -26,7 +26,7 @@ class Encoded:
 
     ids: list[int]
     prompt_length: int
-    image: str | None
+    images: tuple[str, ...]
 
 
 class Encoder:
@@ -40,24 +40,26 @@ class Encoder:
         self.pad_ids = [tok.convert_tokens_to_ids(VISION_START)] + \
             [tok.convert_tokens_to_ids(IMAGE_PAD)] * images.tokens_per_image + [tok.convert_tokens_to_ids(VISION_END)]
 
-    def prompt_ids(self, prompt: str, has_image: bool) -> list[int]:
-        """The prompt's ids followed by the answer marker; the image slot expanded when there is an image."""
+    def prompt_ids(self, prompt: str, images: int) -> list[int]:
+        """The prompt's ids followed by the answer marker, each image slot expanded to vision tokens."""
         pieces = prompt.split(IMAGE_SLOT)
+        if len(pieces) - 1 != images:
+            raise ValueError(f"{len(pieces) - 1} image slot(s) in the prompt for {images} image(s)")
         ids: list[int] = []
         for k, piece in enumerate(pieces):
             if k:
-                ids += self.pad_ids if has_image else self.tok.encode("(no image)", add_special_tokens=False)
+                ids += self.pad_ids
             ids += self.tok.encode(piece, add_special_tokens=False)
         return ids + [self.answer_id]
 
     def sample(self, sample: Sample) -> Encoded | None:
         """A training sample's ids, or None when it does not fit `max_length`."""
-        prompt = self.prompt_ids(sample.prompt, sample.image is not None)
+        prompt = self.prompt_ids(sample.prompt, len(sample.images))
         answer = encode_lines(self.tok, sample.answer) + [self.tok.eos_token_id]
         ids = prompt + answer
         if len(ids) > self.max_length:
             return None
-        return Encoded(ids, len(prompt), sample.image)
+        return Encoded(ids, len(prompt), sample.images)
 
     def batch(self, items: Sequence[Encoded]) -> dict[str, Any]:
         """Right-padded input ids, attention mask, labels (answer only) and image tensors."""
@@ -72,15 +74,15 @@ class Encoder:
             mask[row, :n] = 1
             labels[row, item.prompt_length:n] = torch.tensor(item.ids[item.prompt_length:])
         batch: dict[str, Any] = {"input_ids": input_ids, "attention_mask": mask, "labels": labels}
-        paths = [item.image for item in items if item.image]
+        paths = [path for item in items for path in item.images]
         if paths:
             batch.update(self.images(paths))
         return batch
 
-    def prompt_batch(self, prompt: str, image: str | None) -> dict[str, Any]:
+    def prompt_batch(self, prompt: str, images: Sequence[str] = ()) -> dict[str, Any]:
         """One prompt ready for `generate`."""
-        ids = self.prompt_ids(prompt, image is not None)
+        ids = self.prompt_ids(prompt, len(images))
         batch: dict[str, Any] = {"input_ids": torch.tensor([ids]), "attention_mask": torch.ones((1, len(ids)), dtype=torch.long)}
-        if image:
-            batch.update(self.images([image]))
+        if images:
+            batch.update(self.images(list(images)))
         return batch

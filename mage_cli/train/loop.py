@@ -26,7 +26,8 @@ from mage_cli.errors import MageError
 from mage_cli.hag.io import write_text_atomic
 from mage_cli.train.encode import Encoded, Encoder
 from mage_cli.train.model import PRESETS, ImageInputs, build_model, load_model
-from mage_cli.train.samples import AUX_OBJECTIVES, OBJECTIVES, DatasetReader, InputConfig, build_samples, mixture
+from mage_cli.train.prompts import manual_modes
+from mage_cli.train.samples import AUX_OBJECTIVES, OBJECTIVES, DatasetReader, InputConfig, bucketed, build_samples, mixture
 from mage_cli.train.tokenizer import load_tokenizer, train_tokenizer
 
 STATE_FILE = "trainer_state.json"
@@ -47,7 +48,8 @@ class TrainConfig:
     out: str
     base: str | None = None             # a local Qwen2.5-VL checkpoint; None builds `size` from a config
     size: str = "tiny"
-    manual: str = "digest"              # digest | text | both
+    manual: str = "digest"              # comma list of digest, text, pages (page images)
+    max_pages: int = 4                  # page images per prompt with `pages`
     observation: str = "text"           # text | image
     no_aux: tuple[str, ...] = ()
     weights: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_WEIGHTS))
@@ -78,8 +80,12 @@ class TrainConfig:
                              fix=f"choose from {', '.join(AUX_OBJECTIVES)}")
         if self.base is None and self.size not in PRESETS:
             raise TrainError(f"unknown model size {self.size!r}", fix=f"choose from {', '.join(PRESETS)}")
-        if self.manual not in ("digest", "text", "both") or self.observation not in ("text", "image"):
-            raise TrainError("--manual is digest|text|both and --observation is text|image")
+        try:
+            manual_modes(self.manual)
+        except ValueError as err:
+            raise TrainError(str(err), fix="for example --manual digest or --manual text,pages") from None
+        if self.observation not in ("text", "image"):
+            raise TrainError(f"--observation {self.observation!r} is not text or image", fix="--observation text")
 
 
 @dataclass
@@ -118,15 +124,26 @@ def answer_loss(model: Any, batch: dict[str, Any]) -> torch.Tensor:
     return torch.nn.functional.cross_entropy(logits.float(), targets[keep])
 
 
-def _accelerator() -> Any:
-    """An `accelerate.Accelerator` when the run was started by `accelerate launch`, else None."""
+def _accelerator(config: TrainConfig) -> Any:
+    """An `accelerate.Accelerator` when the run was started by `accelerate launch`, else None.
+
+    Under DeepSpeed, `accelerator.backward` also calls the engine's step, which only updates at
+    gradient-accumulation boundaries, so the engine is told our micro-batch size and accumulation.
+    """
     import os
 
     if int(os.environ.get("WORLD_SIZE", "1")) <= 1 and not os.environ.get("ACCELERATE_USE_DEEPSPEED"):
         return None
     from accelerate import Accelerator
 
-    return Accelerator()
+    accelerator = Accelerator(gradient_accumulation_steps=config.grad_accum)
+    plugin = getattr(accelerator.state, "deepspeed_plugin", None)
+    if plugin is not None:
+        world = accelerator.num_processes
+        micro = max(1, config.batch_size // max(1, world) // config.grad_accum)
+        plugin.deepspeed_config.update(train_micro_batch_size_per_gpu=micro, gradient_accumulation_steps=config.grad_accum,
+                                       train_batch_size=micro * config.grad_accum * world)
+    return accelerator
 
 
 class Trainer:
@@ -136,7 +153,7 @@ class Trainer:
         config.check()
         self.config = config
         self.out = Path(config.out)
-        self.reader = DatasetReader(config.dataset, InputConfig(config.manual, config.observation))
+        self.reader = DatasetReader(config.dataset, InputConfig(config.manual, config.observation, max_pages=config.max_pages))
         self.state: dict[str, Any] = {"step": 0, "losses": [], "elapsed_s": 0.0}
         self.resumed = False
 
@@ -180,14 +197,14 @@ class Trainer:
         self._freeze()
         weights = {k: v for k, v in self.config.weights.items() if k in self.counts}
         order = mixture(samples, weights, self.config.steps * self.config.batch_size, self.config.seed)
-        self.order = order
+        self.order = bucketed(order, self.config.batch_size)
         self.skipped = 0
         params = [p for p in self.model.parameters() if p.requires_grad]
         self.optimizer = torch.optim.AdamW(params, lr=self.config.lr, weight_decay=self.config.weight_decay,
                                            betas=(0.9, 0.98))
         if self.resumed:
             self._load_optimizer(self.out / "last" / OPTIMIZER_FILE)
-        self.accelerator = _accelerator()
+        self.accelerator = _accelerator(self.config)
         if self.accelerator is not None:  # launched by `accelerate launch` (multi-GPU, DeepSpeed ZeRO-3)
             self.model, self.optimizer = self.accelerator.prepare(self.model, self.optimizer)
 

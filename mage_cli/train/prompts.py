@@ -44,12 +44,39 @@ def manual_digest(hag: Hag) -> str:
     return "\n".join(lines)
 
 
-def manual_block(hag: Hag, manual: str, pages: Sequence[str] = (), max_chars: int = 4000) -> str:
-    """The manual as the model reads it: `digest`, `text` (page text, truncated) or `both`."""
+MANUAL_PARTS = ("digest", "text", "pages")
+PAGE_PRIORITY = ("product_overview", "operating_instructions", "programs_settings")
+
+
+class ManualSpecError(ValueError):
+    """A `--manual` value names no known input."""
+
+
+def manual_modes(spec: str) -> tuple[str, ...]:
+    """The parts of a `--manual` value: a comma list of digest, text and pages (`both` = digest,text)."""
+    modes = tuple(m.strip() for m in spec.replace("both", "digest,text").split(",") if m.strip())
+    bad = [m for m in modes if m not in MANUAL_PARTS]
+    if bad or not modes:
+        raise ManualSpecError(f"--manual {spec!r}: choose a comma list of {', '.join(MANUAL_PARTS)}")
+    return modes
+
+
+def manual_page_numbers(hag: Hag, max_pages: int) -> list[int]:
+    """The pages a model sees as images: product overview, operating and programme pages, in order."""
+    pages = hag.raw.get("pages", [])
+    chosen = [p["number"] for kind in PAGE_PRIORITY for p in pages if p.get("type") == kind]
+    return sorted(chosen[:max_pages])
+
+
+def manual_block(hag: Hag, spec: str, pages: Sequence[str] = (), max_chars: int = 4000, page_images: int = 0) -> str:
+    """The manual as the model reads it: page-image slots, the part digest and/or page text (truncated)."""
+    modes = manual_modes(spec)
     blocks = []
-    if manual in ("digest", "both"):
+    if "pages" in modes and page_images:
+        blocks.append("Manual pages: " + IMAGE_SLOT * page_images)
+    if "digest" in modes:
         blocks.append(manual_digest(hag))
-    if manual in ("text", "both"):
+    if "text" in modes:
         blocks.append("Manual text:\n" + "\n".join(pages)[:max_chars])
     return "\n".join(blocks)
 

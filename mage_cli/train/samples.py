@@ -20,8 +20,8 @@ from mage_cli.hag.io import load_hag
 from mage_cli.hag.model import Hag
 from mage_cli.library.manual import page_texts
 from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS, STATE_KINDS
-from mage_cli.train.prompts import (IMAGE_SLOT, aux_prompt, ground_prompt, manual_block, observation_block,
-                                    plan_prompt, step_prompt)
+from mage_cli.train.prompts import (IMAGE_SLOT, aux_prompt, ground_prompt, manual_block, manual_modes,
+                                    manual_page_numbers, observation_block, plan_prompt, step_prompt)
 
 MAIN_OBJECTIVES = ("grounding", "open_loop", "closed_loop")
 AUX_OBJECTIVES = ("alignment", "key_steps", "part_state")
@@ -42,16 +42,17 @@ class Sample:
     objective: str
     prompt: str
     answer: str
-    image: str | None = None  # image path for the prompt's image slot
+    images: tuple[str, ...] = ()  # image paths, one per image slot of the prompt, in order
 
 
 @dataclass(frozen=True)
 class InputConfig:
     """How inputs are written: manual as digest/text/both, observation as text or image."""
 
-    manual: str = "digest"
+    manual: str = "digest"     # comma list of digest, text, pages (page images)
     observation: str = "text"  # text | image
     max_manual_chars: int = 4000
+    max_pages: int = 4         # page images per prompt with `pages`
 
 
 class DatasetReader:
@@ -64,7 +65,7 @@ class DatasetReader:
             raise DatasetError(f"{self.root} is not a dataset folder (no dataset.json)",
                                fix="build one with `mage dataset build --out DIR`")
         self._hags: dict[str, Hag] = {}
-        self._manuals: dict[str, str] = {}
+        self._manuals: dict[str, tuple[str, tuple[str, ...]]] = {}
 
     def hag(self, appliance: str) -> Hag:
         """The appliance's HAG from the dataset's library."""
@@ -72,12 +73,22 @@ class DatasetReader:
             self._hags[appliance] = load_hag(self.root / "library" / appliance / "hag.yaml")
         return self._hags[appliance]
 
-    def manual(self, appliance: str) -> str:
-        """The manual block of an appliance, as the model reads it."""
+    def manual(self, appliance: str) -> tuple[str, tuple[str, ...]]:
+        """The manual block of an appliance as the model reads it, and the page images it names."""
         if appliance not in self._manuals:
             hag = self.hag(appliance)
-            pages = tuple(page_texts(dict(hag.raw))) if self.inputs.manual != "digest" else ()
-            self._manuals[appliance] = manual_block(hag, self.inputs.manual, pages, self.inputs.max_manual_chars)
+            modes = manual_modes(self.inputs.manual)
+            pages = tuple(page_texts(dict(hag.raw))) if "text" in modes else ()
+            images: tuple[str, ...] = ()
+            if "pages" in modes:
+                folder = self.root / "library" / appliance / "pages"
+                images = tuple(str(folder / f"page-{n:02d}.png") for n in manual_page_numbers(hag, self.inputs.max_pages))
+                missing = [p for p in images if not Path(p).exists()]
+                if missing:
+                    raise DatasetError(f"{missing[0]} is missing (--manual pages reads page images)",
+                                       fix="build the dataset with manuals (without --no-manuals)")
+            block = manual_block(hag, self.inputs.manual, pages, self.inputs.max_manual_chars, len(images))
+            self._manuals[appliance] = (block, images)
         return self._manuals[appliance]
 
     def view_image(self, appliance: str, relative: str) -> str:
@@ -102,45 +113,46 @@ class DatasetReader:
                     yield record
 
 
-def _observation(reader: DatasetReader, hag: Hag, state: dict[str, Any], image: str | None) -> tuple[str, str | None]:
+def _observation(reader: DatasetReader, hag: Hag, state: dict[str, Any], image: str | None) -> tuple[str, tuple[str, ...]]:
     use_image = reader.inputs.observation == "image" and image is not None
-    return observation_block(hag, state, use_image), (image if use_image else None)
+    return observation_block(hag, state, use_image), ((image,) if use_image and image else ())
 
 
 def _open_loop(reader: DatasetReader, task: dict[str, Any]) -> Sample:
     hag = reader.hag(task["appliance"])
-    observation, image = _observation(reader, hag, task["initial"], task.get("image"))
-    prompt = plan_prompt(reader.manual(hag.id), observation, task["instruction"])
-    return Sample(task["id"], "open_loop", prompt, task["plan_text"], image)
+    image = str(reader.root / task["image"]) if task.get("image") else None
+    observation, seen = _observation(reader, hag, task["initial"], image)
+    manual, pages = reader.manual(hag.id)
+    return Sample(task["id"], "open_loop", plan_prompt(manual, observation, task["instruction"]), task["plan_text"],
+                  pages + seen)
 
 
 def _closed_loop(reader: DatasetReader, step: dict[str, Any]) -> Sample:
     hag = reader.hag(step["appliance"])
     image = str(reader.root / step["image"]) if step.get("image") else None
-    observation, image = _observation(reader, hag, step["state"], image)
-    prompt = step_prompt(reader.manual(hag.id), observation, step["instruction"], step["reference_plan"],
-                         step["history"])
-    return Sample(step["id"], "closed_loop", prompt, step["corrective_text"], image)
+    observation, seen = _observation(reader, hag, step["state"], image)
+    manual, pages = reader.manual(hag.id)
+    prompt = step_prompt(manual, observation, step["instruction"], step["reference_plan"], step["history"])
+    return Sample(step["id"], "closed_loop", prompt, step["corrective_text"], pages + seen)
 
 
 def _grounding(reader: DatasetReader, query: dict[str, Any]) -> Sample:
     box = "[" + ", ".join(str(int(round(v))) for v in query["box"]) + "]"
     return Sample(query["id"], "grounding", ground_prompt(query["name"]), box,
-                  reader.view_image(query["appliance"], query["image"]))
+                  (reader.view_image(query["appliance"], query["image"]),))
 
 
 def _aux(reader: DatasetReader, record: dict[str, Any], states: dict[str, dict[str, Any]]) -> Sample:
     hag = reader.hag(record["appliance"])
     family = AUX_FAMILY[record["kind"]]
-    image = None
-    if family == "alignment":
-        observation = f"Observation: {IMAGE_SLOT}"
-        image = reader.view_image(hag.id, f"{hag.id}/{record['image']}.png")
-    else:
-        state = record.get("state") or states.get(record.get("source", ""))
-        observation = observation_block(hag, state, False) if state else None
-    manual = "" if family == "alignment" else reader.manual(hag.id)  # as for grounding: image samples stay short
-    return Sample(record["id"], family, aux_prompt(manual, observation, record["question"]), record["answer"], image)
+    if family == "alignment":  # as for grounding: image samples stay short, without the manual block
+        view = reader.view_image(hag.id, f"{hag.id}/{record['image']}.png")
+        return Sample(record["id"], family, aux_prompt("", f"Observation: {IMAGE_SLOT}", record["question"]),
+                      record["answer"], (view,))
+    state = record.get("state") or states.get(record.get("source", ""))
+    observation = observation_block(hag, state, False) if state else None
+    manual, pages = reader.manual(hag.id)
+    return Sample(record["id"], family, aux_prompt(manual, observation, record["question"]), record["answer"], pages)
 
 
 def build_samples(reader: DatasetReader, objectives: tuple[str, ...], splits: tuple[str, ...] = ("train",),
@@ -186,3 +198,19 @@ def mixture(samples: dict[str, list[Sample]], weights: dict[str, float], count: 
         chosen.append(pools[name][cursors[name]])
         cursors[name] += 1
     return chosen
+
+
+def bucketed(order: list[Sample], batch_size: int, group: int = 8) -> list[Sample]:
+    """The same samples, each run of `group` batches re-split by length, so a batch pads little.
+
+    Batches keep their place in the run's order, so the mixture over time is unchanged.
+    """
+    out: list[Sample] = []
+    span = batch_size * group
+    for start in range(0, len(order), span):
+        chunk = sorted(order[start:start + span], key=lambda s: (len(s.prompt) + len(s.answer), len(s.images)))
+        batches = [chunk[k:k + batch_size] for k in range(0, len(chunk), batch_size)]
+        rng = random.Random(f"bucket:{start}")
+        rng.shuffle(batches)
+        out += [sample for batch in batches for sample in batch]
+    return out

@@ -24,7 +24,7 @@ from mage_cli.train.tokenizer import encode_lines, train_tokenizer
 def dataset(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("train") / "ds"
     assert main(["dataset", "build", "--out", str(out), "--count", "6", "--tasks", "8", "--jobs", "1",
-                 "--categories", "microwave,toaster,dishwasher", "--no-manuals"]) == 0
+                 "--categories", "microwave,toaster,dishwasher", "--no-observations"]) == 0
     return out
 
 
@@ -175,3 +175,18 @@ def test_base_checkpoint_with_lora_and_frozen_vision(trained: tuple[Path, dict],
     planner = HFPlanner(str(tmp_path / "lora"), max_new_tokens=40)
     hag = _hag(dataset)
     assert isinstance(planner.plan(PlanQuery(hag=hag, instruction="Start it.")), str)
+
+
+def test_manual_page_images_and_observation_images_as_inputs(dataset: Path, tmp_path: Path) -> None:
+    config = _config(dataset, tmp_path / "pages", 2, manual="digest,pages", max_pages=2)
+    trainer = Trainer(config)
+    trainer.setup()
+    sample = trainer.order[0]
+    assert sample.prompt.count("<|image|>") == len(sample.images) and all(Path(p).exists() for p in sample.images)
+    trainer.train()
+    planner = HFPlanner(str(tmp_path / "pages"), max_new_tokens=20)
+    hag = _hag(dataset)
+    pages = tuple(str(p) for p in sorted((dataset / "library" / hag.id / "pages").glob("page-*.png")))
+    assert isinstance(planner.plan(PlanQuery(hag=hag, instruction="Start it.", manual_images=pages)), str)
+    with pytest.raises(Exception, match="page images"):
+        HFPlanner(str(tmp_path / "pages")).plan(PlanQuery(hag=hag, instruction="Start it."))
