@@ -86,16 +86,3 @@ def display_lines(hag: Hag, part: Part, values: Mapping[str, Any]) -> tuple[str,
     main = texts[0] if texts else ""
     return main, "  ".join(t for t in texts[1:] if t)
 
-
-def displays(hag: Hag) -> tuple[Part, ...]:
-    """The display parts of a HAG."""
-    return tuple(p for p in hag.parts if p.is_display)
-
-
-def shown_components(hag: Hag) -> tuple[str, ...]:
-    """Every component some display reads (its `shows` and its `lit` condition), in part order."""
-    out: dict[str, None] = {}
-    for part in displays(hag):
-        out.update(dict.fromkeys(part.shows))
-        out.update(dict.fromkeys(part.lit))
-    return tuple(out)
