@@ -7,7 +7,8 @@ oblique and top views with every visible part boxed and named (the sheet of `mag
 The appliance is the category's example (examples/hag/<category>.yaml) when it has a display,
 else the first train instance of the library that has one (mixers have none). Its display is
 lit: each component its `lit` condition names takes the first value that meets it (power on, the
-programme dial off Off), and the appliance's rules then settle the state. Each sheet is written with maximum PNG compression and stays well under 150 KB.
+programme dial off Off), and the appliance's rules then settle the state. Each sheet is written
+with PNG optimisation and stays well under 150 KB (about 10-35 KB).
 """
 
 from __future__ import annotations
