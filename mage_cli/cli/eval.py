@@ -89,7 +89,6 @@ def evaluate(
     if planner == "hf":
         options = {"path": str(model) if model else None, "constrain": constrain, "temperature": temperature}
     chosen = get_planner(planner, **options)
-    data = load_bench(bench)
     cats = tuple(c.strip() for c in categories.split(",")) if categories else ()
     render = not no_images and getattr(chosen, "uses_images", True)
     if render and not rendering_available():
@@ -101,6 +100,7 @@ def evaluate(
                "categories": list(cats), "images": render, "benchmark": BENCH_VERSION}
         if open_run(out, run, fresh=fresh):
             log(f"{out}: resuming the earlier run (--fresh to start over)")
+    data = load_bench(bench)
     results = {}
     with TrackRunner(data, chosen, jobs=jobs, observations=Observations(folder) if folder else None) as runner:
         for name in names:

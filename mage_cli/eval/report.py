@@ -56,6 +56,16 @@ def git_hash() -> str | None:
     return out.stdout.strip() or None
 
 
+def git_dirty() -> bool | None:
+    """Whether tracked files differ from that commit (None outside a git clone)."""
+    try:
+        out = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True,
+                             timeout=10, cwd=Path(__file__).resolve().parent)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    return bool(out.stdout.strip()) if out.returncode == 0 else None
+
+
 def category_order(names: Sequence[str]) -> list[str]:
     """Categories in the paper's table order (others after, alphabetically), without `total`."""
     rank = {c: i for i, c in enumerate(BENCHMARK_CATEGORIES)}
@@ -164,7 +174,7 @@ def write_report(out: Path, planner: str, config: dict[str, Any], results: dict[
         write_text_atomic(out / f"{track}.records.jsonl", "".join(dumps(r) + "\n" for r in records))
     summaries = {track: summary for track, (_, summary) in results.items()}
     summary = {"planner": planner, "config": config, "benchmark": BENCH_VERSION, "mage": __version__,
-               "git": git_hash(), "python": platform.python_version(), "machine": platform.machine(),
+               "git": git_hash(), "git_dirty": git_dirty(), "python": platform.python_version(), "machine": platform.machine(),
                "figures": {track: s.get("total", {}) for track, s in summaries.items()}, "tracks": summaries}
     write_text_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     write_text_atomic(out / "report.md", report_text(planner, summaries))

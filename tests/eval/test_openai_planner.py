@@ -176,3 +176,29 @@ def test_without_observations_the_state_goes_as_text(tiny_oven_path: Path, tmp_p
     assert records[0]["observation"] is None and _sent_images(srv.requests[0]) == []
     state = "open" if bench.tasks[0]["initial"].get("door") == "open" else "closed"
     assert f"Observation: oven door: {state}" in _text(srv.requests[0])
+
+
+def test_cli_renders_observations_for_image_planners_only(bench, tmp_path: Path) -> None:
+    pytest.importorskip("pybullet")
+    from mage_cli.cli.app import main
+
+    srv = _Server(["press(start button, 1)"] * 20)
+    try:
+        for flag, out in (([], tmp_path / "images"), (["--no-images"], tmp_path / "text")):
+            assert main(["eval", "--planner", "openai", "--endpoint", srv.url, "--bench", str(bench.root),
+                         "--track", "closed_loop", "--limit", "2", "--out", str(out), *flag]) in (0, None)
+    finally:
+        srv.httpd.shutdown()
+    records = [json.loads(line) for line in (tmp_path / "images" / "closed_loop.records.jsonl").read_text().splitlines()]
+    pngs = sorted((tmp_path / "images" / "observations").rglob("*.png"))
+    assert len(records) == 2 and sorted(tmp_path / "images" / "observations" / r["observation"] for r in records) == pngs
+    assert [len(_sent_images(r)) for r in srv.requests[:2]] == [1 + len(_page_images(bench, records[0])),
+                                                               1 + len(_page_images(bench, records[1]))]
+    assert all(r["observation"] is None for r in map(json.loads, (tmp_path / "text" / "closed_loop.records.jsonl")
+                                                     .read_text().splitlines()))
+    assert not (tmp_path / "text" / "observations").exists()
+    assert json.loads((tmp_path / "text" / "run.json").read_text())["config"]["images"] is False
+
+
+def _page_images(bench, record: dict) -> list[Path]:
+    return sorted((bench.root / "manuals" / record["appliance"] / "pages").glob("page-*.png"))[:12]
