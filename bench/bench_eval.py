@@ -6,7 +6,10 @@
 
 Times loading the benchmark (checksums, HAGs, records) and each track separately, in one run with one
 planner object, as `mage eval --track all` runs them (so the oracle's memo carries from the open-loop
-plans into the sequential track). Prints one figure per line and a JSON summary; nothing is asserted.
+plans into the sequential track). With workers it also prints the CPU seconds each spent per track:
+on an otherwise idle machine a track's wall time is about the largest of them; other processes on
+the machine stretch the wall time (the load average is printed). Prints one figure per line and a
+JSON summary; nothing is asserted.
 The oracle renders nothing: it reads the true state, and the grounding track reads the views the
 benchmark ships.
 """
@@ -64,6 +67,10 @@ def main() -> None:
                 row = summarize(records)["total"]
                 figures[name] = {"seconds": seconds, **row}
                 scores = ", ".join(f"{k} {v:.2f}" for k, v in row.items() if k != "n")
+                busy = runner.worker_cpu.get(name)
+                if busy:
+                    figures[name]["worker_cpu_s"] = [round(b, 2) for b in busy]
+                    scores += "; worker CPU-s " + " / ".join(f"{b:.1f}" for b in busy)
                 print(f"{name}: {seconds:.2f} s for {int(row['n'])} queries; {scores}", flush=True)
         children = resource.getrusage(resource.RUSAGE_CHILDREN)  # the workers, once they have exited
         figures["tracks_cpu_s"] = round(time.process_time() - cpu + children.ru_utime + children.ru_stime, 2)

@@ -5,9 +5,10 @@ flushed after each) as they are made. A rerun in the same folder with the same r
 reads them back and asks the planner only the queries not answered yet; a torn last line (a run killed
 while writing) is dropped. When a track is complete its file is rewritten atomically in benchmark order.
 
-With `jobs > 1` the appliances are dealt to forked worker processes, each keeping its appliances for
-the whole run (a planner's per-appliance memo stays warm across tracks); every appliance's queries
-are still answered in benchmark order by one process, so the records equal a one-process run's.
+With `jobs > 1` forked worker processes answer one appliance at a time: an idle worker takes the next
+appliance it answered in an earlier track (so a planner's per-appliance memo stays warm), else one no
+worker has seen, else the last one waiting for the busiest worker. Every appliance's queries are
+answered in benchmark order by one process, so the records equal a one-process run's.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import json
 import multiprocessing as mp
 import os
 import queue
+import time
 import traceback
 from pathlib import Path
 from typing import Any, Callable, Iterator
@@ -102,13 +104,14 @@ def _serve(worker: int, inbox: Any, outbox: Any, bench: Bench, planner: Planner,
                 observations.close()
             return
         name, ids = request
+        started = time.process_time()
         try:
             subset = only(bench, name, ids)
             for record in tracks.get(name)(subset, planner, _Context(subset, tasks_by_id, observations)):
                 outbox.put(("record", worker, record))
                 if os.getppid() != parent:  # the parent is gone: stop working for nobody
                     os._exit(1)
-            outbox.put(("done", worker, None))
+            outbox.put(("done", worker, time.process_time() - started))
         except MageError as err:
             outbox.put(("error", worker, err.one_line()))
         except Exception:  # noqa: BLE001 - an unexpected failure must reach the parent, not hang it
@@ -125,7 +128,8 @@ class TrackRunner:
         self.observations = observations
         self.jobs = max(1, int(jobs)) if "fork" in mp.get_all_start_methods() else 1
         self._tasks_by_id = {t["id"]: t for t in bench.tasks}
-        self._shard = {appliance: k % self.jobs for k, appliance in enumerate(bench.hags)}
+        self._owner: dict[str, int] = {}  # appliance -> the worker that last answered its queries
+        self.worker_cpu: dict[str, list[float]] = {}  # track -> CPU seconds each worker spent on it
         self._workers: list[tuple[Any, Any]] = []
         self._outbox: Any = None
 
@@ -166,17 +170,38 @@ class TrackRunner:
             yield from tracks.get(name)(part, self.planner, _Context(part, self._tasks_by_id, self.observations))
             return
         self._start()
-        shards: dict[int, set[str]] = {}
+        chunks: dict[str, set[str]] = {}  # appliance -> its pending query ids (one request each)
         for item in pending:
-            shards.setdefault(self._shard[item["appliance"]], set()).add(item["id"])
-        for worker, ids in shards.items():
-            self._workers[worker][1].put((name, frozenset(ids)))
-        waiting = set(shards)
-        while waiting:
+            chunks.setdefault(item["appliance"], set()).add(item["id"])
+        mine: dict[int, list[str]] = {k: [] for k in range(self.jobs)}  # appliances a worker answered before
+        unseen: list[str] = []
+        for appliance in chunks:
+            owner = self._owner.get(appliance)
+            (unseen if owner is None else mine[owner]).append(appliance)
+
+        def dispatch(worker: int) -> None:
+            """Give an idle worker its own next appliance, else a new one, else the last of the busiest list."""
+            if mine[worker]:
+                appliance = mine[worker].pop(0)
+            elif unseen:
+                appliance = unseen.pop(0)
+            else:
+                victim = max(mine, key=lambda k: len(mine[k]))
+                if not mine[victim]:
+                    return
+                appliance = mine[victim].pop()
+            self._owner[appliance] = worker
+            busy[worker] = appliance
+            self._workers[worker][1].put((name, frozenset(chunks[appliance])))
+
+        busy: dict[int, str] = {}
+        for worker in range(self.jobs):
+            dispatch(worker)
+        while busy:
             try:
                 kind, worker, payload = self._outbox.get(timeout=1.0)
             except queue.Empty:
-                dead = [k for k in waiting if not self._workers[k][0].is_alive()]
+                dead = [k for k in busy if not self._workers[k][0].is_alive()]
                 if dead:
                     raise EvalError(f"worker process {dead[0]} died during track {name}",
                                     fix="rerun: finished records are kept; or use --jobs 1") from None
@@ -184,7 +209,9 @@ class TrackRunner:
             if kind == "record":
                 yield payload
             elif kind == "done":
-                waiting.discard(worker)
+                self.worker_cpu.setdefault(name, [0.0] * self.jobs)[worker] += payload
+                del busy[worker]
+                dispatch(worker)
             else:
                 raise EvalError(f"worker {worker}, track {name}: {payload}")
 
