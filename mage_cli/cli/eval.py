@@ -111,8 +111,9 @@ def evaluate(
             typer.echo(markdown(name, results[name][1]))
         if runner.observations is not None:
             runner.observations.close()
-            log(f"observation images in {folder}: {runner.observations.renders} drawn in this process, "
-                f"{runner.observations.hits} reused")
+            counts = (f": {runner.observations.renders} drawn, {runner.observations.hits} reused"
+                      if runner.jobs == 1 else " (rendered by the workers)")
+            log(f"observation images in {folder}{counts}")
     if out is not None:
         path = write_report(out, planner, {"tracks": list(names), "limit": limit, "categories": list(cats),
                                            "images": str(folder) if folder else None, "jobs": jobs,
