@@ -37,4 +37,9 @@ mage eval --bench "$OUT/mage-bench" --planner random --limit 40 --out "$OUT/eval
 mage eval --bench "$OUT/mage-bench" --planner oracle --limit 40 --out "$OUT/eval-oracle" > "$OUT/eval-oracle.md"
 cat "$OUT/eval-oracle.md" >&2
 
+echo "== 7. train the default AppliancePlan model (tiny Qwen2.5-VL from a config) on the small dataset, then evaluate it" >&2
+mage train "$OUT/dataset" --out "$OUT/model" --steps 40 --batch-size 8 --save-every 20
+mage eval --bench "$OUT/mage-bench" --model "$OUT/model" --limit 6 --out "$OUT/eval-model" > "$OUT/eval-model.md"
+cat "$OUT/eval-model.md" >&2
+
 echo "== done: outputs in $OUT" >&2

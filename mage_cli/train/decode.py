@@ -180,5 +180,5 @@ def constraint_for(kind: str, tok: PreTrainedTokenizerFast, prompt_length: int, 
     if kind == "box":
         return BoxConstraint(tok, prompt_length)
     assert sim is not None and state is not None
-    return LineConstraint(tok, sim, state, prompt_length, mode=mode, max_lines=1 if kind == "action" else 40,
+    return LineConstraint(tok, sim, state, prompt_length, mode=mode, max_lines=1 if kind == "action" else 30,
                           grammar=grammar)
