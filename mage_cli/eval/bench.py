@@ -23,7 +23,8 @@ from mage_cli.synth.inject import Injector
 from mage_cli.synth.jsonl import dumps, read_record_file
 from mage_cli.synth.plans import SynthConfig, tasks_for_hag
 
-BENCH_VERSION = "mage-bench-1"
+SECOND_DISTURBANCE_SHARE = 0.16  # RealAppliance-Bench has 941 disturbance steps for 979 tasks
+BENCH_VERSION = "mage-bench-2"  # 2: displays; a second disturbed step in 16% of tasks (943 steps)
 BENCH_SEED = 1000  # a seed no training set uses by default
 TASKS_PER_APPLIANCE = 10
 LOCK = Path(__file__).with_name("mage_bench.lock.json")
@@ -78,7 +79,7 @@ def build_bench(out: Path) -> dict[str, str]:
         ids.append(hag.id)
         records = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=TASKS_PER_APPLIANCE, seed=BENCH_SEED),
                                 f"hags/{hag.id}.yaml")
-        injector = Injector(hag, none_share=0.0)
+        injector = Injector(hag, none_share=0.0, second_share=SECOND_DISTURBANCE_SHARE)
         for record in records:
             tasks.append(dumps(record))
             for step in injector.records(record, random.Random(f"bench:{record['id']}")):

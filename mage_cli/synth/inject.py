@@ -25,10 +25,11 @@ KINDS = ("binary_flip", "mis_touch", "rotation_deviation")
 class Injector:
     """Disturbances and corrections for the tasks of one appliance."""
 
-    def __init__(self, hag: Hag, *, none_share: float = 0.3) -> None:
+    def __init__(self, hag: Hag, *, none_share: float = 0.3, second_share: float = 0.0) -> None:
         self.hag = hag
         self.sim = Simulator(hag)
         self.none_share = none_share
+        self.second_share = second_share  # chance of a second disturbed step (another kind) in the same task
 
     def _states(self, task: dict[str, Any]) -> tuple[list[Action], list[State]]:
         actions = [Action.from_json(a) for a in task["plan"]]
@@ -72,7 +73,8 @@ class Injector:
                            f"{part.name} went from {part.node(current).label} to {part.node(other).label}", flipped)
 
     def records(self, task: dict[str, Any], rng: random.Random) -> list[dict[str, Any]]:
-        """Closed-loop records for one task: at most one disturbed step and sometimes one undisturbed step."""
+        """Closed-loop records for one task: one disturbed step (a second of another kind with probability
+        `second_share`) and sometimes one undisturbed step."""
         actions, states = self._states(task)
         out = []
         steps = list(range(1, len(actions)))  # intermediate steps: something remains to do afterwards
@@ -90,7 +92,8 @@ class Injector:
                 continue  # not recoverable (e.g. an irreversible flip): no training triple
             if recovery:
                 out.append(self._record(task, t, actions, states, kind, part, detail, disturbed, recovery))
-                break
+                if len(out) > 1 or self.second_share <= 0 or rng.random() >= self.second_share:
+                    break
         if steps and rng.random() < self.none_share:
             t = rng.choice(steps)
             out.append(self._record(task, t, actions, states, "none", "", "", states[t], [actions[t]]))
