@@ -82,30 +82,40 @@ class LineConstraint:
         self._states: dict[tuple[int, ...], State] = {(): state}
         self.grammar = grammar
 
-    def _trie(self, state: State) -> TokenTrie:
-        key = state if self.mode == "state" else "grammar"
+    def _trie(self, visited: tuple[State, ...]) -> TokenTrie:
+        """Allowed lines after the states `visited` so far (the last is the current one).
+
+        In `state` mode a line must also lead to a state the plan has not been in: a plan never needs
+        to come back to where it was, and this stops a small model's oscillations (a knob turned back
+        and forth, a toggle pressed again and again).
+        """
+        key: Any = visited if self.mode == "state" else "grammar"
         if key not in self._tries:
-            lines = self.grammar if self.mode == "grammar" and self.grammar is not None else \
-                sorted({str(a) for a, _ in self.sim.successors(state)})
+            if self.mode == "grammar" and self.grammar is not None:
+                lines = self.grammar
+            else:
+                seen = set(visited)
+                lines = sorted({str(a) for a, after in self.sim.successors(visited[-1]) if after not in seen})
             trie = TokenTrie()
             for line in lines:
                 trie.add(self.tok.encode(line, add_special_tokens=False))
             self._tries[key] = trie
         return self._tries[key]
 
-    def _state_after(self, lines: list[tuple[int, ...]]) -> State:
+    def _states_after(self, lines: list[tuple[int, ...]]) -> tuple[State, ...]:
         key: tuple[int, ...] = ()
-        state = self._states[()]
+        visited = [self._states[()]]
         for line in lines:
             key = key + line + (self.newline,)
             if key not in self._states:
+                state = visited[-1]
                 if self.mode == "state":
                     result = self.sim.apply(state, parse_action(self.tok.decode(list(line))))
                     self._states[key] = result.state if result.ok else state
                 else:
                     self._states[key] = state
-            state = self._states[key]
-        return state
+            visited.append(self._states[key])
+        return tuple(visited)
 
     def __call__(self, batch_id: int, input_ids: Any) -> list[int]:
         generated = [int(t) for t in input_ids[self.prompt_length:]]
@@ -117,8 +127,7 @@ class LineConstraint:
                 current = []
             else:
                 current.append(token)
-        state = self._state_after(lines)
-        step = self._trie(state).step(current)
+        step = self._trie(self._states_after(lines)).step(current)
         if step is None:  # cannot happen under the constraint; end rather than loop
             return [self.eos]
         allowed, whole = step
