@@ -64,6 +64,7 @@ def train(
     lora: Annotated[int, typer.Option(help="LoRA rank on a --base model (0 = full fine-tuning).")] = 0,
     bf16: Annotated[bool, typer.Option(help="Load --base in bfloat16.")] = False,
     max_minutes: Annotated[Optional[float], typer.Option(help="Stop (and checkpoint) after this many minutes; rerun to resume.")] = None,
+    until_step: Annotated[Optional[int], typer.Option(help="Stop (and checkpoint) at this step; rerun to resume.")] = None,
 ) -> None:
     """Train on the six objectives (grounding, open loop, closed loop + alignment, key steps, part state)."""
     try:
@@ -89,7 +90,8 @@ def train(
         bar.update(1)
         bar.set_postfix(loss=f"{progress.loss:.3f}", lr=f"{progress.lr:.2e}", sps=f"{progress.samples_per_s:.1f}")
 
-    state = trainer.train(report, max_seconds=max_minutes * 60 if max_minutes else None)
+    state = trainer.train(report, max_seconds=max_minutes * 60 if max_minutes else None,
+                          until_step=until_step)
     bar.close()
     curve = out / "loss.png"
     drawn = _loss_curve(state["losses"], curve)

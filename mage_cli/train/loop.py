@@ -264,8 +264,10 @@ class Trainer:
                 items.append(encoded)
         return items
 
-    def train(self, report: Callable[[Progress], None] | None = None, max_seconds: float | None = None) -> dict[str, Any]:
-        """Train to `config.steps` (or until `max_seconds`), saving every `save_every` steps and at the end."""
+    def train(self, report: Callable[[Progress], None] | None = None, max_seconds: float | None = None,
+              until_step: int | None = None) -> dict[str, Any]:
+        """Train to `config.steps` (or until `max_seconds` or step `until_step`), saving every `save_every`
+        steps and at the end."""
         self.model.train()
         started = time.perf_counter()
         last_save = self.state["step"]
@@ -288,6 +290,8 @@ class Trainer:
                 self.save()
                 last_save = self.state["step"]
             if max_seconds is not None and time.perf_counter() - started > max_seconds:
+                break
+            if until_step is not None and self.state["step"] >= until_step:
                 break
         self.save(final=self.state["step"] >= self.config.steps)
         return self.state
