@@ -80,6 +80,10 @@ def train(
                          seed=seed, save_every=save_every, threads=threads,
                          freeze_vision=freeze_vision or base is not None, lora=lora, bf16=bf16)
     trainer = Trainer(config)
+    done = trainer.finished_step()
+    if done is not None and done >= config.steps and until_step is None:
+        log(f"{out / 'last'} has finished {done}/{config.steps} steps; nothing to do")
+        return
     trainer.setup()
     params = sum(p.numel() for p in trainer.model.parameters())
     log(f"{params / 1e6:.2f} M parameters, samples per objective {trainer.counts}"

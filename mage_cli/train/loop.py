@@ -158,6 +158,11 @@ class Trainer:
         self.resumed = False
 
     # ----- setup
+    def finished_step(self) -> int | None:
+        """The step of the run's last checkpoint, if there is one (settings are checked by `setup`)."""
+        state = self._resume_state()
+        return None if state is None else int(state["step"])
+
     def _resume_state(self) -> dict[str, Any] | None:
         path = self.out / "last" / STATE_FILE
         if not path.exists():
