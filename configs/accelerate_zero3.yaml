@@ -1,7 +1,7 @@
 # accelerate + DeepSpeed ZeRO-3 for the paper's setting (8 GPUs, global batch 512, lr 1e-5 cosine).
 # Launch (see README, "Training at the paper's scale"):
 #   accelerate launch --config_file configs/accelerate_zero3.yaml -m mage_cli train build/useappliance \
-#     --base /models/Qwen2.5-VL-7B-Instruct --bf16 --observation image --manual both \
+#     --base /models/Qwen2.5-VL-7B-Instruct --bf16 --observation image --manual digest,pages \
 #     --batch-size 512 --grad-accum 8 --lr 1e-5 --warmup 30 --steps 3000 --out runs/applianceplan-7b
 # --batch-size is the global batch per optimizer step, split over the processes and into
 # --grad-accum micro-batches: 512 = 8 processes x 8 micro-batches x 8 samples.
