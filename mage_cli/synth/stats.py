@@ -39,7 +39,8 @@ class DatasetError(MageError):
     """A dataset folder cannot be read."""
 
 
-def _jsonl(path: Path) -> Iterator[dict[str, Any]]:
+def iter_jsonl(path: Path) -> Iterator[dict[str, Any]]:
+    """The records of a JSONL file, one per non-blank line; errors name the file and line."""
     with path.open(encoding="utf-8") as handle:
         for number, line in enumerate(handle, 1):
             if not line.strip():
@@ -101,7 +102,7 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     seed = None
     if manifest_path.exists():
         seed = json.loads(manifest_path.read_text(encoding="utf-8")).get("config", {}).get("seed")
-    for record in _jsonl(index_path):
+    for record in iter_jsonl(index_path):
         if seed is not None:  # a dataset moves some train appliances to validation; count their manuals there
             record = {**record, "split": split_for(record["id"], record["split"], seed)}
         hag_path = index_path.parent / record["hag"]
@@ -119,7 +120,7 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     part_names: Counter[str] = Counter()
     lengths: Counter[int] = Counter()
     if tasks_path.exists():
-        for record in _jsonl(tasks_path):
+        for record in iter_jsonl(tasks_path):
             steps = int(record.get("steps", len(record.get("plan", ()))))
             for group in groups(record):
                 group.counts["tasks"] += 1
@@ -134,7 +135,7 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     disturbances: Counter[str] = Counter()
     closed_path = root / "closed_loop.jsonl"
     if closed_path.exists():
-        for record in _jsonl(closed_path):
+        for record in iter_jsonl(closed_path):
             for group in groups(record):
                 group.counts["closed_loop_steps"] += 1
             disturbances[record.get("disturbance", {}).get("kind", "?")] += 1
@@ -142,7 +143,7 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     aux_kinds: Counter[str] = Counter()
     aux_path = root / "aux.jsonl"
     if aux_path.exists():
-        for record in _jsonl(aux_path):
+        for record in iter_jsonl(aux_path):
             for group in groups(record):
                 group.counts["aux"] += 1
             aux_kinds[str(record.get("kind", "?"))] += 1

@@ -9,16 +9,15 @@ the answer tokens only. Bench appliances are never read, whatever the dataset ho
 
 from __future__ import annotations
 
-import json
 import random
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterator
 
-from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag
 from mage_cli.hag.model import Hag
 from mage_cli.library.manual import page_texts
+from mage_cli.synth.stats import DatasetError, iter_jsonl
 from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS, STATE_KINDS
 from mage_cli.train.prompts import (IMAGE_SLOT, aux_prompt, ground_prompt, manual_block, manual_modes,
                                     manual_page_numbers, observation_block, plan_prompt, step_prompt)
@@ -28,10 +27,6 @@ AUX_OBJECTIVES = ("alignment", "key_steps", "part_state")
 OBJECTIVES = MAIN_OBJECTIVES + AUX_OBJECTIVES
 AUX_FAMILY = {**{k: "alignment" for k in ALIGNMENT_KINDS}, **{k: "key_steps" for k in KEY_STEP_KINDS},
               **{k: "part_state" for k in STATE_KINDS}}
-
-
-class DatasetError(MageError):
-    """A training dataset folder is missing or malformed."""
 
 
 @dataclass(frozen=True)
@@ -100,17 +95,9 @@ class DatasetReader:
         path = self.root / name
         if not path.exists():
             raise DatasetError(f"{path} is missing", fix="rebuild the dataset with `mage dataset build`")
-        with path.open(encoding="utf-8") as handle:
-            for number, line in enumerate(handle, 1):
-                if not line.strip():
-                    continue
-                try:
-                    record = json.loads(line)
-                except json.JSONDecodeError as err:
-                    raise DatasetError(f"not JSON ({err.msg})", where=f"{path}:{number}",
-                                       fix="rebuild the dataset with `mage dataset build`") from None
-                if record.get("split") in splits and record.get("split") != "bench":
-                    yield record
+        for record in iter_jsonl(path):
+            if record.get("split") in splits and record.get("split") != "bench":
+                yield record
 
 
 def _observation(reader: DatasetReader, hag: Hag, state: dict[str, Any], image: str | None) -> tuple[str, tuple[str, ...]]:
