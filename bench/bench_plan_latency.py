@@ -35,19 +35,20 @@ def main() -> None:
     bench = load_bench(args.bench)
     tasks = [bench.tasks[k * len(bench.tasks) // args.tasks] for k in range(args.tasks)]
     print(f"machine: {platform.machine()}, {args.threads} threads, model {args.model}, {len(tasks)} tasks")
+    pages = {a: tuple(page_texts(dict(hag.raw))) for a, hag in bench.hags.items()}
     for constrain in args.constraints.split(","):
         planner = HFPlanner(str(args.model), constrain=constrain, threads=args.threads)
         plans, steps, lines = [], [], []
         for task in tasks:
             hag = bench.hags[task["appliance"]]
-            pages = tuple(page_texts(dict(hag.raw)))
-            query = PlanQuery(hag=hag, instruction=task["instruction"], manual_pages=pages, initial=task["initial"])
+            query = PlanQuery(hag=hag, instruction=task["instruction"], manual_pages=pages[hag.id],
+                              initial=task["initial"])
             tick = time.perf_counter()
             text = planner.plan(query)
             plans.append(time.perf_counter() - tick)
             lines.append(len([line for line in text.splitlines() if line.strip()]))
             step = StepQuery(hag=hag, instruction=task["instruction"], reference_plan=task["plan_text"], history=(),
-                             manual_pages=pages, initial=task["initial"], state=task["initial"])
+                             manual_pages=pages[hag.id], initial=task["initial"], state=task["initial"])
             tick = time.perf_counter()
             planner.next_action(step)
             steps.append(time.perf_counter() - tick)

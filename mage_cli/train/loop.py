@@ -8,12 +8,11 @@ pickles) and `trainer_state.json` (step, losses, config, data manifest).
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 import shutil
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
@@ -216,7 +215,7 @@ class Trainer:
     def _freeze(self) -> None:
         if self.config.freeze_vision:
             for name, param in self.model.named_parameters():
-                if ".visual." in f".{name}" or name.startswith("visual") or "model.visual" in name:
+                if ".visual." in f".{name}":
                     param.requires_grad = False
         if self.config.lora:
             adapter = self.out / "last" / "adapter"
@@ -355,13 +354,3 @@ class Trainer:
         if old.exists():
             shutil.rmtree(old)
         return target
-
-
-def config_digest(config: TrainConfig) -> str:
-    """A short hash of the settings (for naming runs)."""
-    return hashlib.sha256(json.dumps(asdict(config), sort_keys=True).encode()).hexdigest()[:10]
-
-
-def with_steps(config: TrainConfig, steps: int) -> TrainConfig:
-    """The same run, longer or shorter."""
-    return replace(config, steps=steps)
