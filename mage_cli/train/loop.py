@@ -31,8 +31,8 @@ from mage_cli.train.tokenizer import load_tokenizer, train_tokenizer
 
 STATE_FILE = "trainer_state.json"
 OPTIMIZER_FILE = "training_state.safetensors"
-DEFAULT_WEIGHTS = {"grounding": 1.0, "open_loop": 3.0, "closed_loop": 2.0,
-                   "alignment": 0.5, "key_steps": 1.5, "part_state": 0.5}
+DEFAULT_WEIGHTS = {"grounding": 3.0, "open_loop": 3.0, "closed_loop": 2.5,
+                   "alignment": 1.0, "key_steps": 1.5, "part_state": 0.5}
 
 
 class TrainError(MageError):

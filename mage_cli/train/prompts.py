@@ -88,16 +88,25 @@ def observation_block(hag: Hag, state: Mapping[str, Any] | None, image: bool) ->
     return f"Observation: {describe_state(state or {}, hag)}"
 
 
+def plan_progress(lines: Sequence[str], history: Sequence[str]) -> int:
+    """How many leading plan lines the history has done, in order, with corrections in between skipped."""
+    done = 0
+    for action in history:
+        if done < len(lines) and action == lines[done]:
+            done += 1
+    return done
+
+
 def _marked_plan(reference_plan: str, history: Sequence[str]) -> str:
-    """The reference plan with done steps ticked when the history follows it, else plan and history apart.
+    """The reference plan with the steps the history has done ticked.
 
     A ticked plan puts the next step right after the last tick, where a small model can find it.
+    Corrective actions between plan steps are not listed: the observation shows their effect, and the
+    prompt keeps the one form the model was trained on.
     """
     lines = [line.strip() for line in reference_plan.splitlines() if line.strip()]
-    done = len(history)
-    if list(history) == lines[:done]:
-        return "Plan:\n" + "\n".join(f"[{'x' if k < done else ' '}] {line}" for k, line in enumerate(lines))
-    return "Plan:\n" + "\n".join(f"[ ] {line}" for line in lines) + "\nDone:\n" + ("\n".join(history) or "none")
+    done = plan_progress(lines, [h.strip() for h in history])
+    return "Plan:\n" + "\n".join(f"[{'x' if k < done else ' '}] {line}" for k, line in enumerate(lines))
 
 
 def plan_prompt(manual: str, observation: str, instruction: str) -> str:

@@ -17,6 +17,7 @@ from typing import Any, Iterator
 from mage_cli.hag.io import load_hag
 from mage_cli.hag.model import Hag
 from mage_cli.library.manual import page_texts
+from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.synth.stats import DatasetError, iter_jsonl
 from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS, STATE_KINDS
 from mage_cli.train.prompts import (IMAGE_SLOT, aux_prompt, ground_prompt, manual_block, manual_modes,
@@ -25,6 +26,7 @@ from mage_cli.train.prompts import (IMAGE_SLOT, aux_prompt, ground_prompt, manua
 MAIN_OBJECTIVES = ("grounding", "open_loop", "closed_loop")
 AUX_OBJECTIVES = ("alignment", "key_steps", "part_state")
 OBJECTIVES = MAIN_OBJECTIVES + AUX_OBJECTIVES
+FOLLOW_SHARE = 1 / 3  # tasks that give an undisturbed closed-loop sample (the dataset's own `none` steps add more)
 AUX_FAMILY = {**{k: "alignment" for k in ALIGNMENT_KINDS}, **{k: "key_steps" for k in KEY_STEP_KINDS},
               **{k: "part_state" for k in STATE_KINDS}}
 
@@ -61,12 +63,19 @@ class DatasetReader:
                                fix="build one with `mage dataset build --out DIR`")
         self._hags: dict[str, Hag] = {}
         self._manuals: dict[str, tuple[str, tuple[str, ...]]] = {}
+        self._sims: dict[str, Simulator] = {}
 
     def hag(self, appliance: str) -> Hag:
         """The appliance's HAG from the dataset's library."""
         if appliance not in self._hags:
             self._hags[appliance] = load_hag(self.root / "library" / appliance / "hag.yaml")
         return self._hags[appliance]
+
+    def simulator(self, appliance: str) -> Simulator:
+        """The symbolic simulator of an appliance (to replay plan prefixes)."""
+        if appliance not in self._sims:
+            self._sims[appliance] = Simulator(self.hag(appliance))
+        return self._sims[appliance]
 
     def manual(self, appliance: str) -> tuple[str, tuple[str, ...]]:
         """The manual block of an appliance as the model reads it, and the page images it names."""
@@ -123,6 +132,31 @@ def _closed_loop(reader: DatasetReader, step: dict[str, Any]) -> Sample:
     return Sample(step["id"], "closed_loop", prompt, step["corrective_text"], pages + seen)
 
 
+def _follow(reader: DatasetReader, task: dict[str, Any]) -> Sample | None:
+    """Closed loop without a disturbance: at a state the plan predicts, the next action is the plan's next
+    step. Without these a model only ever sees disturbed states in the step prompt and, run step by step
+    (the sequential track), "corrects" states that need no correction."""
+    lines = [line.strip() for line in task["plan_text"].splitlines() if line.strip()]
+    if not lines:
+        return None
+    rng = random.Random(f"follow:{task['id']}")
+    if rng.random() >= FOLLOW_SHARE:
+        return None
+    done = rng.randrange(len(lines))
+    sim = reader.simulator(task["appliance"])
+    state = sim.from_dict(task["initial"])
+    for line in lines[:done]:
+        result = sim.apply(state, line)
+        if not result.ok:  # a plan the dataset validated always runs; skip rather than teach a wrong state
+            return None
+        state = result.state
+    hag = reader.hag(task["appliance"])
+    manual, pages = reader.manual(hag.id)
+    observation = observation_block(hag, sim.to_dict(state), False)
+    prompt = step_prompt(manual, observation, task["instruction"], task["plan_text"], lines[:done])
+    return Sample(f"{task['id']}-f{done}", "closed_loop", prompt, lines[done], pages)
+
+
 def _grounding(reader: DatasetReader, query: dict[str, Any]) -> Sample:
     box = "[" + ", ".join(str(int(round(v))) for v in query["box"]) + "]"
     return Sample(query["id"], "grounding", ground_prompt(query["name"]), box,
@@ -150,12 +184,18 @@ def build_samples(reader: DatasetReader, objectives: tuple[str, ...], splits: tu
         raise DatasetError(f"unknown objective {unknown[0]!r}", fix=f"choose from {', '.join(OBJECTIVES)}")
     out: dict[str, list[Sample]] = {name: [] for name in objectives}
     states: dict[str, dict[str, Any]] = {}
+    follow: list[Sample] = []
     for task in reader.records("tasks.jsonl", splits):
         states[task["id"]] = task["initial"]
         if "open_loop" in out:
             out["open_loop"].append(_open_loop(reader, task))
+        if "closed_loop" in out and reader.inputs.observation == "text":  # no images of undisturbed midway states
+            sample = _follow(reader, task)
+            if sample is not None:
+                follow.append(sample)
     if "closed_loop" in out:
         out["closed_loop"] = [_closed_loop(reader, step) for step in reader.records("closed_loop.jsonl", splits)]
+        out["closed_loop"] += follow
     if "grounding" in out and images:
         out["grounding"] = [_grounding(reader, q) for q in reader.records("grounding.jsonl", splits)]
     wanted = {family for family in AUX_OBJECTIVES if family in out}

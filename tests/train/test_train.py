@@ -190,3 +190,27 @@ def test_manual_page_images_and_observation_images_as_inputs(dataset: Path, tmp_
     assert isinstance(planner.plan(PlanQuery(hag=hag, instruction="Start it.", manual_images=pages)), str)
     with pytest.raises(Exception, match="page images"):
         HFPlanner(str(tmp_path / "pages")).plan(PlanQuery(hag=hag, instruction="Start it."))
+
+
+def test_follow_samples_teach_the_next_plan_step_at_undisturbed_states(dataset: Path) -> None:
+    from mage_cli.train.samples import DatasetReader, build_samples
+
+    reader = DatasetReader(dataset)
+    samples = build_samples(reader, ("closed_loop",), images=False)["closed_loop"]
+    follow = [s for s in samples if s.id.rsplit("-", 1)[-1][:1] == "f" and s.id.rsplit("-f", 1)[-1].isdigit()]
+    assert follow, "no follow samples"
+    tasks = {json.loads(line)["id"]: json.loads(line) for line in (dataset / "tasks.jsonl").read_text().splitlines()}
+    for sample in follow:
+        task_id, done = sample.id.rsplit("-f", 1)
+        lines = tasks[task_id]["plan_text"].splitlines()
+        assert sample.answer == lines[int(done)]
+        assert sample.prompt.count("[x]") == int(done)  # the ticks stop right before the answer
+
+
+def test_plan_ticks_skip_corrections_between_plan_steps() -> None:
+    from mage_cli.train.prompts import plan_progress, step_prompt
+
+    plan = ["open(door)", "press(start button, 1)", "close(door)"]
+    assert plan_progress(plan, ["open(door)", "close(door)", "open(door)", "press(start button, 1)"]) == 2
+    prompt = step_prompt("", "Observation: x", "go", "\n".join(plan), ["open(door)", "close(door)", "open(door)"])
+    assert "[x] open(door)\n[ ] press(start button, 1)\n[ ] close(door)" in prompt
