@@ -1,10 +1,11 @@
-"""A render cache: each distinct (appliance, physical state, view, size) is drawn once, as a PNG.
+"""A render cache: each distinct (appliance, drawn state, view, size) is drawn once, as a PNG.
 
-The key is the *physical* state the scene shows: the HAG's initial values overlaid with the given
-state, restricted to the stateful laid-out parts, the variables a display reads out and the objects
-(other variables are not drawn, so states that differ only there share one image). Files live at
-``root/<appliance>/<view>-<size>-<sha1 of canonical state json>.png`` and are written atomically;
-the same state always gives a byte-identical PNG.
+The key is what the image depends on (`ApplianceScene.drawn_key`): joint positions rather than HAG
+nodes (a momentary button looks the same pressed or not), display text rather than the variables
+behind it, object poses, and `hidden` for objects in a shut cavity. States that differ only in what
+cannot be seen share one image; a test renders such pairs and checks the pixels are equal. Files live
+at ``root/<appliance>/<view>-<size>-<sha1 of the canonical key json>.png`` and are written
+atomically; the same state always gives a byte-identical PNG.
 """
 
 from __future__ import annotations
@@ -72,7 +73,7 @@ class RenderCache:
              size: int = 224) -> Path:
         """Where the image of `state` lives (whether drawn yet or not)."""
         hag = _as_hag(hag)
-        key = state_key(self.physical_state(hag, state))
+        key = state_key(self.scene(hag).drawn_key(state))
         return self.root / hag.id / f"{view}-{int(size)}-{key}.png"
 
     def image(self, hag: Hag | Mapping[str, Any], state: Mapping[str, Any], view: str = "front",
@@ -80,7 +81,7 @@ class RenderCache:
         """The PNG of `state` seen from `view`, drawn only if not cached yet."""
         hag = _as_hag(hag)
         full = self.physical_state(hag, state)
-        out = self.root / hag.id / f"{view}-{int(size)}-{state_key(full)}.png"
+        out = self.path(hag, full, view, size)
         if out.exists():
             self.hits += 1
             return out

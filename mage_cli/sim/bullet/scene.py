@@ -298,6 +298,39 @@ class ApplianceScene:
         shown = {vid: self._initial_values[vid] for vid in self.shown_variables}
         return parts | shown | {obj.id: obj.initial for obj in self.hag.objects}
 
+    def drawn_key(self, state: Mapping[str, Any]) -> dict[str, Any]:
+        """What an image of `state` depends on, so that states drawn alike share one render: the joint
+        position of every part (a momentary button looks the same whatever its HAG node), the text of
+        every display (not the variables behind it), and each object's pose, or `hidden` while it sits
+        in a cavity whose door, lid or drawer is shut. Missing components take their initial value."""
+        full = self.initial_state()
+        full.update({k: v for k, v in state.items() if k in full})
+        values = dict(self._initial_values) | full
+        key: dict[str, Any] = {}
+        for pid, part in self.parts.items():
+            if part.is_display:
+                key[pid] = list(display_lines(self.hag, part, values))
+            elif part.stateful:
+                key[pid] = round(self._joint_target(pid, full.get(pid)), 6)
+        shut = {owner for owner in self.cavities if owner in key and abs(key[owner]) < 1e-9}
+        for obj in self.hag.objects:
+            value = str(full[obj.id])
+            owner = self._cavity_owner(value.removeprefix("held:")) if not value.startswith("held:") else None
+            key[obj.id] = "hidden" if owner in shut else [round(float(c), 6) for c in self.object_pose(obj.id, value)]
+        return key
+
+    def _joint_target(self, part_id: str, node_id: str | None) -> float:
+        """The joint position `set_state` gives a part for a node (rest for momentary parts)."""
+        spec, part = self.joints[part_id], self.parts[part_id]
+        if not spec.positions or node_id is None:
+            return 0.0
+        return float(spec.positions[[n.id for n in part.nodes].index(node_id)])
+
+    def _cavity_owner(self, loc_id: str) -> str | None:
+        """The door, lid or drawer whose hollow an inside location lies in, if any."""
+        cav = self._location_cavity(loc_id)
+        return next((owner for owner, box in self.cavities.items() if box is cav), None)
+
     def set_state(self, state: Mapping[str, Any]) -> None:
         """Move joints and objects to the given HAG values and redraw the displays; components not in
         `state` stay put, momentary parts return to rest, variables no display shows are ignored."""

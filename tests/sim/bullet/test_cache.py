@@ -62,3 +62,48 @@ def test_render_many_with_two_jobs(tmp_path):
     assert {p.parent.name for p in paths} == {RAW["id"], other["id"]}
     serial = render_many(items, tmp_path / "serial", view="front", size=32, jobs=1)
     assert [p.read_bytes() for p in paths] == [p.read_bytes() for p in serial]
+
+
+def _single_changes(sim, hag, state):
+    """Every state that differs from `state` in one part node, variable value or object location."""
+    for part in hag.parts:
+        for node in part.nodes:
+            yield {**state, part.id: node.id}
+    for var in hag.variables:
+        for value in sim.domain(var.id) or ():
+            yield {**state, var.id: value}
+    for obj in hag.objects:
+        for loc in obj.locations:
+            for value in (loc, f"held:{loc}"):
+                yield {**state, obj.id: value}
+
+
+def test_states_with_one_drawn_key_render_the_same_pixels():
+    """The cache shares an image only between states that look alike: in every benchmark category,
+    every one-component change the key calls invisible renders the same pixels in all canonical views."""
+    from mage_cli.library.registry import BENCHMARK_CATEGORIES
+    from mage_cli.sim.bullet.render import render
+    from mage_cli.sim.bullet.scene import ApplianceScene
+
+    merged = 0
+    for category in BENCHMARK_CATEGORIES:
+        hag = load_hag_dict(build_instance(category, 1))
+        sim = Simulator(hag)
+        rng = random.Random(category)
+        with ApplianceScene(hag) as scene:
+            drawn = set(scene.initial_state())
+            for steps in (0, 4, 9):
+                state = {k: v for k, v in sim.to_dict(sim.random_walk(rng, steps)).items() if k in drawn}
+                key = state_key(scene.drawn_key(state))
+                for other in _single_changes(sim, hag, state):
+                    other = {k: v for k, v in other.items() if k in drawn}
+                    if other == state or state_key(scene.drawn_key(other)) != key:
+                        continue
+                    merged += 1
+                    for view in ("front", "oblique", "top"):
+                        scene.set_state(state)
+                        a = render(scene, view, 64).rgb
+                        scene.set_state(other)
+                        b = render(scene, view, 64).rgb
+                        assert (a == b).all(), f"{category}: {state} and {other} share a key but differ in {view}"
+    assert merged >= 5  # the key does merge states, so the check above is not vacuous
