@@ -4,6 +4,8 @@ verify the benchmark."""
 
 from __future__ import annotations
 
+import os
+
 import time
 from pathlib import Path
 from typing import Annotated, List, Optional
@@ -75,6 +77,7 @@ def evaluate(
     images: Annotated[Optional[Path], typer.Option(help="Observation image cache (default OUT/observations, else BENCH/observations).")] = None,
     jobs: Annotated[int, typer.Option(help="Worker processes (appliances split between them; same records).")] = 1,
     fresh: Annotated[bool, typer.Option("--fresh", help="Discard the records of an earlier run in --out instead of resuming.")] = False,
+    threads: Annotated[int, typer.Option(help="hf planner: torch threads per worker (0 = the CPUs split over --jobs).")] = 0,
 ) -> None:
     """Run the tracks; print the tables (stdout) and write records, summary.json, report.md and charts to
     --out. A run killed midway resumes when started again with the same options and --out."""
@@ -87,7 +90,10 @@ def evaluate(
     names = LANDED_TRACKS if track == "all" else (track.strip().lower().replace("-", "_"),)
     options = {k: v for k, v in (("endpoint", endpoint), ("model", model_name)) if v and planner == "openai"}
     if planner == "hf":
-        options = {"path": str(model) if model else None, "constrain": constrain, "temperature": temperature}
+        # one thread per core in all: torch threads of several workers oversubscribe a small CPU badly
+        per_worker = threads if threads > 0 else max(1, (os.cpu_count() or 1) // max(1, jobs))
+        options = {"path": str(model) if model else None, "constrain": constrain, "temperature": temperature,
+                   "threads": per_worker}
     chosen = get_planner(planner, **options)
     cats = tuple(c.strip() for c in categories.split(",")) if categories else ()
     render = not no_images and getattr(chosen, "uses_images", True)
