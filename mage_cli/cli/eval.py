@@ -78,6 +78,7 @@ def evaluate(
     jobs: Annotated[int, typer.Option(help="Worker processes (appliances split between them; same records).")] = 1,
     fresh: Annotated[bool, typer.Option("--fresh", help="Discard the records of an earlier run in --out instead of resuming.")] = False,
     threads: Annotated[int, typer.Option(help="hf planner: torch threads per worker (0 = the CPUs split over --jobs).")] = 0,
+    monitor: Annotated[bool, typer.Option("--monitor/--no-monitor", help="hf planner: follow the plan while the state is as it predicts; ask the model only after a disturbance.")] = True,
 ) -> None:
     """Run the tracks; print the tables (stdout) and write records, summary.json, report.md and charts to
     --out. A run killed midway resumes when started again with the same options and --out."""
@@ -93,7 +94,7 @@ def evaluate(
         # one thread per core in all: torch threads of several workers oversubscribe a small CPU badly
         per_worker = threads if threads > 0 else max(1, (os.cpu_count() or 1) // max(1, jobs))
         options = {"path": str(model) if model else None, "constrain": constrain, "temperature": temperature,
-                   "threads": per_worker}
+                   "threads": per_worker, "monitor": monitor}
     chosen = get_planner(planner, **options)
     cats = tuple(c.strip() for c in categories.split(",")) if categories else ()
     render = not no_images and getattr(chosen, "uses_images", True)
@@ -123,7 +124,8 @@ def evaluate(
     if out is not None:
         path = write_report(out, planner, {"tracks": list(names), "limit": limit, "categories": list(cats),
                                            "images": str(folder) if folder else None, "jobs": jobs,
-                                             **({"model": str(model), "constrain": constrain, "temperature": temperature}
+                                             **({"model": str(model), "constrain": constrain, "temperature": temperature,
+                                                 "monitor": monitor}
                                                 if planner == "hf" else {})}, results)
         log(f"wrote {path}")
 

@@ -4,6 +4,11 @@ decoding (`constrain=none|grammar|state`, see `mage_cli.train.decode`).
 
 Generation samples at temperature 0.1 by default (the paper's setting), seeded per query so a run is
 reproducible; `temperature=0` decodes greedily.
+
+Step queries use execution monitoring by default (`monitor=True`, models that read the state as text):
+while the observed state is the one the reference plan predicts, the answer is the plan's next step;
+the model is asked only when the state deviates, i.e. to adjust after a disturbance. Benchmark
+closed-loop steps are all disturbed, so there the model always answers.
 """
 
 from __future__ import annotations
@@ -24,7 +29,8 @@ class HFPlanner:
     name = "hf"
 
     def __init__(self, path: str | None = None, temperature: float = 0.1, constrain: str = "state",
-                 max_new_tokens: int = 320, seed: int = 0, threads: int = 2, grammar_states: int = 4000) -> None:
+                 max_new_tokens: int = 320, seed: int = 0, threads: int = 2, grammar_states: int = 4000,
+                 monitor: bool = True) -> None:
         if not path:
             raise PlannerError("the hf planner needs a checkpoint", fix="pass --model DIR (a `mage train` output folder)")
         try:
@@ -62,6 +68,7 @@ class HFPlanner:
         self.max_new_tokens = int(max_new_tokens)
         self.seed = int(seed)
         self.grammar_states = int(grammar_states)
+        self.monitor = bool(monitor)
         self._sims: dict[str, Any] = {}
         self._grammars: dict[str, list[str]] = {}
         self._manuals: dict[str, tuple[str, tuple[str, ...]]] = {}
@@ -109,7 +116,7 @@ class HFPlanner:
         return observation_block(hag, state, use_image), ((image,) if use_image and image else ())
 
     def _generate(self, prompt: str, images: tuple[str, ...], kind: str, hag: Hag | None = None,
-                  state: dict[str, Any] | None = None) -> str:
+                  state: dict[str, Any] | None = None, box_limit: int = 224) -> str:
         from mage_cli.train.decode import constraint_for
 
         batch = self.encoder.prompt_batch(prompt, images)
@@ -117,7 +124,8 @@ class HFPlanner:
         sim = self._sim(hag) if hag is not None else None
         allowed = constraint_for(kind, self.tok, length, mode=self.constrain, sim=sim,
                                  state=sim.from_dict(state or {}) if sim is not None else None,
-                                 grammar=self._grammar(hag) if hag is not None and self.constrain == "grammar" else None)
+                                 grammar=self._grammar(hag) if hag is not None and self.constrain == "grammar" else None,
+                                 box_limit=box_limit)
         digest = hashlib.sha256(f"{self.seed}:{prompt}".encode()).digest()
         self.torch.manual_seed(int.from_bytes(digest[:4], "little"))
         sampling = {"do_sample": True, "temperature": self.temperature, "top_k": 0} if self.temperature > 0 \
@@ -142,10 +150,37 @@ class HFPlanner:
         return self._generate(plan_prompt(manual, observation, query.instruction), pages + seen, "plan",
                               query.hag, query.initial)
 
+    def _planned_step(self, query: StepQuery) -> str | None:
+        """Execution monitoring: the plan's next step when the observed state is the one the plan predicts
+        after the steps the history has done (the manual's HAG predicts it), else None: the state was
+        disturbed, so the model is asked for the adjustment."""
+        from mage_cli.train.prompts import plan_progress
+
+        lines = [line.strip() for line in query.reference_plan.splitlines() if line.strip()]
+        done = plan_progress(lines, [h.strip() for h in query.history])
+        if done >= len(lines):
+            return None
+        sim = self._sim(query.hag)
+        state = sim.from_dict(query.initial)
+        for line in lines[:done]:
+            try:
+                result = sim.apply(state, line)
+            except MageError:
+                return None
+            if not result.ok:
+                return None
+            state = result.state
+        return lines[done] if sim.to_dict(state) == sim.to_dict(sim.from_dict(query.state)) else None
+
     def next_action(self, query: StepQuery) -> str:
-        """The next action after the executed history, from the current observation."""
+        """The next action after the executed history, from the current observation (with monitoring,
+        the plan's next step while the state is as the plan predicts)."""
         from mage_cli.train.prompts import step_prompt
 
+        if self.monitor and self.observation_mode == "text":
+            planned = self._planned_step(query)
+            if planned is not None:
+                return planned
         observation, seen = self._observation(query.hag, query.state, query.observation)
         manual, pages = self._manual(query.hag, query.manual_pages, query.manual_images)
         prompt = step_prompt(manual, observation, query.instruction, query.reference_plan, query.history)
@@ -155,7 +190,7 @@ class HFPlanner:
         """The box of the named part in the query's image."""
         from mage_cli.train.prompts import ground_prompt
 
-        return self._generate(ground_prompt(query.part), (query.image,), "box")
+        return self._generate(ground_prompt(query.part), (query.image,), "box", box_limit=min(query.size))
 
 
 planners.register("hf", HFPlanner)

@@ -138,29 +138,49 @@ class LineConstraint:
         return allowed
 
 
-class BoxConstraint:
-    """`prefix_allowed_tokens_fn` for box answers `[x1, y1, x2, y2]` (characters checked against the form)."""
+def _completable(digits: str, low: int, high: int) -> bool:
+    """Whether a number begun with `digits` (at most 3 in all) can still end inside [low, high]."""
+    start = int(digits)
+    for more in range(0, 4 - len(digits)):
+        first, last = start * 10 ** more, start * 10 ** more + 10 ** more - 1
+        if first <= high and last >= low:
+            return True
+    return False
 
-    def __init__(self, tok: PreTrainedTokenizerFast, prompt_length: int) -> None:
+
+class BoxConstraint:
+    """`prefix_allowed_tokens_fn` for box answers `[x1, y1, x2, y2]`: the form, every value within the
+    image (0..`limit`), and x2 > x1, y2 > y1, so every answer is a box with an area."""
+
+    def __init__(self, tok: PreTrainedTokenizerFast, prompt_length: int, limit: int = 224) -> None:
         self.tok, self.prompt_length, self.eos = tok, prompt_length, tok.eos_token_id
+        self.limit = int(limit)
         self.pieces = {i: tok.decode([i]) for i in range(len(tok))}
 
-    @staticmethod
-    def _prefix_ok(text: str) -> bool:
-        """Whether `text` can still be completed to `[x1, y1, x2, y2]` (1-3 digits each)."""
+    def _bounds(self, k: int, values: list[int]) -> tuple[int, int]:
+        return (values[k - 2] + 1, self.limit) if k >= 2 else (0, self.limit - 1)
+
+    def _prefix_ok(self, text: str) -> bool:
+        """Whether `text` can still be completed to a valid `[x1, y1, x2, y2]` (1-3 digits each)."""
         if not text:
             return True
         if text[0] != "[":
             return False
         i, n = 1, len(text)
+        values: list[int] = []
         for k in range(4):
             j = i
             while j < n and text[j].isdigit() and j - i < 3:
                 j += 1
+            low, high = self._bounds(k, values)
             if j == n:
-                return True
+                return j == i or _completable(text[i:j], low, high)
             if j == i or text[j].isdigit():
                 return False
+            value = int(text[i:j])
+            if not low <= value <= high:
+                return False
+            values.append(value)
             separator = ", " if k < 3 else "]"
             m = min(len(separator), n - j)
             if text[j:j + m] != separator[:m]:
@@ -180,14 +200,15 @@ class BoxConstraint:
 
 def constraint_for(kind: str, tok: PreTrainedTokenizerFast, prompt_length: int, *, mode: str,
                    sim: Simulator | None = None, state: State | None = None,
-                   grammar: list[str] | None = None) -> Callable[[int, Any], list[int]] | None:
-    """The constraint for an answer kind (`plan`, `action`, `box`), or None when `mode` is `none`."""
+                   grammar: list[str] | None = None, box_limit: int = 224) -> Callable[[int, Any], list[int]] | None:
+    """The constraint for an answer kind (`plan`, `action`, `box` within 0..`box_limit` pixels), or None
+    when `mode` is `none`."""
     if mode == "none":
         return None
     if mode not in CONSTRAINTS:
         raise MageError(f"unknown constraint {mode!r}", fix=f"choose from {', '.join(CONSTRAINTS)}")
     if kind == "box":
-        return BoxConstraint(tok, prompt_length)
+        return BoxConstraint(tok, prompt_length, box_limit)
     assert sim is not None and state is not None
     return LineConstraint(tok, sim, state, prompt_length, mode=mode, max_lines=1 if kind == "action" else 30,
                           grammar=grammar)

@@ -149,9 +149,17 @@ def test_token_trie_and_box_form() -> None:
     assert trie.step([1]) == ([2], False)
     assert trie.step([1, 2]) == ([3], True)
     assert trie.step([4]) is None
-    for text, ok in [("", True), ("[12, 3", True), ("[12, 3, 4, 5]", True), ("[1234", False),
-                     ("[12,3", False), ("[1, 2, 3, 4]]", False)]:
-        assert BoxConstraint._prefix_ok(text) is ok, text
+    box = BoxConstraint.__new__(BoxConstraint)  # the form check needs no tokenizer
+    box.limit = 224
+    for text, ok in [("", True), ("[12, 3", True), ("[12, 3, 14, 5]", True), ("[1234", False),
+                     ("[12,3", False), ("[1, 2, 3, 4]]", False),
+                     ("[12, 30, 4", True),        # 4 may still grow to 40..49 > 12
+                     ("[12, 30, 4,", False),      # x2 = 4 is not right of x1 = 12
+                     ("[12, 30, 40, 30]", False),  # y2 must exceed y1
+                     ("[12, 30, 225", False),      # outside a 224-pixel image
+                     ("[224, ", False),            # no room for x2 > x1
+                     ("[12, 30, 40, 31]", True)]:
+        assert box._prefix_ok(text) is ok, text
 
 
 def test_hf_planner_without_checkpoint_is_a_clear_error(tmp_path: Path) -> None:
@@ -214,3 +222,24 @@ def test_plan_ticks_skip_corrections_between_plan_steps() -> None:
     assert plan_progress(plan, ["open(door)", "close(door)", "open(door)", "press(start button, 1)"]) == 2
     prompt = step_prompt("", "Observation: x", "go", "\n".join(plan), ["open(door)", "close(door)", "open(door)"])
     assert "[x] open(door)\n[ ] press(start button, 1)\n[ ] close(door)" in prompt
+
+
+def test_monitoring_follows_the_plan_until_the_state_deviates(trained: tuple[Path, dict], dataset: Path) -> None:
+    out, _ = trained
+    hag = _hag(dataset)
+    sim = Simulator(hag)
+    start = sim.initial_state()
+    plan = next(str(a) for a in reachable_actions(sim, start) if sim.apply(start, a).state != start)
+    after = sim.apply(start, plan).state
+    initial, moved = sim.to_dict(start), sim.to_dict(after)
+    monitored = get_planner("hf", path=str(out), constrain="state", temperature=0.0)
+    plain = get_planner("hf", path=str(out), constrain="state", temperature=0.0, monitor=False)
+
+    def ask(planner, state, history=()):
+        return planner.next_action(StepQuery(hag=hag, instruction="Do it.", reference_plan=f"{plan}\n{plan}",
+                                             history=history, state=state, initial=initial))
+
+    # the state is as the plan predicts: its next step, verbatim
+    assert ask(monitored, initial) == plan and ask(monitored, moved, (plan,)) == plan
+    # after the first step the plan predicts `moved`; the initial state deviates, so the model answers
+    assert ask(monitored, initial, (plan,)) == ask(plain, initial, (plan,))
