@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, List, Optional
+from typing import Annotated, List, Optional, Sequence
 
 import typer
 
@@ -41,6 +41,25 @@ def _loss_curve(losses: list[float], path: Path) -> bool:
     return True
 
 
+def parse_weights(specs: Sequence[str]) -> dict[str, float]:
+    """The default objective weights with `NAME=W` overrides."""
+    from mage_cli.train.loop import DEFAULT_WEIGHTS
+    from mage_cli.train.samples import OBJECTIVES
+
+    weights = dict(DEFAULT_WEIGHTS)
+    for spec in specs:
+        name, _, value = spec.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = -1.0
+        if name.strip() not in OBJECTIVES or number < 0:
+            raise TrainSetupError(f"--weight {spec!r} is not NAME=W with NAME an objective and W >= 0",
+                                  fix=f"for example --weight grounding=8; objectives: {', '.join(OBJECTIVES)}")
+        weights[name.strip()] = number
+    return weights
+
+
 def train(
     dataset: Annotated[Path, typer.Argument(help="Dataset folder from `mage dataset build`.")],
     out: Annotated[Path, typer.Option("--out", "-o", help="Run folder; the checkpoint is out/last (resumes).")],
@@ -60,7 +79,8 @@ def train(
     seed: Annotated[int, typer.Option(help="Seed of initialisation and sample order.")] = 0,
     save_every: Annotated[int, typer.Option(help="Checkpoint every N steps.")] = 200,
     threads: Annotated[int, typer.Option(help="CPU threads for torch.")] = 2,
-    freeze_vision: Annotated[bool, typer.Option("--freeze-vision/--train-vision", help="Freeze the vision encoder (default for --base).")] = False,
+    freeze_vision: Annotated[Optional[bool], typer.Option("--freeze-vision/--train-vision", help="Freeze the vision encoder (default: frozen with --base, trained otherwise).")] = None,
+    weight: Annotated[Optional[List[str]], typer.Option("--weight", help="Objective weight in the mixture, NAME=W (repeatable), e.g. --weight grounding=8.")] = None,
     lora: Annotated[int, typer.Option(help="LoRA rank on a --base model (0 = full fine-tuning).")] = 0,
     bf16: Annotated[bool, typer.Option(help="Load --base in bfloat16.")] = False,
     max_minutes: Annotated[Optional[float], typer.Option(help="Stop (and checkpoint) after this many minutes; rerun to resume.")] = None,
@@ -78,7 +98,8 @@ def train(
                          manual=manual, max_pages=max_pages, observation=observation, no_aux=tuple(no_aux or ()), steps=steps,
                          batch_size=batch_size, grad_accum=grad_accum, lr=lr, warmup=warmup, max_length=max_length, vocab_size=vocab_size,
                          seed=seed, save_every=save_every, threads=threads,
-                         freeze_vision=freeze_vision or base is not None, lora=lora, bf16=bf16)
+                         freeze_vision=base is not None if freeze_vision is None else freeze_vision, lora=lora, bf16=bf16,
+                         weights=parse_weights(weight or ()))
     trainer = Trainer(config)
     done = trainer.finished_step()
     if done is not None and done >= config.steps and until_step is None:

@@ -104,6 +104,15 @@ def _manifest(root: Path) -> dict[str, Any]:
             "config": data.get("config", {})}
 
 
+def _base_image_size(base: str) -> int:
+    """The image size a `--base` checkpoint was trained at: its trainer_state.json says when `mage train`
+    wrote it (a stage-two run on our own checkpoint); 224 for other Qwen2.5-VL checkpoints."""
+    path = Path(base) / STATE_FILE
+    if path.exists():
+        return int(json.loads(path.read_text(encoding="utf-8")).get("image_size", 224))
+    return 224
+
+
 def _lr_at(step: int, config: TrainConfig) -> float:
     if step < config.warmup:
         return config.lr * (step + 1) / config.warmup
@@ -196,7 +205,7 @@ class Trainer:
             texts = [s.prompt + "\n" + s.answer for items in samples.values() for s in items]
             self.tok = train_tokenizer(texts, self.config.vocab_size)
             self.model = build_model(PRESETS[self.config.size], self.tok, self.config.seed)
-        image_size = PRESETS[self.config.size].image_size if not self.config.base else 224
+        image_size = PRESETS[self.config.size].image_size if not self.config.base else _base_image_size(self.config.base)
         self.encoder = Encoder(self.tok, ImageInputs(image_size), self.config.max_length)
         self._freeze()
         weights = {k: v for k, v in self.config.weights.items() if k in self.counts}

@@ -91,6 +91,28 @@ def test_cli_bad_no_aux_is_one_line(dataset: Path, tmp_path: Path, capsys: pytes
     assert len(err) == 1 and "alignmnt" in err[0] and "fix:" in err[0]
 
 
+@pytest.mark.parametrize("spec", ["grounding", "groundng=2", "grounding=-1"])
+def test_cli_bad_weight_is_one_line(dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], spec: str) -> None:
+    assert main(["train", str(dataset), "--out", str(tmp_path / "w"), "--weight", spec]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and spec in err[0] and "fix:" in err[0]
+
+
+def test_stage_two_on_own_checkpoint_keeps_image_size_and_weights(trained: tuple[Path, dict], dataset: Path,
+                                                                 tmp_path: Path) -> None:
+    out, _ = trained
+    config = _config(dataset, tmp_path / "s2", 2, base=str(out / "last"), freeze_vision=False,
+                     weights={"grounding": 5.0, "open_loop": 1.0})
+    trainer = Trainer(config)
+    trainer.setup()
+    assert trainer.encoder.images.image_size == 56  # the micro checkpoint's, not 224
+    assert {s.objective for s in trainer.order} <= {"grounding", "open_loop"}
+    assert any(p.requires_grad for n, p in trainer.model.named_parameters() if ".visual." in f".{n}")
+    trainer.train()
+    saved = json.loads((tmp_path / "s2" / "last" / "trainer_state.json").read_text())
+    assert saved["image_size"] == 56 and saved["config"]["weights"]["grounding"] == 5.0
+
+
 def _hag(dataset: Path):
     return load_hag(next((dataset / "library").glob("*/hag.yaml")))
 
