@@ -37,7 +37,7 @@ def main() -> None:
     print(f"machine: {platform.machine()}, {args.threads} threads, model {args.model}, {len(tasks)} tasks")
     pages = {a: tuple(page_texts(dict(hag.raw))) for a, hag in bench.hags.items()}
     for constrain in args.constraints.split(","):
-        planner = HFPlanner(str(args.model), constrain=constrain, threads=args.threads)
+        planner = HFPlanner(str(args.model), constrain=constrain, threads=args.threads, monitor=False)  # time the model, not the monitoring shortcut
         plans, steps, lines = [], [], []
         for task in tasks:
             hag = bench.hags[task["appliance"]]

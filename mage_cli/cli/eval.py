@@ -5,7 +5,6 @@ verify the benchmark."""
 from __future__ import annotations
 
 import os
-
 import time
 from pathlib import Path
 from typing import Annotated, List, Optional

@@ -160,16 +160,15 @@ class HFPlanner:
         done = plan_progress(lines, [h.strip() for h in query.history])
         if done >= len(lines):
             return None
+        from mage_cli.plan.text import parse_plan
+
         sim = self._sim(query.hag)
-        state = sim.from_dict(query.initial)
-        for line in lines[:done]:
-            try:
-                result = sim.apply(state, line)
-            except MageError:
-                return None
-            if not result.ok:
-                return None
-            state = result.state
+        try:
+            state, _, refusal = sim.run(sim.from_dict(query.initial), parse_plan("\n".join(lines[:done])))
+        except MageError:  # an unconstrained plan may hold lines that do not parse
+            return None
+        if refusal is not None:
+            return None
         return lines[done] if sim.to_dict(state) == sim.to_dict(sim.from_dict(query.state)) else None
 
     def next_action(self, query: StepQuery) -> str:

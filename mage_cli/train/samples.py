@@ -17,6 +17,7 @@ from typing import Any, Iterator
 from mage_cli.hag.io import load_hag
 from mage_cli.hag.model import Hag
 from mage_cli.library.manual import page_texts
+from mage_cli.plan.text import parse_plan
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.synth.stats import DatasetError, iter_jsonl
 from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS, STATE_KINDS
@@ -144,12 +145,9 @@ def _follow(reader: DatasetReader, task: dict[str, Any]) -> Sample | None:
         return None
     done = rng.randrange(len(lines))
     sim = reader.simulator(task["appliance"])
-    state = sim.from_dict(task["initial"])
-    for line in lines[:done]:
-        result = sim.apply(state, line)
-        if not result.ok:  # a plan the dataset validated always runs; skip rather than teach a wrong state
-            return None
-        state = result.state
+    state, _, refusal = sim.run(sim.from_dict(task["initial"]), parse_plan("\n".join(lines[:done])))
+    if refusal is not None:  # a plan the dataset validated always runs; skip rather than teach a wrong state
+        return None
     hag = reader.hag(task["appliance"])
     manual, pages = reader.manual(hag.id)
     observation = observation_block(hag, sim.to_dict(state), False)

@@ -315,16 +315,19 @@ class ApplianceScene:
         shut = {owner for owner in self.cavities if owner in key and abs(key[owner]) < 1e-9}
         for obj in self.hag.objects:
             value = str(full[obj.id])
-            owner = self._cavity_owner(value.removeprefix("held:")) if not value.startswith("held:") else None
+            owner = None if value.startswith("held:") else self._cavity_owner(value)  # held objects are in view
             key[obj.id] = "hidden" if owner in shut else [round(float(c), 6) for c in self.object_pose(obj.id, value)]
         return key
 
     def _joint_target(self, part_id: str, node_id: str | None) -> float:
         """The joint position `set_state` gives a part for a node (rest for momentary parts)."""
         spec, part = self.joints[part_id], self.parts[part_id]
+        ids = [n.id for n in part.nodes]
+        if node_id is not None and node_id not in ids:
+            raise KeyError(f"part {part_id!r} has no node {node_id!r}")
         if not spec.positions or node_id is None:
             return 0.0
-        return float(spec.positions[[n.id for n in part.nodes].index(node_id)])
+        return float(spec.positions[ids.index(node_id)])
 
     def _cavity_owner(self, loc_id: str) -> str | None:
         """The door, lid or drawer whose hollow an inside location lies in, if any."""
@@ -357,12 +360,8 @@ class ApplianceScene:
 
     def _set_joint(self, part_id: str, node_id: str | None) -> None:
         """Reset a part's joint to a node's position (rest for momentary parts)."""
-        spec, part = self.joints[part_id], self.parts[part_id]
-        ids = [n.id for n in part.nodes]
-        if node_id is not None and node_id not in ids:
-            raise KeyError(f"part {part_id!r} has no node {node_id!r}")
-        q = spec.positions[ids.index(node_id)] if spec.positions and node_id is not None else 0.0
-        p.resetJointState(self.body, self.link_of[part_id], q, physicsClientId=self.client)
+        p.resetJointState(self.body, self.link_of[part_id], self._joint_target(part_id, node_id),
+                          physicsClientId=self.client)
 
     def joint_position(self, part_id: str) -> float:
         """Current joint position of a part's link."""
