@@ -56,33 +56,21 @@ def build(
 @dataset_app.command("export")
 def export(
     dataset: Annotated[Path, typer.Argument(help="Dataset folder from `mage dataset build`.")],
-    out: Annotated[Path, typer.Option("--out", "-o", help="ShareGPT/LLaVA JSON file to write.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="ShareGPT/LLaVA JSON file to write (and OUT.meta beside it).")],
     split: Annotated[str, typer.Option(help="Which split to export: train, validation, bench or all.")] = "train",
     pages: Annotated[bool, typer.Option("--pages/--no-pages", help="Attach each appliance's manual page images.")] = True,
+    absolute_paths: Annotated[bool, typer.Option(
+        "--absolute-paths", help="Write absolute image paths (default: relative to the dataset root, so pass "
+                                 "DATASET as the trainer's --image_folder).")] = False,
 ) -> None:
-    """Export tasks, closed-loop steps and aux samples as the ShareGPT/LLaVA JSON list the authors release."""
-    from mage_cli.synth.export import export_sharegpt
-    from mage_cli.synth.jsonl import read_record_file
+    """Export open-loop, closed-loop, grounding and aux samples as the ShareGPT/LLaVA JSON list the authors'
+    trainer reads. Image paths are relative to DATASET unless --absolute-paths; OUT.meta says which."""
+    from mage_cli.synth.export import export_dataset
 
-    records = []
-    for name, schema in (("tasks.jsonl", "task"), ("closed_loop.jsonl", "closed_loop"), ("aux.jsonl", "aux")):
-        path = dataset / name
-        if path.exists():
-            records += [r for r in read_record_file(str(path), schema) if split == "all" or r["split"] == split]
-
-    for record in records:  # alignment samples name a view; export the rendered image's path
-        image = record.get("image")
-        if image and "kind" in record and "/" not in image:
-            record["image"] = str(dataset / "library" / record["appliance"] / "views" / record["appliance"] / f"{image}.png")
-        elif image and not Path(image).is_absolute():  # observations are stored relative to the dataset
-            record["image"] = str(dataset / image)
-
-    def pages_for(record: dict) -> list[str]:
-        folder = dataset / "library" / record["appliance"] / "pages"
-        return [str(p) for p in sorted(folder.glob("page-*.png"))] if pages else []
-
-    count = export_sharegpt(records, out, pages_for=pages_for)
-    log(f"wrote {count} ShareGPT samples ({split}) to {out}")
+    summary = export_dataset(dataset, out, split=split, pages=pages, absolute_paths=absolute_paths)
+    counts = ", ".join(f"{n} {name}" for name, n in summary.objectives.items() if n)
+    paths = "absolute image paths" if summary.absolute_paths else f"image paths relative to {dataset} (--image_folder)"
+    log(f"wrote {summary.samples} ShareGPT samples ({split}: {counts}; {paths}) to {out}")
 
 
 def register(app: typer.Typer) -> None:

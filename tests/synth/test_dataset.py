@@ -82,13 +82,14 @@ def test_export_and_stats(tmp_path: Path, capsys) -> None:
     assert len(samples) > 50
     for sample in samples:
         human = sample["conversations"][0]["value"]
-        assert human.count("<image>") == len(sample["image"])
+        assert human.count("<image>") == len(sample.get("image", []))  # text-only samples have no `image` key
         assert sample["conversations"][1]["from"] == "gpt" and sample["conversations"][1]["value"]
-    assert any(len(s["image"]) > 5 for s in samples)  # open-loop samples carry the manual pages
+    assert any(len(s.get("image", [])) > 5 for s in samples)  # open-loop samples carry the manual pages
     aligned = [s for s in samples if "-box_to_name-" in s["id"]]  # boxes come from rendered views
-    assert aligned and all(Path(s["image"][0]).is_file() for s in aligned)
+    assert aligned and all((out / s["image"][0]).is_file() for s in aligned)  # paths relative to the dataset
     observed = [s for s in samples if "Current observation: <image>" in s["conversations"][0]["value"]]
-    assert observed and all(Path(s["image"][-1]).is_file() and "/observations/" in s["image"][-1] for s in observed)
+    assert observed and all((out / s["image"][-1]).is_file() and s["image"][-1].startswith("observations/")
+                            for s in observed)
     capsys.readouterr()
     assert main(["stats", str(out)]) == 0
     table = capsys.readouterr().out
