@@ -33,14 +33,11 @@ from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag, write_text_atomic
 from mage_cli.hag.model import Hag
 from mage_cli.plan.vocabulary import VOCABULARY
-from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS, STATE_KINDS
 
 IMAGE = "<image>"
 EXPORT_VERSION = 1
 SPLITS = ("train", "validation", "bench", "all")
 OBJECTIVES = ("open_loop", "closed_loop", "grounding", "alignment", "key_steps", "part_state")
-AUX_FAMILY = {**{k: "alignment" for k in ALIGNMENT_KINDS}, **{k: "key_steps" for k in KEY_STEP_KINDS},
-              **{k: "part_state" for k in STATE_KINDS}}
 # Tokens the loader or Qwen's processor give a meaning; a literal one in a text would shift the image count.
 RESERVED = ("<video>", "<|image_pad|>", "<|video_pad|>", "<|vision_start|>", "<|vision_end|>")
 # Qwen2.5-VL's resize, with the pixel bounds of the authors' DataArguments (src/params.py): box targets
@@ -55,6 +52,18 @@ PagesFor = Callable[[dict[str, Any]], Sequence[str]]
 
 class ExportError(MageError):
     """A dataset cannot be exported, or an exported sample would break the authors' loader."""
+
+
+def aux_family(kind: str) -> str:
+    """The training objective of an aux record kind: alignment, key_steps or part_state."""
+    # imported here: train/prompts.py and the OpenAI planner import this module for describe_state,
+    # and synth.aux pulls in the simulator
+    from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS, STATE_KINDS
+
+    for family, kinds in (("alignment", ALIGNMENT_KINDS), ("key_steps", KEY_STEP_KINDS), ("part_state", STATE_KINDS)):
+        if kind in kinds:
+            return family
+    raise ExportError(f"unknown aux kind {kind!r}", fix="regenerate the aux records with this mage")
 
 
 def action_set_text() -> str:
@@ -227,8 +236,7 @@ def sharegpt_aux(sample: dict[str, Any], *, image: str | None = None, state: Map
             f"Initial state: {describe_state(state, hag)}\n"
     else:
         prefix = ""
-    objective = AUX_FAMILY.get(sample.get("kind", ""), "aux")
-    return _sample(sample["id"], objective, [image] if image else [], prefix + sample["question"], sample["answer"])
+    return _sample(sample["id"], aux_family(sample["kind"]), [image] if image else [], prefix + sample["question"], sample["answer"])
 
 
 def record_kind(record: dict[str, Any]) -> str:
@@ -397,6 +405,7 @@ def dataset_samples(root: Path, *, split: str = "train", pages: bool = True,
                     absolute_paths: bool = False) -> tuple[list[dict[str, Any]], dict[str, int]]:
     """The ShareGPT samples of a `mage dataset build` folder (tasks, closed-loop steps, grounding and aux
     samples of one split, or `all`) and the count of records left out by reason, checked as a whole."""
+    from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS
     from mage_cli.synth.dataset import split_for
     from mage_cli.synth.jsonl import read_record_file
 
@@ -434,8 +443,7 @@ def dataset_samples(root: Path, *, split: str = "train", pages: bool = True,
         relative = f"library/{query['appliance']}/views/{query['image']}"
         sample = sharegpt_grounding(query, data.path(relative, query["id"]), data.size(relative))
         if sample is None:
-            skipped["grounding: box smaller than a pixel at the model's image size"] = \
-                skipped.get("grounding: box smaller than a pixel at the model's image size", 0) + 1
+            skipped["grounding_box_under_a_pixel"] = skipped.get("grounding_box_under_a_pixel", 0) + 1
             continue
         samples.append(sample)
     for record in filter(keep, records["aux.jsonl"]):
@@ -464,6 +472,10 @@ def export_dataset(root: Path, out: Path, *, split: str = "train", pages: bool =
     The sidecar does not end in `.json`: the authors' tools/merge_train_data.py merges every `*.json`
     of a folder into the training list."""
     root, out = Path(root), Path(out)
+    if out.is_dir():  # refused before the work, not after it
+        raise ExportError("is a folder", where=str(out), fix="give --out a file path, e.g. DIR/train.sharegpt.json")
+    if root.is_dir() and out.resolve().parent == root.resolve() and out.name in ("dataset.json", *dict(DATASET_FILES)):
+        raise ExportError("would overwrite a file of the dataset", where=str(out), fix="choose another --out")
     samples, skipped = dataset_samples(root, split=split, pages=pages, absolute_paths=absolute_paths)
     counts = {name: 0 for name in OBJECTIVES}
     for sample in samples:

@@ -194,3 +194,45 @@ def test_missing_or_wrong_dataset_folder_is_a_typed_error(tmp_path: Path, capsys
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "no such dataset folder" in err and "Traceback" not in err
     assert not (tmp_path / "o.json").exists() and not (tmp_path / "o.json.meta").exists()
+
+
+def _grounding(appliance: str, box: list[int]) -> dict[str, Any]:
+    return {"schema_version": 1, "id": f"{appliance}:front:door", "appliance": appliance, "category": "toaster",
+            "split": "train", "view": "front", "image": f"{appliance}/front.png", "size": [300, 200],
+            "part": "door", "name": "door", "box": box}
+
+
+def test_grounding_follows_the_dataset_split_and_the_image_size(tmp_path: Path) -> None:
+    """grounding.jsonl keeps the library's split; toaster_00008 is a validation appliance of the dataset."""
+    from PIL import Image
+
+    (tmp_path / "dataset.json").write_text(json.dumps({"config": {"seed": 0}}))
+    for name in ("tasks.jsonl", "closed_loop.jsonl", "aux.jsonl"):
+        (tmp_path / name).write_text("")
+    records = [_grounding("toaster_00000", [30, 20, 150, 100]), _grounding("toaster_00008", [0, 0, 300, 200])]
+    (tmp_path / "grounding.jsonl").write_text("".join(json.dumps(r) + "\n" for r in records))
+    for record in records:
+        view = tmp_path / "library" / record["appliance"] / "views" / record["image"]
+        view.parent.mkdir(parents=True)
+        Image.new("RGB", (300, 200)).save(view)
+    out = tmp_path / "out" / "train.json"
+    summary = export_dataset(tmp_path, out)
+    train = json.loads(out.read_text())
+    assert summary.samples == 1 and summary.objectives["grounding"] == 1 and summary.image_folder == ".."
+    assert train[0]["id"] == "toaster_00000:front:door"
+    assert train[0]["image"] == ["library/toaster_00000/views/toaster_00000/front.png"]
+    # 300 x 200 is seen as 308 x 196 (multiples of 28): the box is scaled to those pixels
+    assert json.loads(train[0]["conversations"][1]["value"]) == {"bbox_2d": [31, 20, 154, 98]}
+    validation = json.loads((export_dataset(tmp_path, tmp_path / "v.json", split="validation").out).read_text())
+    assert [s["id"] for s in validation] == ["toaster_00008:front:door"]
+    assert json.loads(validation[0]["conversations"][1]["value"]) == {"bbox_2d": [0, 0, 307, 195]}
+    with pytest.raises(ExportError, match="is a folder"):
+        export_dataset(tmp_path, tmp_path / "library")
+    with pytest.raises(ExportError, match="overwrite a file of the dataset"):
+        export_dataset(tmp_path, tmp_path / "tasks.jsonl")
+    with pytest.raises(ExportError, match="no bench samples"):
+        export_dataset(tmp_path, tmp_path / "b.json", split="bench")
+    (tmp_path / "library" / "toaster_00000" / "views" / "toaster_00000" / "front.png").unlink()
+    with pytest.raises(ExportError, match="is missing from the dataset"):
+        export_dataset(tmp_path, out)
+    assert json.loads(out.read_text()) == train  # a failed export leaves the previous file as it was
