@@ -56,7 +56,7 @@ def build(
 @dataset_app.command("export")
 def export(
     dataset: Annotated[Path, typer.Argument(help="Dataset folder from `mage dataset build`.")],
-    out: Annotated[Path, typer.Option("--out", "-o", help="ShareGPT/LLaVA JSON file to write (and OUT.meta beside it).")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="ShareGPT/LLaVA JSON file to write (OUT.meta beside it).")],
     split: Annotated[str, typer.Option(help="Which split to export: train, validation, bench or all.")] = "train",
     pages: Annotated[bool, typer.Option("--pages/--no-pages", help="Attach each appliance's manual page images.")] = True,
     absolute_paths: Annotated[bool, typer.Option(

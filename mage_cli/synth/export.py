@@ -221,22 +221,23 @@ def sharegpt_grounding(record: dict[str, Any], image: str, size: tuple[int, int]
     return _sample(record["id"], "grounding", [image], human, json.dumps({"bbox_2d": box}))
 
 
-def sharegpt_aux(sample: dict[str, Any], *, image: str | None = None, state: Mapping[str, Any] | None = None,
+def sharegpt_aux(sample: dict[str, Any], *, image: str | None = None, initial: Mapping[str, Any] | None = None,
                  hag: Hag | None = None) -> dict[str, Any]:
-    """An auxiliary sample: the question (with its image, else the state as text) -> the answer.
+    """An auxiliary sample: the question, with its image, else its state as text -> the answer.
 
-    `image` is the exported path of the record's image; `state` (default: the record's own) is given
-    as text when there is no image, e.g. the initial state of the task a key-step question is about.
+    `image` is the exported path of the record's image; `initial` is the initial state of the task a
+    key-step question is about, given as text when the record has no image and no state of its own.
     """
-    state = state if state is not None else sample.get("state")
     if image:
         prefix = f"{IMAGE}\n"
-    elif state:
-        prefix = f"Current state: {describe_state(state, hag)}\n" if "state" in sample else \
-            f"Initial state: {describe_state(state, hag)}\n"
+    elif sample.get("state"):
+        prefix = f"Current state: {describe_state(sample['state'], hag)}\n"
+    elif initial:
+        prefix = f"Initial state: {describe_state(initial, hag)}\n"
     else:
         prefix = ""
-    return _sample(sample["id"], aux_family(sample["kind"]), [image] if image else [], prefix + sample["question"], sample["answer"])
+    return _sample(sample["id"], aux_family(sample["kind"]), [image] if image else [], prefix + sample["question"],
+                   sample["answer"])
 
 
 def record_kind(record: dict[str, Any]) -> str:
@@ -385,7 +386,8 @@ class _Dataset:
 
 def _open_dataset(root: Path) -> dict[str, Any]:
     if not root.exists():
-        raise ExportError("no such dataset folder", where=str(root), fix="build one with `mage dataset build --out DIR`")
+        raise ExportError("no such dataset folder", where=str(root),
+                          fix="build one with `mage dataset build --out DIR`")
     manifest = root / "dataset.json"
     if not root.is_dir() or not manifest.is_file():
         raise ExportError("not a dataset folder (no dataset.json)", where=str(root),
@@ -397,7 +399,8 @@ def _open_dataset(root: Path) -> dict[str, Any]:
                           fix="rebuild the dataset with `mage dataset build`") from None
     for name, _ in DATASET_FILES:
         if not (root / name).is_file():
-            raise ExportError(f"{name} is missing", where=str(root), fix="rebuild the dataset with `mage dataset build`")
+            raise ExportError(f"{name} is missing", where=str(root),
+                              fix="rebuild the dataset with `mage dataset build`")
     return data
 
 
@@ -428,7 +431,8 @@ def dataset_samples(root: Path, *, split: str = "train", pages: bool = True,
 
     for task in filter(keep, records["tasks.jsonl"]):
         image = data.path(task["image"], task["id"]) if task.get("image") else None
-        samples.append(sharegpt_open_loop(task, pages_of(task["appliance"]), image=image, hag=data.hag(task["appliance"])))
+        samples.append(sharegpt_open_loop(task, pages_of(task["appliance"]), image=image,
+                                          hag=data.hag(task["appliance"])))
     for step in filter(keep, records["closed_loop.jsonl"]):
         image = data.path(step["image"], step["id"]) if step.get("image") else None
         samples.append(sharegpt_closed_loop(step, pages_of(step["appliance"]), image=image,
@@ -450,12 +454,10 @@ def dataset_samples(root: Path, *, split: str = "train", pages: bool = True,
         image = record.get("image")
         if image and record["kind"] in ALIGNMENT_KINDS:  # alignment records name a rendered view
             image = f"library/{record['appliance']}/views/{record['appliance']}/{image}.png"
-        state = None
-        if record["kind"] in KEY_STEP_KINDS and "state" not in record:
-            # a key-step question names the task and the steps done; what comes next depends on where
-            # the task started (a knob at 30% or at 50% needs a different turn)
-            state = initial.get(record.get("source", ""))
-        samples.append(sharegpt_aux(record, image=data.path(image, record["id"]) if image else None, state=state,
+        # a key-step question names the task and the steps done; what comes next depends on where the
+        # task started too (a knob at 30% or at 50% needs another turn)
+        start = initial.get(record.get("source", "")) if record["kind"] in KEY_STEP_KINDS else None
+        samples.append(sharegpt_aux(record, image=data.path(image, record["id"]) if image else None, initial=start,
                                     hag=data.hag(record["appliance"])))
     if not samples:
         raise ExportError(f"no {split} samples in the dataset", where=str(root),

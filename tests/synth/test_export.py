@@ -100,7 +100,7 @@ def test_aux_samples_export_with_view_images() -> None:
         assert sample["conversations"][1]["value"] == record["answer"]
     assert families == {"alignment", "part_state", "key_steps"}
     key_step = next(r for r in aux if r["kind"] == "next_step")
-    with_state = sharegpt_aux(key_step, state={"door": "open"}, hag=hag)
+    with_state = sharegpt_aux(key_step, initial={"door": "open"}, hag=hag)
     assert with_state["conversations"][0]["value"].startswith("Initial state: microwave door: open\n")
 
 

@@ -150,7 +150,8 @@ def test_every_exported_sample_passes_the_authors_loader(dataset: Path, tmp_path
 def test_grounding_targets_read_back_as_test_bbox_reads_them(dataset: Path, tmp_path: Path) -> None:
     out = tmp_path / "g.json"
     _export(dataset, out, "--split", "all", "--no-pages")
-    records = {json.loads(line)["id"]: json.loads(line) for line in (dataset / "grounding.jsonl").read_text().splitlines()}
+    lines = (dataset / "grounding.jsonl").read_text().splitlines()
+    records = {json.loads(line)["id"]: json.loads(line) for line in lines}
     grounding = [r for r in read_like_authors(out, str(dataset)) if r["sample"]["objective"] == "grounding"]
     assert len(grounding) == len(records)  # every part box of every view, none lost
     from PIL import Image
