@@ -23,6 +23,7 @@ from mage_cli.errors import MageError
 from mage_cli.hag.io import save_hag, write_text_atomic
 from mage_cli.hag.validate import check_hag
 from mage_cli.hag.yamlio import dump_yaml
+from mage_cli.library.config import BuildConfig
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance, instance_id, library_plan
 
@@ -33,25 +34,6 @@ MANIFEST_VERSION = 1
 
 class LibraryError(MageError):
     """A library folder cannot be built or resumed."""
-
-
-@dataclass(frozen=True)
-class BuildConfig:
-    """What to build: `count` instances over `categories` from `seed`, with or without manuals."""
-
-    out: Path
-    count: int = 2120
-    seed: int = 0
-    categories: tuple[str, ...] = ALL_CATEGORIES
-    manuals: bool = True
-    images: bool = True
-    jobs: int = 1
-    boxes: bool = False  # render the canonical views and write exact part boxes (needs pybullet)
-
-    def identity(self) -> dict[str, Any]:
-        """The fields that define the library's content (resuming requires them to match)."""
-        return {"count": self.count, "seed": self.seed, "categories": list(self.categories),
-                "manuals": self.manuals, "images": self.images, "boxes": self.boxes}
 
 
 @dataclass(frozen=True)
