@@ -40,9 +40,11 @@ def build(
         category_module(name)
     if observations is None:
         observations = images and pybullet_available()
-    config = DatasetConfig(out=out, count=count, tasks_per_appliance=tasks, seed=seed, categories=names,
-                           manuals=manuals, images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes,
-                           observations=observations)
+    from mage_cli.library.config import BuildConfig
+
+    library = BuildConfig(out=out / "library", count=count, seed=seed, categories=names, manuals=manuals,
+                          images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes)
+    config = DatasetConfig(out=out, library=library, tasks_per_appliance=tasks, observations=observations)
     bars = {"library": tqdm(total=count, desc="library", unit="inst"),
             "tasks": tqdm(total=count, desc="tasks", unit="appl")}
     manifest = build_dataset(config, lambda stage, n: bars[stage].update(n))

@@ -23,7 +23,6 @@ import json
 import multiprocessing
 import platform
 import random
-from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
@@ -31,35 +30,16 @@ from mage_cli import __version__
 from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag, load_hag_dict, write_text_atomic
 from mage_cli.hag.model import Hag
-from mage_cli.library.build import BuildConfig, finish_build, iter_build
-from mage_cli.library.registry import ALL_CATEGORIES
+from mage_cli.library.build import finish_build, iter_build
 from mage_cli.library.variants import build_instance, library_plan
 from mage_cli.synth.aux import aux_samples
+from mage_cli.synth.config import DatasetConfig
 from mage_cli.synth.inject import Injector
 from mage_cli.synth.jsonl import dumps
 from mage_cli.synth.plans import SynthConfig, tasks_for_hag
 
 DATASET_VERSION = 1
 VALIDATION_SHARE = 0.05
-
-
-@dataclass(frozen=True)
-class DatasetConfig:
-    """What to build (the defaults are the paper's scale)."""
-
-    out: Path
-    count: int = 2120
-    tasks_per_appliance: int = 26
-    seed: int = 0
-    categories: tuple[str, ...] = ALL_CATEGORIES
-    manuals: bool = True
-    images: bool = True
-    jobs: int = 1
-    none_share: float = 0.3
-    boxes: bool = True  # exact part boxes from rendered views (grounding and alignment data; needs pybullet)
-    observations: bool = True  # observation images of task and closed-loop states (needs pybullet)
-    observation_view: str = "front"
-    observation_size: int = 224
 
 
 def split_for(appliance: str, split: str, seed: int) -> str:
@@ -131,14 +111,15 @@ def _appliance_records(task: tuple[str, int, int, int, float, str | None, tuple 
 
 def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[dict], list[dict]]]:
     """(tasks, closed-loop steps, auxiliary samples) per appliance, in library order."""
-    library = str(Path(config.out) / "library") if config.boxes else None
+    lib = config.library
+    library = str(lib.out) if lib.boxes else None
     observe = (str(config.out), config.observation_view, config.observation_size) if config.observations else None
-    work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share, library, observe)
-            for cat, index in library_plan(config.count, config.categories)]
-    if config.jobs <= 1:
+    work = [(cat, index, lib.seed, config.tasks_per_appliance, config.none_share, library, observe)
+            for cat, index in library_plan(lib.count, lib.categories)]
+    if lib.jobs <= 1:
         yield from map(_appliance_records, work)
         return
-    with multiprocessing.get_context("spawn").Pool(config.jobs) as pool:
+    with multiprocessing.get_context("spawn").Pool(lib.jobs) as pool:
         yield from pool.imap(_appliance_records, work, chunksize=8)
 
 
@@ -153,11 +134,10 @@ def _sha256(path: Path) -> str:
 def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | None = None) -> dict[str, Any]:
     """Build (or resume) the dataset folder; returns the manifest. `progress(stage, n)` reports advances."""
     out = Path(config.out)
-    if (config.observations or config.boxes) and not pybullet_available():
+    if (config.observations or config.library.boxes) and not pybullet_available():
         raise MageError("rendering boxes and observation images needs pybullet, which is not installed",
                         fix="pip install 'mage-cli[sim]', or pass --no-boxes --no-observations")
-    lib = BuildConfig(out=out / "library", count=config.count, seed=config.seed, categories=config.categories,
-                      manuals=config.manuals, images=config.images, jobs=config.jobs, boxes=config.boxes)
+    lib = config.library
     records = []
     for record in iter_build(lib):
         records.append(record)
@@ -190,8 +170,7 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
     write_text_atomic(out / "grounding.jsonl", grounding)
     manifest = {
         "schema_version": DATASET_VERSION,
-        "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(config).items()
-                   if k not in ("out", "jobs")},
+        "config": config.identity(),
         "versions": {"mage": __version__, "python": platform.python_version()},
         "counts": {"appliances": len(records), "pages": sum(r.pages for r in records),
                    "parts": sum(r.parts for r in records), "tasks": len(tasks), "closed_loop": len(steps), "aux": len(aux),
