@@ -12,7 +12,7 @@ import json
 import math
 import shutil
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable
 
@@ -21,70 +21,15 @@ import transformers
 from safetensors.torch import load_file, save_file
 
 from mage_cli import __version__
-from mage_cli.errors import MageError
 from mage_cli.hag.io import write_text_atomic
+from mage_cli.train.config import DEFAULT_WEIGHTS, TrainConfig, TrainError  # noqa: F401 - their old home
 from mage_cli.train.encode import Encoded, Encoder
 from mage_cli.train.model import PRESETS, ImageInputs, build_model, load_model
-from mage_cli.train.prompts import manual_modes
-from mage_cli.train.samples import AUX_OBJECTIVES, OBJECTIVES, DatasetReader, InputConfig, bucketed, build_samples, mixture
+from mage_cli.train.samples import DatasetReader, InputConfig, bucketed, build_samples, mixture
 from mage_cli.train.tokenizer import load_tokenizer, train_tokenizer
 
 STATE_FILE = "trainer_state.json"
 OPTIMIZER_FILE = "training_state.safetensors"
-DEFAULT_WEIGHTS = {"grounding": 3.0, "open_loop": 3.0, "closed_loop": 2.5,
-                   "alignment": 1.0, "key_steps": 1.5, "part_state": 0.5}
-
-
-class TrainError(MageError):
-    """A training run cannot start or resume."""
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    """Everything that fixes a training run."""
-
-    dataset: str
-    out: str
-    base: str | None = None             # a local Qwen2.5-VL checkpoint; None builds `size` from a config
-    size: str = "tiny"
-    manual: str = "digest"              # comma list of digest, text, pages (page images)
-    max_pages: int = 4                  # page images per prompt with `pages`
-    observation: str = "text"           # text | image
-    no_aux: tuple[str, ...] = ()
-    weights: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_WEIGHTS))
-    steps: int = 1000
-    batch_size: int = 16                # samples per optimizer step on each process
-    grad_accum: int = 1                 # micro-batches per optimizer step (batch_size is split into them)
-    lr: float = 1e-3
-    warmup: int = 50
-    weight_decay: float = 0.01
-    max_length: int = 768
-    vocab_size: int = 4096
-    seed: int = 0
-    save_every: int = 200
-    threads: int = 2
-    freeze_vision: bool = False         # the paper freezes the vision encoder of a pretrained base
-    lora: int = 0                       # LoRA rank (peft) on a base model; 0 = full fine-tuning
-    bf16: bool = False
-
-    def objectives(self) -> tuple[str, ...]:
-        """The objectives this run trains (main ones always, auxiliary unless dropped)."""
-        return tuple(o for o in OBJECTIVES if o not in self.no_aux)
-
-    def check(self) -> None:
-        """Refuse settings that cannot work, naming the fix."""
-        bad = sorted(set(self.no_aux) - set(AUX_OBJECTIVES))
-        if bad:
-            raise TrainError(f"--no-aux {bad[0]!r} is not an auxiliary objective",
-                             fix=f"choose from {', '.join(AUX_OBJECTIVES)}")
-        if self.base is None and self.size not in PRESETS:
-            raise TrainError(f"unknown model size {self.size!r}", fix=f"choose from {', '.join(PRESETS)}")
-        try:
-            manual_modes(self.manual)
-        except ValueError as err:
-            raise TrainError(str(err), fix="for example --manual digest or --manual text,pages") from None
-        if self.observation not in ("text", "image"):
-            raise TrainError(f"--observation {self.observation!r} is not text or image", fix="--observation text")
 
 
 @dataclass
