@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from mage_cli.errors import MageError
+from mage_cli.eval.config import HFOptions
 from mage_cli.eval.planners import GroundQuery, PlannerError, PlanQuery, StepQuery, planners
 from mage_cli.hag.model import Hag
 
@@ -27,6 +28,7 @@ class HFPlanner:
     """A checkpoint as a planner; `path` is a folder with config.json, safetensors weights and tokenizer."""
 
     name = "hf"
+    Options = HFOptions  # what `mage eval` offers for it
 
     def __init__(self, path: str | None = None, temperature: float = 0.1, constrain: str = "state",
                  max_new_tokens: int = 320, seed: int = 0, threads: int = 2, grammar_states: int = 4000,

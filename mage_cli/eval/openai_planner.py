@@ -10,6 +10,7 @@ import mimetypes
 from pathlib import Path
 from typing import Any
 
+from mage_cli.eval.config import OpenAIOptions
 from mage_cli.eval.planners import PlannerError, PlanQuery, StepQuery, planners
 from mage_cli.llm import ChatClient
 from mage_cli.synth.export import action_set_text, describe_state
@@ -30,6 +31,7 @@ class OpenAIPlanner:
 
     name = "openai"
     uses_images = True
+    Options = OpenAIOptions  # what `mage eval` offers for it
 
     def __init__(self, endpoint: str | None = None, model: str = "gpt-4o-mini", api_key: str | None = None,
                  temperature: float = 0.1, max_pages: int = 12, timeout: float = 60.0, retries: int = 3,
