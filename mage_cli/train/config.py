@@ -23,10 +23,12 @@ class TrainError(MageError):
 
 def parse_weights(specs: Sequence[str] | None) -> dict[str, float]:
     """The default objective weights with `NAME=W` overrides (`--weight grounding=8`)."""
+    weights = dict(DEFAULT_WEIGHTS)
+    if not specs:
+        return weights  # without importing the sample builders: `mage train` checks its paths first
     from mage_cli.train.samples import OBJECTIVES
 
-    weights = dict(DEFAULT_WEIGHTS)
-    for spec in specs or ():
+    for spec in specs:
         name, _, value = spec.partition("=")
         try:
             number = float(value)
