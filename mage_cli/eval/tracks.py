@@ -18,8 +18,7 @@ from typing import Any, Callable, Iterator
 from mage_cli.errors import MageError, PlanSyntaxError
 from mage_cli.eval.bench import Bench
 from mage_cli.eval.images import Observations
-from mage_cli.eval.metrics import (average_precision, closed_loop_rule, exact_match, execute, iou, sim_completion,
-                                   sim_success, step_match)
+from mage_cli.eval.metrics import authors_box, execute, metrics
 from mage_cli.eval.planners import GroundQuery, Planner, PlanQuery, StepQuery
 from mage_cli.hag.model import Hag
 from mage_cli.library.manual import page_texts
@@ -121,10 +120,13 @@ def open_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[st
         _, _, failure = execute(sim, task["initial"], output)
         yield {"track": "open_loop", "id": task["id"], "appliance": hag.id, "category": task["category"],
                "observation": ctx.stored(observation), "output": output, "parsed": _parsed(output),
-               "scores": {"task_success": exact_match(output, task["plan_text"]),
-                          "task_completion": step_match(output, task["plan_text"]),
-                          "sim_success": sim_success(sim, task["initial"], task["goal_conditions"], output),
-                          "sim_completion": sim_completion(sim, task["initial"], task["goal_conditions"], output)},
+               "scores": {"task_success": metrics.get("exact_match")(output, task["plan_text"]),
+                          "task_completion": metrics.get("step_match")(output, task["plan_text"]),
+                          "sim_success": metrics.get("sim_success")(sim, task["initial"], task["goal_conditions"], output),
+                          "sim_completion": metrics.get("sim_completion")(sim, task["initial"], task["goal_conditions"],
+                                                                          output),
+                          "task_success_strict": metrics.get("exact_match_strict")(output, task["plan_text"]),
+                          "task_completion_strict": metrics.get("step_match_strict")(output, task["plan_text"])},
                "failure": error or failure}
 
 
@@ -157,7 +159,9 @@ def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[
                 why = f"{result.refusal.kind}: {result.refusal.message}"
         yield {"track": "closed_loop", "id": step["id"], "appliance": hag.id, "category": step["category"],
                "observation": ctx.stored(observation), "output": output, "parsed": _parsed(output)[:1],
-               "scores": {"step_success": closed_loop_rule(output, step["corrective_text"]), "sim_step_success": on_path},
+               "scores": {"step_success": metrics.get("closed_loop_rule")(output, step["corrective_text"]),
+                          "sim_step_success": on_path,
+                          "step_success_strict": metrics.get("closed_loop_rule_strict")(output, step["corrective_text"])},
                "failure": error or (why if not on_path else None)}
 
 
@@ -262,10 +266,16 @@ def grounding(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[st
         else:
             output, error = _ask(lambda: planner.ground(ask))
         box, confidence = parse_answer(output)
-        score = iou(box, query["box"])
+        # The paper's IoU is None where the authors' code leaves the query out of both averages; `scored`
+        # and `left_out` say so, and `summarize` averages the paper metrics over scored queries only.
+        paper = metrics.get("iou")(output, query["box"], ask.size)
+        strict = metrics.get("iou_strict")(box, query["box"])
         yield {"track": "grounding", "id": query["id"], "appliance": hag.id, "category": query["category"],
                "output": output, "parsed": [box] if box else [], "confidence": confidence if box else None,
-               "scores": {"iou": score, "iou_50": float(score >= 0.5)},
+               "scored": paper is not None,
+               "left_out": None if paper is not None else authors_box(output, ask.size).left_out,
+               "scores": {"iou": paper, "iou_50": None if paper is None else float(paper >= 0.5),
+                          "iou_strict": strict, "iou_50_strict": float(strict >= 0.5)},
                "failure": error or (None if box else "no box in the answer")}
 
 
@@ -303,9 +313,11 @@ def run_track(name: str, bench: Bench, planner: Planner, *, limit: int | None = 
 
 
 def summarize(records: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
-    """Mean of every score, in percent, per category and in total (key `total`); for grounding records
-    also `map_50`, the ranked average precision at IoU 0.5 over the group's queries in record order
-    (the total pools every query; it is not a mean of the categories' APs)."""
+    """Mean of every score, in percent, per category and in total (key `total`), over the records where
+    the score is not None (a score left out everywhere in a group is absent from its row); for grounding
+    records also `n_scored` and `n_left_out` (queries the authors' rules score or leave out of the paper's
+    averages) and `map_50`, the ranked average precision at IoU 0.5 from mage's reading (`iou_strict`) over
+    the group's queries in record order (the total pools every query; it is not a mean of the categories' APs)."""
     groups: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for record in records:
         groups[record["category"]].append(record)
@@ -314,8 +326,16 @@ def summarize(records: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
     for name in sorted(groups, key=lambda g: (g == "total", g)):
         rows = groups[name]
         scores = [r["scores"] for r in rows]
-        row = {k: round(100 * sum(s[k] for s in scores) / len(scores), 2) for k in scores[0]}
+        row = {}
+        for key in scores[0]:
+            values = [s[key] for s in scores if s.get(key) is not None]
+            if values:
+                row[key] = round(100 * sum(values) / len(values), 2)
+        if all("scored" in r for r in rows):
+            row["n_scored"] = sum(bool(r["scored"]) for r in rows)
+            row["n_left_out"] = len(rows) - row["n_scored"]
         if all("confidence" in r for r in rows):
-            row["map_50"] = round(100 * average_precision([(r["confidence"], r["scores"]["iou"]) for r in rows]), 2)
+            ranked = [(r["confidence"], r["scores"]["iou_strict"]) for r in rows]
+            row["map_50"] = round(100 * metrics.get("average_precision")(ranked), 2)
         out[name] = row | {"n": len(rows)}
     return out

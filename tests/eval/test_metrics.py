@@ -56,7 +56,7 @@ def test_iou_and_registry() -> None:
     assert iou([0, 0, 10, 10], [0, 0, 10, 10]) == 1.0
     assert iou([0, 0, 10, 10], [5, 0, 15, 10]) == pytest.approx(1 / 3)
     assert iou(None, [0, 0, 1, 1]) == 0.0
-    assert metrics.get("exact_match") is exact_match
+    assert metrics.get("exact_match") is exact_match and metrics.get("iou_strict") is iou
     with pytest.raises(ResolveError) as info:
         metrics.get("step_mach")
     assert "did you mean 'step_match'" in info.value.one_line()
@@ -152,12 +152,23 @@ def test_grounding_track_scores_hand_worked_answers(tiny_oven_path: Path, tmp_pa
                         "baking tray": "I cannot see it"})            # no box: IoU 0, a missed part
     records = run_track("grounding", bench, planner)
     assert [r["confidence"] for r in records] == [0.9, 0.2, 0.95, None]
-    assert records[3]["failure"] == "no box in the answer" and records[3]["scores"]["iou"] == 0.0
+    assert records[3]["failure"] == "no box in the answer" and records[3]["scores"]["iou_strict"] == 0.0
+    # The authors' parser reads no box in a five-number list nor in prose: both queries are left out.
+    assert [r["scored"] for r in records] == [True, False, True, False]
+    assert records[1]["scores"]["iou"] is None and records[3]["left_out"] == "no box the authors' parser reads"
     summary = summarize(records)
-    # avg IoU = (0.5 + 1 + 1/7 + 0) / 4; share IoU >= 0.5 = 2/4.
-    assert summary["total"]["iou"] == round(100 * (0.5 + 1 + 1 / 7) / 4, 2) and summary["total"]["iou_50"] == 50.0
+    # mage's reading: avg IoU = (0.5 + 1 + 1/7 + 0) / 4; share IoU >= 0.5 = 2/4.
+    assert summary["total"]["iou_strict"] == round(100 * (0.5 + 1 + 1 / 7) / 4, 2)
+    assert summary["total"]["iou_50_strict"] == 50.0
+    # The authors': over the 2 scored queries, avg IoU = (0.5 + 1/7) / 2, share IoU >= 0.5 = 1/2.
+    assert summary["total"]["iou"] == round(100 * (0.5 + 1 / 7) / 2, 2) and summary["total"]["iou_50"] == 50.0
+    assert summary["total"]["n_scored"] == 2 and summary["total"]["n_left_out"] == 2
+    # Kettle's only query is left out: no paper figure at all for it (as their script prints none).
+    assert "iou" not in summary["kettle"] and summary["kettle"]["n_left_out"] == 1
     # Ranked: start (0.95, FP) p 0; door (0.9, TP) p 1/2 r 1/4; timer (0.2, TP) p 2/3 r 2/4 -> AP 1/3 (all 4 queries).
     assert summary["total"]["map_50"] == round(100 / 3, 2)
     # Oven only (3 queries, none missing): same ranking -> (1/3)(2/3) + (1/3)(2/3) = 4/9. Kettle: only a miss -> 0.
     assert summary["oven"]["map_50"] == round(400 / 9, 2) and summary["kettle"]["map_50"] == 0.0
-    assert summary["oven"]["iou_50"] == round(200 / 3, 2) and summary["kettle"]["n"] == 1
+    assert summary["oven"]["iou_50_strict"] == round(200 / 3, 2) and summary["kettle"]["n"] == 1
+    # Oven under the authors' rules: door (hit) and start button (miss) scored, timer knob left out -> 1/2.
+    assert summary["oven"]["iou_50"] == 50.0 and summary["oven"]["n_scored"] == 2
