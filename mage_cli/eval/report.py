@@ -19,11 +19,17 @@ from mage_cli.library.registry import BENCHMARK_CATEGORIES
 from mage_cli.synth.jsonl import dumps
 
 # Column order per track for the detail table.
+# The paper metrics follow the authors' rules; `*_strict` is mage's own reading of the same answers, and
+# `n_left_out` counts grounding queries the authors' rules leave out of the paper averages (a count, not percent).
 COLUMNS = {
-    "grounding": [("iou", "avg IoU"), ("iou_50", "IoU>=0.5 (paper mAP@0.5)"), ("map_50", "mAP@0.5 (ranked AP)")],
+    "grounding": [("iou", "avg IoU"), ("iou_50", "IoU>=0.5 (paper mAP@0.5)"), ("n_left_out", "left out (paper rule)"),
+                  ("map_50", "mAP@0.5 (ranked AP)"), ("iou_strict", "avg IoU (mage strict)"),
+                  ("iou_50_strict", "IoU>=0.5 (mage strict)")],
     "open_loop": [("task_completion", "TC (paper)"), ("task_success", "TS (paper)"),
-                  ("sim_completion", "TC (sim)"), ("sim_success", "TS (sim)")],
-    "closed_loop": [("step_success", "SS (paper)"), ("sim_step_success", "SS (sim)")],
+                  ("sim_completion", "TC (sim)"), ("sim_success", "TS (sim)"),
+                  ("task_completion_strict", "TC (mage strict)"), ("task_success_strict", "TS (mage strict)")],
+    "closed_loop": [("step_success", "SS (paper)"), ("sim_step_success", "SS (sim)"),
+                    ("step_success_strict", "SS (mage strict)")],
     "sequential": [("task_completion", "TC (sim)"), ("task_success", "TS (sim)")],
 }
 
@@ -107,7 +113,7 @@ def markdown(track: str, summary: dict[str, dict[str, float]]) -> str:
         row = summary[name]
         label = f"**{name}**" if name == "total" else name
         lines.append(f"| {label} | {int(row['n'])} | " + " | ".join(
-            f"{row[k]:.2f}" if k in row else "-" for k, _ in cols) + " |")
+            ("-" if k not in row else str(row[k]) if k.startswith("n_") else f"{row[k]:.2f}") for k, _ in cols) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -122,7 +128,8 @@ def bar_chart(track: str, runs: Sequence[tuple[str, dict[str, dict[str, float]]]
     except ImportError:
         return None
     cats = [*category_order({c for _, s in runs for c in s}), "total"]
-    keys = [k for k, _ in COLUMNS.get(track, []) if any(k in s.get("total", {}) for _, s in runs)]
+    keys = [k for k, _ in COLUMNS.get(track, [])  # counts (n_*) are not percent: no bars for them
+            if not k.startswith("n_") and any(k in s.get("total", {}) for _, s in runs)]
     labels = dict(COLUMNS.get(track, []))
     series = [(f"{run}: {labels.get(k, k)}" if len(runs) > 1 else labels.get(k, k), [s.get(c, {}).get(k, 0.0) for c in cats])
               for run, s in runs for k in keys]
