@@ -335,7 +335,8 @@ def summarize(records: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
             row["n_scored"] = sum(bool(r["scored"]) for r in rows)
             row["n_left_out"] = len(rows) - row["n_scored"]
         if all("confidence" in r for r in rows):
-            ranked = [(r["confidence"], r["scores"]["iou_strict"]) for r in rows]
+            # Records written before the paper IoU followed the authors' rules hold mage's reading as `iou`.
+            ranked = [(r["confidence"], r["scores"].get("iou_strict", r["scores"].get("iou") or 0.0)) for r in rows]
             row["map_50"] = round(100 * metrics.get("average_precision")(ranked), 2)
         out[name] = row | {"n": len(rows)}
     return out
