@@ -172,3 +172,28 @@ def test_grounding_track_scores_hand_worked_answers(tiny_oven_path: Path, tmp_pa
     assert summary["oven"]["iou_50_strict"] == round(200 / 3, 2) and summary["kettle"]["n"] == 1
     # Oven under the authors' rules: door (hit) and start button (miss) scored, timer knob left out -> 1/2.
     assert summary["oven"]["iou_50"] == 50.0 and summary["oven"]["n_scored"] == 2
+
+
+def test_tracks_look_their_metrics_up_in_the_registry(tiny_oven_path: Path, tmp_path: Path) -> None:
+    """A metric registered under a paper metric's name is the one the track scores with."""
+    hag = load_hag(tiny_oven_path)
+    queries = [{"id": "q0", "appliance": hag.id, "category": "oven", "image": "x.png", "name": "oven door",
+                "box": [0, 0, 100, 100]}]
+    bench = Bench(tmp_path, {hag.id: hag}, [], [], queries)
+    original = metrics.get("iou")
+    try:
+        metrics.register("iou", lambda answer, reference, size: 0.25)
+        record = run_track("grounding", bench, _Answers({"oven door": "[0, 0, 100, 100]"}))[0]
+    finally:
+        metrics.register("iou", original)
+    assert record["scores"]["iou"] == 0.25 and record["scores"]["iou_strict"] == 1.0
+
+
+def test_summarize_averages_paper_scores_over_scored_records_only() -> None:
+    records = [{"category": "oven", "scored": s is not None, "confidence": 1.0,
+                "scores": {"iou": s, "iou_50": None if s is None else float(s >= 0.5), "iou_strict": s or 0.0}}
+               for s in (1.0, None, 0.25, None)]
+    row = summarize(records)["total"]
+    # Paper: (1 + 0.25) / 2 scored; mage's reading: (1 + 0 + 0.25 + 0) / 4.
+    assert row["iou"] == 62.5 and row["iou_50"] == 50.0 and row["iou_strict"] == 31.25
+    assert (row["n_scored"], row["n_left_out"], row["n"]) == (2, 2, 4)
