@@ -12,7 +12,8 @@ image, a fifth number, ...), chosen deterministically from the record id and `--
 real tracks (`run_track`), so the new figures are the records' own scores; the old scorer is mage's earlier
 reading, kept as the `*_strict` scores. The authors' rules are scored by `Authors` below: a second, separate
 implementation written from the rules of their `eval/test.py`, `test_close_loop.py` and `test_bbox.py`
-(character scanning instead of mage's regular expressions), so that the comparison does not grade mage's
+(plan actions found by scanning characters, not by a regular expression; the box formats
+written afresh), so that the comparison does not grade mage's
 code with itself. A grounding record agrees when both leave it out of the averages or both give the same
 IoU. The sequential track is scored in the simulator; the authors released no string scorer for it.
 Prints the table; nothing is asserted.
@@ -24,6 +25,7 @@ import argparse
 import json
 import math
 import random
+import re
 import string
 import sys
 import tempfile
@@ -110,8 +112,6 @@ class Authors:
     @classmethod
     def coordinates(cls, text: str) -> tuple[list[list[float]], str | None]:
         """Their four formats, in their order (see eval/test_bbox.py parse_coordinates_from_text)."""
-        import re  # the formats are regular expressions in their code; these are written afresh
-
         head = re.search(r'\{"bbox_2d":\s*\[([^\]]+)\]\}', text)
         if head and (nums := cls._floats(head.group(1))) is not None and len(nums) == 4:
             return [nums], "bbox"
