@@ -7,11 +7,11 @@ from typing import Annotated
 
 import typer
 
-from mage_cli.plan.vocabulary import VOCABULARY, action_schema
-
 
 def actions(schema: Annotated[bool, typer.Option("--schema", help="Print the JSON Schema instead.")] = False) -> None:
     """List every action with its typed parameters."""
+    from mage_cli.plan.vocabulary import VOCABULARY, action_schema
+
     if schema:
         typer.echo(json.dumps(action_schema(), indent=2))
         return

@@ -1,10 +1,13 @@
-"""The `mage` command: a thin typer layer over the library; errors become one-line messages."""
+"""The `mage` command: a thin typer layer over the library; errors become one-line messages.
+
+Start-up matters (every command pays it): the command modules imported here only import typer and
+the light `mage_cli.cli.console`; each command imports the library it drives inside its function.
+"""
 
 from __future__ import annotations
 
 import sys
 
-import click
 import typer
 
 from mage_cli import __version__
@@ -36,8 +39,55 @@ def _root(version: bool = typer.Option(False, "--version", callback=_version, is
     """Manual-grounded appliance manipulation toolkit."""
 
 
+# Optional dependencies -> the extra that installs them (pyproject's optional-dependencies).
+# Kept here as one mapping so it can give way to `mage_cli.extras` when that module lands.
+EXTRAS: dict[str, str] = {
+    "torch": "train", "transformers": "train", "accelerate": "train", "peft": "train", "tokenizers": "train",
+    "safetensors": "train", "pybullet": "sim", "gymnasium": "sim", "matplotlib": "plots", "pypdf": "manuals",
+}
+
+
+def _missing_extra(err: ModuleNotFoundError) -> str | None:
+    """One line naming the extra to install for a missing optional dependency, or None if it is not one."""
+    try:  # the packaging branch's registry, when present, is the one source of truth
+        from mage_cli.extras import MissingExtraError  # type: ignore[import-not-found]
+
+        if isinstance(err, MissingExtraError):
+            return f"error: {err.one_line()}"
+    except ImportError:
+        pass
+    top = (err.name or "").split(".")[0]
+    extra = EXTRAS.get(top)
+    if extra is None:
+        return None
+    return f'error: this command needs {top}, which is not installed (fix: pip install "mage-cli[{extra}]")'
+
+
+def _cli_error_types() -> tuple[type[BaseException], ...]:
+    """typer's own usage/command exceptions: recent typer bundles click as `typer._click` and exposes its
+    base class publicly as `typer.TyperException`; older typer raised the `click` package's."""
+    if hasattr(typer, "TyperException"):
+        return (typer.TyperException,)
+    import click  # typer < 0.26 depends on click
+
+    return (click.exceptions.ClickException,)
+
+
+def _usage_line(err: BaseException) -> str:
+    """`error: message (see `mage CMD --help`)` for a usage error; the command path comes from its context."""
+    message = err.format_message() if hasattr(err, "format_message") else str(err)
+    ctx = getattr(err, "ctx", None)
+    command = ctx.command_path if ctx is not None and getattr(ctx, "command_path", None) else "mage"
+    if not command.startswith("mage"):
+        command = "mage"
+    return f"error: {' '.join(message.split())} (see `{command} --help`)"
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Console entry point: run the app, turning library errors into one line on stderr."""
+    """Console entry point: run the app, turning every expected failure into one line on stderr and an exit
+    code (0 ok, 1 a problem with the input or the work, 2 a usage error, 130 interrupted). Safe to call
+    repeatedly in one process (the app holds no per-run state)."""
+    cli_errors = _cli_error_types()
     try:
         result = app(args=argv, prog_name="mage", standalone_mode=False)
     except NotLandedError as err:
@@ -46,18 +96,30 @@ def main(argv: list[str] | None = None) -> int:
     except MageError as err:
         typer.echo(f"error: {err.one_line()}", err=True)
         return 1
-    except click.exceptions.UsageError as err:
-        typer.echo(f"error: {err.format_message()} (see `mage {err.ctx.info_name if err.ctx else ''} --help`)"
-                   .replace("mage mage", "mage"), err=True)
-        return 2
-    except click.exceptions.ClickException as err:
-        typer.echo(f"error: {err.format_message()}", err=True)
-        return err.exit_code
-    except click.exceptions.Abort:
+    except cli_errors as err:
+        code = getattr(err, "exit_code", 1)
+        if type(err).__name__ == "NoArgsIsHelpError":  # bare `mage` / `mage library`: the help is the answer
+            typer.echo(err.format_message())
+            return 0
+        if code == 2:  # UsageError and its subclasses (missing/bad parameter, no such option or command)
+            typer.echo(_usage_line(err), err=True)
+        else:
+            typer.echo(f"error: {' '.join(err.format_message().split())}", err=True)
+        return code
+    except typer.Abort:
         typer.echo("aborted", err=True)
+        return 130
+    except KeyboardInterrupt:
+        typer.echo("interrupted", err=True)
         return 130
     except BrokenPipeError:
         return 0
+    except ModuleNotFoundError as err:
+        line = _missing_extra(err)
+        if line is None:
+            raise
+        typer.echo(line, err=True)
+        return 1
     return result if isinstance(result, int) else 0
 
 

@@ -7,11 +7,8 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from tqdm import tqdm
 
 from mage_cli.cli.console import log
-from mage_cli.library.registry import ALL_CATEGORIES, category_module
-from mage_cli.synth.dataset import DatasetConfig, build_dataset
 
 dataset_app = typer.Typer(help="Build datasets from the appliance library.", no_args_is_help=True)
 
@@ -33,7 +30,10 @@ def build(
              "DIR/observations (default: on when pybullet is installed and page images are on).")] = None,
 ) -> None:
     """Build library + tasks.jsonl + closed_loop.jsonl + dataset.json (counts, seed, versions, checksums)."""
-    from mage_cli.synth.dataset import pybullet_available
+    from tqdm import tqdm
+
+    from mage_cli.library.registry import ALL_CATEGORIES, category_module
+    from mage_cli.synth.dataset import DatasetConfig, build_dataset, pybullet_available
 
     names = tuple(c.strip() for c in categories.split(",")) if categories else ALL_CATEGORIES
     for name in names:

@@ -7,19 +7,11 @@ from __future__ import annotations
 import os
 import time
 from pathlib import Path
-from typing import Annotated, List, Optional
+from typing import Annotated, Callable, List, Optional
 
 import typer
 
 from mage_cli.cli.console import log
-from mage_cli.eval.bench import BENCH_VERSION, build_bench, load_bench, verify
-from mage_cli.eval.images import Observations, rendering_available
-from mage_cli.eval.planners import get_planner
-from mage_cli.eval.report import (compare_text, markdown, paper_table, read_summary, run_labels, write_charts,
-                                  write_report)
-from mage_cli.eval.runner import EvalError, Progress, TrackRunner, open_run
-from mage_cli.eval.tracks import summarize, tracks
-from mage_cli.hag.io import write_text_atomic
 
 bench_app = typer.Typer(help="mage-bench: the frozen benchmark of held-out appliances.", no_args_is_help=True)
 eval_app = typer.Typer(help="Evaluate a planner on mage-bench, or compare runs.", invoke_without_command=True)
@@ -29,6 +21,8 @@ LANDED_TRACKS = ("grounding", "open_loop", "closed_loop", "sequential")
 @bench_app.command("build")
 def bench_build(out: Annotated[Path, typer.Option("--out", "-o", help="Folder to write mage-bench into.")] = Path("build/mage-bench")) -> None:
     """Rebuild mage-bench deterministically and check it against the committed checksums."""
+    from mage_cli.eval.bench import build_bench, verify
+
     build_bench(out)
     verify(out)
     log(f"mage-bench written to {out} and verified")
@@ -37,11 +31,13 @@ def bench_build(out: Annotated[Path, typer.Option("--out", "-o", help="Folder to
 @bench_app.command("verify")
 def bench_verify(root: Annotated[Path, typer.Argument(help="A built mage-bench folder.")]) -> None:
     """Compare a built benchmark with the committed checksums."""
+    from mage_cli.eval.bench import verify
+
     verify(root)
     log(f"{root}: matches the committed checksums")
 
 
-def _progress() -> Progress:
+def _progress() -> Callable[[str, int, int], None]:
     """A progress callback that logs each track's count to stderr, at most every 5 s and when done."""
     last: dict[str, float] = {}
 
@@ -83,6 +79,13 @@ def evaluate(
     --out. A run killed midway resumes when started again with the same options and --out."""
     if ctx.invoked_subcommand is not None:
         return
+    from mage_cli.eval.bench import BENCH_VERSION, load_bench
+    from mage_cli.eval.images import Observations, rendering_available
+    from mage_cli.eval.planners import get_planner
+    from mage_cli.eval.report import markdown, paper_table, write_report
+    from mage_cli.eval.runner import TrackRunner, open_run
+    from mage_cli.eval.tracks import summarize, tracks
+
     if model is not None and planner == "oracle":
         planner = "hf"  # `--model DIR` alone means the checkpoint planner
     if track != "all":
@@ -134,6 +137,10 @@ def compare(
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Also write compare.md and charts here.")] = None,
 ) -> None:
     """Print runs side by side in the paper's layout, with the change of every total from the first run."""
+    from mage_cli.eval.report import compare_text, read_summary, run_labels, write_charts
+    from mage_cli.eval.runner import EvalError
+    from mage_cli.hag.io import write_text_atomic
+
     if len(runs) < 2:
         raise EvalError("compare needs at least two summaries", fix="mage eval compare A/summary.json B/summary.json")
     summaries = [read_summary(path) for path in runs]

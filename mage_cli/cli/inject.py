@@ -10,9 +10,6 @@ import typer
 
 from mage_cli.cli.console import log
 from mage_cli.errors import MageError
-from mage_cli.hag.io import load_hag
-from mage_cli.synth.inject import Injector
-from mage_cli.synth.jsonl import read_record_file, write_records
 
 
 class MissingHagError(MageError):
@@ -27,6 +24,10 @@ def inject(
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
 ) -> None:
     """For intermediate plan steps, inject a binary flip, mis-touch or rotation deviation and write the fix."""
+    from mage_cli.hag.io import load_hag
+    from mage_cli.synth.inject import Injector
+    from mage_cli.synth.jsonl import read_record_file, write_records
+
     tasks = read_record_file(plans, "task")
     injectors: dict[str, Injector] = {}
     records = []

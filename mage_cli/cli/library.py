@@ -8,19 +8,17 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from tqdm import tqdm
 
 from mage_cli.cli.console import log
-from mage_cli.hag.yamlio import dump_yaml
-from mage_cli.library.build import BuildConfig, finish_build, iter_build
-from mage_cli.library.registry import ALL_CATEGORIES, BENCHMARK_CATEGORIES, category_module
-from mage_cli.library.variants import build_instance, split_of
 
 library_app = typer.Typer(help="The appliance library: 22 categories, a variant generator, manuals.",
                           no_args_is_help=True)
 
 
 def _categories(value: Optional[str]) -> tuple[str, ...]:
+    """The chosen categories (all when none are named); unknown names raise with "did you mean"."""
+    from mage_cli.library.registry import ALL_CATEGORIES, category_module
+
     if not value:
         return ALL_CATEGORIES
     names = tuple(v.strip().replace("-", "_") for v in value.split(",") if v.strip())
@@ -32,6 +30,8 @@ def _categories(value: Optional[str]) -> tuple[str, ...]:
 @library_app.command("categories")
 def categories(as_json: Annotated[bool, typer.Option("--json", help="One JSON record per line.")] = False) -> None:
     """List the library's categories (benchmark ones first)."""
+    from mage_cli.library.registry import ALL_CATEGORIES, BENCHMARK_CATEGORIES, category_module
+
     for name in ALL_CATEGORIES:
         module = category_module(name)
         record = {"category": name, "benchmark": name in BENCHMARK_CATEGORIES,
@@ -49,6 +49,9 @@ def show(
     seed: Annotated[int, typer.Option(help="Library seed.")] = 0,
 ) -> None:
     """Print one generated instance as HAG YAML (e.g. `mage library show toaster --index 9 > toaster.yaml`)."""
+    from mage_cli.hag.yamlio import dump_yaml
+    from mage_cli.library.variants import build_instance
+
     name = _categories(category)[0]
     typer.echo(dump_yaml(build_instance(name, index, seed)), nl=False)
 
@@ -66,6 +69,10 @@ def generate(
     force: Annotated[bool, typer.Option(help="Rebuild even if the folder holds other settings.")] = False,
 ) -> None:
     """Generate instances (HAG + manual each) with index.jsonl and library.json; interrupted runs resume."""
+    from tqdm import tqdm
+
+    from mage_cli.library.build import BuildConfig, finish_build, iter_build
+
     config = BuildConfig(out=out, count=count, seed=seed, categories=_categories(categories_), manuals=manuals,
                          images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes)
     records = []
@@ -82,6 +89,8 @@ def generate(
 def split(category: Annotated[str, typer.Argument(help="Category.")],
           index: Annotated[int, typer.Argument(help="Instance index.")]) -> None:
     """Print the split (train or bench) of one instance."""
+    from mage_cli.library.variants import split_of
+
     typer.echo(split_of(_categories(category)[0], index))
 
 

@@ -12,14 +12,12 @@ import typer
 
 from mage_cli.cli.console import log
 from mage_cli.errors import MageError
-from mage_cli.hag.io import load_hag
-from mage_cli.plan.action import Action
-from mage_cli.sim.symbolic.engine import Simulator
-from mage_cli.synth.jsonl import read_records, write_records
 
 
 def _read(path: str) -> tuple[str, list[dict]]:
     """(record kind, records) of a task or closed-loop JSONL file or stdin, read once."""
+    from mage_cli.synth.jsonl import read_records
+
     text = sys.stdin.read() if path == "-" else Path(path).read_text(encoding="utf-8") if Path(path).exists() else None
     if text is None:
         raise MageError("no such file", where=path, fix="check the path")
@@ -36,7 +34,11 @@ def observe(
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
 ) -> None:
     """Render (cached: each distinct state once) and reference the observation image of every state."""
+    from mage_cli.hag.io import load_hag
+    from mage_cli.plan.action import Action
     from mage_cli.sim.bullet.cache import RenderCache
+    from mage_cli.sim.symbolic.engine import Simulator
+    from mage_cli.synth.jsonl import write_records
 
     kind, rows = _read(records)
     cache = RenderCache(images)

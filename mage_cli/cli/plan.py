@@ -8,10 +8,6 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.hag.io import load_hag
-from mage_cli.plan.text import format_plan
-from mage_cli.sim.symbolic.engine import Simulator
-from mage_cli.sim.symbolic.search import DEFAULT_MAX_EXPANSIONS, shortest_plan
 
 
 def plan(
@@ -19,13 +15,18 @@ def plan(
     goal: Annotated[list[str], typer.Option("--goal", "-g", help="Target, e.g. --goal door=open --goal 'timer knob=10min'.")],
     start: Annotated[Optional[list[str]], typer.Option("--start", "-s", help="Start state changes from the initial state.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print structured actions as JSON lines.")] = False,
-    max_expansions: Annotated[int, typer.Option(help="Search budget in expanded states.")] = DEFAULT_MAX_EXPANSIONS,
+    max_expansions: Annotated[Optional[int], typer.Option(min=1, help="Search budget in expanded states (default: the search's own budget).")] = None,
 ) -> None:
     """Print a shortest plan from the start state to the goal, one action per line."""
+    from mage_cli.hag.io import load_hag
+    from mage_cli.plan.text import format_plan
+    from mage_cli.sim.symbolic.engine import Simulator
+    from mage_cli.sim.symbolic.search import DEFAULT_MAX_EXPANSIONS, shortest_plan
+
     sim = Simulator(load_hag(hag))
     begin = sim.from_dict(dict(sim.resolve_assignment(s) for s in start or []))
     target = dict(sim.resolve_assignment(g) for g in goal)
-    actions = shortest_plan(sim, begin, target, max_expansions=max_expansions)
+    actions = shortest_plan(sim, begin, target, max_expansions=max_expansions or DEFAULT_MAX_EXPANSIONS)
     if as_json:
         for action in actions:
             typer.echo(json.dumps(action.to_json(), ensure_ascii=False))

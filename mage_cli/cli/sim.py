@@ -11,9 +11,6 @@ import typer
 
 from mage_cli.cli.console import log
 from mage_cli.errors import MageError
-from mage_cli.hag.io import load_hag
-from mage_cli.plan.text import parse_plan
-from mage_cli.sim.symbolic.engine import Simulator
 
 
 class PlanRefusedError(MageError):
@@ -27,6 +24,10 @@ def sim(
     goal: Annotated[Optional[list[str]], typer.Option("--goal", "-g", help="Check the end state against a goal.")] = None,
 ) -> int:
     """Run a plan step by step; print {step, action, state} per line; exit 1 on a refusal or a missed goal."""
+    from mage_cli.hag.io import load_hag
+    from mage_cli.plan.text import parse_plan
+    from mage_cli.sim.symbolic.engine import Simulator
+
     simulator = Simulator(load_hag(hag))
     source = str(plan_file) if plan_file else "<stdin>"
     text = plan_file.read_text(encoding="utf-8") if plan_file else sys.stdin.read()

@@ -9,7 +9,6 @@ from typing import Annotated, Optional
 import typer
 
 from mage_cli.cli.console import log
-from mage_cli.synth.stats import dataset_stats, format_table, write_plots
 
 
 def stats(
@@ -19,6 +18,8 @@ def stats(
     as_json: Annotated[bool, typer.Option("--json", help="Print the statistics as JSON instead of tables.")] = False,
 ) -> int:
     """Print dataset statistics: manuals, pages, parts, boxes, tasks, plan lengths, closed-loop steps."""
+    from mage_cli.synth.stats import dataset_stats, format_table, write_plots
+
     result = dataset_stats(dataset)
     for name, found in result["files"].items():
         if not found:

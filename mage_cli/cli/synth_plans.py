@@ -9,9 +9,6 @@ from typing import Annotated, Optional
 import typer
 
 from mage_cli.cli.console import hag_inputs, log
-from mage_cli.synth.jsonl import write_records
-from mage_cli.synth.plans import SynthConfig, synthesize_files
-from mage_cli.synth.templates import TEMPLATE_DIR
 
 
 
@@ -20,15 +17,19 @@ def synth_plans(
     tasks: Annotated[int, typer.Option("--tasks", "-n", help="Tasks per appliance.")] = 25,
     seed: Annotated[int, typer.Option(help="Seed; the same inputs and seed give the same bytes.")] = 0,
     select: Annotated[Optional[list[str]], typer.Option(help="Only templates whose id matches (glob), repeatable.")] = None,
-    templates: Annotated[Path, typer.Option(help="Template folder.")] = TEMPLATE_DIR,
+    templates: Annotated[Optional[Path], typer.Option(help="Template folder (default: the shipped templates/).")] = None,
     rewriter: Annotated[str, typer.Option(help="Instruction rewriter: none, builtin, openai.")] = "none",
     endpoint: Annotated[Optional[str], typer.Option(help="OpenAI-compatible endpoint for --rewriter openai.")] = None,
     model: Annotated[Optional[str], typer.Option(help="Model name for --rewriter openai.")] = None,
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
 ) -> None:
     """Sample tasks per appliance, fill templates, verify every plan in the simulator, write JSONL."""
+    from mage_cli.synth.jsonl import write_records
+    from mage_cli.synth.plans import SynthConfig, synthesize_files
+    from mage_cli.synth.templates import TEMPLATE_DIR
+
     paths = hag_inputs(hags, "mage synth-plans examples/hag/*.yaml")
-    config = SynthConfig(tasks_per_appliance=tasks, seed=seed, templates_dir=templates, select=tuple(select or ()))
+    config = SynthConfig(tasks_per_appliance=tasks, seed=seed, templates_dir=templates or TEMPLATE_DIR, select=tuple(select or ()))
     records = list(synthesize_files(paths, config))
     if rewriter != "none":
         from mage_cli.synth.rewrite import get_rewriter

@@ -7,7 +7,6 @@ from typing import Annotated
 import typer
 
 from mage_cli.cli.console import expand_paths, log
-from mage_cli.hag.io import problems_in_file
 
 
 def validate(
@@ -15,6 +14,8 @@ def validate(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print problems only, no summary.")] = False,
 ) -> int:
     """Check HAG files; print `file:line: message` for each problem and exit 1 if there are any."""
+    from mage_cli.hag.io import problems_in_file
+
     paths = expand_paths(files)
     total = 0
     for path in paths:

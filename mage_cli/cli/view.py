@@ -9,7 +9,6 @@ from typing import Annotated, Optional
 import typer
 
 from mage_cli.cli.console import log
-from mage_cli.hag.io import load_hag
 
 
 def view(
@@ -20,6 +19,7 @@ def view(
     gui: Annotated[bool, typer.Option(help="Open the pybullet GUI window instead (needs a display).")] = False,
 ) -> None:
     """Draw the front, oblique and top views with every visible part boxed and named."""
+    from mage_cli.hag.io import load_hag
     from mage_cli.sim.bullet.scene import ApplianceScene
     from mage_cli.sim.bullet.sheet import contact_sheet
     from mage_cli.sim.symbolic.engine import Simulator

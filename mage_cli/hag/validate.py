@@ -6,8 +6,6 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import Any, Iterator, Mapping
 
-import networkx as nx
-
 from mage_cli.errors import MageError, PlanSyntaxError
 from mage_cli.plan.values import parse_duration
 from mage_cli.plan.vocabulary import APPLIANCE_ACTIONS
@@ -230,18 +228,30 @@ def _check_edge(edge: Mapping[str, Any], path: tuple, graph: Mapping[str, Any], 
     yield from _check_effects(edge.get("effects", {}), comps, path + ("effects",))
 
 
+def _reachable(graph: Mapping[Any, set], start: Any) -> set:
+    """START and every node reachable from it (what networkx's descendants gave, plus START)."""
+    seen, todo = {start}, [start]
+    while todo:
+        for nxt in graph.get(todo.pop(), ()):
+            if nxt not in seen:
+                seen.add(nxt)
+                todo.append(nxt)
+    return seen
+
+
 def _check_reachability(part: Mapping[str, Any], path: tuple, data: Mapping[str, Any]) -> Iterator[Problem]:
     graph = part["states"]
-    g = nx.DiGraph()
-    g.add_nodes_from(n["id"] for n in graph["nodes"])
+    # a plain adjacency walk: networkx cost ~0.1 s of import on every `mage` start for this one call
+    g: dict[Any, set] = {n["id"]: set() for n in graph["nodes"]}
     for edge in graph["edges"]:
         if "from" in edge and "to" in edge:
-            g.add_edge(edge["from"], edge["to"])
+            g.setdefault(edge["from"], set()).add(edge["to"])
+            g.setdefault(edge["to"], set())
     set_by_effects = _values_set_elsewhere(data, part["id"])
-    reachable = nx.descendants(g, graph["initial"]) | {graph["initial"]}
+    reachable = _reachable(g, graph["initial"])
     for target in set_by_effects:
         if target in g:
-            reachable |= nx.descendants(g, target) | {target}
+            reachable |= _reachable(g, target)
     for k, node in enumerate(graph["nodes"]):
         if node["id"] not in reachable:
             yield Problem(path + ("nodes", k), f"state {node['id']!r} of {part['id']!r} is unreachable from {graph['initial']!r}")
