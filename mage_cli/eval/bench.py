@@ -28,7 +28,9 @@ BENCH_VERSION = "mage-bench-2"  # 2: displays; a second disturbed step in 16% of
 BENCH_SEED = 1000  # a seed no training set uses by default
 TASKS_PER_APPLIANCE = 10
 LOCK = Path(__file__).with_name("mage_bench.lock.json")
-FILES = ("tasks.jsonl", "closed_loop.jsonl", "grounding.jsonl", "appliances.txt", "manuals.sha256")
+# hags.sha256 lists the appliances' HAG files: they define the ground truth, so a changed HAG must fail verify
+FILES = ("tasks.jsonl", "closed_loop.jsonl", "grounding.jsonl", "appliances.txt", "manuals.sha256", "hags.sha256")
+LISTS = ("manuals.sha256", "hags.sha256")  # files of `sha256  relative/path` lines, each line checked
 
 
 class BenchError(MageError):
@@ -66,12 +68,15 @@ def build_bench(out: Path) -> dict[str, str]:
 
     manual_sums: list[str] = []
     grounding: list[str] = []
+    hag_sums: list[str] = []
     for cat, index in bench_instances():
         data, samples = annotate_hag(build_instance(cat, index, 0), out_dir=out / "views")
         grounding += [dumps(sample) for sample in samples]
         for view in sorted({sample["view"] for sample in samples}):
             manual_sums.append(f"{_digest(out / 'views' / data['id'] / f'{view}.png')}  views/{data['id']}/{view}.png")
-        save_hag(data, out / "hags" / f"{data['id']}.yaml")
+        hag_file = out / "hags" / f"{data['id']}.yaml"
+        save_hag(data, hag_file)
+        hag_sums.append(f"{_digest(hag_file)}  hags/{data['id']}.yaml")
         written = render_manual(data, out / "manuals" / data["id"])
         for item in sorted(written.files, key=lambda f: str(f.path)):
             manual_sums.append(f"{_digest(Path(item.path))}  {Path(item.path).relative_to(out)}")
@@ -89,6 +94,7 @@ def build_bench(out: Path) -> dict[str, str]:
     write_text_atomic(out / "grounding.jsonl", "".join(g + "\n" for g in grounding))
     write_text_atomic(out / "appliances.txt", "".join(i + "\n" for i in ids))
     write_text_atomic(out / "manuals.sha256", "".join(line + "\n" for line in manual_sums))
+    write_text_atomic(out / "hags.sha256", "".join(line + "\n" for line in hag_sums))
     sums = {name: _digest(out / name) for name in FILES}
     write_text_atomic(out / "manifest.json", json.dumps({"version": BENCH_VERSION, "files": sums}, indent=2) + "\n")
     return sums
@@ -104,12 +110,14 @@ def verify(root: Path) -> None:
         if _digest(path) != expected:
             raise BenchError(f"{name} differs from {lock['version']}", where=str(path),
                              fix="rebuild with `mage bench build` from this version of mage")
-    for line in (Path(root) / "manuals.sha256").read_text(encoding="utf-8").splitlines():
-        digest, rel = line.split("  ", 1)
-        path = Path(root) / rel
-        if not path.exists() or _digest(path) != digest:
-            raise BenchError("a manual file is missing or changed", where=str(path),
-                             fix="rebuild with `mage bench build` from this version of mage")
+    for listing in LISTS:
+        what = "an appliance's HAG file" if listing == "hags.sha256" else "a manual file"
+        for line in (Path(root) / listing).read_text(encoding="utf-8").splitlines():
+            digest, rel = line.split("  ", 1)
+            path = Path(root) / rel
+            if not path.is_file() or _digest(path) != digest:
+                raise BenchError(f"{what} is missing or changed", where=str(path),
+                                 fix="rebuild with `mage bench build` from this version of mage")
 
 
 def load_bench(root: Path) -> Bench:

@@ -138,7 +138,8 @@ class RandomPlanner(_Cache):
 
     def ground(self, query: GroundQuery) -> str:
         """A random box inside the image."""
-        rng = self._rng(query.hag.id, query.part, query.image)
+        # the image's file name, not its path: a seed must not depend on where the bench folder lies
+        rng = self._rng(query.hag.id, query.part, query.image.replace("\\", "/").rsplit("/", 1)[-1])
         w, h = query.size
         x1, y1 = rng.uniform(0, w * 0.8), rng.uniform(0, h * 0.8)
         return f"[{x1:.0f}, {y1:.0f}, {rng.uniform(x1 + 1, w):.0f}, {rng.uniform(y1 + 1, h):.0f}]"

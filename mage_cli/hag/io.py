@@ -56,6 +56,13 @@ def load_hag_dict(data: dict[str, Any], source: str = "<memory>") -> Hag:
     return hag_from_dict(data, source)
 
 
+def _umask_mode() -> int:
+    """0666 less the process umask: the mode `open()` gives a new file (mkstemp's temp files are 0600)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def write_text_atomic(path: Path, text: str) -> None:
     """Write text to `path` atomically (temporary file + rename)."""
     path = Path(path)
@@ -64,6 +71,7 @@ def write_text_atomic(path: Path, text: str) -> None:
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
             handle.write(text)
+        os.chmod(tmp, _umask_mode())  # follow the umask like every other file mage writes
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -79,6 +87,7 @@ def write_bytes_atomic(path: Path, data: bytes) -> None:
     try:
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
+        os.chmod(tmp, _umask_mode())
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
