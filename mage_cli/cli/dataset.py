@@ -8,7 +8,11 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import check_input_dir, check_output_dir, check_output_file, confirm_size, log
+
+MAX_COUNT = 100_000  # appliances one build makes without --yes (the paper: 2,120)
+MAX_TASKS = 1_000_000  # tasks in all without --yes (the paper: about 55,000)
+SPLITS = ("train", "validation", "bench", "all")
 
 dataset_app = typer.Typer(help="Build datasets from the appliance library.", no_args_is_help=True)
 
@@ -16,11 +20,11 @@ dataset_app = typer.Typer(help="Build datasets from the appliance library.", no_
 @dataset_app.command("build")
 def build(
     out: Annotated[Path, typer.Option("--out", "-o", help="Dataset folder (the library part resumes).")],
-    count: Annotated[int, typer.Option(help="Appliance instances (the paper: 2,120).")] = 2120,
-    tasks: Annotated[int, typer.Option(help="Tasks per appliance.")] = 26,
+    count: Annotated[int, typer.Option(min=1, help="Appliance instances (the paper: 2,120).")] = 2120,
+    tasks: Annotated[int, typer.Option(min=1, help="Tasks per appliance.")] = 26,
     seed: Annotated[int, typer.Option(help="Seed; same seed, same bytes.")] = 0,
     categories: Annotated[Optional[str], typer.Option(help="Comma-separated subset of categories.")] = None,
-    jobs: Annotated[int, typer.Option(help="Worker processes (default: CPU count).")] = 0,
+    jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0: the CPU count).")] = 0,
     manuals: Annotated[bool, typer.Option("--manuals/--no-manuals", help="Render manuals.")] = True,
     images: Annotated[bool, typer.Option("--images/--no-images", help="Render page images.")] = True,
     boxes: Annotated[bool, typer.Option("--boxes/--no-boxes", help="Render views and write exact part boxes.")] = True,
@@ -28,6 +32,7 @@ def build(
         "--observations/--no-observations",
         help="Render the observation image of every task's initial state and closed-loop state into "
              "DIR/observations (default: on when pybullet is installed and page images are on).")] = None,
+    yes: Annotated[bool, typer.Option("--yes", help=f"Run even above {MAX_COUNT:,} appliances or {MAX_TASKS:,} tasks.")] = False,
 ) -> None:
     """Build library + tasks.jsonl + closed_loop.jsonl + dataset.json (counts, seed, versions, checksums)."""
     from tqdm import tqdm
@@ -35,7 +40,14 @@ def build(
     from mage_cli.library.registry import ALL_CATEGORIES, category_module
     from mage_cli.synth.dataset import DatasetConfig, build_dataset, pybullet_available
 
-    names = tuple(c.strip() for c in categories.split(",")) if categories else ALL_CATEGORIES
+    check_output_dir(out)
+    confirm_size(count, MAX_COUNT, "appliances", yes)
+    confirm_size(count * tasks, MAX_TASKS, f"tasks ({count:,} appliances x {tasks:,})", yes)
+    names = tuple(c.strip() for c in categories.split(",") if c.strip()) if categories else ALL_CATEGORIES
+    if not names:
+        from mage_cli.errors import ResolveError
+
+        raise ResolveError("--categories names no category", where="--categories", fix="see `mage library categories`")
     for name in names:
         category_module(name)
     if observations is None:
@@ -61,6 +73,10 @@ def export(
     pages: Annotated[bool, typer.Option("--pages/--no-pages", help="Attach each appliance's manual page images.")] = True,
 ) -> None:
     """Export tasks, closed-loop steps and aux samples as the ShareGPT/LLaVA JSON list the authors release."""
+    if split not in SPLITS:  # checked first: a typo would export 0 samples
+        raise typer.BadParameter(f"{split!r} is not one of {', '.join(SPLITS)}", param_hint="'--split'")
+    check_input_dir(dataset, "dataset", "pass the folder of `mage dataset build --out`")
+    check_output_file(out)
     from mage_cli.synth.export import export_sharegpt
     from mage_cli.synth.jsonl import read_record_file
 

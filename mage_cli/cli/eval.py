@@ -11,11 +11,16 @@ from typing import Annotated, Callable, List, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import check_input_dir, check_output_dir, log, require_endpoint
+from mage_cli.errors import MageError
 
 bench_app = typer.Typer(help="mage-bench: the frozen benchmark of held-out appliances.", no_args_is_help=True)
 eval_app = typer.Typer(help="Evaluate a planner on mage-bench, or compare runs.", invoke_without_command=True)
 LANDED_TRACKS = ("grounding", "open_loop", "closed_loop", "sequential")
+
+
+class CheckpointError(MageError):
+    """A --model folder is not a loadable checkpoint."""
 
 
 @bench_app.command("build")
@@ -23,6 +28,7 @@ def bench_build(out: Annotated[Path, typer.Option("--out", "-o", help="Folder to
     """Rebuild mage-bench deterministically and check it against the committed checksums."""
     from mage_cli.eval.bench import build_bench, verify
 
+    check_output_dir(out)
     build_bench(out)
     verify(out)
     log(f"mage-bench written to {out} and verified")
@@ -33,6 +39,7 @@ def bench_verify(root: Annotated[Path, typer.Argument(help="A built mage-bench f
     """Compare a built benchmark with the committed checksums."""
     from mage_cli.eval.bench import verify
 
+    check_input_dir(root, "mage-bench", "run `mage bench build --out DIR` first")
     verify(root)
     log(f"{root}: matches the committed checksums")
 
@@ -62,17 +69,17 @@ def evaluate(
     model: Annotated[Optional[Path], typer.Option(help="A checkpoint directory (the `hf` planner).")] = None,
     bench: Annotated[Path, typer.Option(help="Built mage-bench folder (`mage bench build`).")] = Path("build/mage-bench"),
     out: Annotated[Optional[Path], typer.Option(help="Write records, summary.json and report.md here.")] = None,
-    limit: Annotated[Optional[int], typer.Option(help="Only the first N queries per track.")] = None,
+    limit: Annotated[Optional[int], typer.Option(min=1, help="Only the first N queries per track.")] = None,
     categories: Annotated[Optional[str], typer.Option(help="Comma-separated categories.")] = None,
     endpoint: Annotated[Optional[str], typer.Option(help="OpenAI-compatible base URL for --planner openai.")] = None,
     model_name: Annotated[Optional[str], typer.Option("--model-name", help="Model name for --planner openai.")] = None,
     constrain: Annotated[str, typer.Option(help="hf planner decoding: none, grammar or state (see `mage train`).")] = "state",
-    temperature: Annotated[float, typer.Option(help="hf planner sampling temperature (0 = greedy).")] = 0.1,
+    temperature: Annotated[float, typer.Option(min=0.0, max=10.0, help="hf planner sampling temperature (0 = greedy).")] = 0.1,
     no_images: Annotated[bool, typer.Option("--no-images", help="Never render observations (planners get the state as text).")] = False,
     images: Annotated[Optional[Path], typer.Option(help="Observation image cache (default OUT/observations, else BENCH/observations).")] = None,
-    jobs: Annotated[int, typer.Option(help="Worker processes (appliances split between them; same records).")] = 1,
+    jobs: Annotated[int, typer.Option(min=1, help="Worker processes (appliances split between them; same records).")] = 1,
     fresh: Annotated[bool, typer.Option("--fresh", help="Discard the records of an earlier run in --out instead of resuming.")] = False,
-    threads: Annotated[int, typer.Option(help="hf planner: torch threads per worker (0 = the CPUs split over --jobs).")] = 0,
+    threads: Annotated[int, typer.Option(min=0, help="hf planner: torch threads per worker (0 = the CPUs split over --jobs).")] = 0,
     monitor: Annotated[bool, typer.Option("--monitor/--no-monitor", help="hf planner: follow the plan while the state is as it predicts; ask the model only after a disturbance.")] = True,
 ) -> None:
     """Run the tracks; print the tables (stdout) and write records, summary.json, report.md and charts to
@@ -85,7 +92,22 @@ def evaluate(
     from mage_cli.eval.report import markdown, paper_table, write_report
     from mage_cli.eval.runner import TrackRunner, open_run
     from mage_cli.eval.tracks import summarize, tracks
+    from mage_cli.library.registry import BENCHMARK_CATEGORIES, category_module
 
+    # every check before any work: a bad option must not cost a model load or a half-written run
+    check_output_dir(out)
+    check_output_dir(images, "--images")
+    cats = tuple(c.strip().replace("-", "_") for c in categories.split(",") if c.strip()) if categories else ()
+    for name in cats:
+        category_module(name)  # unknown names raise with "did you mean"
+        if name not in BENCHMARK_CATEGORIES:  # a library-only category has no bench items: an empty run
+            raise MageError(f"{name!r} has no mage-bench items", where="--categories",
+                            fix=f"choose from the benchmark categories: {', '.join(BENCHMARK_CATEGORIES)}")
+    if planner == "openai":
+        require_endpoint("--planner", planner, endpoint)
+    if model is not None:
+        check_input_dir(model, "checkpoint", "pass a `mage train --out` folder (its last/ checkpoint) as --model")
+    check_input_dir(bench, "mage-bench", "run `mage bench build --out DIR`, or pass --bench DIR")
     if model is not None and planner == "oracle":
         planner = "hf"  # `--model DIR` alone means the checkpoint planner
     if track != "all":
@@ -97,8 +119,12 @@ def evaluate(
         per_worker = threads if threads > 0 else max(1, (os.cpu_count() or 1) // max(1, jobs))
         options = {"path": str(model) if model else None, "constrain": constrain, "temperature": temperature,
                    "threads": per_worker, "monitor": monitor}
-    chosen = get_planner(planner, **options)
-    cats = tuple(c.strip() for c in categories.split(",")) if categories else ()
+    try:
+        chosen = get_planner(planner, **options)
+    except (OSError, ValueError) as err:  # transformers/json on a folder of junk (UnicodeDecodeError is a ValueError)
+        raise CheckpointError(f"not a loadable checkpoint ({type(err).__name__}: {' '.join(str(err).split())[:160]})",
+                              where=str(model) if model else planner,
+                              fix="pass the folder `mage train --out` wrote (or its last/ checkpoint)") from None
     render = not no_images and getattr(chosen, "uses_images", True)
     if render and not rendering_available():
         log("pybullet is not installed: observations go to the planner as text (pip install 'mage-cli[sim]')")
@@ -139,8 +165,10 @@ def compare(
     """Print runs side by side in the paper's layout, with the change of every total from the first run."""
     from mage_cli.eval.report import compare_text, read_summary, run_labels, write_charts
     from mage_cli.eval.runner import EvalError
+    from mage_cli.cli.console import check_output_dir
     from mage_cli.hag.io import write_text_atomic
 
+    check_output_dir(out)
     if len(runs) < 2:
         raise EvalError("compare needs at least two summaries", fix="mage eval compare A/summary.json B/summary.json")
     summaries = [read_summary(path) for path in runs]

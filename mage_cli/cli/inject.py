@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import random
+import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import NoInputError, check_input_dir, check_output_file, log
 from mage_cli.errors import MageError
 
 
@@ -20,7 +21,7 @@ def inject(
     plans: Annotated[str, typer.Argument(help="Task JSONL from `mage synth-plans` ('-' for stdin).")] = "-",
     library: Annotated[Optional[Path], typer.Option(help="Library folder with <appliance>/hag.yaml (else each record's `hag` path).")] = None,
     seed: Annotated[int, typer.Option(help="Seed; same inputs and seed, same bytes.")] = 0,
-    none_share: Annotated[float, typer.Option(help="Share of tasks that also give a no-disturbance step.")] = 0.3,
+    none_share: Annotated[float, typer.Option(min=0.0, max=1.0, help="Share of tasks that also give a no-disturbance step (0 to 1).")] = 0.3,
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
 ) -> None:
     """For intermediate plan steps, inject a binary flip, mis-touch or rotation deviation and write the fix."""
@@ -28,7 +29,15 @@ def inject(
     from mage_cli.synth.inject import Injector
     from mage_cli.synth.jsonl import read_record_file, write_records
 
+    check_output_file(out)
+    if library is not None:
+        check_input_dir(library, "library", "pass the folder of `mage library generate --out`")
+    if plans == "-" and (sys.stdin is None or sys.stdin.closed or sys.stdin.isatty()):
+        raise NoInputError("no task JSONL given", fix="pass the file of `mage synth-plans --out`, or pipe it in")
     tasks = read_record_file(plans, "task")
+    if not tasks:  # zero closed-loop steps is never what an empty input meant
+        raise NoInputError("no tasks in the input", where="<stdin>" if plans == "-" else plans,
+                           fix="pass the task JSONL written by `mage synth-plans`")
     injectors: dict[str, Injector] = {}
     records = []
     for task in tasks:

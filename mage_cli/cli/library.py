@@ -9,7 +9,10 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import check_output_dir, confirm_size, log
+
+MAX_INDEX = 99_999  # instance ids have five digits (microwave_00017)
+MAX_COUNT = 100_000  # instances one `generate` makes without --yes (the paper's library: 2,120)
 
 library_app = typer.Typer(help="The appliance library: 22 categories, a variant generator, manuals.",
                           no_args_is_help=True)
@@ -45,7 +48,7 @@ def categories(as_json: Annotated[bool, typer.Option("--json", help="One JSON re
 @library_app.command("show")
 def show(
     category: Annotated[str, typer.Argument(help="Category, e.g. microwave.")],
-    index: Annotated[int, typer.Option(help="Instance index within the category.")] = 0,
+    index: Annotated[int, typer.Option(min=0, max=MAX_INDEX, help="Instance index within the category.")] = 0,
     seed: Annotated[int, typer.Option(help="Library seed.")] = 0,
 ) -> None:
     """Print one generated instance as HAG YAML (e.g. `mage library show toaster --index 9 > toaster.yaml`)."""
@@ -59,20 +62,23 @@ def show(
 @library_app.command("generate")
 def generate(
     out: Annotated[Path, typer.Option("--out", "-o", help="Library folder to write (resumes if it exists).")],
-    count: Annotated[int, typer.Option(help="Number of instances, spread evenly over the categories.")] = 2120,
+    count: Annotated[int, typer.Option(min=1, help="Number of instances, spread evenly over the categories.")] = 2120,
     seed: Annotated[int, typer.Option(help="Library seed; same seed, same bytes.")] = 0,
     categories_: Annotated[Optional[str], typer.Option("--categories", help="Comma-separated subset.")] = None,
-    jobs: Annotated[int, typer.Option(help="Worker processes (default: CPU count).")] = 0,
+    jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0: the CPU count).")] = 0,
     manuals: Annotated[bool, typer.Option("--manuals/--no-manuals", help="Render the PDF manual and pages.")] = True,
     images: Annotated[bool, typer.Option("--images/--no-images", help="Render PNG page images.")] = True,
     boxes: Annotated[bool, typer.Option("--boxes/--no-boxes", help="Render views and write exact part boxes (pybullet).")] = False,
     force: Annotated[bool, typer.Option(help="Rebuild even if the folder holds other settings.")] = False,
+    yes: Annotated[bool, typer.Option("--yes", help=f"Run even above {MAX_COUNT:,} instances.")] = False,
 ) -> None:
     """Generate instances (HAG + manual each) with index.jsonl and library.json; interrupted runs resume."""
     from tqdm import tqdm
 
     from mage_cli.library.build import BuildConfig, finish_build, iter_build
 
+    check_output_dir(out)
+    confirm_size(count, MAX_COUNT, "instances (about 0.1 s and 0.2 MB each with manuals)", yes)
     config = BuildConfig(out=out, count=count, seed=seed, categories=_categories(categories_), manuals=manuals,
                          images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes)
     records = []
@@ -87,7 +93,7 @@ def generate(
 
 @library_app.command("split")
 def split(category: Annotated[str, typer.Argument(help="Category.")],
-          index: Annotated[int, typer.Argument(help="Instance index.")]) -> None:
+          index: Annotated[int, typer.Argument(min=0, max=MAX_INDEX, help="Instance index.")]) -> None:
     """Print the split (train or bench) of one instance."""
     from mage_cli.library.variants import split_of
 

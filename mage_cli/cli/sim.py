@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import NoInputError, log, read_text_input
 from mage_cli.errors import MageError
 
 
@@ -29,9 +28,10 @@ def sim(
     from mage_cli.sim.symbolic.engine import Simulator
 
     simulator = Simulator(load_hag(hag))
-    source = str(plan_file) if plan_file else "<stdin>"
-    text = plan_file.read_text(encoding="utf-8") if plan_file else sys.stdin.read()
+    text, source = read_text_input(plan_file, "plan")
     actions = parse_plan(text, source=source)
+    if not actions:  # nothing executed is not a pass: an empty file is a mistake upstream
+        raise NoInputError("the plan is empty", where=source, fix="give one action per line, e.g. open(door)")
     state = simulator.from_dict(dict(simulator.resolve_assignment(s) for s in start or []))
     typer.echo(json.dumps({"step": 0, "action": None, "state": simulator.to_dict(state)}))
     for step, action in enumerate(actions, start=1):

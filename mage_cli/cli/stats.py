@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import check_input_dir, check_output_dir, log
 
 
 def stats(
@@ -20,6 +20,8 @@ def stats(
     """Print dataset statistics: manuals, pages, parts, boxes, tasks, plan lengths, closed-loop steps."""
     from mage_cli.synth.stats import dataset_stats, format_table, write_plots
 
+    check_input_dir(dataset, "dataset", "pass the folder of `mage dataset build --out`")
+    check_output_dir(plots, "--plots")
     result = dataset_stats(dataset)
     for name, found in result["files"].items():
         if not found:

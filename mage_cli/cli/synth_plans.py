@@ -8,13 +8,16 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import hag_inputs, log
+from mage_cli.cli.console import check_output_file, confirm_size, hag_inputs, log, require_endpoint
 
+
+
+MAX_TASKS = 100_000  # tasks one run makes without --yes (the paper's dataset: about 55,000)
 
 
 def synth_plans(
     hags: Annotated[Optional[list[str]], typer.Argument(help="HAG files, folders or globs; none or '-': read paths from stdin.")] = None,
-    tasks: Annotated[int, typer.Option("--tasks", "-n", help="Tasks per appliance.")] = 25,
+    tasks: Annotated[int, typer.Option("--tasks", "-n", min=1, help="Tasks per appliance.")] = 25,
     seed: Annotated[int, typer.Option(help="Seed; the same inputs and seed give the same bytes.")] = 0,
     select: Annotated[Optional[list[str]], typer.Option(help="Only templates whose id matches (glob), repeatable.")] = None,
     templates: Annotated[Optional[Path], typer.Option(help="Template folder (default: the shipped templates/).")] = None,
@@ -22,13 +25,18 @@ def synth_plans(
     endpoint: Annotated[Optional[str], typer.Option(help="OpenAI-compatible endpoint for --rewriter openai.")] = None,
     model: Annotated[Optional[str], typer.Option(help="Model name for --rewriter openai.")] = None,
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
+    yes: Annotated[bool, typer.Option("--yes", help=f"Run even above {MAX_TASKS:,} tasks in all.")] = False,
 ) -> None:
     """Sample tasks per appliance, fill templates, verify every plan in the simulator, write JSONL."""
     from mage_cli.synth.jsonl import write_records
     from mage_cli.synth.plans import SynthConfig, synthesize_files
     from mage_cli.synth.templates import TEMPLATE_DIR
 
+    check_output_file(out)
+    if rewriter == "openai":
+        require_endpoint("--rewriter", rewriter, endpoint)
     paths = hag_inputs(hags, "mage synth-plans examples/hag/*.yaml")
+    confirm_size(tasks * len(paths), MAX_TASKS, f"tasks ({tasks:,} for each of {len(paths)} appliance(s))", yes)
     config = SynthConfig(tasks_per_appliance=tasks, seed=seed, templates_dir=templates or TEMPLATE_DIR, select=tuple(select or ()))
     records = list(synthesize_files(paths, config))
     if rewriter != "none":

@@ -6,7 +6,7 @@ from typing import Annotated
 
 import typer
 
-from mage_cli.cli.console import expand_paths, log
+from mage_cli.cli.console import NoInputError, expand_paths, log
 
 
 def validate(
@@ -17,6 +17,9 @@ def validate(
     from mage_cli.hag.io import problems_in_file
 
     paths = expand_paths(files)
+    if not paths:  # an empty folder or a glob matching nothing: "0 files, 0 problems" would read as a pass
+        raise NoInputError("no HAG files found (.yaml/.yml)", where=", ".join(files),
+                           fix="pass HAG files, a folder holding them, or a glob such as examples/**/*.yaml")
     total = 0
     for path in paths:
         for line in problems_in_file(path):

@@ -191,6 +191,8 @@ def read_summary(path: Path) -> dict[str, Any]:
         data = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise ReportError("no such summary", where=str(path), fix="pass the summary.json of a `mage eval --out` run") from None
+    except UnicodeDecodeError:
+        raise ReportError("not UTF-8 text", where=str(path), fix="pass a summary.json written by `mage eval`") from None
     except json.JSONDecodeError as err:
         raise ReportError(f"not JSON ({err.msg})", where=str(path), fix="pass a summary.json written by `mage eval`") from None
     if not isinstance(data, dict) or "tracks" not in data:

@@ -81,6 +81,10 @@ def read_yaml_with_lines(path: Path) -> tuple[Any, dict[tuple, int]]:
         raise HagError("no such file", where=str(path), fix="check the path") from None
     except UnicodeDecodeError:
         raise HagError("not UTF-8 text", where=str(path), fix="save the file as UTF-8 YAML") from None
+    except IsADirectoryError:
+        raise HagError("is a folder; a HAG file is expected", where=str(path), fix="pass a HAG YAML file") from None
+    except OSError as err:
+        raise HagError(f"cannot be read ({err.strerror})", where=str(path), fix="check the path") from None
     return parse_yaml_with_lines(text, str(path))
 
 

@@ -38,13 +38,21 @@ def read_records(stream: TextIO, source: str, schema: str) -> Iterator[dict[str,
 
 def read_record_file(path: str, schema: str) -> list[dict[str, Any]]:
     """All records of a JSONL file (`-` for stdin)."""
-    if path == "-":
-        return list(read_records(sys.stdin, "<stdin>", schema))
-    file = Path(path)
-    if not file.exists():
-        raise RecordError("no such file", where=path, fix="check the path")
-    with file.open(encoding="utf-8") as handle:
-        return list(read_records(handle, path, schema))
+    try:
+        if path == "-":
+            if sys.stdin is None or sys.stdin.closed:
+                raise RecordError("stdin is closed", where="<stdin>", fix=f"pass a {schema} JSONL file")
+            return list(read_records(sys.stdin, "<stdin>", schema))
+        file = Path(path)
+        if not file.exists():
+            raise RecordError("no such file", where=path, fix="check the path")
+        if file.is_dir():
+            raise RecordError(f"is a folder; a {schema} JSONL file is expected", where=path, fix="pass a JSONL file")
+        with file.open(encoding="utf-8") as handle:
+            return list(read_records(handle, path, schema))
+    except UnicodeDecodeError:
+        raise RecordError("not UTF-8 text", where="<stdin>" if path == "-" else path,
+                          fix=f"pass {schema} records as UTF-8 JSONL") from None
 
 
 def dumps(record: dict[str, Any]) -> str:
