@@ -7,7 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import hag_inputs, log
+from mage_cli.cli.console import check_output_dir, hag_inputs, log
 from mage_cli.errors import HagError
 
 
@@ -23,7 +23,7 @@ def _read(path: Path) -> dict:
 def annotate(
     hags: Annotated[Optional[list[str]], typer.Argument(help="HAG files, folders or globs; none or '-': read paths from stdin.")] = None,
     views: Annotated[str, typer.Option(help="Comma-separated views to render: front, oblique, top.")] = "front,oblique,top",
-    size: Annotated[int, typer.Option(help="Image side in pixels.")] = 224,
+    size: Annotated[int, typer.Option(min=16, max=4096, help="Image side in pixels.")] = 224,
     out: Annotated[Path, typer.Option("--out", "-o", help="Folder for images, grounding.jsonl and annotated HAGs.")] = Path("annotated"),
     in_place: Annotated[bool, typer.Option("--in-place", help="Overwrite the input HAGs (atomically) instead of writing DIR/<id>.yaml.")] = False,
 ) -> None:
@@ -33,6 +33,7 @@ def annotate(
     from mage_cli.sim.bullet.annotate import annotate_hag, parse_views
     from mage_cli.synth.jsonl import write_records
 
+    check_output_dir(out)
     paths = hag_inputs(hags, "mage annotate examples/hag/*.yaml --out out/")
     chosen = parse_views(views)
     samples = []

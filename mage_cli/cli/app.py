@@ -120,6 +120,14 @@ def main(argv: list[str] | None = None) -> int:
             raise
         typer.echo(line, err=True)
         return 1
+    except UnicodeDecodeError as err:  # last resort: a binary input the command's own checks did not meet
+        typer.echo(f"error: an input is not UTF-8 text ({err.reason} at byte {err.start}) (fix: pass text files)", err=True)
+        return 1
+    except OSError as err:  # last resort: the command's own path checks come first and say more
+        if err.filename is None:
+            raise
+        typer.echo(f"error: {err.filename}: {err.strerror or err} (fix: check the path)", err=True)
+        return 1
     return result if isinstance(result, int) else 0
 
 

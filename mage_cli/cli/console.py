@@ -123,10 +123,10 @@ def require_endpoint(option: str, choice: str, endpoint: str | None) -> None:
                             fix="pass --endpoint URL (an OpenAI-compatible base URL) or set OPENAI_BASE_URL")
 
 
-def confirm_size(amount: int, limit: int, what: str, yes: bool) -> None:
+def confirm_size(amount: int, limit: int, what: str, yes: bool, option: str = "--count") -> None:
     """Refuse a run of more than LIMIT units of WHAT unless --yes was given (a typo should not mean days)."""
     if amount > limit and not yes:
-        raise TooLargeError(f"{amount:,} {what} is more than {limit:,}", where="size",
+        raise TooLargeError(f"{amount:,} {what} is more than {limit:,}", where=option,
                             fix="pass --yes to run it anyway, or ask for less")
 
 

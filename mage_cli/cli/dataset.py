@@ -42,7 +42,7 @@ def build(
 
     check_output_dir(out)
     confirm_size(count, MAX_COUNT, "appliances", yes)
-    confirm_size(count * tasks, MAX_TASKS, f"tasks ({count:,} appliances x {tasks:,})", yes)
+    confirm_size(count * tasks, MAX_TASKS, f"tasks ({count:,} appliances x {tasks:,})", yes, "--count x --tasks")
     names = tuple(c.strip() for c in categories.split(",") if c.strip()) if categories else ALL_CATEGORIES
     if not names:
         from mage_cli.errors import ResolveError

@@ -4,13 +4,12 @@ synthesis): every intermediate state of a task's plan, the disturbed state of a 
 from __future__ import annotations
 
 import io
-import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import check_output_dir, check_output_file, log, read_text_input
 from mage_cli.errors import MageError
 
 
@@ -18,9 +17,10 @@ def _read(path: str) -> tuple[str, list[dict]]:
     """(record kind, records) of a task or closed-loop JSONL file or stdin, read once."""
     from mage_cli.synth.jsonl import read_records
 
-    text = sys.stdin.read() if path == "-" else Path(path).read_text(encoding="utf-8") if Path(path).exists() else None
-    if text is None:
-        raise MageError("no such file", where=path, fix="check the path")
+    text, _ = read_text_input(None if path == "-" else Path(path), "record JSONL")
+    if not text.strip():
+        raise MageError("no records in the input", where="<stdin>" if path == "-" else path,
+                        fix="pass the JSONL of `mage synth-plans` or `mage inject`")
     first = next((line for line in text.splitlines() if line.strip()), "")
     kind = "closed_loop" if '"disturbance"' in first else "task"
     return kind, list(read_records(io.StringIO(text), "<stdin>" if path == "-" else path, kind))
@@ -30,7 +30,7 @@ def observe(
     records: Annotated[str, typer.Argument(help="plans.jsonl or closed_loop.jsonl (with `hag` paths).")],
     images: Annotated[Path, typer.Option(help="Render cache folder; records refer to images by relative path.")] = Path("observations"),
     view: Annotated[str, typer.Option(help="Camera view: front, oblique or top.")] = "front",
-    size: Annotated[int, typer.Option(help="Image size in pixels.")] = 224,
+    size: Annotated[int, typer.Option(min=16, max=4096, help="Image size in pixels.")] = 224,
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
 ) -> None:
     """Render (cached: each distinct state once) and reference the observation image of every state."""
@@ -40,6 +40,8 @@ def observe(
     from mage_cli.sim.symbolic.engine import Simulator
     from mage_cli.synth.jsonl import write_records
 
+    check_output_file(out)
+    check_output_dir(images, "--images")
     kind, rows = _read(records)
     cache = RenderCache(images)
     hags: dict[str, tuple] = {}

@@ -36,7 +36,7 @@ def synth_plans(
     if rewriter == "openai":
         require_endpoint("--rewriter", rewriter, endpoint)
     paths = hag_inputs(hags, "mage synth-plans examples/hag/*.yaml")
-    confirm_size(tasks * len(paths), MAX_TASKS, f"tasks ({tasks:,} for each of {len(paths)} appliance(s))", yes)
+    confirm_size(tasks * len(paths), MAX_TASKS, f"tasks ({tasks:,} for each of {len(paths)} appliance(s))", yes, "--tasks")
     config = SynthConfig(tasks_per_appliance=tasks, seed=seed, templates_dir=templates or TEMPLATE_DIR, select=tuple(select or ()))
     records = list(synthesize_files(paths, config))
     if rewriter != "none":

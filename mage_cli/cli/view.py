@@ -8,13 +8,13 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import check_output_file, log
 
 
 def view(
     hag: Annotated[Path, typer.Argument(help="HAG YAML file.")],
     sheet: Annotated[Path, typer.Option(help="Contact sheet PNG to write (headless).")] = Path("view.png"),
-    size: Annotated[int, typer.Option(help="Pixels per view.")] = 224,
+    size: Annotated[int, typer.Option(min=16, max=4096, help="Pixels per view.")] = 224,
     state: Annotated[Optional[list[str]], typer.Option("--state", "-s", help="Show this state, e.g. door=open.")] = None,
     gui: Annotated[bool, typer.Option(help="Open the pybullet GUI window instead (needs a display).")] = False,
 ) -> None:
@@ -24,6 +24,8 @@ def view(
     from mage_cli.sim.bullet.sheet import contact_sheet
     from mage_cli.sim.symbolic.engine import Simulator
 
+    if not gui:
+        check_output_file(sheet, "--sheet")
     loaded = load_hag(hag)
     sim = Simulator(loaded)
     values = sim.to_dict(sim.from_dict(dict(sim.resolve_assignment(s) for s in state or [])))
