@@ -22,9 +22,13 @@ def _categories(value: Optional[str]) -> tuple[str, ...]:
     """The chosen categories (all when none are named); unknown names raise with "did you mean"."""
     from mage_cli.library.registry import ALL_CATEGORIES, category_module
 
-    if not value:
+    if value is None:
         return ALL_CATEGORIES
     names = tuple(v.strip().replace("-", "_") for v in value.split(",") if v.strip())
+    if not names:  # "--categories ," would build nothing and say it succeeded
+        from mage_cli.errors import ResolveError
+
+        raise ResolveError("--categories names no category", where="--categories", fix="see `mage library categories`")
     for name in names:
         category_module(name)  # unknown names raise with "did you mean"
     return names
