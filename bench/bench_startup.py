@@ -7,14 +7,16 @@
 With `--baseline REV` the same commands are timed on a `git worktree` of REV (made in a temporary
 folder and removed afterwards) and the ratio baseline/current is printed. Each process imports the
 tree it is pointed at through PYTHONPATH, so an editable install elsewhere does not interfere.
-The target (issue 11) is <= 0.5 s for `--version` and `validate`; on a loaded machine the figures
-rise with the load, so the 1-minute load average is printed with them.
+The target (issue 11) is <= 0.5 s wall for `--version` and `validate`; on a loaded machine wall time
+rises with the load, so the 1-minute load average is printed, and the child's CPU time (user +
+system), which hardly depends on the load, is shown next to it.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -31,28 +33,32 @@ def commands(hag: str) -> dict[str, list[str]]:
     return {"--version": ["--version"], "--help": ["--help"], "validate": ["validate", hag]}
 
 
-def time_once(tree: Path, args: list[str]) -> float:
-    """Wall time of one `python -m mage_cli ARGS` run against the code in TREE."""
+def time_once(tree: Path, args: list[str]) -> tuple[float, float]:
+    """(wall, CPU) seconds of one `python -m mage_cli ARGS` run against the code in TREE. CPU time
+    (user + system of the child) barely moves with the machine's load; wall time is what a user waits."""
     env = {**os.environ, "PYTHONPATH": str(tree)}
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     begin = time.perf_counter()
     result = subprocess.run([sys.executable, "-m", "mage_cli", *args], cwd=tree, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     elapsed = time.perf_counter() - begin
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if result.returncode != 0:
         raise SystemExit(f"error: `mage {' '.join(args)}` failed in {tree}: {result.stderr.strip()[-300:]}")
-    return elapsed
+    return elapsed, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
-def measure(tree: Path, hag: str, runs: int) -> dict[str, float]:
-    """Median wall time per command over RUNS runs (runs interleaved so load swings hit all alike)."""
+def measure(tree: Path, hag: str, runs: int) -> dict[str, tuple[float, float]]:
+    """Median (wall, CPU) per command over RUNS runs (interleaved so load swings hit all alike)."""
     cmds = commands(hag)
-    times: dict[str, list[float]] = {name: [] for name in cmds}
+    times: dict[str, list[tuple[float, float]]] = {name: [] for name in cmds}
     for name, args in cmds.items():  # one warm-up each: the first run pays for cold .pyc and disk cache
         time_once(tree, args)
     for _ in range(runs):
         for name, args in cmds.items():
             times[name].append(time_once(tree, args))
-    return {name: statistics.median(values) for name, values in times.items()}
+    return {name: (statistics.median(v[0] for v in values), statistics.median(v[1] for v in values))
+            for name, values in times.items()}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -80,16 +86,17 @@ def main(argv: list[str] | None = None) -> int:
 
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"start-up, median of {args.runs} runs, {os.cpu_count()} CPUs, load {load:.2f}")
-    header = f"{'command':<12}{'current s':>11}"
+    header = f"{'command':<12}{'wall s':>9}{'cpu s':>8}"
     if baseline:
-        header += f"{args.baseline + ' s':>14}{'speed-up':>10}"
+        header += f"{'base wall':>11}{'base cpu':>10}{'wall x':>8}{'cpu x':>7}"
     print(header)
-    for name, seconds in current.items():
-        line = f"{name:<12}{seconds:>11.3f}"
+    for name, (wall, cpu) in current.items():
+        line = f"{name:<12}{wall:>9.3f}{cpu:>8.3f}"
         if baseline:
-            line += f"{baseline[name]:>14.3f}{baseline[name] / seconds:>9.1f}x"
+            bwall, bcpu = baseline[name]
+            line += f"{bwall:>11.3f}{bcpu:>10.3f}{bwall / wall:>7.1f}x{bcpu / cpu:>6.1f}x"
         if name in ("--version", "validate"):
-            line += "   ok" if seconds <= TARGET_S else f"   over the {TARGET_S} s target"
+            line += "   ok" if wall <= TARGET_S else f"   wall over the {TARGET_S} s target"
         print(line)
     return 0
 
