@@ -9,7 +9,12 @@ from typing import Annotated, Optional
 import typer
 
 from mage_cli.cli.console import check_output_file, confirm_size, hag_inputs, log, require_endpoint
+from mage_cli.errors import MageError
 
+
+
+class RewriteFailedError(MageError):
+    """The chosen rewriter rewrote nothing."""
 
 
 MAX_TASKS = 100_000  # tasks one run makes without --yes (the paper's dataset: about 55,000)
@@ -44,9 +49,21 @@ def synth_plans(
 
         options = {k: v for k, v in (("endpoint", endpoint), ("model", model)) if v}
         chosen = get_rewriter(rewriter, **options)
+        fell_back = 0
         for record in records:
+            before = getattr(chosen, "failures", 0)
             record["instruction"] = chosen.rewrite(record, random.Random(f"rewrite:{seed}:{record['id']}"))
-            record["rewriter"] = rewriter
+            if getattr(chosen, "failures", 0) > before:  # the rewriter kept the template text: say so in the record
+                fell_back += 1
+            else:
+                record["rewriter"] = rewriter
+        if records and fell_back == len(records):  # not one rewrite: the endpoint is down or wrong
+            last = getattr(chosen, "last_error", None)
+            raise RewriteFailedError(f"--rewriter {rewriter}: every rewrite failed, nothing written"
+                                     + (f"; last: {last.message}" if isinstance(last, MageError) else ""),
+                                     where=endpoint or "--endpoint", fix="check --endpoint and --model, or use --rewriter builtin")
+        if fell_back:
+            log(f"note: {fell_back} of {len(records)} rewrites failed; those records keep the template text")
     count = write_records(records, out)
     steps = [r["steps"] for r in records]
     log(f"{count} tasks from {len(paths)} appliance(s); mean {sum(steps) / max(1, len(steps)):.2f} steps")
