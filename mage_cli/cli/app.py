@@ -43,7 +43,7 @@ def _root(version: bool = typer.Option(False, "--version", callback=_version, is
 # Kept here as one mapping so it can give way to `mage_cli.extras` when that module lands.
 EXTRAS: dict[str, str] = {
     "torch": "train", "transformers": "train", "accelerate": "train", "peft": "train", "tokenizers": "train",
-    "safetensors": "train", "pybullet": "sim", "gymnasium": "sim", "matplotlib": "plots", "pypdf": "manuals",
+    "safetensors": "train", "pybullet": "sim", "gymnasium": "sim", "numpy": "sim", "matplotlib": "plots", "pypdf": "pdf",
 }
 
 
