@@ -8,11 +8,10 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import check_input_dir, check_output_dir, check_output_file, confirm_size, log
+from mage_cli.cli.console import check_output_dir, check_output_file, confirm_size, log
 
 MAX_COUNT = 100_000  # appliances one build makes without --yes (the paper: 2,120)
 MAX_TASKS = 1_000_000  # tasks in all without --yes (the paper: about 55,000)
-SPLITS = ("train", "validation", "bench", "all")
 
 dataset_app = typer.Typer(help="Build datasets from the appliance library.", no_args_is_help=True)
 
@@ -68,37 +67,22 @@ def build(
 @dataset_app.command("export")
 def export(
     dataset: Annotated[Path, typer.Argument(help="Dataset folder from `mage dataset build`.")],
-    out: Annotated[Path, typer.Option("--out", "-o", help="ShareGPT/LLaVA JSON file to write.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="ShareGPT/LLaVA JSON file to write (OUT.meta beside it).")],
     split: Annotated[str, typer.Option(help="Which split to export: train, validation, bench or all.")] = "train",
     pages: Annotated[bool, typer.Option("--pages/--no-pages", help="Attach each appliance's manual page images.")] = True,
+    absolute_paths: Annotated[bool, typer.Option(
+        "--absolute-paths", help="Write absolute image paths (default: relative to the dataset root, so pass "
+                                 "DATASET as the trainer's --image_folder).")] = False,
 ) -> None:
-    """Export tasks, closed-loop steps and aux samples as the ShareGPT/LLaVA JSON list the authors release."""
-    if split not in SPLITS:  # checked first: a typo would export 0 samples
-        raise typer.BadParameter(f"{split!r} is not one of {', '.join(SPLITS)}", param_hint="'--split'")
-    check_input_dir(dataset, "dataset", "pass the folder of `mage dataset build --out`")
-    check_output_file(out)
-    from mage_cli.synth.export import export_sharegpt
-    from mage_cli.synth.jsonl import read_record_file
+    """Export open-loop, closed-loop, grounding and aux samples as the ShareGPT/LLaVA JSON list the authors'
+    trainer reads. Image paths are relative to DATASET unless --absolute-paths; OUT.meta says which."""
+    check_output_file(out)  # /proc/x or a path under a file: refused before the export reads anything
+    from mage_cli.synth.export import export_dataset
 
-    records = []
-    for name, schema in (("tasks.jsonl", "task"), ("closed_loop.jsonl", "closed_loop"), ("aux.jsonl", "aux")):
-        path = dataset / name
-        if path.exists():
-            records += [r for r in read_record_file(str(path), schema) if split == "all" or r["split"] == split]
-
-    for record in records:  # alignment samples name a view; export the rendered image's path
-        image = record.get("image")
-        if image and "kind" in record and "/" not in image:
-            record["image"] = str(dataset / "library" / record["appliance"] / "views" / record["appliance"] / f"{image}.png")
-        elif image and not Path(image).is_absolute():  # observations are stored relative to the dataset
-            record["image"] = str(dataset / image)
-
-    def pages_for(record: dict) -> list[str]:
-        folder = dataset / "library" / record["appliance"] / "pages"
-        return [str(p) for p in sorted(folder.glob("page-*.png"))] if pages else []
-
-    count = export_sharegpt(records, out, pages_for=pages_for)
-    log(f"wrote {count} ShareGPT samples ({split}) to {out}")
+    summary = export_dataset(dataset, out, split=split, pages=pages, absolute_paths=absolute_paths)
+    counts = ", ".join(f"{n} {name}" for name, n in summary.objectives.items() if n)
+    paths = "absolute image paths" if summary.absolute_paths else f"image paths relative to {dataset} (--image_folder)"
+    log(f"wrote {summary.samples} ShareGPT samples ({split}: {counts}; {paths}) to {out}")
 
 
 def register(app: typer.Typer) -> None:

@@ -125,7 +125,7 @@ TABLE: list[Case] = [
     case("dataset", "build", "--out", "ds", "--count", "abc", code=U), case("dataset", "build", "--out", "ds", "--seed", "abc", code=U),
     # ---- dataset export
     case("dataset", "export", code=U), case("dataset", "export", "{empty}", code=U),
-    case("dataset", "export", "{empty}", "--out", "x.json", "--split", "bogus", code=U),
+    case("dataset", "export", "{empty}", "--out", "x.json", "--split", "bogus"),
     case("dataset", "export", "nosuch", "--out", "x.json"), case("dataset", "export", "{file}", "--out", "x.json"),
     case("dataset", "export", "{empty}", "--out", "/proc/x"), case("dataset", "export", "{empty}", "--out", "{empty}"),
     case("dataset", "export", "{empty}", "--out", "{file}/x.json"),
