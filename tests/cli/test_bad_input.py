@@ -386,3 +386,17 @@ def test_random_planner_boxes_do_not_depend_on_the_bench_location() -> None:
     here = planner.ground(GroundQuery(hag=hag, part="door", image="/a/bench/views/tiny_oven/front.png"))
     there = planner.ground(GroundQuery(hag=hag, part="door", image="/elsewhere/b/views/tiny_oven/front.png"))
     assert here == there
+
+
+@pytest.mark.parametrize("shell", ["python -m mage_cli --bogus", "python -m mage_cli synth-plans <&-",
+                                   "python -m mage_cli library show microwave --index abc", "python -m mage_cli validate",
+                                   "python -m mage_cli sim tests/fixtures/tiny_oven.yaml < /dev/null"])
+def test_a_real_process_gives_one_line_too(shell: str) -> None:
+    """The same contract through the console entry point (sys.exit, real stdin, closed stdin)."""
+    import subprocess
+
+    root = Path(__file__).resolve().parents[2]
+    command = shell.replace("python", f'"{sys.executable}"', 1)
+    result = subprocess.run(["bash", "-c", command], cwd=root, capture_output=True, text=True, timeout=120)
+    assert result.returncode in (1, 2) and "Traceback" not in result.stderr and result.stdout == ""
+    assert len(result.stderr.strip().splitlines()) == 1, result.stderr
