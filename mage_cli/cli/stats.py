@@ -8,8 +8,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
-from mage_cli.synth.stats import dataset_stats, format_table, write_plots
+from mage_cli.cli.console import check_input_dir, check_output_dir, log
 
 
 def stats(
@@ -19,6 +18,10 @@ def stats(
     as_json: Annotated[bool, typer.Option("--json", help="Print the statistics as JSON instead of tables.")] = False,
 ) -> int:
     """Print dataset statistics: manuals, pages, parts, boxes, tasks, plan lengths, closed-loop steps."""
+    from mage_cli.synth.stats import dataset_stats, format_table, write_plots
+
+    check_input_dir(dataset, "dataset", "pass the folder of `mage dataset build --out`")
+    check_output_dir(plots, "--plots")
     result = dataset_stats(dataset)
     for name, found in result["files"].items():
         if not found:
