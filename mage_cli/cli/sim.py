@@ -3,17 +3,13 @@
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from mage_cli.cli.console import log
+from mage_cli.cli.console import NoInputError, log, read_text_input
 from mage_cli.errors import MageError
-from mage_cli.hag.io import load_hag
-from mage_cli.plan.text import parse_plan
-from mage_cli.sim.symbolic.engine import Simulator
 
 
 class PlanRefusedError(MageError):
@@ -27,10 +23,15 @@ def sim(
     goal: Annotated[Optional[list[str]], typer.Option("--goal", "-g", help="Check the end state against a goal.")] = None,
 ) -> int:
     """Run a plan step by step; print {step, action, state} per line; exit 1 on a refusal or a missed goal."""
+    from mage_cli.hag.io import load_hag
+    from mage_cli.plan.text import parse_plan
+    from mage_cli.sim.symbolic.engine import Simulator
+
     simulator = Simulator(load_hag(hag))
-    source = str(plan_file) if plan_file else "<stdin>"
-    text = plan_file.read_text(encoding="utf-8") if plan_file else sys.stdin.read()
+    text, source = read_text_input(plan_file, "plan")
     actions = parse_plan(text, source=source)
+    if not actions:  # nothing executed is not a pass: an empty file is a mistake upstream
+        raise NoInputError("the plan is empty", where=source, fix="give one action per line, e.g. open(door)")
     state = simulator.from_dict(dict(simulator.resolve_assignment(s) for s in start or []))
     typer.echo(json.dumps({"step": 0, "action": None, "state": simulator.to_dict(state)}))
     for step, action in enumerate(actions, start=1):

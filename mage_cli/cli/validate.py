@@ -6,8 +6,7 @@ from typing import Annotated
 
 import typer
 
-from mage_cli.cli.console import expand_paths, log
-from mage_cli.hag.io import problems_in_file
+from mage_cli.cli.console import NoInputError, expand_paths, log
 
 
 def validate(
@@ -15,7 +14,12 @@ def validate(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print problems only, no summary.")] = False,
 ) -> int:
     """Check HAG files; print `file:line: message` for each problem and exit 1 if there are any."""
+    from mage_cli.hag.io import problems_in_file
+
     paths = expand_paths(files)
+    if not paths:  # an empty folder or a glob matching nothing: "0 files, 0 problems" would read as a pass
+        raise NoInputError("no HAG files found (.yaml/.yml)", where=", ".join(files),
+                           fix="pass HAG files, a folder holding them, or a glob such as examples/**/*.yaml")
     total = 0
     for path in paths:
         for line in problems_in_file(path):
