@@ -4,7 +4,6 @@ verify the benchmark."""
 
 from __future__ import annotations
 
-import os
 import time
 from pathlib import Path
 from typing import Annotated, Callable, List, Optional
@@ -12,7 +11,9 @@ from typing import Annotated, Callable, List, Optional
 import typer
 
 from mage_cli.cli.console import check_input_dir, check_output_dir, log, require_endpoint
+from mage_cli.cli.options import derive
 from mage_cli.errors import MageError
+from mage_cli.eval.config import EvalConfig
 
 bench_app = typer.Typer(help="mage-bench: the frozen benchmark of held-out appliances.", no_args_is_help=True)
 eval_app = typer.Typer(help="Evaluate a planner on mage-bench, or compare runs.", invoke_without_command=True)
@@ -62,26 +63,8 @@ def _progress() -> Callable[[str, int, int], None]:
     return report
 
 
-def evaluate(
-    ctx: typer.Context,
-    track: Annotated[str, typer.Option(help="grounding, open_loop, closed_loop, sequential, or all.")] = "all",
-    planner: Annotated[str, typer.Option(help="Planner name: random, oracle, or a plug-in.")] = "oracle",
-    model: Annotated[Optional[Path], typer.Option(help="A checkpoint directory (the `hf` planner).")] = None,
-    bench: Annotated[Path, typer.Option(help="Built mage-bench folder (`mage bench build`).")] = Path("build/mage-bench"),
-    out: Annotated[Optional[Path], typer.Option(help="Write records, summary.json and report.md here.")] = None,
-    limit: Annotated[Optional[int], typer.Option(min=1, help="Only the first N queries per track.")] = None,
-    categories: Annotated[Optional[str], typer.Option(help="Comma-separated categories.")] = None,
-    endpoint: Annotated[Optional[str], typer.Option(help="OpenAI-compatible base URL for --planner openai.")] = None,
-    model_name: Annotated[Optional[str], typer.Option("--model-name", help="Model name for --planner openai.")] = None,
-    constrain: Annotated[str, typer.Option(help="hf planner decoding: none, grammar or state (see `mage train`).")] = "state",
-    temperature: Annotated[float, typer.Option(min=0.0, max=10.0, help="hf planner sampling temperature (0 = greedy).")] = 0.1,
-    no_images: Annotated[bool, typer.Option("--no-images", help="Never render observations (planners get the state as text).")] = False,
-    images: Annotated[Optional[Path], typer.Option(help="Observation image cache (default OUT/observations, else BENCH/observations).")] = None,
-    jobs: Annotated[int, typer.Option(min=1, help="Worker processes (appliances split between them; same records).")] = 1,
-    fresh: Annotated[bool, typer.Option("--fresh", help="Discard the records of an earlier run in --out instead of resuming.")] = False,
-    threads: Annotated[int, typer.Option(min=0, help="hf planner: torch threads per worker (0 = the CPUs split over --jobs).")] = 0,
-    monitor: Annotated[bool, typer.Option("--monitor/--no-monitor", help="hf planner: follow the plan while the state is as it predicts; ask the model only after a disturbance.")] = True,
-) -> None:
+@derive
+def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
     """Run the tracks; print the tables (stdout) and write records, summary.json, report.md and charts to
     --out. A run killed midway resumes when started again with the same options and --out."""
     if ctx.invoked_subcommand is not None:
@@ -92,54 +75,43 @@ def evaluate(
     from mage_cli.eval.report import markdown, paper_table, write_report
     from mage_cli.eval.runner import TrackRunner, open_run
     from mage_cli.eval.tracks import summarize, tracks
-    from mage_cli.library.registry import BENCHMARK_CATEGORIES, category_module
 
     # every check before any work: a bad option must not cost a model load or a half-written run
+    # (--categories is checked as the config is built: unknown and library-only names are refused)
+    out, bench, model, planner, cats = config.out, config.bench, config.hf.path, config.planner, config.categories
     check_output_dir(out)
-    check_output_dir(images, "--images")
-    cats = tuple(c.strip().replace("-", "_") for c in categories.split(",") if c.strip()) if categories else ()
-    for name in cats:
-        category_module(name)  # unknown names raise with "did you mean"
-        if name not in BENCHMARK_CATEGORIES:  # a library-only category has no bench items: an empty run
-            raise MageError(f"{name!r} has no mage-bench items", where="--categories",
-                            fix=f"choose from the benchmark categories: {', '.join(BENCHMARK_CATEGORIES)}")
+    check_output_dir(config.images, "--images")
     if planner == "openai":
-        require_endpoint("--planner", planner, endpoint)
+        require_endpoint("--planner", planner, config.openai.endpoint)
     if model is not None:
         check_input_dir(model, "checkpoint", "pass a `mage train --out` folder (its last/ checkpoint) as --model")
     check_input_dir(bench, "mage-bench", "run `mage bench build --out DIR`, or pass --bench DIR")
-    if model is not None and planner == "oracle":
-        planner = "hf"  # `--model DIR` alone means the checkpoint planner
+    track = config.track
     if track != "all":
         tracks.get(track)  # unknown names raise with "did you mean"
     names = LANDED_TRACKS if track == "all" else (track.strip().lower().replace("-", "_"),)
-    options = {k: v for k, v in (("endpoint", endpoint), ("model", model_name)) if v and planner == "openai"}
-    if planner == "hf":
-        # one thread per core in all: torch threads of several workers oversubscribe a small CPU badly
-        per_worker = threads if threads > 0 else max(1, (os.cpu_count() or 1) // max(1, jobs))
-        options = {"path": str(model) if model else None, "constrain": constrain, "temperature": temperature,
-                   "threads": per_worker, "monitor": monitor}
+    options = config.planner_options()
     try:
         chosen = get_planner(planner, **options)
     except (OSError, ValueError) as err:  # transformers/json on a folder of junk (UnicodeDecodeError is a ValueError)
         raise CheckpointError(f"not a loadable checkpoint ({type(err).__name__}: {' '.join(str(err).split())[:160]})",
                               where=str(model) if model else planner,
                               fix="pass the folder `mage train --out` wrote (or its last/ checkpoint)") from None
-    render = not no_images and getattr(chosen, "uses_images", True)
+    render = not config.no_images and getattr(chosen, "uses_images", True)
     if render and not rendering_available():
         log("pybullet is not installed: observations go to the planner as text (pip install 'mage-cli[sim]')")
         render = False
-    folder = (images or (out or bench) / "observations") if render else None
+    folder = (config.images or (out or bench) / "observations") if render else None
     if out is not None:
-        run = {"planner": planner, "options": {k: str(v) for k, v in options.items()}, "limit": limit,
+        run = {"planner": planner, "options": {k: str(v) for k, v in options.items()}, "limit": config.limit,
                "categories": list(cats), "images": render, "benchmark": BENCH_VERSION}
-        if open_run(out, run, fresh=fresh):
+        if open_run(out, run, fresh=config.fresh):
             log(f"{out}: resuming the earlier run (--fresh to start over)")
     data = load_bench(bench)
     results = {}
-    with TrackRunner(data, chosen, jobs=jobs, observations=Observations(folder) if folder else None) as runner:
+    with TrackRunner(data, chosen, jobs=config.jobs, observations=Observations(folder) if folder else None) as runner:
         for name in names:
-            records = runner.run(name, limit=limit, categories=cats, progress=_progress(),
+            records = runner.run(name, limit=config.limit, categories=cats, progress=_progress(),
                                  journal=out / f"{name}.records.jsonl" if out is not None else None)
             results[name] = (records, summarize(records))
             typer.echo(paper_table(name, [(planner, results[name][1])]))
@@ -150,11 +122,12 @@ def evaluate(
                       if runner.jobs == 1 else " (rendered by the workers)")
             log(f"observation images in {folder}{counts}")
     if out is not None:
-        path = write_report(out, planner, {"tracks": list(names), "limit": limit, "categories": list(cats),
-                                           "images": str(folder) if folder else None, "jobs": jobs,
-                                             **({"model": str(model), "constrain": constrain, "temperature": temperature,
-                                                 "monitor": monitor}
-                                                if planner == "hf" else {})}, results)
+        hf = config.hf
+        path = write_report(out, planner, {"tracks": list(names), "limit": config.limit, "categories": list(cats),
+                                           "images": str(folder) if folder else None, "jobs": config.jobs,
+                                           **({"model": str(model), "constrain": hf.constrain,
+                                               "temperature": hf.temperature, "monitor": hf.monitor}
+                                              if planner == "hf" else {})}, results)
         log(f"wrote {path}")
 
 
