@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
 from mage_cli.cli.console import check_output_dir, check_output_file, confirm_size, log
+from mage_cli.cli.options import derive
+from mage_cli.synth.config import DatasetConfig
 
 MAX_COUNT = 100_000  # appliances one build makes without --yes (the paper: 2,120)
 MAX_TASKS = 1_000_000  # tasks in all without --yes (the paper: about 55,000)
@@ -17,45 +18,20 @@ dataset_app = typer.Typer(help="Build datasets from the appliance library.", no_
 
 
 @dataset_app.command("build")
+@derive
 def build(
-    out: Annotated[Path, typer.Option("--out", "-o", help="Dataset folder (the library part resumes).")],
-    count: Annotated[int, typer.Option(min=1, help="Appliance instances (the paper: 2,120).")] = 2120,
-    tasks: Annotated[int, typer.Option(min=1, help="Tasks per appliance.")] = 26,
-    seed: Annotated[int, typer.Option(help="Seed; same seed, same bytes.")] = 0,
-    categories: Annotated[Optional[str], typer.Option(help="Comma-separated subset of categories.")] = None,
-    jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0: the CPU count).")] = 0,
-    manuals: Annotated[bool, typer.Option("--manuals/--no-manuals", help="Render manuals.")] = True,
-    images: Annotated[bool, typer.Option("--images/--no-images", help="Render page images.")] = True,
-    boxes: Annotated[bool, typer.Option("--boxes/--no-boxes", help="Render views and write exact part boxes.")] = True,
-    observations: Annotated[Optional[bool], typer.Option(
-        "--observations/--no-observations",
-        help="Render the observation image of every task's initial state and closed-loop state into "
-             "DIR/observations (default: on when pybullet is installed and page images are on).")] = None,
+    config: DatasetConfig,
     yes: Annotated[bool, typer.Option("--yes", help=f"Run even above {MAX_COUNT:,} appliances or {MAX_TASKS:,} tasks.")] = False,
 ) -> None:
     """Build library + tasks.jsonl + closed_loop.jsonl + dataset.json (counts, seed, versions, checksums)."""
     from tqdm import tqdm
 
-    from mage_cli.library.registry import ALL_CATEGORIES, category_module
-    from mage_cli.synth.dataset import DatasetConfig, build_dataset, pybullet_available
+    from mage_cli.synth.dataset import build_dataset
 
+    out, count, tasks = config.out, config.library.count, config.tasks_per_appliance
     check_output_dir(out)
     confirm_size(count, MAX_COUNT, "appliances", yes)
     confirm_size(count * tasks, MAX_TASKS, f"tasks ({count:,} appliances x {tasks:,})", yes, "--count x --tasks")
-    names = tuple(c.strip() for c in categories.split(",") if c.strip()) if categories else ALL_CATEGORIES
-    if not names:
-        from mage_cli.errors import ResolveError
-
-        raise ResolveError("--categories names no category", where="--categories", fix="see `mage library categories`")
-    for name in names:
-        category_module(name)
-    if observations is None:
-        observations = images and pybullet_available()
-    from mage_cli.library.config import BuildConfig
-
-    library = BuildConfig(out=out / "library", count=count, seed=seed, categories=names, manuals=manuals,
-                          images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes)
-    config = DatasetConfig(out=out, library=library, tasks_per_appliance=tasks, observations=observations)
     bars = {"library": tqdm(total=count, desc="library", unit="inst"),
             "tasks": tqdm(total=count, desc="tasks", unit="appl")}
     manifest = build_dataset(config, lambda stage, n: bars[stage].update(n))

@@ -47,7 +47,8 @@ class BuildConfig:
     """What to build: `count` instances over `categories` from `seed`, with or without manuals."""
 
     out: Path = setting(names=("--out", "-o"), help="Library folder to write (resumes if it exists).")
-    count: int = setting(2120, min=1, help="Number of instances, spread evenly over the categories.")
+    count: int = setting(2120, min=1,
+                         help="Number of instances (the paper: 2,120), spread evenly over the categories.")
     seed: int = setting(0, help="Library seed; same seed, same bytes.")
     categories: tuple[str, ...] = setting(ALL_CATEGORIES, cli_type=Optional[str], cli_default=None,
                                           parse=parse_categories, help="Comma-separated subset of categories.")
