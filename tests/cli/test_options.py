@@ -7,7 +7,7 @@ import dataclasses
 import inspect
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, Any, Optional
 
 import pytest
 import typer
@@ -204,3 +204,101 @@ def test_planner_options_name_constructor_parameters():
         accepted = inspect.signature(planner.__init__).parameters
         assert planner.Options is not None
         assert {f.name for f in dataclasses.fields(planner.Options)} <= set(accepted), planner
+
+
+# --- the real commands keep every option ---------------------------------------------------------
+
+# every option of these commands before they were derived from their configs (name, default, required,
+# range, repeatable), as the hand-written signatures declared them
+BEFORE = {
+    'dataset build': [
+        '--boxes/--no-boxes True',
+        '--categories None',
+        '--count 2120 range 1,None',
+        '--images/--no-images True',
+        '--jobs 0 range 0,None',
+        '--manuals/--no-manuals True',
+        '--observations/--no-observations None',
+        '--out/-o None required',
+        '--seed 0',
+        '--tasks 26 range 1,None',
+        '--yes False',
+    ],
+    'eval': [
+        "--bench PosixPath('build/mage-bench')",
+        '--categories None',
+        "--constrain 'state'",
+        '--endpoint None',
+        '--fresh False',
+        '--images None',
+        '--jobs 1 range 1,None',
+        '--limit None range 1,None',
+        '--model None',
+        '--model-name None',
+        '--monitor/--no-monitor True',
+        '--no-images False',
+        '--out None',
+        "--planner 'oracle'",
+        '--temperature 0.1 range 0.0,10.0',
+        '--threads 0 range 0,None',
+        "--track 'all'",
+    ],
+    'library generate': [
+        '--boxes/--no-boxes False',
+        '--categories None',
+        '--count 2120 range 1,None',
+        '--force/--no-force False',
+        '--images/--no-images True',
+        '--jobs 0 range 0,None',
+        '--manuals/--no-manuals True',
+        '--out/-o None required',
+        '--seed 0',
+        '--yes False',
+    ],
+    'train': [
+        '--base None',
+        '--batch-size 16 range 1,None',
+        '--bf16/--no-bf16 False',
+        '--freeze-vision/--train-vision None',
+        '--grad-accum 1 range 1,None',
+        '--lora 0 range 0,None',
+        '--lr 0.001 range 0.0,None',
+        "--manual 'digest'",
+        '--max-length 768 range 16,None',
+        '--max-minutes None range 0.0,None',
+        '--max-pages 4 range 1,None',
+        '--no-aux None multiple',
+        "--observation 'text'",
+        '--out/-o None required',
+        '--save-every 200 range 1,None',
+        '--seed 0',
+        "--size 'tiny'",
+        '--steps 1000 range 1,None',
+        '--threads 2 range 1,None',
+        '--until-step None range 1,None',
+        '--vocab-size 4096 range 256,None',
+        '--warmup 50 range 0,None',
+        '--weight None multiple',
+        'DATASET None required',
+    ],
+}
+
+
+def _option_rows(command: Any) -> list[str]:
+    rows = []
+    for p in command.params:
+        name = p.name.upper() if p.param_type_name == "argument" else "/".join(p.opts + p.secondary_opts)
+        rows.append(f"{name} {p.default!r}" + (" required" if p.required else "")
+                    + ("" if (p.min, p.max) == (None, None) else f" range {p.min},{p.max}")
+                    + (" multiple" if p.multiple else ""))
+    return sorted(rows)
+
+
+@pytest.mark.parametrize("path", sorted(BEFORE))
+def test_derived_commands_keep_their_options(path: str):
+    from mage_cli.cli.app import app
+
+    command = typer.main.get_command(app)
+    for word in path.split():
+        command = command.commands[word]
+    assert _option_rows(command) == sorted(BEFORE[path])
