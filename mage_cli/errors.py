@@ -24,6 +24,14 @@ class HagError(MageError):
     """A HAG file cannot be read or is not valid."""
 
 
+class DatasetError(MageError):
+    """A dataset folder or one of its data files cannot be read."""
+
+
+class RecordError(DatasetError):
+    """A line of a JSONL record file is not UTF-8, not JSON, not an object or not a valid record."""
+
+
 class SchemaVersionError(MageError):
     """A file declares a schema_version this release cannot read."""
 

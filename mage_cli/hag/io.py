@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 from mage_cli.errors import HagError
+# write_bytes_atomic is re-exported for branches written before `mage_cli.fileio` existed; new code
+# imports the file helpers from there.
+from mage_cli.fileio import dump_yaml, line_of, parse_yaml_with_lines, read_yaml_with_lines, write_bytes_atomic  # noqa: F401
+from mage_cli.fileio import write_text_atomic
 from mage_cli.hag.model import Hag, hag_from_dict
 from mage_cli.hag.validate import Problem, check_hag
-from mage_cli.hag.yamlio import dump_yaml, line_of, parse_yaml_with_lines, read_yaml_with_lines
 
 
 def problems_in_file(path: Path) -> list[str]:
@@ -54,36 +55,6 @@ def load_hag_dict(data: dict[str, Any], source: str = "<memory>") -> Hag:
         raise HagError(first.message, where=f"{source}:{'.'.join(map(str, first.path)) or 'top'}",
                        fix="fix the generator or the file")
     return hag_from_dict(data, source)
-
-
-def write_text_atomic(path: Path, text: str) -> None:
-    """Write text to `path` atomically (temporary file + rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def write_bytes_atomic(path: Path, data: bytes) -> None:
-    """Write bytes to `path` atomically."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def save_hag(data: dict[str, Any], path: Path) -> None:

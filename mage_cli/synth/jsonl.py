@@ -1,35 +1,31 @@
-"""JSONL records in and out: schema-checked reading with `file:line` errors, atomic writing."""
+"""Schema-checked JSONL records: `file:line` errors for lines that are not records of the expected kind.
+
+Parsing, serialisation and atomic writing are `mage_cli.fileio`'s; this module adds the record schemas.
+"""
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 from typing import Any, Iterable, Iterator, TextIO
 
-from mage_cli.errors import MageError
-from mage_cli.hag.io import write_text_atomic
+from mage_cli.errors import RecordError
+from mage_cli.fileio import iter_jsonl, json_line, jsonl_text, write_text_atomic
 from mage_cli.schemas import SUPPORTED_VERSIONS, iter_errors
 
+__all__ = ["RecordError", "dumps", "read_record_file", "read_records", "write_records"]
 
-class RecordError(MageError):
-    """A JSONL input line is not a valid record."""
+dumps = json_line  # the canonical record line; kept under its old name for the record writers
 
 
-def read_records(stream: TextIO, source: str, schema: str) -> Iterator[dict[str, Any]]:
+def read_records(stream: Iterable[str | bytes] | TextIO, source: str, schema: str) -> Iterator[dict[str, Any]]:
     """Records of a JSONL stream, each checked against `schema`; errors name `source:line`."""
     expected = SUPPORTED_VERSIONS[schema]
-    for number, line in enumerate(stream, start=1):
-        if not line.strip():
-            continue
+    for number, record in iter_jsonl(stream, source):
         where = f"{source}:{number}"
-        try:
-            record = json.loads(line)
-        except json.JSONDecodeError as err:
-            raise RecordError(f"not JSON ({err.msg})", where=where, fix="give one JSON object per line") from None
-        if not isinstance(record, dict) or record.get("schema_version") != expected:
-            found = record.get("schema_version") if isinstance(record, dict) else None
-            raise RecordError(f"schema_version {found!r} is not a {schema} record version this mage reads ({expected})",
+        if record.get("schema_version") != expected:
+            raise RecordError(f"schema_version {record.get('schema_version')!r} is not a {schema} record version "
+                              f"this mage reads ({expected})",
                               where=where, fix=f"regenerate the file with this mage, or pass {schema} records")
         for path, message in iter_errors(schema, record):
             raise RecordError(message, where=where, fix=f"see schemas/{schema}.schema.json")
@@ -39,22 +35,18 @@ def read_records(stream: TextIO, source: str, schema: str) -> Iterator[dict[str,
 def read_record_file(path: str, schema: str) -> list[dict[str, Any]]:
     """All records of a JSONL file (`-` for stdin)."""
     if path == "-":
-        return list(read_records(sys.stdin, "<stdin>", schema))
+        # stdin's bytes, where it has them, so a non-UTF-8 line is named by its number
+        return list(read_records(getattr(sys.stdin, "buffer", sys.stdin), "<stdin>", schema))
     file = Path(path)
     if not file.exists():
         raise RecordError("no such file", where=path, fix="check the path")
-    with file.open(encoding="utf-8") as handle:
+    with file.open("rb") as handle:  # bytes: each line is decoded on its own, so a bad one is named
         return list(read_records(handle, path, schema))
-
-
-def dumps(record: dict[str, Any]) -> str:
-    """One canonical JSON line (stable key order as built, UTF-8)."""
-    return json.dumps(record, ensure_ascii=False, separators=(", ", ": "))
 
 
 def write_records(records: Iterable[dict[str, Any]], out: Path | None) -> int:
     """Write records as JSONL to `out` atomically, or to stdout; returns the count."""
-    text = "".join(dumps(r) + "\n" for r in records)
+    text = jsonl_text(records)
     if out is None:
         sys.stdout.write(text)
         sys.stdout.flush()

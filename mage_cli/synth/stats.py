@@ -18,12 +18,10 @@ import json
 import statistics
 from collections import Counter, defaultdict
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
-import yaml
-
-from mage_cli.errors import MageError
-from mage_cli.hag.io import write_bytes_atomic
+from mage_cli.errors import DatasetError, MageError
+from mage_cli.fileio import read_jsonl, read_yaml, write_bytes_atomic
 from mage_cli.synth.dataset import split_for
 
 SPLIT_ORDER = ("train", "validation", "bench")
@@ -32,27 +30,6 @@ ROWS = (("manuals", "#Manuals"), ("pages", "#Pages"), ("parts", "#Parts"), ("box
         ("tasks", "#Tasks"), ("mean_steps", "Mean steps"), ("median_steps", "Median steps"),
         ("closed_loop_steps", "#Closed-loop steps"), ("aux", "#Aux samples"))
 PLOT_NAMES = ("actions_by_category.png", "part_frequency.png", "plan_lengths.png")
-_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-
-
-class DatasetError(MageError):
-    """A dataset folder cannot be read."""
-
-
-def iter_jsonl(path: Path) -> Iterator[dict[str, Any]]:
-    """The records of a JSONL file, one per non-blank line; errors name the file and line."""
-    with path.open(encoding="utf-8") as handle:
-        for number, line in enumerate(handle, 1):
-            if not line.strip():
-                continue
-            try:
-                record = json.loads(line)
-            except json.JSONDecodeError as err:
-                raise DatasetError(f"not a JSON record: {err.msg}", where=f"{path}:{number}",
-                                   fix="regenerate the file; a run may have been cut off") from None
-            if not isinstance(record, dict):
-                raise DatasetError("a record must be a JSON object", where=f"{path}:{number}")
-            yield record
 
 
 def count_boxes(hag: dict[str, Any]) -> int:
@@ -102,13 +79,13 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     seed = None
     if manifest_path.exists():
         seed = json.loads(manifest_path.read_text(encoding="utf-8")).get("config", {}).get("seed")
-    for record in iter_jsonl(index_path):
+    for record in read_jsonl(index_path):
         if seed is not None:  # a dataset moves some train appliances to validation; count their manuals there
             record = {**record, "split": split_for(record["id"], record["split"], seed)}
         hag_path = index_path.parent / record["hag"]
         boxes = 0
         if hag_path.exists():
-            boxes = count_boxes(yaml.load(hag_path.read_text(encoding="utf-8"), Loader=_LOADER) or {})
+            boxes = count_boxes(read_yaml(hag_path) or {})
         for group in groups(record):
             group.counts.update(manuals=1, pages=int(record.get("pages", 0)), parts=int(record.get("parts", 0)),
                                 boxes=boxes)
@@ -120,7 +97,7 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     part_names: Counter[str] = Counter()
     lengths: Counter[int] = Counter()
     if tasks_path.exists():
-        for record in iter_jsonl(tasks_path):
+        for record in read_jsonl(tasks_path):
             steps = int(record.get("steps", len(record.get("plan", ()))))
             for group in groups(record):
                 group.counts["tasks"] += 1
@@ -135,7 +112,7 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     disturbances: Counter[str] = Counter()
     closed_path = root / "closed_loop.jsonl"
     if closed_path.exists():
-        for record in iter_jsonl(closed_path):
+        for record in read_jsonl(closed_path):
             for group in groups(record):
                 group.counts["closed_loop_steps"] += 1
             disturbances[record.get("disturbance", {}).get("kind", "?")] += 1
@@ -143,7 +120,7 @@ def dataset_stats(root: Path) -> dict[str, Any]:
     aux_kinds: Counter[str] = Counter()
     aux_path = root / "aux.jsonl"
     if aux_path.exists():
-        for record in iter_jsonl(aux_path):
+        for record in read_jsonl(aux_path):
             for group in groups(record):
                 group.counts["aux"] += 1
             aux_kinds[str(record.get("kind", "?"))] += 1

@@ -19,7 +19,8 @@ from mage_cli.hag.model import Hag
 from mage_cli.library.manual import page_texts
 from mage_cli.plan.text import parse_plan
 from mage_cli.sim.symbolic.engine import Simulator
-from mage_cli.synth.stats import DatasetError, iter_jsonl
+from mage_cli.errors import DatasetError
+from mage_cli.fileio import read_jsonl
 from mage_cli.synth.aux import ALIGNMENT_KINDS, KEY_STEP_KINDS, STATE_KINDS
 from mage_cli.train.prompts import (IMAGE_SLOT, aux_prompt, ground_prompt, manual_block, manual_modes,
                                     manual_page_numbers, observation_block, plan_prompt, step_prompt)
@@ -105,7 +106,7 @@ class DatasetReader:
         path = self.root / name
         if not path.exists():
             raise DatasetError(f"{path} is missing", fix="rebuild the dataset with `mage dataset build`")
-        for record in iter_jsonl(path):
+        for record in read_jsonl(path):
             if record.get("split") in splits and record.get("split") != "bench":
                 yield record
 
