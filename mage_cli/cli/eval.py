@@ -19,7 +19,7 @@ from mage_cli.eval.report import (compare_text, markdown, paper_table, read_summ
                                   write_report)
 from mage_cli.eval.runner import EvalError, Progress, TrackRunner, open_run
 from mage_cli.eval.tracks import summarize, tracks
-from mage_cli.hag.io import write_text_atomic
+from mage_cli.fileio import write_text_atomic
 
 bench_app = typer.Typer(help="mage-bench: the frozen benchmark of held-out appliances.", no_args_is_help=True)
 eval_app = typer.Typer(help="Evaluate a planner on mage-bench, or compare runs.", invoke_without_command=True)

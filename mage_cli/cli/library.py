@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 from typing import Annotated, Optional
@@ -11,7 +10,7 @@ import typer
 from tqdm import tqdm
 
 from mage_cli.cli.console import log
-from mage_cli.hag.yamlio import dump_yaml
+from mage_cli.fileio import dump_yaml, json_line
 from mage_cli.library.build import BuildConfig, finish_build, iter_build
 from mage_cli.library.registry import ALL_CATEGORIES, BENCHMARK_CATEGORIES, category_module
 from mage_cli.library.variants import build_instance, split_of
@@ -37,7 +36,7 @@ def categories(as_json: Annotated[bool, typer.Option("--json", help="One JSON re
         record = {"category": name, "benchmark": name in BENCHMARK_CATEGORIES,
                   "display_name": getattr(module, "DISPLAY_NAME", name)}
         if as_json:
-            typer.echo(json.dumps(record))
+            typer.echo(json_line(record, ensure_ascii=True))
         else:
             typer.echo(f"{name:<18} {'bench' if record['benchmark'] else 'train'}  {record['display_name']}")
 

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
+from mage_cli.fileio import json_line
 from mage_cli.hag.io import load_hag
 from mage_cli.plan.text import format_plan
 from mage_cli.sim.symbolic.engine import Simulator
@@ -28,7 +28,7 @@ def plan(
     actions = shortest_plan(sim, begin, target, max_expansions=max_expansions)
     if as_json:
         for action in actions:
-            typer.echo(json.dumps(action.to_json(), ensure_ascii=False))
+            typer.echo(json_line(action.to_json()))
     elif actions:
         typer.echo(format_plan(actions))
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 from typing import Annotated, Optional
@@ -11,6 +10,7 @@ import typer
 
 from mage_cli.cli.console import log
 from mage_cli.errors import MageError
+from mage_cli.fileio import json_line
 from mage_cli.hag.io import load_hag
 from mage_cli.plan.text import parse_plan
 from mage_cli.sim.symbolic.engine import Simulator
@@ -32,15 +32,14 @@ def sim(
     text = plan_file.read_text(encoding="utf-8") if plan_file else sys.stdin.read()
     actions = parse_plan(text, source=source)
     state = simulator.from_dict(dict(simulator.resolve_assignment(s) for s in start or []))
-    typer.echo(json.dumps({"step": 0, "action": None, "state": simulator.to_dict(state)}))
+    typer.echo(json_line({"step": 0, "action": None, "state": simulator.to_dict(state)}, ensure_ascii=True))
     for step, action in enumerate(actions, start=1):
         result = simulator.apply(state, action)
         if not result.ok:
             raise PlanRefusedError(f"{action} refused ({result.refusal.kind}): {result.refusal.message}",
                                    where=f"{source}:{step}", fix="correct this step of the plan")
         state = result.state
-        typer.echo(json.dumps({"step": step, "action": str(action), "state": simulator.to_dict(state)},
-                              ensure_ascii=False))
+        typer.echo(json_line({"step": step, "action": str(action), "state": simulator.to_dict(state)}))
     if goal:
         target = dict(simulator.resolve_assignment(g) for g in goal)
         if not simulator.satisfies(state, target):

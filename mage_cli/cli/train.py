@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Annotated, List, Optional, Sequence
 
@@ -9,6 +10,7 @@ import typer
 
 from mage_cli.cli.console import log
 from mage_cli.errors import MageError
+from mage_cli.fileio import write_bytes_atomic
 
 
 class TrainSetupError(MageError):
@@ -34,10 +36,10 @@ def _loss_curve(losses: list[float], path: Path) -> bool:
     ax.set_yscale("log")
     ax.legend()
     fig.tight_layout()
-    tmp = path.with_suffix(".tmp.png")
-    fig.savefig(tmp, metadata={"Software": None})
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", metadata={"Software": None})
     plt.close(fig)
-    tmp.replace(path)
+    write_bytes_atomic(path, buffer.getvalue())
     return True
 
 

@@ -6,7 +6,6 @@ lock (`mage_cli/eval/mage_bench.lock.json`) so results are comparable across mac
 
 from __future__ import annotations
 
-import hashlib
 import json
 import random
 from dataclasses import dataclass, field
@@ -14,13 +13,14 @@ from pathlib import Path
 from typing import Any
 
 from mage_cli.errors import MageError
-from mage_cli.hag.io import load_hag, load_hag_dict, save_hag, write_text_atomic
+from mage_cli.fileio import json_line, sha256_file, write_json, write_text_atomic
+from mage_cli.hag.io import load_hag, load_hag_dict, save_hag
 from mage_cli.hag.model import Hag
 from mage_cli.library.manual import render_manual
 from mage_cli.library.registry import BENCHMARK_CATEGORIES
 from mage_cli.library.variants import BENCH_EXTRA, BENCH_PER_CATEGORY, build_instance
 from mage_cli.synth.inject import Injector
-from mage_cli.synth.jsonl import dumps, read_record_file
+from mage_cli.synth.jsonl import read_record_file
 from mage_cli.synth.plans import SynthConfig, tasks_for_hag
 
 SECOND_DISTURBANCE_SHARE = 0.16  # RealAppliance-Bench has 941 disturbance steps for 979 tasks
@@ -53,7 +53,7 @@ def bench_instances() -> list[tuple[str, int]]:
 
 
 def _digest(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    return sha256_file(path)
 
 
 def build_bench(out: Path) -> dict[str, str]:
@@ -68,7 +68,7 @@ def build_bench(out: Path) -> dict[str, str]:
     grounding: list[str] = []
     for cat, index in bench_instances():
         data, samples = annotate_hag(build_instance(cat, index, 0), out_dir=out / "views")
-        grounding += [dumps(sample) for sample in samples]
+        grounding += [json_line(sample) for sample in samples]
         for view in sorted({sample["view"] for sample in samples}):
             manual_sums.append(f"{_digest(out / 'views' / data['id'] / f'{view}.png')}  views/{data['id']}/{view}.png")
         save_hag(data, out / "hags" / f"{data['id']}.yaml")
@@ -81,16 +81,16 @@ def build_bench(out: Path) -> dict[str, str]:
                                 f"hags/{hag.id}.yaml")
         injector = Injector(hag, none_share=0.0, second_share=SECOND_DISTURBANCE_SHARE)
         for record in records:
-            tasks.append(dumps(record))
+            tasks.append(json_line(record))
             for step in injector.records(record, random.Random(f"bench:{record['id']}")):
-                steps.append(dumps(step))
+                steps.append(json_line(step))
     write_text_atomic(out / "tasks.jsonl", "".join(t + "\n" for t in tasks))
     write_text_atomic(out / "closed_loop.jsonl", "".join(s + "\n" for s in steps))
     write_text_atomic(out / "grounding.jsonl", "".join(g + "\n" for g in grounding))
     write_text_atomic(out / "appliances.txt", "".join(i + "\n" for i in ids))
     write_text_atomic(out / "manuals.sha256", "".join(line + "\n" for line in manual_sums))
     sums = {name: _digest(out / name) for name in FILES}
-    write_text_atomic(out / "manifest.json", json.dumps({"version": BENCH_VERSION, "files": sums}, indent=2) + "\n")
+    write_json(out / "manifest.json", {"version": BENCH_VERSION, "files": sums})
     return sums
 
 

@@ -14,9 +14,8 @@ from typing import Any, Sequence
 from mage_cli import __version__
 from mage_cli.errors import MageError
 from mage_cli.eval.bench import BENCH_VERSION
-from mage_cli.hag.io import write_bytes_atomic, write_text_atomic
+from mage_cli.fileio import write_bytes_atomic, write_json, write_jsonl, write_text_atomic
 from mage_cli.library.registry import BENCHMARK_CATEGORIES
-from mage_cli.synth.jsonl import dumps
 
 # Column order per track for the detail table.
 COLUMNS = {
@@ -171,12 +170,12 @@ def write_report(out: Path, planner: str, config: dict[str, Any], results: dict[
     """Write records.jsonl per track, summary.json, report.md and charts/ into `out`; return the summary path."""
     out = Path(out)
     for track, (records, _) in results.items():
-        write_text_atomic(out / f"{track}.records.jsonl", "".join(dumps(r) + "\n" for r in records))
+        write_jsonl(out / f"{track}.records.jsonl", records)
     summaries = {track: summary for track, (_, summary) in results.items()}
     summary = {"planner": planner, "config": config, "benchmark": BENCH_VERSION, "mage": __version__,
                "git": git_hash(), "git_dirty": git_dirty(), "python": platform.python_version(), "machine": platform.machine(),
                "figures": {track: s.get("total", {}) for track, s in summaries.items()}, "tracks": summaries}
-    write_text_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    write_json(out / "summary.json", summary)
     write_text_atomic(out / "report.md", report_text(planner, summaries))
     write_charts(out, [(planner, summaries)])
     return out / "summary.json"

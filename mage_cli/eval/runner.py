@@ -27,8 +27,7 @@ from mage_cli.eval.bench import Bench
 from mage_cli.eval.images import Observations
 from mage_cli.eval.planners import Planner
 from mage_cli.eval.tracks import _Context, only, select, track_items, tracks
-from mage_cli.hag.io import write_text_atomic
-from mage_cli.synth.jsonl import dumps
+from mage_cli.fileio import json_line, write_json, write_jsonl
 
 RUN_FILE = "run.json"
 Progress = Callable[[str, int, int], None]  # (track, records done, records in the track)
@@ -56,7 +55,7 @@ def open_run(out: Path, config: dict[str, Any], *, fresh: bool = False) -> bool:
             raise EvalError(f"this folder holds records of another run (differs in: {', '.join(changed) or 'run.json'})",
                             where=str(out), fix="pass another --out, or --fresh to discard the earlier records")
         return True
-    write_text_atomic(path, json.dumps({"config": config}, indent=2) + "\n")
+    write_json(path, {"config": config})
     return False
 
 
@@ -152,7 +151,7 @@ class TrackRunner:
                 for record in self._records(name, subset, pending):
                     done[record["id"]] = record
                     if handle is not None:
-                        handle.write(dumps(record) + "\n")
+                        handle.write(json_line(record) + "\n")
                         handle.flush()
                     if progress:
                         progress(name, len(done), len(items))
@@ -161,7 +160,7 @@ class TrackRunner:
                     handle.close()
         records = [done[item["id"]] for item in items]
         if journal is not None:
-            write_text_atomic(Path(journal), "".join(dumps(r) + "\n" for r in records))
+            write_jsonl(Path(journal), records)
         return records
 
     def _records(self, name: str, subset: Bench, pending: list[dict[str, Any]]) -> Iterator[dict[str, Any]]:

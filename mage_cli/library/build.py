@@ -10,7 +10,6 @@ Layout of a library folder::
 
 from __future__ import annotations
 
-import hashlib
 import json
 import multiprocessing
 from collections import Counter
@@ -20,9 +19,9 @@ from typing import Any, Iterator
 
 from mage_cli import __version__
 from mage_cli.errors import MageError
-from mage_cli.hag.io import save_hag, write_text_atomic
+from mage_cli.fileio import dump_yaml, sha256_hex, write_json, write_jsonl
+from mage_cli.hag.io import save_hag
 from mage_cli.hag.validate import check_hag
-from mage_cli.hag.yamlio import dump_yaml
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance, instance_id, library_plan
 
@@ -84,7 +83,7 @@ def _folder_bytes(folder: Path) -> int:
 def _record(folder: Path, hag: dict[str, Any], text: str, resumed: bool) -> InstanceRecord:
     return InstanceRecord(id=hag["id"], category=hag["category"], index=hag["instance"]["index"], split=hag["split"],
                           style=hag["instance"]["style"], pages=len(hag["pages"]), parts=len(hag["parts"]),
-                          hag=f"{hag['id']}/hag.yaml", sha256=hashlib.sha256(text.encode()).hexdigest(),
+                          hag=f"{hag['id']}/hag.yaml", sha256=sha256_hex(text),
                           bytes=_folder_bytes(folder), resumed=resumed)
 
 
@@ -95,10 +94,9 @@ def build_one(task: tuple[str, int, int, str, bool, bool, bool]) -> InstanceReco
     hag = build_instance(category, index, seed)
     if boxes:
         from mage_cli.sim.bullet.annotate import annotate_hag
-        from mage_cli.synth.jsonl import dumps
 
         hag, samples = annotate_hag(hag, out_dir=folder / "views")
-        write_text_atomic(folder / "grounding.jsonl", "".join(dumps(s) + "\n" for s in samples))
+        write_jsonl(folder / "grounding.jsonl", samples)
     text = dump_yaml(hag)
     target = folder / "hag.yaml"
     if target.exists() and target.read_text(encoding="utf-8") == text:
@@ -143,7 +141,7 @@ def _manifest(config: BuildConfig, records: list[InstanceRecord] | None) -> dict
             "pages": sum(r.pages for r in records),
             "parts": sum(r.parts for r in records),
         }
-        digest = hashlib.sha256("".join(r.sha256 for r in records).encode()).hexdigest()
+        digest = sha256_hex("".join(r.sha256 for r in records))
         out["sha256"] = digest
     return out
 
@@ -158,7 +156,7 @@ def iter_build(config: BuildConfig, *, force: bool = False) -> Iterator[Instance
     config.out.mkdir(parents=True, exist_ok=True)
     if not force:
         _check_resume(config)
-    write_text_atomic(config.out / MANIFEST, json.dumps(_manifest(config, None), indent=2) + "\n")
+    write_json(config.out / MANIFEST, _manifest(config, None))
     tasks = [(cat, index, config.seed, str(config.out), config.manuals, config.images, config.boxes)
              for cat, index in library_plan(config.count, config.categories)]
     if config.jobs <= 1:
@@ -170,8 +168,7 @@ def iter_build(config: BuildConfig, *, force: bool = False) -> Iterator[Instance
 
 def finish_build(config: BuildConfig, records: list[InstanceRecord]) -> dict[str, Any]:
     """Write index.jsonl and the complete manifest; return the manifest."""
-    lines = "".join(json.dumps(r.to_json(), sort_keys=True) + "\n" for r in records)
-    write_text_atomic(config.out / INDEX, lines)
+    write_jsonl(config.out / INDEX, (r.to_json() for r in records), sort_keys=True, ensure_ascii=True)
     manifest = _manifest(config, records)
-    write_text_atomic(config.out / MANIFEST, json.dumps(manifest, indent=2) + "\n")
+    write_json(config.out / MANIFEST, manifest)
     return manifest

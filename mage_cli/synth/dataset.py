@@ -19,7 +19,6 @@ interrupted build resumes, and the same state always gives the same bytes.
 from __future__ import annotations
 
 import hashlib
-import json
 import multiprocessing
 import platform
 import random
@@ -29,14 +28,14 @@ from typing import Any, Callable, Iterator
 
 from mage_cli import __version__
 from mage_cli.errors import MageError
-from mage_cli.hag.io import load_hag, load_hag_dict, write_text_atomic
+from mage_cli.fileio import json_line, sha256_file, write_json, write_text_atomic
+from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.hag.model import Hag
 from mage_cli.library.build import BuildConfig, finish_build, iter_build
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance, library_plan
 from mage_cli.synth.aux import aux_samples
 from mage_cli.synth.inject import Injector
-from mage_cli.synth.jsonl import dumps
 from mage_cli.synth.plans import SynthConfig, tasks_for_hag
 
 DATASET_VERSION = 1
@@ -142,14 +141,6 @@ def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[di
         yield from pool.imap(_appliance_records, work, chunksize=8)
 
 
-def _sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with path.open("rb") as handle:
-        for block in iter(lambda: handle.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
-
-
 def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | None = None) -> dict[str, Any]:
     """Build (or resume) the dataset folder; returns the manifest. `progress(stage, n)` reports advances."""
     out = Path(config.out)
@@ -177,9 +168,9 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
             kind = s["disturbance"]["kind"]
             counts["kinds"][kind] = counts["kinds"].get(kind, 0) + 1
         images.update(r["image"] for r in (*appliance_tasks, *appliance_steps) if r.get("image"))
-        tasks += [dumps(t) for t in appliance_tasks]
-        steps += [dumps(s) for s in appliance_steps]
-        aux += [dumps(a) for a in appliance_aux]
+        tasks += [json_line(t) for t in appliance_tasks]
+        steps += [json_line(s) for s in appliance_steps]
+        aux += [json_line(a) for a in appliance_aux]
         if progress:
             progress("tasks", 1)
     write_text_atomic(out / "tasks.jsonl", "".join(line + "\n" for line in tasks))
@@ -199,8 +190,8 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
                    "tasks_by_split": dict(sorted(counts["tasks"].items())),
                    "closed_loop_by_split": dict(sorted(counts["closed_loop"].items())),
                    "disturbances": dict(sorted(counts["kinds"].items()))},
-        "files": {name: _sha256(out / name) for name in ("tasks.jsonl", "closed_loop.jsonl", "aux.jsonl",
+        "files": {name: sha256_file(out / name) for name in ("tasks.jsonl", "closed_loop.jsonl", "aux.jsonl",
                                                         "grounding.jsonl", "library/index.jsonl")},
     }
-    write_text_atomic(out / "dataset.json", json.dumps(manifest, indent=2) + "\n")
+    write_json(out / "dataset.json", manifest)
     return manifest

@@ -7,11 +7,10 @@ order of ``image``. Manual pages come first, then (closed loop) the current obse
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
-from mage_cli.hag.io import write_text_atomic
+from mage_cli.fileio import write_json
 from mage_cli.hag.model import Hag
 from mage_cli.plan.vocabulary import VOCABULARY
 
@@ -146,5 +145,5 @@ def export_sharegpt(records_iter: Iterable[dict[str, Any]], out_path: Path, *,
     """
     samples = [to_sharegpt(r, pages_for(r) if pages_for and record_kind(r) in ("task", "closed_loop") else ())
                for r in records_iter]
-    write_text_atomic(Path(out_path), json.dumps(samples, ensure_ascii=False, indent=1) + "\n")
+    write_json(Path(out_path), samples, indent=1, ensure_ascii=False)
     return len(samples)

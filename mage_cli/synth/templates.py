@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import string
-
-import yaml
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 from mage_cli.errors import MageError
-from mage_cli.hag.yamlio import line_of, read_yaml_with_lines
+from mage_cli.fileio import line_of, read_yaml, read_yaml_with_lines
 from mage_cli.schemas import check_version, iter_errors
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
@@ -67,8 +65,8 @@ def _placeholders(text: str) -> set[str]:
 def _read(path: Path) -> tuple[Any, dict[tuple, int]]:
     """Fast C parse when the file is valid; the line-tracking parse only when a message needs lines."""
     try:
-        data = yaml.load(path.read_text(encoding="utf-8"), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
-    except (OSError, yaml.YAMLError):
+        data = read_yaml(path)
+    except MageError:  # the line-tracking reader gives the message its line
         return read_yaml_with_lines(path)
     if isinstance(data, dict) and data.get("schema_version") == 1 and not list(iter_errors("templates", data)):
         return data, {}

@@ -22,7 +22,7 @@ from safetensors.torch import load_file, save_file
 
 from mage_cli import __version__
 from mage_cli.errors import MageError
-from mage_cli.hag.io import write_text_atomic
+from mage_cli.fileio import write_json
 from mage_cli.train.encode import Encoded, Encoder
 from mage_cli.train.model import PRESETS, ImageInputs, build_model, load_model
 from mage_cli.train.prompts import manual_modes
@@ -355,7 +355,7 @@ class Trainer:
                      versions={"mage": __version__, "torch": torch.__version__,
                                "transformers": transformers.__version__},
                      image_size=self.encoder.images.image_size)
-        write_text_atomic(work / STATE_FILE, json.dumps(state, indent=1) + "\n")
+        write_json(work / STATE_FILE, state, indent=1)
         old = self.out / ".last.old"
         if target.exists():
             target.rename(old)

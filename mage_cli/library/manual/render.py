@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from mage_cli.hag.io import write_bytes_atomic
+from mage_cli.fileio import write_bytes_atomic
 from mage_cli.library.manual.blocks import page_to_text
 from mage_cli.library.manual.draw import page_png
 from mage_cli.library.manual.pdf import manual_pdf

@@ -17,7 +17,8 @@ import multiprocessing as mp
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-from mage_cli.hag.io import load_hag_dict, write_bytes_atomic
+from mage_cli.fileio import write_bytes_atomic
+from mage_cli.hag.io import load_hag_dict
 from mage_cli.hag.model import Hag
 from mage_cli.sim.bullet.render import render
 from mage_cli.sim.bullet.scene import ApplianceScene
