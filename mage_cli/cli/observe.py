@@ -13,7 +13,6 @@ import typer
 from mage_cli.cli.console import log
 from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag
-from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.synth.jsonl import read_records, write_records
 
@@ -53,12 +52,11 @@ def observe(
         if kind == "closed_loop":
             row["image"] = str(cache.image(hag, row["state"], view, size).relative_to(images))
             continue
-        state, frames = sim.from_dict(row["initial"]), []
-        for action in [None, *row["plan"]]:
-            if action is not None:
-                state = sim.apply(state, Action.from_json(action)).state
-            frames.append(str(cache.image(hag, sim.to_dict(state), view, size).relative_to(images)))
-        row["images"] = frames
+        path = sim.trajectory(sim.from_dict(row["initial"]), row["plan"])
+        if not path.ok:  # images of states the plan never reaches would teach the wrong thing
+            raise MageError(f"record {row['id']}: its plan is refused at {path.refused} ({path.refusal.message})",
+                            where=records, fix="pass records written by synth-plans, whose plans are verified")
+        row["images"] = [str(cache.image(hag, sim.to_dict(s), view, size).relative_to(images)) for s in path.states]
     write_records(rows, out)
     log(f"{len(rows)} {kind} records: {cache.renders} states drawn, {cache.hits} reused, images in {images}")
     cache.close()

@@ -178,9 +178,7 @@ class OraclePlanner(_Cache):
             found = self._suffix.get(key)
         if found is None:
             found = self._exact[key] = tuple(shortest_plan(sim, state, goal))
-            here = state
-            for k, action in enumerate(found):
-                here = sim.apply(here, action).state
+            for k, here in enumerate(sim.trajectory(state, found).states[1:]):
                 self._suffix.setdefault(key[:1] + (here,) + key[2:], found[k + 1:])
         return list(found)
 

@@ -110,12 +110,10 @@ class _AuxSampler:
     def key_steps(self, task: dict[str, Any]) -> None:
         actions = [Action.from_json(a) for a in task["plan"]]
         texts = [str(a) for a in actions]
-        states: list[State] = [self.sim.from_dict(task["initial"])]
-        for action in actions:
-            result = self.sim.apply(states[-1], action)
-            if not result.ok:
-                return  # a plan the simulator refuses teaches nothing reliable
-            states.append(result.state)
+        path = self.sim.trajectory(self.sim.from_dict(task["initial"]), actions)
+        if not path.ok:
+            return  # a plan the simulator refuses teaches nothing reliable
+        states = path.states
         keys = [i for i, a in enumerate(actions) if is_key_step(a, self._part_of(a.target))]
         if not keys:
             return

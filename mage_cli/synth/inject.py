@@ -33,13 +33,10 @@ class Injector:
 
     def _states(self, task: dict[str, Any]) -> tuple[list[Action], list[State]]:
         actions = [Action.from_json(a) for a in task["plan"]]
-        states = [self.sim.from_dict(task["initial"])]
-        for action in actions:
-            result = self.sim.apply(states[-1], action)
-            if not result.ok:
-                raise ValueError(f"{task['id']}: reference plan refused at {action}: {result.refusal.message}")
-            states.append(result.state)
-        return actions, states
+        path = self.sim.trajectory(self.sim.from_dict(task["initial"]), actions)
+        if not path.ok:
+            raise ValueError(f"{task['id']}: reference plan refused at {path.refused}: {path.refusal.message}")
+        return actions, list(path.states)
 
     def disturbances(self, before: State, action: Action, expected: State) -> Iterator[tuple[str, str, str, State]]:
         """(kind, part name, detail, disturbed state) for every disturbance applicable at this step."""

@@ -11,6 +11,7 @@ import pytest
 from mage_cli.errors import ResolveError, SearchLimitError
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.library.variants import build_instance
+from mage_cli.plan.text import parse_action
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.search import reachable_graph, shortest_plan
 
@@ -62,6 +63,28 @@ def test_program_rules_and_wait(oven: Simulator) -> None:
     assert oven.to_dict(finished) == {**oven.to_dict(state), "status": "finished", "timer": "t0"}
     stopped = oven.apply(state, "open(door)").state  # the rule: opening the door stops the oven
     assert oven.to_dict(stopped)["status"] == "idle"
+
+
+def test_trajectory_gives_every_state_visited_and_stops_at_a_refusal(oven: Simulator) -> None:
+    start = oven.initial_state()
+    plan = ["rotate(timer knob, 10min, clockwise 60°)", "press(start button, 1)", "wait(10min)"]
+    path = oven.trajectory(start, plan)
+    assert path.ok and path.steps == 3 and len(path.states) == 4 and path.states[0] == start
+    expected = [start]
+    for text in plan:  # the same as applying step by step
+        expected.append(oven.apply(expected[-1], text).state)
+    assert list(path.states) == expected and path.end == expected[-1]
+    assert path.actions == tuple(parse_action(text) for text in plan)
+    assert oven.trajectory(start, [a.to_json() for a in path.actions]) == path  # JSON actions as records store them
+    assert oven.run(start, list(path.actions)) == (path.end, 3, None)
+
+    refused = oven.trajectory(start, ["rotate(timer knob, 10min, clockwise 60°)", "press(grill button, 1)",
+                                      "press(start button, 1)"])
+    assert not refused.ok and refused.steps == 1 and refused.states == path.states[:2]
+    assert refused.refusal.kind == "unknown_part" and str(refused.refused) == "press(grill button, 1)"
+    assert oven.run(start, ["rotate(timer knob, 10min, clockwise 60°)", "press(grill button, 1)"]) == (
+        refused.end, 1, refused.refusal)
+    assert oven.trajectory(start, []).states == (start,)
 
 
 def test_keypad_child_lock_and_hold() -> None:

@@ -61,6 +61,36 @@ class StepResult:
         return self.refusal is None
 
 
+@dataclass(frozen=True)
+class Trajectory:
+    """A plan replayed from a start state: every state visited, up to the first refusal.
+
+    `states[0]` is the start and `states[k]` the state after `actions[k - 1]`; when the replay stopped
+    early, `refused` is the action that was refused and `refusal` why (`states[-1]` is then the state
+    it was refused in).
+    """
+
+    states: tuple[State, ...]
+    actions: tuple[Action, ...]
+    refusal: Refusal | None = None
+    refused: Action | None = None
+
+    @property
+    def ok(self) -> bool:
+        """True when every action was applied."""
+        return self.refusal is None
+
+    @property
+    def end(self) -> State:
+        """The last state reached."""
+        return self.states[-1]
+
+    @property
+    def steps(self) -> int:
+        """How many actions were applied."""
+        return len(self.actions)
+
+
 class _Refused(Exception):
     def __init__(self, kind: str, message: str, needs: tuple[str, Any] | None = None) -> None:
         super().__init__(message)
@@ -257,14 +287,30 @@ class Simulator:
         self._memo[key] = result
         return result
 
-    def run(self, state: State, actions: list[Action]) -> tuple[State, int, Refusal | None]:
-        """Execute actions in order, stopping at the first refusal: (state, steps applied, refusal)."""
-        for done, action in enumerate(actions):
-            result = self.apply(state, action)
+    def trajectory(self, state: State, actions: Iterable[Action | str | Mapping[str, Any]]) -> Trajectory:
+        """Replay actions in order from `state`, stopping at the first refusal; the states visited.
+
+        Actions may be `Action`s, action text or JSON actions as records store them (`{"name", "args"}`);
+        each is parsed when it is reached, so nothing after a refusal is looked at.
+        """
+        states = [state]
+        applied: list[Action] = []
+        for action in actions:
+            if isinstance(action, Mapping):
+                action = Action.from_json(dict(action))
+            elif isinstance(action, str):
+                action = parse_action(action)
+            result = self.apply(states[-1], action)
             if not result.ok:
-                return state, done, result.refusal
-            state = result.state
-        return state, len(actions), None
+                return Trajectory(tuple(states), tuple(applied), result.refusal, action)
+            states.append(result.state)
+            applied.append(action)
+        return Trajectory(tuple(states), tuple(applied))
+
+    def run(self, state: State, actions: Iterable[Action | str]) -> tuple[State, int, Refusal | None]:
+        """Execute actions in order, stopping at the first refusal: (state, steps applied, refusal)."""
+        path = self.trajectory(state, actions)
+        return path.end, path.steps, path.refusal
 
     def _get(self, work: list[Any]):
         index = self.index
