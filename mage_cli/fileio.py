@@ -193,9 +193,6 @@ def sha256_file(path: Path | str) -> str:
 
 # ----- YAML (PyYAML imported on first use)
 
-Path_ = tuple  # a JSON path: tuple of keys and indices
-
-
 @functools.lru_cache(maxsize=None)
 def _yaml() -> Any:
     import yaml
