@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 from typing import Annotated, Optional
@@ -13,6 +12,7 @@ from mage_cli.cli.console import check_output_dir, confirm_size, log
 
 MAX_INDEX = 99_999  # instance ids have five digits (microwave_00017)
 MAX_COUNT = 100_000  # instances one `generate` makes without --yes (the paper's library: 2,120)
+from mage_cli.fileio import json_line
 
 library_app = typer.Typer(help="The appliance library: 22 categories, a variant generator, manuals.",
                           no_args_is_help=True)
@@ -44,7 +44,7 @@ def categories(as_json: Annotated[bool, typer.Option("--json", help="One JSON re
         record = {"category": name, "benchmark": name in BENCHMARK_CATEGORIES,
                   "display_name": getattr(module, "DISPLAY_NAME", name)}
         if as_json:
-            typer.echo(json.dumps(record))
+            typer.echo(json_line(record, ensure_ascii=True))
         else:
             typer.echo(f"{name:<18} {'bench' if record['benchmark'] else 'train'}  {record['display_name']}")
 
