@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -10,6 +9,7 @@ import typer
 
 from mage_cli.cli.console import NoInputError, log, read_text_input
 from mage_cli.errors import MageError
+from mage_cli.fileio import json_line
 
 
 class PlanRefusedError(MageError):
@@ -33,15 +33,14 @@ def sim(
     if not actions:  # nothing executed is not a pass: an empty file is a mistake upstream
         raise NoInputError("the plan is empty", where=source, fix="give one action per line, e.g. open(door)")
     state = simulator.from_dict(dict(simulator.resolve_assignment(s) for s in start or []))
-    typer.echo(json.dumps({"step": 0, "action": None, "state": simulator.to_dict(state)}))
+    typer.echo(json_line({"step": 0, "action": None, "state": simulator.to_dict(state)}, ensure_ascii=True))
     for step, action in enumerate(actions, start=1):
         result = simulator.apply(state, action)
         if not result.ok:
             raise PlanRefusedError(f"{action} refused ({result.refusal.kind}): {result.refusal.message}",
                                    where=f"{source}:{step}", fix="correct this step of the plan")
         state = result.state
-        typer.echo(json.dumps({"step": step, "action": str(action), "state": simulator.to_dict(state)},
-                              ensure_ascii=False))
+        typer.echo(json_line({"step": step, "action": str(action), "state": simulator.to_dict(state)}))
     if goal:
         target = dict(simulator.resolve_assignment(g) for g in goal)
         if not simulator.satisfies(state, target):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -10,6 +11,7 @@ import typer
 from mage_cli.cli.console import check_input_dir, check_output_dir, log
 from mage_cli.cli.options import derive
 from mage_cli.errors import MageError
+from mage_cli.fileio import write_bytes_atomic
 from mage_cli.train.config import TrainConfig
 
 
@@ -36,10 +38,10 @@ def _loss_curve(losses: list[float], path: Path) -> bool:
     ax.set_yscale("log")
     ax.legend()
     fig.tight_layout()
-    tmp = path.with_suffix(".tmp.png")
-    fig.savefig(tmp, metadata={"Software": None})
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", metadata={"Software": None})
     plt.close(fig)
-    tmp.replace(path)
+    write_bytes_atomic(path, buffer.getvalue())
     return True
 
 
