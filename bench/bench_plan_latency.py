@@ -13,8 +13,8 @@ import time
 from pathlib import Path
 
 from mage_cli.eval.bench import load_bench
-from mage_cli.eval.hf_planner import HFPlanner
 from mage_cli.eval.planners import PlanQuery, StepQuery
+from mage_cli.train.planner import HFPlanner
 from mage_cli.library.manual import page_texts
 
 

@@ -19,12 +19,12 @@ from pathlib import Path
 
 from PIL import Image
 
+from mage_cli.hag.conditions import value_matches
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.hag.model import Hag
 from mage_cli.library.registry import BENCHMARK_CATEGORIES
 from mage_cli.library.variants import build_instance, split_of
 from mage_cli.sim.bullet.sheet import contact_sheet
-from mage_cli.sim.symbolic.conditions import value_matches
 from mage_cli.sim.symbolic.engine import Simulator
 
 ROOT = Path(__file__).resolve().parents[1]

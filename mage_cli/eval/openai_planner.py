@@ -10,7 +10,7 @@ import mimetypes
 from pathlib import Path
 from typing import Any
 
-from mage_cli.eval.planners import PlannerError, PlanQuery, StepQuery, planners
+from mage_cli.eval.planners import PlannerError, PlanQuery, StepQuery
 from mage_cli.llm import ChatClient
 from mage_cli.synth.export import action_set_text, describe_state
 
@@ -70,5 +70,3 @@ class OpenAIPlanner:
                 "Something may have gone wrong during execution. Give only the next action.")
         return self._ask(self._content(query.manual_pages, query.manual_images, query.observation, text), query.hag.id)
 
-
-planners.register("openai", OpenAIPlanner)

@@ -16,7 +16,6 @@ so they set it False and evaluation never renders for them.
 
 from __future__ import annotations
 
-import importlib
 import random
 from dataclasses import dataclass, field
 from typing import Any, Callable, Protocol, runtime_checkable
@@ -93,9 +92,6 @@ planners: Registry[Callable[..., Planner]] = Registry("planners", "planner")
 
 def get_planner(name: str, **options: Any) -> Planner:
     """The planner called `name`, built with `options` (did-you-mean on unknown names)."""
-    importlib.import_module("mage_cli.eval.openai_planner")  # registers `openai` (it imports this module)
-    importlib.import_module("mage_cli.eval.hf_planner")  # registers `hf` (torch is imported only when built)
-
     return planners.get(name)(**options)
 
 
@@ -212,3 +208,7 @@ class OraclePlanner(_Cache):
 
 planners.register("random", RandomPlanner)
 planners.register("oracle", OraclePlanner)
+# Lazy references: those modules import this one (for the query types), and `hf` needs torch, so they
+# are imported only when asked for.
+planners.register("openai", "mage_cli.eval.openai_planner:OpenAIPlanner")
+planners.register("hf", "mage_cli.train.planner:HFPlanner")

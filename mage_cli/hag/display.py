@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
+from mage_cli.hag.conditions import holds
 from mage_cli.hag.model import Hag, Part, duration_seconds
-from mage_cli.sim.symbolic.conditions import holds
 
 STATUS_TEXT = {"idle": "", "running": "RUN", "paused": "PAUSE", "finished": "END"}
 DARK_VALUES = {"", "off", "idle", "none"}  # enum values a display shows as nothing

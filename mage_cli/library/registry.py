@@ -3,7 +3,6 @@ its table order) plus 8 more household appliances."""
 
 from __future__ import annotations
 
-import importlib
 from types import ModuleType
 
 from mage_cli.registry import Registry
@@ -15,19 +14,10 @@ EXTRA_CATEGORIES = ("dishwasher", "clothes_dryer", "refrigerator", "induction_co
 ALL_CATEGORIES = BENCHMARK_CATEGORIES + EXTRA_CATEGORIES
 
 categories: Registry[ModuleType] = Registry("categories", "category")
-
-
-def _builtin(name: str) -> ModuleType:
-    return importlib.import_module(f"mage_cli.library.categories.{name}")
+for _name in ALL_CATEGORIES:  # lazy: a category's module is imported when it is first asked for
+    categories.register(_name, f"mage_cli.library.categories.{_name}")
 
 
 def category_module(name: str) -> ModuleType:
     """The module that builds instances of category `name` (built-in or plug-in)."""
-    for cat in ALL_CATEGORIES:
-        if cat not in categories._entries:
-            try:
-                categories.register(cat, _builtin(cat))
-            except ModuleNotFoundError as err:
-                if err.name != f"mage_cli.library.categories.{cat}":
-                    raise
     return categories.get(name)

@@ -14,8 +14,8 @@ from __future__ import annotations
 from typing import Any
 
 from mage_cli.errors import MageError, SearchLimitError
+from mage_cli.hag.conditions import value_matches
 from mage_cli.plan.action import Action
-from mage_cli.sim.symbolic.conditions import value_matches
 from mage_cli.sim.symbolic.engine import HELD, Simulator, State, StepResult
 from mage_cli.sim.symbolic.search import shortest_plan
 

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from mage_cli.cli.app import main
-from mage_cli.eval.hf_planner import HFPlanner
+from mage_cli.train.planner import HFPlanner
 from mage_cli.eval.planners import GroundQuery, PlanQuery, StepQuery, get_planner
 from mage_cli.eval.tracks import parse_box
 from mage_cli.hag.io import load_hag

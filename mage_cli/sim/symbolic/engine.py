@@ -8,11 +8,11 @@ from dataclasses import dataclass
 from typing import Any, Iterable, Iterator, Mapping
 
 from mage_cli.errors import ResolveError
+from mage_cli.hag.conditions import first_failing, holds
 from mage_cli.hag.model import Edge, Effects, Hag, Part, duration_seconds
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import parse_action
 from mage_cli.plan.values import Rotation, parse_duration
-from mage_cli.sim.symbolic.conditions import first_failing, holds
 
 State = tuple  # one value per component, in Simulator.components order
 HELD = "held:"

@@ -1,4 +1,5 @@
-"""Evaluating HAG conditions against a state mapping."""
+"""Evaluating HAG conditions (`when`, `requires`, `lit`, ...) against a state mapping: the one reading of a
+condition that the HAG layer (displays), the simulator and plan compilation share."""
 
 from __future__ import annotations
 

@@ -19,8 +19,24 @@ from pathlib import Path
 from typing import Any
 
 from mage_cli.errors import MageError
-from mage_cli.eval.planners import GroundQuery, PlannerError, PlanQuery, StepQuery, planners
+from mage_cli.eval.planners import GroundQuery, PlannerError, PlanQuery, StepQuery
 from mage_cli.hag.model import Hag
+from mage_cli.plan.text import parse_plan
+from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.train.prompts import (ground_prompt, manual_block, manual_modes, manual_page_numbers, observation_block,
+                                    plan_prompt, plan_progress, step_prompt)
+
+try:  # the `train` extra: without it this module still imports, and building the planner says what is missing
+    import torch
+
+    from mage_cli.train.decode import CONSTRAINTS, constraint_for, reachable_actions
+    from mage_cli.train.encode import Encoder
+    from mage_cli.train.model import ImageInputs, load_model
+    from mage_cli.train.tokenizer import load_tokenizer
+except ImportError as _err:
+    _MISSING: str | None = _err.name or "torch"
+else:
+    _MISSING = None
 
 
 class HFPlanner:
@@ -33,16 +49,9 @@ class HFPlanner:
                  monitor: bool = True) -> None:
         if not path:
             raise PlannerError("the hf planner needs a checkpoint", fix="pass --model DIR (a `mage train` output folder)")
-        try:
-            import torch
-
-            from mage_cli.train.decode import CONSTRAINTS
-            from mage_cli.train.encode import Encoder
-            from mage_cli.train.model import ImageInputs, load_model
-            from mage_cli.train.tokenizer import load_tokenizer
-        except ImportError as err:
-            raise PlannerError(f"the hf planner needs torch and transformers ({err.name} is missing)",
-                               fix='pip install -e ".[train]"') from None
+        if _MISSING is not None:
+            raise PlannerError(f"the hf planner needs torch and transformers ({_MISSING} is missing)",
+                               fix='pip install -e ".[train]"')
         folder = self._folder(Path(path))
         if constrain not in CONSTRAINTS:
             raise PlannerError(f"unknown constraint {constrain!r}", fix=f"choose from {', '.join(CONSTRAINTS)}")
@@ -69,7 +78,7 @@ class HFPlanner:
         self.seed = int(seed)
         self.grammar_states = int(grammar_states)
         self.monitor = bool(monitor)
-        self._sims: dict[str, Any] = {}
+        self._sims: dict[str, Simulator] = {}
         self._grammars: dict[str, list[str]] = {}
         self._manuals: dict[str, tuple[str, tuple[str, ...]]] = {}
 
@@ -80,24 +89,18 @@ class HFPlanner:
         return path
 
     # ----- helpers
-    def _sim(self, hag: Hag) -> Any:
-        from mage_cli.sim.symbolic.engine import Simulator
-
+    def _sim(self, hag: Hag) -> Simulator:
         if hag.id not in self._sims:
             self._sims[hag.id] = Simulator(hag)
         return self._sims[hag.id]
 
     def _grammar(self, hag: Hag) -> list[str]:
-        from mage_cli.train.decode import reachable_actions
-
         if hag.id not in self._grammars:
             sim = self._sim(hag)
             self._grammars[hag.id] = reachable_actions(sim, sim.initial_state(), self.grammar_states)
         return self._grammars[hag.id]
 
     def _manual(self, hag: Hag, pages: tuple[str, ...], page_images: tuple[str, ...]) -> tuple[str, tuple[str, ...]]:
-        from mage_cli.train.prompts import manual_block, manual_modes, manual_page_numbers
-
         if hag.id not in self._manuals:
             images: tuple[str, ...] = ()
             if "pages" in manual_modes(self.manual_mode):
@@ -110,15 +113,11 @@ class HFPlanner:
         return self._manuals[hag.id]
 
     def _observation(self, hag: Hag, state: dict[str, Any], image: str | None) -> tuple[str, tuple[str, ...]]:
-        from mage_cli.train.prompts import observation_block
-
         use_image = self.observation_mode == "image" and image is not None
         return observation_block(hag, state, use_image), ((image,) if use_image and image else ())
 
     def _generate(self, prompt: str, images: tuple[str, ...], kind: str, hag: Hag | None = None,
                   state: dict[str, Any] | None = None, box_limit: int = 224) -> str:
-        from mage_cli.train.decode import constraint_for
-
         batch = self.encoder.prompt_batch(prompt, images)
         length = batch["input_ids"].shape[1]
         sim = self._sim(hag) if hag is not None else None
@@ -143,8 +142,6 @@ class HFPlanner:
     # ----- the planner interface
     def plan(self, query: PlanQuery) -> str:
         """The whole plan for the instruction, one action per line."""
-        from mage_cli.train.prompts import plan_prompt
-
         observation, seen = self._observation(query.hag, query.initial, query.observation)
         manual, pages = self._manual(query.hag, query.manual_pages, query.manual_images)
         return self._generate(plan_prompt(manual, observation, query.instruction), pages + seen, "plan",
@@ -154,14 +151,10 @@ class HFPlanner:
         """Execution monitoring: the plan's next step when the observed state is the one the plan predicts
         after the steps the history has done (the manual's HAG predicts it), else None: the state was
         disturbed, so the model is asked for the adjustment."""
-        from mage_cli.train.prompts import plan_progress
-
         lines = [line.strip() for line in query.reference_plan.splitlines() if line.strip()]
         done = plan_progress(lines, [h.strip() for h in query.history])
         if done >= len(lines):
             return None
-        from mage_cli.plan.text import parse_plan
-
         sim = self._sim(query.hag)
         try:
             state, _, refusal = sim.run(sim.from_dict(query.initial), parse_plan("\n".join(lines[:done])))
@@ -174,8 +167,6 @@ class HFPlanner:
     def next_action(self, query: StepQuery) -> str:
         """The next action after the executed history, from the current observation (with monitoring,
         the plan's next step while the state is as the plan predicts)."""
-        from mage_cli.train.prompts import step_prompt
-
         if self.monitor and self.observation_mode == "text":
             planned = self._planned_step(query)
             if planned is not None:
@@ -187,9 +178,5 @@ class HFPlanner:
 
     def ground(self, query: GroundQuery) -> str:
         """The box of the named part in the query's image."""
-        from mage_cli.train.prompts import ground_prompt
-
         return self._generate(ground_prompt(query.part), (query.image,), "box", box_limit=min(query.size))
 
-
-planners.register("hf", HFPlanner)
