@@ -19,14 +19,15 @@ import os
 import queue
 import time
 import traceback
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Iterator
+from typing import Any, Callable, Iterator, Literal
 
 from mage_cli.errors import MageError
 from mage_cli.eval.bench import Bench
 from mage_cli.eval.images import Observations
 from mage_cli.eval.planners import Planner
-from mage_cli.eval.tracks import _Context, only, select, track_items, tracks
+from mage_cli.eval.tracks import _Context, select, tracks
 from mage_cli.hag.io import write_text_atomic
 from mage_cli.synth.jsonl import dumps
 
@@ -86,36 +87,73 @@ def read_journal(path: Path) -> dict[str, dict[str, Any]]:
     return done
 
 
-def _serve(worker: int, inbox: Any, outbox: Any, bench: Bench, planner: Planner,
-           observations: Observations | None, parent: int) -> None:
-    """Worker loop: run (track, ids) requests on this process's appliances, send records back."""
-    if observations is not None:
-        observations.detach()
-    tasks_by_id = {t["id"]: t for t in bench.tasks}
+@dataclass(frozen=True)
+class _Job:
+    """What a forked worker process works with (handed over by fork, never pickled)."""
+
+    worker: int                       # its index among the workers
+    inbox: Any                        # requests from the parent (a multiprocessing queue; None stops it)
+    outbox: Any                       # replies to the parent (one queue shared by all workers)
+    bench: Bench
+    planner: Planner
+    observations: Observations | None
+    parent: int                       # the parent's pid: a worker whose parent is gone stops
+
+
+@dataclass(frozen=True)
+class _Request:
+    """Answer the queries `ids` (one appliance's) of track `track`."""
+
+    track: str
+    ids: frozenset[str]
+
+
+@dataclass(frozen=True)
+class _Reply:
+    """A worker's message: a record, the CPU seconds of a finished request, or an error line."""
+
+    kind: Literal["record", "done", "error"]
+    worker: int
+    payload: Any  # the record (dict), the CPU seconds (float) or the error (str)
+
+
+@dataclass(frozen=True)
+class _Worker:
+    """A started worker process and its inbox."""
+
+    process: Any
+    inbox: Any
+
+
+def _serve(job: _Job) -> None:
+    """Worker loop: run requests on this process's appliances, send records back."""
+    if job.observations is not None:
+        job.observations.detach()
+    tasks_by_id = {t["id"]: t for t in job.bench.tasks}
     while True:
         try:
-            request = inbox.get(timeout=2.0)
+            request = job.inbox.get(timeout=2.0)
         except queue.Empty:
-            if os.getppid() != parent:
+            if os.getppid() != job.parent:
                 return
             continue
         if request is None:
-            if observations is not None:
-                observations.close()
+            if job.observations is not None:
+                job.observations.close()
             return
-        name, ids = request
         started = time.process_time()
         try:
-            subset = only(bench, name, ids)
-            for record in tracks.get(name)(subset, planner, _Context(subset, tasks_by_id, observations)):
-                outbox.put(("record", worker, record))
-                if os.getppid() != parent:  # the parent is gone: stop working for nobody
+            track = tracks.get(request.track)
+            subset = track.only(job.bench, request.ids)
+            for record in track(subset, job.planner, _Context(subset, tasks_by_id, job.observations)):
+                job.outbox.put(_Reply("record", job.worker, record))
+                if os.getppid() != job.parent:  # the parent is gone: stop working for nobody
                     os._exit(1)
-            outbox.put(("done", worker, time.process_time() - started))
+            job.outbox.put(_Reply("done", job.worker, time.process_time() - started))
         except MageError as err:
-            outbox.put(("error", worker, err.one_line()))
+            job.outbox.put(_Reply("error", job.worker, err.one_line()))
         except Exception:  # noqa: BLE001 - an unexpected failure must reach the parent, not hang it
-            outbox.put(("error", worker, traceback.format_exc(limit=4).strip().splitlines()[-1]))
+            job.outbox.put(_Reply("error", job.worker, traceback.format_exc(limit=4).strip().splitlines()[-1]))
 
 
 class TrackRunner:
@@ -130,15 +168,15 @@ class TrackRunner:
         self._tasks_by_id = {t["id"]: t for t in bench.tasks}
         self._owner: dict[str, int] = {}  # appliance -> the worker that last answered its queries
         self.worker_cpu: dict[str, list[float]] = {}  # track -> CPU seconds each worker spent on it
-        self._workers: list[tuple[Any, Any]] = []
+        self._workers: list[_Worker] = []
         self._outbox: Any = None
 
     def run(self, name: str, *, limit: int | None = None, categories: tuple[str, ...] = (),
             journal: Path | None = None, progress: Progress | None = None) -> list[dict[str, Any]]:
         """The records of track `name` in benchmark order; with `journal`, resumed from and saved to it."""
-        tracks.get(name)
+        track = tracks.get(name)
         subset = select(self.bench, limit=limit, categories=categories)
-        items = track_items(name, subset)
+        items = track.queries(subset)
         wanted = {item["id"] for item in items}
         done = {k: v for k, v in read_journal(journal).items() if k in wanted} if journal else {}
         pending = [item for item in items if item["id"] not in done]
@@ -166,8 +204,9 @@ class TrackRunner:
 
     def _records(self, name: str, subset: Bench, pending: list[dict[str, Any]]) -> Iterator[dict[str, Any]]:
         if self.jobs == 1:
-            part = only(subset, name, {item["id"] for item in pending})
-            yield from tracks.get(name)(part, self.planner, _Context(part, self._tasks_by_id, self.observations))
+            track = tracks.get(name)
+            part = track.only(subset, {item["id"] for item in pending})
+            yield from track(part, self.planner, _Context(part, self._tasks_by_id, self.observations))
             return
         self._start()
         chunks: dict[str, set[str]] = {}  # appliance -> its pending query ids (one request each)
@@ -192,28 +231,28 @@ class TrackRunner:
                 appliance = mine[victim].pop()
             self._owner[appliance] = worker
             busy[worker] = appliance
-            self._workers[worker][1].put((name, frozenset(chunks[appliance])))
+            self._workers[worker].inbox.put(_Request(name, frozenset(chunks[appliance])))
 
         busy: dict[int, str] = {}
         for worker in range(self.jobs):
             dispatch(worker)
         while busy:
             try:
-                kind, worker, payload = self._outbox.get(timeout=1.0)
+                reply = self._outbox.get(timeout=1.0)
             except queue.Empty:
-                dead = [k for k in busy if not self._workers[k][0].is_alive()]
+                dead = [k for k in busy if not self._workers[k].process.is_alive()]
                 if dead:
                     raise EvalError(f"worker process {dead[0]} died during track {name}",
                                     fix="rerun: finished records are kept; or use --jobs 1") from None
                 continue
-            if kind == "record":
-                yield payload
-            elif kind == "done":
-                self.worker_cpu.setdefault(name, [0.0] * self.jobs)[worker] += payload
-                del busy[worker]
-                dispatch(worker)
+            if reply.kind == "record":
+                yield reply.payload
+            elif reply.kind == "done":
+                self.worker_cpu.setdefault(name, [0.0] * self.jobs)[reply.worker] += reply.payload
+                del busy[reply.worker]
+                dispatch(reply.worker)
             else:
-                raise EvalError(f"worker {worker}, track {name}: {payload}")
+                raise EvalError(f"worker {reply.worker}, track {name}: {reply.payload}")
 
     def _start(self) -> None:
         if self._workers:
@@ -222,22 +261,21 @@ class TrackRunner:
         self._outbox = context.Queue()
         for worker in range(self.jobs):
             inbox = context.Queue()
-            process = context.Process(target=_serve, name=f"mage-eval-{worker}", daemon=True,
-                                      args=(worker, inbox, self._outbox, self.bench, self.planner,
-                                            self.observations, os.getpid()))
+            job = _Job(worker, inbox, self._outbox, self.bench, self.planner, self.observations, os.getpid())
+            process = context.Process(target=_serve, name=f"mage-eval-{worker}", daemon=True, args=(job,))
             process.start()
-            self._workers.append((process, inbox))
+            self._workers.append(_Worker(process, inbox))
 
     def close(self) -> None:
         """Stop the worker processes (if any) and close the open render scene."""
-        for process, inbox in self._workers:
-            if process.is_alive():
-                inbox.put(None)
-        for process, _ in self._workers:
-            process.join(timeout=5)
-            if process.is_alive():
-                process.terminate()
-                process.join(timeout=5)
+        for worker in self._workers:
+            if worker.process.is_alive():
+                worker.inbox.put(None)
+        for worker in self._workers:
+            worker.process.join(timeout=5)
+            if worker.process.is_alive():
+                worker.process.terminate()
+                worker.process.join(timeout=5)
         self._workers.clear()
         if self.observations is not None:
             self.observations.close()

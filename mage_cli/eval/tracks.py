@@ -1,7 +1,10 @@
-"""Tracks, one registry: open-loop planning, closed-loop adjustment, sequential planning and adjustment.
+"""Tracks, one registry: part grounding, open-loop planning, closed-loop adjustment, sequential planning
+and adjustment.
 
-Each track turns a benchmark and a planner into per-query records (input ids, output, parsed
-actions, scores, failure reason); `summarize` averages the scores per category and in total, and
+A track is a small object (`Track`) that owns the benchmark list it walks (its items: tasks, steps or
+grounding queries), the scores its records carry (its metrics), and the function that turns a
+benchmark and a planner into per-query records (input ids, output, parsed actions, scores, failure
+reason); `summarize` averages the scores per category and in total, and
 adds the ranked mAP@0.5 for grounding. Planner answers are parsed leniently and scored; garbage is
 a failure with a reason, never a crash. With an `Observations` in the context, planning queries
 carry rendered observation images (the initial state, the disturbed state, the state after every
@@ -13,6 +16,7 @@ from __future__ import annotations
 import random
 import re
 from collections import defaultdict
+from dataclasses import dataclass
 from typing import Any, Callable, Iterator
 
 from mage_cli.errors import MageError, PlanSyntaxError
@@ -29,10 +33,6 @@ from mage_cli.registry import Registry
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.search import distance
 from mage_cli.synth.inject import Injector
-
-Track = Callable[..., Iterator[dict[str, Any]]]
-tracks: Registry[Track] = Registry("tracks", "track")
-
 
 class _Context:
     """Per-run caches: one simulator, injector and manual text per appliance; observation images."""
@@ -77,6 +77,45 @@ class _Context:
         return None if path is None or self.observations is None else self.observations.relative(path)
 
 
+Records = Callable[..., Iterator[dict[str, Any]]]  # (bench, planner, context, **options) -> records
+
+
+@dataclass(frozen=True)
+class Track:
+    """One track: the benchmark list it walks, the scores of its records, and how it makes them."""
+
+    name: str
+    items: str                 # the Bench attribute it walks: "tasks", "steps" or "grounding"
+    metrics: tuple[str, ...]   # the keys of every record's `scores`, in report order
+    records: Records
+
+    def queries(self, bench: Bench) -> list[dict[str, Any]]:
+        """The benchmark records this track turns into one record each."""
+        return getattr(bench, self.items)
+
+    def only(self, bench: Bench, ids: set[str] | frozenset[str]) -> Bench:
+        """The benchmark with only the queries `ids` in the list this track walks."""
+        lists = {"tasks": bench.tasks, "steps": bench.steps, "grounding": bench.grounding}
+        lists[self.items] = [i for i in lists[self.items] if i["id"] in ids]
+        return Bench(bench.root, bench.hags, lists["tasks"], lists["steps"], lists["grounding"])
+
+    def __call__(self, bench: Bench, planner: Planner, ctx: _Context, **options: Any) -> Iterator[dict[str, Any]]:
+        return self.records(bench, planner, ctx, **options)
+
+
+tracks: Registry[Track] = Registry("tracks", "track")
+
+
+def track(name: str, *, items: str, metrics: tuple[str, ...]) -> Callable[[Records], Track]:
+    """`@track(name, items=..., metrics=...)` registers the decorated record function as a Track."""
+    def register(records: Records) -> Track:
+        made = Track(name, items, metrics, records)
+        tracks.register(name, made)
+        return made
+
+    return register
+
+
 def _ask(call: Callable[[], str]) -> tuple[str, str | None]:
     """A planner's answer, or the reason it gave none (recorded, never raised)."""
     try:
@@ -107,7 +146,7 @@ def _first_action(text: str) -> tuple[Action | None, str | None]:
     return None, "empty answer"
 
 
-@tracks.decorator("open_loop")
+@track("open_loop", items="tasks", metrics=("task_success", "task_completion", "sim_success", "sim_completion"))
 def open_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[str, Any]]:
     """A full plan from manual and instruction: the paper's string metrics and our simulator metrics."""
     for task in bench.tasks:
@@ -128,7 +167,7 @@ def open_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[st
                "failure": error or failure}
 
 
-@tracks.decorator("closed_loop")
+@track("closed_loop", items="steps", metrics=("step_success", "sim_step_success"))
 def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[str, Any]]:
     """The next action after a disturbance: the paper's rule, and ours (on a shortest way back to the plan)."""
     tasks = ctx.tasks_by_id
@@ -161,7 +200,7 @@ def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[
                "failure": error or (why if not on_path else None)}
 
 
-@tracks.decorator("sequential")
+@track("sequential", items="tasks", metrics=("task_success", "task_completion"))
 def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) -> Iterator[dict[str, Any]]:
     """Plan, execute in the simulator with disturbances injected at sampled steps, re-plan after every step."""
     for task in bench.tasks:
@@ -248,7 +287,7 @@ def parse_box(text: str) -> list[float] | None:
     return parse_answer(text)[0]
 
 
-@tracks.decorator("grounding")
+@track("grounding", items="grounding", metrics=("iou", "iou_50"))
 def grounding(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[str, Any]]:
     """A box for a named part in a rendered view: IoU, IoU >= 0.5 (the paper's "mAP@0.5") and, over all
     records (`summarize`), the ranked mAP@0.5 from each answer's confidence."""
@@ -269,28 +308,12 @@ def grounding(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[st
                "failure": error or (None if box else "no box in the answer")}
 
 
-TRACK_ITEMS = {"grounding": "grounding", "closed_loop": "steps"}  # the benchmark list a track walks (else tasks)
-
-
-def track_items(name: str, bench: Bench) -> list[dict[str, Any]]:
-    """The benchmark records a track turns into one record each (grounding queries, steps or tasks)."""
-    return getattr(bench, TRACK_ITEMS.get(name, "tasks"))
-
-
 def select(bench: Bench, *, limit: int | None = None, categories: tuple[str, ...] = ()) -> Bench:
     """The benchmark restricted to some categories and to `limit` evenly spread queries per list."""
     def pick(items: list[dict[str, Any]]) -> list[dict[str, Any]]:
         return _spread([i for i in items if not categories or i["category"] in categories], limit)
 
     return Bench(bench.root, bench.hags, pick(bench.tasks), pick(bench.steps), pick(bench.grounding))
-
-
-def only(bench: Bench, name: str, ids: set[str] | frozenset[str]) -> Bench:
-    """The benchmark with only the queries `ids` in the list that track `name` walks."""
-    lists = {"tasks": bench.tasks, "steps": bench.steps, "grounding": bench.grounding}
-    key = TRACK_ITEMS.get(name, "tasks")
-    lists[key] = [i for i in lists[key] if i["id"] in ids]
-    return Bench(bench.root, bench.hags, lists["tasks"], lists["steps"], lists["grounding"])
 
 
 def run_track(name: str, bench: Bench, planner: Planner, *, limit: int | None = None,
