@@ -14,8 +14,8 @@ from pathlib import Path
 
 from mage_cli.eval.bench import load_bench
 from mage_cli.eval.planners import PlanQuery, StepQuery
+from mage_cli.hag.manual import read_page_texts
 from mage_cli.train.planner import HFPlanner
-from mage_cli.library.manual import page_texts
 
 
 def _p95(values: list[float]) -> float:
@@ -35,7 +35,7 @@ def main() -> None:
     bench = load_bench(args.bench)
     tasks = [bench.tasks[k * len(bench.tasks) // args.tasks] for k in range(args.tasks)]
     print(f"machine: {platform.machine()}, {args.threads} threads, model {args.model}, {len(tasks)} tasks")
-    pages = {a: tuple(page_texts(dict(hag.raw))) for a, hag in bench.hags.items()}
+    pages = {a: read_page_texts(hag, bench.root / "manuals" / a) for a, hag in bench.hags.items()}
     for constrain in args.constraints.split(","):
         planner = HFPlanner(str(args.model), constrain=constrain, threads=args.threads, monitor=False)  # time the model, not the monitoring shortcut
         plans, steps, lines = [], [], []

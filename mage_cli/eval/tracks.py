@@ -25,8 +25,8 @@ from mage_cli.eval.images import Observations
 from mage_cli.eval.metrics import (average_precision, closed_loop_rule, exact_match, execute, iou, sim_completion,
                                    sim_success, step_match)
 from mage_cli.eval.planners import GroundQuery, Planner, PlanQuery, StepQuery
+from mage_cli.hag.manual import read_page_texts
 from mage_cli.hag.model import Hag
-from mage_cli.library.manual import page_texts
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import find_actions, parse_action
 from mage_cli.registry import Registry
@@ -54,7 +54,8 @@ class _Context:
 
     def pages(self, appliance: str) -> tuple[str, ...]:
         if appliance not in self._pages:
-            self._pages[appliance] = tuple(page_texts(dict(self.bench.hags[appliance].raw)))
+            # the text the benchmark's manual files hold, as written (checked by the bench checksums)
+            self._pages[appliance] = read_page_texts(self.bench.hags[appliance], self.bench.root / "manuals" / appliance)
         return self._pages[appliance]
 
     def images(self, appliance: str) -> tuple[str, ...]:

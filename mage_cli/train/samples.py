@@ -15,8 +15,8 @@ from pathlib import Path
 from typing import Any, Iterator
 
 from mage_cli.hag.io import load_hag
+from mage_cli.hag.manual import ManualFilesError, read_page_texts
 from mage_cli.hag.model import Hag
-from mage_cli.library.manual import page_texts
 from mage_cli.plan.text import parse_plan
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.synth.stats import DatasetError, iter_jsonl
@@ -83,7 +83,7 @@ class DatasetReader:
         if appliance not in self._manuals:
             hag = self.hag(appliance)
             modes = manual_modes(self.inputs.manual)
-            pages = tuple(page_texts(dict(hag.raw))) if "text" in modes else ()
+            pages = self._page_texts(hag) if "text" in modes else ()
             images: tuple[str, ...] = ()
             if "pages" in modes:
                 folder = self.root / "library" / appliance / "pages"
@@ -95,6 +95,14 @@ class DatasetReader:
             block = manual_block(hag, self.inputs.manual, pages, self.inputs.max_manual_chars, len(images))
             self._manuals[appliance] = (block, images)
         return self._manuals[appliance]
+
+    def _page_texts(self, hag: Hag) -> tuple[str, ...]:
+        """The page text the library wrote for `hag` (its folder's page text files)."""
+        try:
+            return read_page_texts(hag, self.root / "library" / hag.id)
+        except ManualFilesError as err:
+            raise DatasetError(f"{err.message} (--manual text reads the page text files)", where=err.where,
+                               fix="build the dataset with manuals (without --no-manuals)") from None
 
     def view_image(self, appliance: str, relative: str) -> str:
         """The path of a rendered view named in a grounding or alignment record."""
