@@ -105,17 +105,40 @@ def _observe(hag: Hag, tasks: list[dict], steps: list[dict], aux: list[dict], ro
                     sample["image"] = path.relative_to(root).as_posix()
 
 
-def _appliance_records(task: tuple[str, int, int, int, float, str | None, tuple | None]
-                       ) -> tuple[list[dict], list[dict], list[dict]]:
-    category, index, seed, per, none_share, library, observe = task
-    if library is not None:  # the library's HAG carries the rendered boxes the alignment samples need
-        hag = load_hag(Path(library) / f"{category}_{index:05d}" / "hag.yaml")
+@dataclass(frozen=True)
+class _ObserveJob:
+    """Where and how a worker renders observation images."""
+
+    root: str   # the dataset folder (images go under root/observations)
+    view: str
+    size: int
+
+
+@dataclass(frozen=True)
+class _ApplianceJob:
+    """One appliance's records, as a (spawned, so pickled) worker receives the work."""
+
+    category: str
+    index: int
+    seed: int
+    tasks_per_appliance: int
+    none_share: float
+    library: str | None           # the built library folder (its HAGs carry rendered boxes); None: rebuild
+    observe: _ObserveJob | None   # None: no observation images
+
+
+def _appliance_records(job: _ApplianceJob) -> tuple[list[dict], list[dict], list[dict]]:
+    """Worker: one appliance's tasks, closed-loop steps and auxiliary samples (and their images)."""
+    seed = job.seed
+    if job.library is not None:  # the library's HAG carries the rendered boxes the alignment samples need
+        hag = load_hag(Path(job.library) / f"{job.category}_{job.index:05d}" / "hag.yaml")
     else:
-        data = build_instance(category, index, seed)
+        data = build_instance(job.category, job.index, seed)
         hag = load_hag_dict(data, data["id"])
     split = split_for(hag.id, hag.split, seed)
-    tasks = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=per, seed=seed), f"library/{hag.id}/hag.yaml")
-    injector = Injector(hag, none_share=none_share)
+    tasks = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=job.tasks_per_appliance, seed=seed),
+                          f"library/{hag.id}/hag.yaml")
+    injector = Injector(hag, none_share=job.none_share)
     steps = []
     for record in tasks:
         record["split"] = split
@@ -123,17 +146,17 @@ def _appliance_records(task: tuple[str, int, int, int, float, str | None, tuple 
     aux = aux_samples(hag, tasks, steps, random.Random(f"aux:{seed}:{hag.id}"))
     for sample in aux:
         sample["split"] = split
-    if observe is not None:
-        root, view, size = observe
-        _observe(hag, tasks, steps, aux, Path(root), view, size)
+    if job.observe is not None:
+        _observe(hag, tasks, steps, aux, Path(job.observe.root), job.observe.view, job.observe.size)
     return tasks, steps, aux
 
 
 def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[dict], list[dict]]]:
     """(tasks, closed-loop steps, auxiliary samples) per appliance, in library order."""
     library = str(Path(config.out) / "library") if config.boxes else None
-    observe = (str(config.out), config.observation_view, config.observation_size) if config.observations else None
-    work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share, library, observe)
+    observe = _ObserveJob(str(config.out), config.observation_view, config.observation_size) \
+        if config.observations else None
+    work = [_ApplianceJob(cat, index, config.seed, config.tasks_per_appliance, config.none_share, library, observe)
             for cat, index in library_plan(config.count, config.categories)]
     if config.jobs <= 1:
         yield from map(_appliance_records, work)

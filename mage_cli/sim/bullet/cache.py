@@ -14,6 +14,7 @@ import hashlib
 import io
 import json
 import multiprocessing as mp
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -104,12 +105,22 @@ class RenderCache:
         self.close()
 
 
-def _render_group(job: tuple[dict[str, Any], list[dict[str, Any]], str, str, int]) -> tuple[list[str], int]:
+@dataclass(frozen=True)
+class _RenderJob:
+    """One appliance's states to render, as a (spawned, so pickled) worker receives them."""
+
+    raw: dict[str, Any]            # the HAG as a plain dict
+    states: list[dict[str, Any]]
+    root: str                      # the cache folder
+    view: str
+    size: int
+
+
+def _render_group(job: _RenderJob) -> tuple[list[str], int]:
     """Worker: render the states of one appliance; returns paths and how many were drawn."""
-    raw, states, root, view, size = job
-    with RenderCache(Path(root)) as cache:
-        hag = _as_hag(raw)
-        paths = [str(cache.image(hag, state, view, size)) for state in states]
+    with RenderCache(Path(job.root)) as cache:
+        hag = _as_hag(job.raw)
+        paths = [str(cache.image(hag, state, job.view, job.size)) for state in job.states]
         return paths, cache.renders
 
 
@@ -121,7 +132,7 @@ def render_many(items: Sequence[tuple[Mapping[str, Any], Mapping[str, Any]]], ro
     for i, (raw, _) in enumerate(items):
         ident = str(raw.get("id"))
         groups.setdefault(ident, (dict(raw), []))[1].append(i)
-    work = [(raw, [dict(items[i][1]) for i in idx], str(root), view, int(size)) for raw, idx in groups.values()]
+    work = [_RenderJob(raw, [dict(items[i][1]) for i in idx], str(root), view, int(size)) for raw, idx in groups.values()]
     if jobs > 1 and len(work) > 1:
         with mp.get_context("spawn").Pool(min(jobs, len(work))) as pool:
             results = pool.map(_render_group, work, chunksize=1)
