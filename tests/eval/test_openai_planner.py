@@ -75,13 +75,16 @@ def test_unreachable_endpoint_is_a_planner_error(tiny_oven_path: Path) -> None:
 
 
 def _small_bench(hag, root: Path):
-    """A one-appliance benchmark in memory: synthesized tasks and disturbance steps."""
+    """A one-appliance benchmark in memory: synthesized tasks and disturbance steps, and the manual's page
+    text on disk (where planners' page text is read from)."""
     import random
 
     from mage_cli.eval.bench import Bench
+    from mage_cli.library.manual import render_manual
     from mage_cli.synth.inject import Injector
     from mage_cli.synth.plans import SynthConfig, tasks_for_hag
 
+    render_manual(dict(hag.raw), root / "manuals" / hag.id, images=False)
     tasks = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=2, seed=5), "appliance.yaml")
     steps = [s for t in tasks for s in Injector(hag, none_share=0.0).records(t, random.Random(t["id"]))]
     return Bench(root, {hag.id: hag}, tasks, steps, [])

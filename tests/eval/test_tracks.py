@@ -68,3 +68,39 @@ def test_cli_eval_writes_report(bench, tmp_path: Path) -> None:
     summary = json.loads((out / "summary.json").read_text())
     assert summary["benchmark"] == "mage-bench-2" and summary["tracks"]["closed_loop"]["total"]["sim_step_success"] == 100.0
     assert "| **total** |" in (out / "report.md").read_text()
+
+
+def test_tracks_own_their_items_and_metrics(bench) -> None:
+    from mage_cli.eval.tracks import Track, tracks
+
+    assert tracks.names() == ["open_loop", "closed_loop", "sequential", "grounding"]
+    lists = {"open_loop": bench.tasks, "closed_loop": bench.steps, "sequential": bench.tasks, "grounding": bench.grounding}
+    for name in tracks:
+        track = tracks.get(name)
+        assert isinstance(track, Track) and track.name == name
+        assert track.queries(bench) is lists[name]
+        wanted = {item["id"] for item in track.queries(bench)[:3]}
+        part = track.only(bench, wanted)
+        assert [i["id"] for i in track.queries(part)] == [i["id"] for i in track.queries(bench)[:3]]
+        records = run_track(name, bench, get_planner("random"), limit=4)
+        assert records and all(tuple(r["scores"]) == track.metrics for r in records), name
+
+
+def test_manual_pages_are_read_from_the_files_the_library_wrote(bench, tmp_path: Path) -> None:
+    import shutil
+
+    from mage_cli.eval.tracks import _Context
+    from mage_cli.hag.manual import ManualFilesError, read_page_texts
+    from mage_cli.library.manual import page_texts
+
+    for hag in list(bench.hags.values())[::9]:  # the files hold exactly what the writer writes
+        assert _Context(bench).pages(hag.id) == tuple(page_texts(dict(hag.raw)))
+    hag = next(iter(bench.hags.values()))
+    folder = tmp_path / hag.id
+    shutil.copytree(bench.root / "manuals" / hag.id, folder)
+    first = folder / hag.raw["pages"][0]["text_file"]
+    first.write_bytes("edited\r\npage\n".encode())  # what is on disk is what a planner reads, byte for byte
+    assert read_page_texts(hag, folder)[0] == "edited\r\npage\n"
+    first.unlink()
+    with pytest.raises(ManualFilesError, match="page 1 has no text file"):
+        read_page_texts(hag, folder)
