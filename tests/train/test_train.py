@@ -265,3 +265,31 @@ def test_monitoring_follows_the_plan_until_the_state_deviates(trained: tuple[Pat
     assert ask(monitored, initial) == plan and ask(monitored, moved, (plan,)) == plan
     # after the first step the plan predicts `moved`; the initial state deviates, so the model answers
     assert ask(monitored, initial, (plan,)) == ask(plain, initial, (plan,))
+
+
+def test_manual_text_comes_from_the_library_files(dataset: Path, tmp_path: Path) -> None:
+    import shutil
+
+    from mage_cli.library.manual import page_texts
+    from mage_cli.synth.stats import DatasetError
+    from mage_cli.train.samples import DatasetReader, InputConfig
+
+    hag = _hag(dataset)
+    block, _ = DatasetReader(dataset, InputConfig(manual="text", max_manual_chars=1 << 20)).manual(hag.id)
+    assert block == "Manual text:\n" + "\n".join(page_texts(dict(hag.raw)))  # the files hold what the writer writes
+    copy = tmp_path / "ds"
+    shutil.copytree(dataset, copy)
+    text_file = copy / "library" / hag.id / hag.raw["pages"][0]["text_file"]
+    text_file.write_text("A page edited on disk.\n", encoding="utf-8")
+    block, _ = DatasetReader(copy, InputConfig(manual="text")).manual(hag.id)
+    assert block.startswith("Manual text:\nA page edited on disk.\n")
+    text_file.unlink()
+    with pytest.raises(DatasetError, match="--manual text reads the page text files") as err:
+        DatasetReader(copy, InputConfig(manual="text")).manual(hag.id)
+    assert err.value.where == str(text_file) and "--no-manuals" in err.value.fix
+
+
+def test_hf_planner_loads_lazily_from_the_registry() -> None:
+    from mage_cli.eval.planners import planners
+
+    assert planners.get("hf") is HFPlanner and HFPlanner.__module__ == "mage_cli.train.planner"
