@@ -139,13 +139,21 @@ class _Answers:
         return self.answers[query.part]
 
 
+def _grounding_bench(root: Path, hag, queries: list[dict]) -> Bench:
+    """A grounding-only benchmark of one appliance, with the manual files the tracks read page text from."""
+    from mage_cli.library.manual import render_manual
+
+    render_manual(dict(hag.raw), root / "manuals" / hag.id, images=False)
+    return Bench(root, {hag.id: hag}, [], [], queries)
+
+
 def test_grounding_track_scores_hand_worked_answers(tiny_oven_path: Path, tmp_path: Path) -> None:
     hag = load_hag(tiny_oven_path)
     truth = [0, 0, 100, 100]
     parts = ["oven door", "timer knob", "start button", "baking tray"]
     queries = [{"id": f"q{k}", "appliance": hag.id, "category": "oven" if k < 3 else "kettle", "image": "x.png",
                 "name": name, "box": truth} for k, name in enumerate(parts)]
-    bench = Bench(tmp_path, {hag.id: hag}, [], [], queries)
+    bench = _grounding_bench(tmp_path, hag, queries)
     planner = _Answers({"oven door": "[0, 0, 100, 50] 0.9",          # IoU 0.5: a hit
                         "timer knob": "[0, 0, 100, 100, 0.2]",        # IoU 1: a hit, least confident
                         "start button": "[50, 50, 150, 150] 0.95",    # IoU 2500/17500 = 1/7: most confident miss
@@ -179,7 +187,7 @@ def test_tracks_look_their_metrics_up_in_the_registry(tiny_oven_path: Path, tmp_
     hag = load_hag(tiny_oven_path)
     queries = [{"id": "q0", "appliance": hag.id, "category": "oven", "image": "x.png", "name": "oven door",
                 "box": [0, 0, 100, 100]}]
-    bench = Bench(tmp_path, {hag.id: hag}, [], [], queries)
+    bench = _grounding_bench(tmp_path, hag, queries)
     original = metrics.get("iou")
     try:
         metrics.register("iou", lambda answer, reference, size: 0.25)
