@@ -19,10 +19,50 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "air_fryer"
 BENCHMARK = True
 DISPLAY_NAME = "air fryer"
+
+# What the manual says about a air fryer beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="cooking",
+    safety=(
+        "Hot air escapes from the air outlet during use. Keep your hands and face away from it.",
+        "Never fill the pan with oil or any other liquid; this appliance works with hot air.",
+        "The pan and the basket become very hot. Always use the handle and place the pan on a "
+        "heat-resistant surface.",
+        "Do not cover the air inlet or the air outlet while the appliance is operating.",
+        "If dark smoke comes out of the appliance, unplug it immediately and wait until the smoke stops "
+        "before you remove the pan.",
+        "Do not put food that is too large in the basket; it must not touch the heating element.",
+    ),
+    placement=(
+        "Leave at least 10 cm of free space behind, beside and above the appliance.",
+        "Do not place the appliance against a wall or under a wall cupboard.",
+    ),
+    first_use=(
+        "Wash the pan and the basket in hot soapy water and dry them thoroughly.",
+        "Run the empty appliance for 10 minutes at 200 degrees to remove manufacturing residues.",
+    ),
+    cleaning=(
+        "Clean the pan and the basket after every use with hot water and a non-abrasive sponge.",
+        "Soak the basket in hot soapy water for 10 minutes if food residues stick to it.",
+        "Clean the heating element with a soft brush to remove food residues.",
+    ),
+    maintenance=("Check the basket coating regularly and stop using a basket with a damaged coating.",),
+    trouble=(
+        ("White smoke comes out of the appliance", "Greasy food is being prepared or fat remains in the pan",
+         "Pour off excess fat and clean the pan after every use"),
+        ("Fries are not crispy", "The potatoes contain too much water or the basket is overfilled",
+         "Dry the fries well, fill the basket less and shake it halfway through"),
+    ),
+    tips=(
+        "Shake the basket halfway through the cooking time for an even result.",
+        "Smaller pieces need a slightly shorter cooking time than larger ones.",
+    ),
+)
 
 DRAWER_NAMES = ["basket drawer", "pan drawer", "frying drawer", "drawer handle"]
 TEMP_KNOB_NAMES = ["temperature knob", "temperature control knob", "temp dial"]

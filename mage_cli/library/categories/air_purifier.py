@@ -19,10 +19,40 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "air_purifier"
 BENCHMARK = False
 DISPLAY_NAME = "air purifier"
+
+# What the manual says about a air purifier beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="purification",
+    heat=False,
+    safety=(
+        "Do not insert fingers or objects into the air inlet or outlet.",
+        "Do not use the purifier in rooms with high humidity such as bathrooms.",
+        "Never operate the purifier without its filters in place.",
+        "Do not sit on the purifier or place objects on top of it.",
+        "Do not use the purifier near gas appliances or open flames.",
+    ),
+    placement=(
+        "Place the purifier on a flat surface at least 30 cm from walls and furniture.",
+        "Close windows and doors in the room for the best cleaning effect.",
+    ),
+    first_use=("Remove the plastic wrapping from the filters before first use and reinsert them.",),
+    cleaning=(
+        "Vacuum the pre-filter every two weeks.",
+        "Wipe the air quality sensor opening with a dry cotton bud.",
+        "Wipe the housing with a dry, soft cloth.",
+    ),
+    maintenance=("Replace the main filter when the filter indicator lights up or at least once a year.",),
+    trouble=(
+        ("The air flow is weak", "The filters are dirty", "Clean the pre-filter or replace the filter"),
+        ("An unusual odour", "The filter is saturated", "Replace the filter"),
+    ),
+    tips=("Use the highest fan speed for a few minutes to clean the air quickly, then reduce it.",),
+)
 
 POWER_NAMES = ["power button", "on/off button", "power key"]
 SPEED_NAMES = ["fan speed button", "speed button", "fan speed key", "airflow button"]

@@ -14,10 +14,44 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "blender"
 BENCHMARK = True
 DISPLAY_NAME = "blender"
+
+# What the manual says about a blender beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="blending",
+    heat=False,
+    safety=(
+        "The blades are very sharp. Handle them with care when emptying the jar and when cleaning.",
+        "Never put your hands or utensils into the jar while the blender is connected to the power supply.",
+        "Always place the lid firmly on the jar before blending.",
+        "Do not blend hot liquids above 60 degrees; pressure may build up and the lid may fly off.",
+        "Wait until the blades have stopped completely before removing the jar from the base.",
+        "Do not operate the blender empty.",
+    ),
+    placement=("Place the motor base on a dry, level surface; make sure the rubber feet are clean.",),
+    first_use=("Wash the jar, the lid and the blade assembly in warm soapy water and rinse well.",),
+    cleaning=(
+        "For quick cleaning, fill the jar half with warm water and a drop of washing-up liquid and run "
+        "the blender for a few seconds, then rinse.",
+        "Clean the blade assembly with a brush; never touch the blades with your fingers.",
+        "Wipe the motor base with a damp cloth.",
+    ),
+    maintenance=("Check the sealing ring of the blade assembly and replace it if it is damaged.",),
+    trouble=(
+        ("The blender does not start", "The jar or the lid is not fitted correctly",
+         "Fit the jar on the base and close the lid until it locks"),
+        ("The ingredients are not blended evenly", "The jar is overfilled or there is too little liquid",
+         "Reduce the quantity or add some liquid"),
+    ),
+    tips=(
+        "Put liquids in the jar first, then soft ingredients and finally ice or frozen fruit.",
+        "Use the pulse function for short bursts when chopping.",
+    ),
+)
 
 JAR_NAMES = ["jar", "blender jug", "glass jar", "blending container"]
 LID_NAMES = ["lid", "jar lid", "lid with filler cap"]

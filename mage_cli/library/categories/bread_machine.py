@@ -14,10 +14,38 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "bread_machine"
 BENCHMARK = True
 DISPLAY_NAME = "bread machine"
+
+# What the manual says about a bread machine beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="the baking programme",
+    safety=(
+        "The bread pan, the kneading paddle and the bread are very hot at the end of the programme. Use "
+        "oven gloves.",
+        "Do not open the lid during the baking phase.",
+        "Do not put ingredients directly into the baking chamber; always use the bread pan.",
+        "Never remove the bread pan while the programme is running.",
+        "Keep at least 10 cm of space around the appliance during operation.",
+    ),
+    placement=("Do not place the bread machine on a hot surface or near a heat source.",),
+    first_use=("Run the bake programme empty for 10 minutes with the lid open to remove residues.",),
+    cleaning=(
+        "Remove the bread pan and the kneading paddle and wash them in warm soapy water.",
+        "If the paddle sticks, fill the pan with warm water for 30 minutes to loosen it.",
+        "Wipe the baking chamber with a damp cloth once it has cooled down.",
+    ),
+    maintenance=("Do not use metal utensils that may damage the non-stick coating of the pan.",),
+    trouble=(
+        ("The bread has not risen", "Too little yeast or the yeast touched salt or liquid",
+         "Measure the yeast carefully and put it in the hollow of the flour"),
+        ("The bread collapsed", "Too much liquid or yeast", "Reduce the liquid and the yeast slightly"),
+    ),
+    tips=("Add the ingredients in the order given in the recipe: liquids first, yeast last.",),
+)
 
 LID_NAMES = ["lid", "top lid", "viewing window lid"]
 MENU_NAMES = ["menu button", "select button", "program key"]

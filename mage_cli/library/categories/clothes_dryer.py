@@ -20,10 +20,44 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "clothes_dryer"
 BENCHMARK = False
 DISPLAY_NAME = "tumble dryer"
+
+# What the manual says about a clothes dryer beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="the drying programme",
+    fixed=True,
+    safety=(
+        "Clean the lint filter after every drying cycle; accumulated lint is a fire hazard.",
+        "Do not dry items that have been cleaned with flammable solvents or that are stained with oil.",
+        "Do not dry foam rubber, rubber-backed items or shower caps.",
+        "Never stop the dryer before the end of the cycle unless all items are removed quickly and "
+        "spread out to dissipate the heat.",
+        "Keep children and pets away from the open drum.",
+    ),
+    placement=(
+        "Make sure that the air can circulate freely around the dryer; do not install it behind a "
+        "lockable door.",
+        "Install the dryer in a room with a temperature between 5 and 35 degrees.",
+    ),
+    first_use=("Wipe the drum with a damp cloth before the first drying cycle.",),
+    cleaning=(
+        "Clean the lint filter after each cycle.",
+        "Empty the water container after each cycle (condenser dryers).",
+        "Clean the heat exchanger regularly as described on the door.",
+    ),
+    maintenance=("Have the exhaust duct checked for blockages once a year.",),
+    trouble=(
+        ("The laundry is still damp", "The lint filter is blocked or the drum was overloaded",
+         "Clean the lint filter and dry smaller loads"),
+        ("The dryer stops during the cycle", "The water container is full",
+         "Empty the water container and restart"),
+    ),
+    tips=("Spin the laundry at a high speed in the washing machine to shorten the drying time.",),
+)
 
 DOOR_NAMES = ["door", "loading door", "dryer door", "porthole door"]
 DIAL_NAMES = ["programme selector", "program dial", "programme dial", "program selector knob"]

@@ -14,10 +14,43 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "coffee_machine"
 BENCHMARK = True
 DISPLAY_NAME = "coffee machine"
+
+# What the manual says about a coffee machine beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="brewing",
+    safety=(
+        "Hot water and steam come out of the spout and the steam wand. Keep your hands away from them.",
+        "Never remove the filter holder or open the brewing unit during brewing.",
+        "Fill the water tank with fresh cold water only; never use milk or other liquids.",
+        "Do not operate the machine without water in the tank.",
+        "The hot plate and the outlets remain hot for a while after use.",
+    ),
+    placement=("Place the machine on a flat surface at least 10 cm from the wall.",),
+    first_use=(
+        "Rinse the water tank and fill it with fresh water.",
+        "Run two tank fillings of water through the machine without coffee to rinse the system.",
+    ),
+    cleaning=(
+        "Empty the drip tray and the grounds container daily.",
+        "Rinse the filter holder and the filter after each use.",
+        "Clean the steam wand immediately after frothing milk by letting out steam and wiping it.",
+    ),
+    maintenance=(
+        "Descale the machine regularly, depending on the water hardness, with a suitable descaler.",
+        "Change the water filter as recommended to reduce scale deposits.",
+    ),
+    trouble=(
+        ("Coffee runs out slowly or not at all", "The coffee is ground too finely or the machine is scaled",
+         "Use a coarser grind and descale the machine"),
+        ("The coffee is not hot enough", "The cups were cold", "Preheat the cups with hot water"),
+    ),
+    tips=("Use freshly ground coffee for the best aroma.", "Preheat the cups for hotter coffee."),
+)
 
 POWER_NAMES = ["on/off button", "power button", "standby button"]
 ROCKER_NAMES = ["power switch", "main switch", "on/off switch"]

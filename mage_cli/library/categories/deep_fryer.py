@@ -20,10 +20,39 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "deep_fryer"
 BENCHMARK = True
 DISPLAY_NAME = "deep fryer"
+
+# What the manual says about a deep fryer beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="frying",
+    safety=(
+        "Hot oil can cause severe burns. Never move the fryer while the oil is hot.",
+        "Never pour water into hot oil and never put wet food into the fryer.",
+        "In case of fire, unplug the fryer and cover it with the lid or a fire blanket. Never use water.",
+        "Do not fill oil above the MAX mark or below the MIN mark.",
+        "Lower the basket slowly to avoid splashes of hot oil.",
+        "Change the oil regularly; old oil can catch fire more easily.",
+    ),
+    placement=("Place the fryer out of reach of children and away from curtains and cupboards.",),
+    first_use=("Wash the basket and the oil container with hot soapy water and dry them carefully.",),
+    cleaning=(
+        "Let the oil cool completely before emptying the fryer.",
+        "Wash the basket, the oil container and the lid in hot soapy water.",
+        "Replace the grease filter in the lid when it becomes saturated.",
+    ),
+    maintenance=("Filter the oil after use and store it in a closed container.",),
+    trouble=(
+        ("The oil foams or overflows", "The food is wet or the oil is old",
+         "Dry the food well and change the oil"),
+        ("The food is not crispy", "The oil temperature is too low or the basket is overfilled",
+         "Wait until the oil has reached the temperature and fry smaller portions"),
+    ),
+    tips=("Fry small portions at a time so that the oil stays hot.",),
+)
 
 LID_NAMES = ["lid", "fryer lid", "filter lid"]
 RELEASE_NAMES = ["lid release button", "lid opening button", "lid button"]

@@ -15,10 +15,44 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "dishwasher"
 BENCHMARK = False
 DISPLAY_NAME = "dishwasher"
+
+# What the manual says about a dishwasher beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="the wash programme",
+    fixed=True,
+    safety=(
+        "Knives and other sharp utensils must be loaded with their points down or placed horizontally.",
+        "Do not open the door while the programme is running; hot steam may escape.",
+        "Keep detergents and rinse aid out of reach of children.",
+        "Do not sit or stand on the open door or on the racks.",
+        "Wash only items that are marked dishwasher-safe.",
+    ),
+    placement=(
+        "Connect the inlet hose to a cold water tap and the drain hose to the sink trap or a standpipe.",
+        "Level the dishwasher using the adjustable feet.",
+    ),
+    first_use=(
+        "Fill the salt container with dishwasher salt and water before the first programme.",
+        "Fill the rinse aid dispenser.",
+    ),
+    cleaning=(
+        "Clean the filters at the bottom of the tub regularly under running water.",
+        "Wipe the door seal and the edge of the door with a damp cloth.",
+        "Check that the spray arm nozzles are not blocked.",
+    ),
+    maintenance=("Refill salt and rinse aid when the indicator lights come on.",),
+    trouble=(
+        ("The dishes are not clean", "The racks are overloaded or the filters are blocked",
+         "Load the racks less densely and clean the filters"),
+        ("White film on glasses", "Not enough rinse aid or salt", "Refill rinse aid and salt"),
+    ),
+    tips=("Scrape off food remains before loading; rinsing is not necessary.",),
+)
 
 DOOR_NAMES = ["door", "dishwasher door", "front door"]
 BASKET_NAMES = ["lower basket", "lower rack", "bottom basket"]

@@ -20,10 +20,38 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "electric_fan"
 BENCHMARK = False
 DISPLAY_NAME = "electric fan"
+
+# What the manual says about a electric fan beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="operation",
+    heat=False,
+    safety=(
+        "Do not insert fingers, pencils or other objects through the guard while the fan is running.",
+        "Never operate the fan without the guard fully assembled.",
+        "Place the fan on a stable surface so that it cannot tip over.",
+        "Do not use the fan near water, in a bathroom or in the rain.",
+        "Keep curtains, clothes and hair away from the fan.",
+    ),
+    placement=("Assemble the base, the stand and the guard as shown before connecting the fan.",),
+    first_use=("Check that the guard clips are closed and the blade is fixed firmly.",),
+    cleaning=(
+        "Unplug the fan, remove the front guard and wipe the blades with a damp cloth.",
+        "Clean the guards with a soft brush or a vacuum cleaner.",
+    ),
+    maintenance=("Do not lubricate the motor; it is permanently lubricated.",),
+    trouble=(
+        ("The fan does not oscillate", "The oscillation is switched off",
+         "Switch on the oscillation function"),
+        ("The fan is noisy", "The blade is loose or the guard is not fixed",
+         "Tighten the blade and close the guard clips"),
+    ),
+    tips=("Use the lowest speed at night for a quiet, gentle breeze.",),
+)
 
 OSC_KNOB_NAMES = ["oscillation knob", "oscillation control knob", "swing knob"]
 OSC_ROCKER_NAMES = ["oscillation switch", "oscillation rocker switch", "swing switch"]

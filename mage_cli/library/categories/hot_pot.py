@@ -17,10 +17,37 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "hot_pot"
 BENCHMARK = True
 DISPLAY_NAME = "electric hot pot"
+
+# What the manual says about a hot pot beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="heating",
+    safety=(
+        "The pot, the lid and the contents become very hot. Use the handles and keep children away.",
+        "Never operate the hot pot empty.",
+        "Do not fill the pot above the MAX mark; boiling liquid may overflow.",
+        "Place the hot pot on the table before filling it and do not move it while it contains hot food.",
+        "Keep the cord away from where people sit or walk around the table.",
+    ),
+    placement=("Use the hot pot on a stable, heat-resistant table away from the table edge.",),
+    first_use=("Boil water in the pot once and discard it before preparing food.",),
+    cleaning=(
+        "Let the pot cool completely, empty it and wash the inside with warm soapy water.",
+        "Wipe the base with a damp cloth; never immerse the base or the control unit.",
+    ),
+    maintenance=("Remove scale deposits with a solution of water and vinegar.",),
+    trouble=(
+        ("The contents do not get hot", "The temperature setting is too low",
+         "Turn the control to a higher setting"),
+        ("Liquid boils over", "The pot is too full or the setting is too high",
+         "Reduce the level and choose a lower setting"),
+    ),
+    tips=("Bring the broth to the boil on a high setting, then reduce it to keep it simmering.",),
+)
 
 LID_NAMES = ["glass lid", "lid", "tempered glass lid"]
 DIAL_NAMES = ["heat control dial", "temperature dial", "heat selector", "control knob"]

@@ -14,10 +14,49 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "ice_maker"
 BENCHMARK = True
 DISPLAY_NAME = "ice maker"
+
+# What the manual says about a ice maker beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="ice making",
+    heat=False,
+    safety=(
+        "Use only drinking water in the water reservoir.",
+        "Do not tilt the ice maker by more than 45 degrees, and wait 2 hours after transport before "
+        "switching it on so that the refrigerant can settle.",
+        "This appliance contains a flammable refrigerant. Do not damage the refrigerant circuit and keep "
+        "open flames away.",
+        "Do not use the ice scoop or your hands to reach into the ice maker while it is operating.",
+        "Do not put anything other than water in the reservoir.",
+    ),
+    placement=(
+        "Leave at least 15 cm of space around the ice maker for ventilation.",
+        "Keep the ice maker out of direct sunlight and away from sources of heat.",
+    ),
+    first_use=(
+        "Clean the reservoir, the ice basket and the scoop with warm water and a little mild detergent.",
+        "Discard the first batches of ice.",
+    ),
+    cleaning=(
+        "Empty the reservoir and the ice basket and wipe them dry when the ice maker is not in use.",
+        "Clean the reservoir with a solution of water and vinegar once a month and rinse thoroughly.",
+    ),
+    maintenance=("Drain all water through the drain plug before storing the ice maker.",),
+    trouble=(
+        ("No ice is made", "The water level in the reservoir is too low",
+         "Fill the reservoir up to the MAX mark"),
+        ("The ice cubes stick together", "The ice basket is full or the room is too warm",
+         "Empty the ice basket regularly and shake the cubes apart"),
+    ),
+    tips=(
+        "Use chilled water to speed up the first cycles.",
+        "Choose small cubes for drinks and large cubes when you need the ice to last longer.",
+    ),
+)
 
 POWER_NAMES = ["power button", "on/off button", "ON/OFF key"]
 ROCKER_NAMES = ["power switch", "main switch", "on/off switch"]

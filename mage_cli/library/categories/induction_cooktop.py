@@ -24,10 +24,42 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "induction_cooktop"
 BENCHMARK = False
 DISPLAY_NAME = "induction hob"
+
+# What the manual says about a induction cooktop beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="cooking",
+    fixed=True,
+    safety=(
+        "The cooking zones remain hot after use. Do not touch them while the residual heat indicator is "
+        "lit.",
+        "Do not place metal objects such as knives, forks, spoons and lids on the cooktop surface.",
+        "Persons with a pacemaker should consult their doctor before using an induction cooktop.",
+        "If the glass surface is cracked, switch off the appliance to avoid the possibility of electric "
+        "shock.",
+        "Never leave cooking with fat or oil unattended; it can catch fire.",
+        "Do not use the cooktop as a work surface or for storage.",
+    ),
+    placement=("The cooktop must be installed and connected by a qualified electrician.",),
+    first_use=("Clean the glass surface with a damp cloth and a glass-ceramic cleaner.",),
+    cleaning=(
+        "Clean the cooktop after each use once it has cooled down.",
+        "Remove sugar and melted plastic immediately with a scraper while the surface is still warm.",
+        "Do not use abrasive sponges that could scratch the glass.",
+    ),
+    maintenance=("Use only cookware with a magnetic base that is suitable for induction.",),
+    trouble=(
+        ("A cooking zone does not heat", "The cookware is not suitable for induction",
+         "Use cookware with a magnetic base"),
+        ("A humming noise during cooking", "This is normal with some cookware at high power",
+         "No action is required"),
+    ),
+    tips=("Use a pan that matches the size of the cooking zone.",),
+)
 
 ZONES = {"fl": "front left", "rl": "rear left", "fr": "front right", "rr": "rear right", "l": "left", "r": "right",
          "c": "centre"}

@@ -14,10 +14,41 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "kettle"
 BENCHMARK = True
 DISPLAY_NAME = "electric kettle"
+
+# What the manual says about a kettle beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="boiling",
+    safety=(
+        "Only use the kettle with its own power base, and only to heat water.",
+        "Do not fill the kettle above the MAX mark or below the MIN mark; boiling water may splash out.",
+        "Make sure the lid is closed while the water is boiling. Do not open the lid while the water is "
+        "hot.",
+        "Beware of steam escaping from the spout and the lid.",
+        "Lift the kettle off its base before filling or emptying it.",
+        "The outside of the kettle becomes hot; hold it by the handle only.",
+    ),
+    placement=("Place the power base on a flat, dry surface away from the edge of the work surface.",),
+    first_use=("Fill the kettle up to the MAX mark, boil the water and discard it. Repeat this twice.",),
+    cleaning=(
+        "Wipe the outside of the kettle and the base with a damp cloth.",
+        "Remove the limescale filter at the spout and rinse it under running water.",
+    ),
+    maintenance=(
+        "Descale the kettle regularly with vinegar or a descaling agent; rinse thoroughly afterwards.",
+    ),
+    trouble=(
+        ("The kettle switches off before the water boils", "Scale deposits on the heating element",
+         "Descale the kettle"),
+        ("The kettle does not switch on", "The kettle is empty or the dry-boil protection has tripped",
+         "Fill the kettle with water and let it cool down for a few minutes"),
+    ),
+    tips=("Boil only as much water as you need to save energy.",),
+)
 
 LID_NAMES = ["lid", "hinged lid", "flip lid"]
 LID_BUTTON_NAMES = ["lid release button", "lid button", "lid open button"]

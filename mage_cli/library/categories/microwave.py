@@ -6,10 +6,70 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "microwave"
 BENCHMARK = True
 DISPLAY_NAME = "microwave oven"
+
+# What the manual says about a microwave beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="cooking",
+    safety=(
+        "Do not attempt to operate this oven with the door open: open-door operation can result in harmful "
+        "exposure to microwave energy. Do not defeat or tamper with the safety interlocks.",
+        "Do not place any object between the front face and the door, and do not allow soil or cleaner "
+        "residue to accumulate on the sealing surfaces.",
+        "Do not operate the oven if the door, the door hinges, the latches or the door seals are damaged.",
+        "Liquids and other foods must not be heated in sealed containers since they are liable to explode.",
+        "Microwave heating of beverages can result in delayed eruptive boiling; take care when handling the "
+        "container and stir liquids before and after heating.",
+        "Do not heat eggs in their shell or whole hard-boiled eggs; they may explode even after heating "
+        "has ended.",
+        "Do not use metal containers, cutlery or dishes with metallic trim; they may cause sparks.",
+        "If smoke is emitted, keep the door closed and switch off or unplug the oven to stifle any flames.",
+        "The contents of feeding bottles and baby food jars must be stirred or shaken and the temperature "
+        "checked before consumption in order to avoid burns.",
+    ),
+    placement=(
+        "Leave at least 20 cm of free space above the oven, 10 cm at the back and 5 cm at each side.",
+        "Do not block the ventilation openings; do not place the oven in a cabinet unless it is designed "
+        "for building in.",
+        "Do not remove the feet from the bottom of the oven.",
+    ),
+    first_use=(
+        "Place the roller ring in the recess at the bottom of the cavity and put the glass turntable on "
+        "top, so that it engages with the drive coupling.",
+        "Never operate the oven empty. For a first test, heat a cup of water for one minute.",
+    ),
+    cleaning=(
+        "Clean the cavity after use with a damp cloth; food splashes left inside absorb microwave energy.",
+        "Remove the turntable and the roller ring and wash them in warm soapy water.",
+        "Keep the door seal and the sealing surfaces clean; wipe them with a damp cloth.",
+        "To loosen stubborn dirt, heat a cup of water with a little lemon juice for several minutes and "
+        "wipe the cavity afterwards.",
+        "Do not remove the mica cover inside the cavity.",
+    ),
+    maintenance=(
+        "Check the door and the door seal regularly for damage. Do not use the oven until a damaged door "
+        "has been repaired by a qualified technician.",
+        "Never remove the outer casing; there is high voltage inside.",
+    ),
+    trouble=(
+        ("Sparks inside the cavity", "Metal objects or dishes with metal trim are in the oven",
+         "Remove all metal and use only microwave-safe dishes"),
+        ("The turntable does not rotate or is noisy", "The roller ring is dirty or not placed correctly",
+         "Clean the roller ring and the cavity floor and place the turntable on the coupling"),
+        ("Food is not heated evenly", "The food is too thick or was not stirred",
+         "Stir or turn the food halfway through and let it stand for a few minutes"),
+    ),
+    tips=(
+        "Use full power for boiling water and reheating drinks; use lower levels for defrosting and for "
+        "delicate food such as sauces.",
+        "Cover food with a microwave-safe lid to keep it moist and to avoid splashes.",
+        "Let food stand for a minute or two after heating so that the heat spreads evenly.",
+    ),
+)
 
 DOOR_NAMES = ["door", "oven door", "microwave door"]
 START_NAMES = ["start button", "start/+30s button", "start key"]

@@ -19,10 +19,44 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "mixer"
 BENCHMARK = True
 DISPLAY_NAME = "mixer"
+
+# What the manual says about a mixer beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="mixing",
+    heat=False,
+    safety=(
+        "Keep hands, hair, clothing, spatulas and other utensils away from the beaters during operation.",
+        "Switch the mixer off and unplug it before inserting or removing the beaters, dough hooks or "
+        "other attachments.",
+        "Never touch moving parts. Wait until the beaters have come to a complete stop.",
+        "Do not operate the mixer for longer than the maximum continuous operating time; let it cool down "
+        "between uses.",
+        "Do not use the mixer with hot liquids above 60 degrees.",
+    ),
+    placement=("Place the stand mixer on a dry, stable work surface away from the edge.",),
+    first_use=("Wash the bowl and all attachments in warm soapy water before first use.",),
+    cleaning=(
+        "Remove the attachments and wash them in warm soapy water immediately after use.",
+        "Wipe the motor housing with a damp cloth only; never immerse it.",
+        "Dough hooks and beaters may be cleaned in the dishwasher if this manual says so.",
+    ),
+    maintenance=("Do not overload the mixer with heavy dough; reduce the quantity if the motor slows down.",),
+    trouble=(
+        ("The motor slows down or stops", "The dough is too heavy or the mixer is overheated",
+         "Reduce the quantity, switch off and let the motor cool down for 15 minutes"),
+        ("The attachments cannot be inserted", "The attachments are used in the wrong sockets",
+         "Insert each attachment into its matching socket until it clicks"),
+    ),
+    tips=(
+        "Start at the lowest speed to avoid splashing, then increase the speed gradually.",
+        "Use the dough hooks for yeast dough and the beaters for cream, egg whites and batter.",
+    ),
+)
 
 SPEED_LEVER_NAMES = ["speed control lever", "speed lever", "speed control"]
 LOCK_NAMES = ["head locking lever", "locking lever", "head lock"]

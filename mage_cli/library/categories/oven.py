@@ -20,10 +20,54 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "oven"
 BENCHMARK = True
 DISPLAY_NAME = "electric oven"
+
+# What the manual says about a oven beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="cooking",
+    safety=(
+        "The appliance and its accessible parts become hot during use. Care should be taken to avoid "
+        "touching the heating elements.",
+        "Use oven gloves when inserting or removing trays and dishes.",
+        "Never line the oven floor with aluminium foil and do not place dishes directly on the oven floor.",
+        "Fat and oil can catch fire when overheated. Never leave the oven unattended while grilling.",
+        "Do not store flammable items in the oven.",
+        "Take care when opening the door: hot steam may escape.",
+    ),
+    placement=(
+        "Keep a clearance of at least 10 cm on each side and above the oven for ventilation.",
+        "Do not place the appliance under curtains or wall cupboards.",
+    ),
+    first_use=(
+        "Remove all accessories and wash them in warm soapy water.",
+        "Heat the empty oven at the highest temperature for about 30 minutes to burn off manufacturing "
+        "residues. Ventilate the room while doing so.",
+    ),
+    cleaning=(
+        "Let the oven cool down before cleaning it.",
+        "Wash the racks, trays and the crumb tray in warm soapy water.",
+        "Clean the inside of the door glass with a soft cloth and a mild detergent.",
+        "Do not use oven sprays on the heating elements or on the thermostat sensor.",
+    ),
+    maintenance=(
+        "Check the door seal regularly; a damaged seal lets heat escape.",
+        "If the oven lamp fails, have it replaced by a qualified technician.",
+    ),
+    trouble=(
+        ("The food is not cooked evenly", "The oven was not preheated or the shelf position is wrong",
+         "Preheat the oven and use the middle shelf position"),
+        ("Smoke comes from the oven", "Fat or food residues are burning on the cavity walls",
+         "Let the oven cool down and clean the cavity"),
+    ),
+    tips=(
+        "Preheat the oven for about 10 minutes before baking.",
+        "Avoid opening the door frequently during baking, as heat escapes.",
+    ),
+)
 
 DOOR_NAMES = ["oven door", "door", "main oven door"]
 FUNCTION_NAMES = ["function selector", "oven function control", "function knob", "mode selector"]

@@ -20,10 +20,51 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "refrigerator"
 BENCHMARK = False
 DISPLAY_NAME = "fridge-freezer"
+
+# What the manual says about a refrigerator beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="cooling",
+    heat=False,
+    fixed=True,
+    safety=(
+        "This appliance contains a flammable refrigerant. Do not damage the refrigerant circuit.",
+        "Do not store explosive substances such as aerosol cans with flammable propellant in the "
+        "appliance.",
+        "Do not use electrical appliances inside the food storage compartments.",
+        "Do not use mechanical devices or sharp objects to accelerate defrosting.",
+        "Keep the ventilation openings free of obstruction.",
+    ),
+    placement=(
+        "Wait at least 2 hours after transport before switching the appliance on.",
+        "Keep at least 5 cm of space above and behind the appliance for ventilation.",
+        "Do not install the appliance in direct sunlight or next to an oven or radiator.",
+    ),
+    first_use=(
+        "Clean the interior with lukewarm water and a little bicarbonate of soda.",
+        "Let the appliance run for several hours before putting food inside.",
+    ),
+    cleaning=(
+        "Switch off the appliance and remove all food before cleaning.",
+        "Wash shelves and drawers in lukewarm soapy water.",
+        "Clean the defrost water drain hole at the back of the fridge compartment regularly.",
+    ),
+    maintenance=(
+        "Defrost the freezer when the ice layer is thicker than about 5 mm.",
+        "Clean the condenser at the back with a brush once a year.",
+    ),
+    trouble=(
+        ("The appliance is not cold enough", "The door is opened often or the setting is too warm",
+         "Keep the door closed and choose a colder setting"),
+        ("Water on the floor of the fridge", "The defrost water drain is blocked",
+         "Clean the drain hole"),
+    ),
+    tips=("Let hot food cool down before putting it into the appliance.",),
+)
 
 FRIDGE_DOOR_NAMES = ["fridge door", "refrigerator door", "fridge compartment door"]
 FREEZER_DOOR_NAMES = {"bottom": ["freezer drawer", "freezer door", "freezer compartment door"],

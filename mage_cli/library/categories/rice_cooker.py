@@ -18,10 +18,42 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "rice_cooker"
 BENCHMARK = True
 DISPLAY_NAME = "rice cooker"
+
+# What the manual says about a rice cooker beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="cooking",
+    safety=(
+        "Steam escapes from the steam vent during cooking. Do not put your hands or face over the vent.",
+        "Always use the inner pot; never put rice or water directly into the housing.",
+        "Do not fill the inner pot above the highest water mark.",
+        "Do not open the lid during cooking; hot steam and water may escape.",
+        "Make sure the outside of the inner pot and the heating plate are dry and clean before cooking.",
+    ),
+    placement=("Place the rice cooker away from walls and cupboards so that the steam can escape freely.",),
+    first_use=("Wash the inner pot, the steam basket and the spatula in warm soapy water.",),
+    cleaning=(
+        "Remove the inner pot and wash it with a soft sponge; do not use metal utensils on the non-stick "
+        "coating.",
+        "Remove and clean the steam vent cap and the inner lid after each use.",
+        "Wipe the heating plate with a damp cloth; remove any grains of rice.",
+    ),
+    maintenance=("Replace the inner pot if the non-stick coating is scratched or peeling.",),
+    trouble=(
+        ("The rice is too hard", "Too little water was added",
+         "Add water according to the marks in the inner pot"),
+        ("The rice is burnt at the bottom", "The heating plate is dirty or the pot is not seated properly",
+         "Clean the heating plate and turn the pot slightly to seat it"),
+    ),
+    tips=(
+        "Rinse the rice until the water runs clear before cooking.",
+        "Use the measuring cup supplied with the appliance and the water marks in the inner pot.",
+    ),
+)
 
 LID_NAMES = ["lid", "outer lid", "cooker lid"]
 GLASS_LID_NAMES = ["glass lid", "lid", "vented lid"]

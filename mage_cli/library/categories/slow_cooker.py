@@ -17,10 +17,38 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "slow_cooker"
 BENCHMARK = False
 DISPLAY_NAME = "slow cooker"
+
+# What the manual says about a slow cooker beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="cooking",
+    safety=(
+        "The pot, the lid and the base become hot during use. Use oven gloves when handling them.",
+        "Never operate the slow cooker without the cooking pot in place.",
+        "Do not place the hot cooking pot on a cold or wet surface; it could crack.",
+        "Thaw frozen meat before cooking it in the slow cooker.",
+        "Do not fill the pot above the MAX mark.",
+    ),
+    placement=("Leave enough space around the slow cooker so that the heat can dissipate.",),
+    first_use=("Wash the ceramic pot and the glass lid in warm soapy water.",),
+    cleaning=(
+        "Let the pot cool down before washing it; sudden temperature changes can crack the ceramic.",
+        "Wipe the inside of the base with a damp cloth; never pour water into the base.",
+    ),
+    maintenance=("Check the ceramic pot for cracks regularly and do not use it if it is damaged.",),
+    trouble=(
+        ("The food is not cooked at the end of the time", "The setting was too low or the lid was lifted",
+         "Use the higher setting and avoid lifting the lid during cooking"),
+    ),
+    tips=(
+        "Each time the lid is lifted, add about 15 minutes to the cooking time.",
+        "Fill the pot at least halfway for the best results.",
+    ),
+)
 
 LID_NAMES = ["lid", "glass lid", "tempered glass lid"]
 KNOB_NAMES = ["heat selector knob", "temperature control knob", "control dial", "heat setting knob"]

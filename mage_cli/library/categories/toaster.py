@@ -19,10 +19,47 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "toaster"
 BENCHMARK = True
 DISPLAY_NAME = "toaster"
+
+# What the manual says about a toaster beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="toasting",
+    safety=(
+        "Bread may burn. Do not use the toaster near or below curtains or other combustible material.",
+        "Never insert metal objects such as knives or forks into the toasting slots.",
+        "Do not toast bread that has been buttered or covered with toppings.",
+        "Do not cover the toaster while it is in use.",
+        "If a slice gets stuck, unplug the toaster and let it cool before removing the bread.",
+        "Empty the crumb tray regularly; accumulated crumbs can catch fire.",
+    ),
+    placement=(
+        "Keep the toaster at least 30 cm away from walls, cupboards and curtains.",
+        "Use the toaster in an upright position only.",
+    ),
+    first_use=(
+        "Run the toaster empty at a medium setting two or three times to burn off manufacturing residues.",
+    ),
+    cleaning=(
+        "Pull out the crumb tray and empty it after every few uses.",
+        "Turn the unplugged toaster upside down over a sink and shake it gently to remove loose crumbs.",
+        "Never clean the slots with metal objects or a brush that could damage the heating wires.",
+    ),
+    maintenance=("Store the toaster with the cord wrapped loosely around the cord storage.",),
+    trouble=(
+        ("The bread is too pale or too dark", "The browning setting does not suit the bread",
+         "Choose a higher setting for pale toast and a lower one for dark toast"),
+        ("The carriage lever does not stay down", "The toaster is not plugged in",
+         "Plug in the toaster; the lever only locks when power is available"),
+    ),
+    tips=(
+        "Use a lower setting for thin slices and for bread that is already dry.",
+        "Frozen bread needs a higher setting or the defrost function.",
+    ),
+)
 
 LEVER_NAMES = ["carriage lever", "toasting lever", "bread lever", "slot lever"]
 BROWNING_NAMES = ["browning control", "browning knob", "shade control knob", "toast colour dial"]

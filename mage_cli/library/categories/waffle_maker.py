@@ -21,10 +21,39 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "waffle_maker"
 BENCHMARK = False
 DISPLAY_NAME = "waffle maker"
+
+# What the manual says about a waffle maker beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="baking",
+    safety=(
+        "The baking plates and the outer surfaces become very hot. Use the handle only.",
+        "Steam escapes from the sides while baking. Keep your hands away from the gap between the plates.",
+        "Do not use metal utensils to remove the waffles; use wooden or heat-resistant plastic tools.",
+        "Close the appliance only gently; do not press the lid down.",
+    ),
+    placement=("Place the waffle maker on a heat-resistant surface with space around it.",),
+    first_use=(
+        "Brush the baking plates lightly with oil and heat the closed appliance for 10 minutes to remove "
+        "residues.",
+    ),
+    cleaning=(
+        "Unplug the appliance and let it cool down with the lid open.",
+        "Wipe the baking plates with kitchen paper or a damp cloth; do not immerse the appliance.",
+        "Remove batter residues with a soft brush.",
+    ),
+    maintenance=("Store the appliance closed and upright if it has a locking clip.",),
+    trouble=(
+        ("The waffles stick to the plates", "The plates were not greased or were not hot enough",
+         "Grease the plates lightly and wait until the ready light comes on"),
+        ("The waffles are too pale", "The baking time was too short", "Bake the waffles a little longer"),
+    ),
+    tips=("Fill the lower plate so that the batter just covers it; too much batter overflows.",),
+)
 
 LID_NAMES = ["lid", "upper plate", "top cover", "lid handle"]
 LOCK_NAMES = ["lid lock", "storage lock", "lid latch", "locking clip"]

@@ -14,10 +14,59 @@ import random
 from typing import Any
 
 from mage_cli.library import toolkit as tk
+from mage_cli.library.knowledge import CategoryText
 
 CATEGORY = "washing_machine"
 BENCHMARK = True
 DISPLAY_NAME = "washing machine"
+
+# What the manual says about a washing machine beyond its controls (safety, installation, care, faults, tips).
+MANUAL_TEXT = CategoryText(
+    activity="the wash cycle",
+    fixed=True,
+    safety=(
+        "Do not open the door while water is visible in the drum or while the drum is turning.",
+        "Remove all objects from pockets: coins, keys and pins can damage the drum and the laundry.",
+        "Do not wash items that have been treated with flammable solvents.",
+        "The door glass can become hot during high-temperature programmes.",
+        "Keep children away from the machine and do not let them play with it or climb into the drum.",
+        "Turn off the water tap when the machine is not in use.",
+    ),
+    placement=(
+        "Remove the transport bolts at the back of the machine before first use and keep them for later "
+        "transport.",
+        "Level the machine by adjusting the feet so that it stands firmly on all four feet.",
+        "Connect the inlet hose to a cold water tap and hook the drain hose over a standpipe or sink.",
+        "Do not install the machine in a room where the temperature may drop below 0 degrees.",
+    ),
+    first_use=(
+        "Run a cotton programme at 60 degrees without laundry and with a small amount of detergent to "
+        "clean the drum and the pipes.",
+    ),
+    cleaning=(
+        "Clean the detergent drawer regularly; pull it out and rinse it under warm water.",
+        "Wipe the door seal after each wash and leave the door ajar so that the drum can dry.",
+        "Clean the drain pump filter every few months; place a shallow container under it first.",
+        "Run a hot programme without laundry once a month to prevent odours.",
+    ),
+    maintenance=(
+        "Check the inlet and drain hoses regularly for cracks and kinks.",
+        "Clean the filter in the inlet hose if the machine fills slowly.",
+    ),
+    trouble=(
+        ("The machine does not fill with water", "The water tap is closed or the inlet hose is kinked",
+         "Open the tap and straighten the inlet hose"),
+        ("The machine does not drain or spin", "The drain filter or the drain hose is blocked",
+         "Clean the drain pump filter and check the drain hose"),
+        ("The machine vibrates strongly during spinning",
+         "The transport bolts were not removed or the machine is not level",
+         "Remove the transport bolts and adjust the feet"),
+    ),
+    tips=(
+        "Sort laundry by colour and fabric type and follow the care labels.",
+        "Do not overload the drum; leave a hand's width of space above the laundry.",
+    ),
+)
 
 DOOR_NAMES = ["door", "porthole door", "loading door"]
 LID_NAMES = ["lid", "washer lid", "top lid"]
