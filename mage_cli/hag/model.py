@@ -82,6 +82,8 @@ class Part:
     layout: Mapping[str, Any] = field(default_factory=dict)
     shows: tuple[str, ...] = ()  # displays: the components shown, main reading first
     lit: Condition = field(default_factory=dict)  # displays: lit while this holds
+    # Exact boxes per rendered view, written by `mage annotate`: view -> {"box": [x0, y0, x1, y1], "hidden": bool}
+    boxes: Mapping[str, Any] = field(default_factory=dict)
 
     @property
     def stateful(self) -> bool:
@@ -190,8 +192,15 @@ class Hag:
     interlocks: tuple[Interlock, ...]
     rules: tuple[Rule, ...]
     program: Program | None
+    instance: Mapping[str, Any] = field(default_factory=dict)  # library instances: seed, index, style, specs
+    appearance: Mapping[str, Any] = field(default_factory=dict)  # body shape, size, colour, panel (renderers)
     raw: Mapping[str, Any] = field(repr=False, compare=False, default_factory=dict)
     source: str = "<memory>"
+
+    @property
+    def display_name(self) -> str:
+        """What the appliance is called in prose ('rice cooker'): the instance's display name, else the category."""
+        return str(self.instance.get("display_name") or self.category.replace("_", " "))
 
     def part(self, part_id: str) -> Part:
         """The part with this id."""
@@ -262,6 +271,7 @@ def _part(data: Mapping[str, Any]) -> Part:
         layout=dict(data.get("layout", {})),
         shows=tuple(data.get("shows", ())),
         lit=dict(data.get("lit", {})),
+        boxes=dict(data.get("boxes") or {}),
     )
 
 
@@ -297,6 +307,8 @@ def hag_from_dict(data: Mapping[str, Any], source: str = "<memory>") -> Hag:
                     for r in logic.get("rules", ())),
         program=Program(program["status"], dict(program["duration"]), Effects.from_dict(program.get("on_finish")))
         if program else None,
+        instance=dict(data.get("instance") or {}),
+        appearance=dict(data.get("appearance") or {}),
         raw=data,
         source=source,
     )

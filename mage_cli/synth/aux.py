@@ -191,9 +191,8 @@ class _AuxSampler:
 
     # ----- manual-part alignment
     def alignment(self) -> None:
-        raw_parts = {p.get("id"): p for p in self.hag.raw.get("parts", ()) if isinstance(p, dict)}
         for part in self.hag.parts:
-            boxes = raw_parts.get(part.id, {}).get("boxes") or {}
+            boxes = part.boxes
             for view in sorted(boxes):
                 entry = boxes[view] or {}
                 box = entry.get("box")

@@ -46,7 +46,7 @@ class TaskSynthesizer:
         self.compiler = Compiler(self.sim)
         self.roles: Roles = roles_of(self.sim)
         self.templates = templates
-        self.display = str(hag.raw.get("instance", {}).get("display_name", hag.category.replace("_", " ")))
+        self.display = hag.display_name
 
     # ----- applicability
     def applicable(self, template: Template) -> bool:

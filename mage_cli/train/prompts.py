@@ -35,7 +35,7 @@ def _part_line(part: Part) -> str:
 
 def manual_digest(hag: Hag) -> str:
     """The manual as a part digest: parts with states (and knob angles), objects, locations."""
-    lines = [f"Appliance: {hag.raw.get('instance', {}).get('display_name', hag.category)}", "Parts:"]
+    lines = [f"Appliance: {hag.display_name}", "Parts:"]
     lines += [_part_line(part) for part in hag.parts if part.actions()]  # displays and labels take no action
     if hag.objects:
         lines.append("Objects: " + "; ".join(o.name for o in hag.objects))
@@ -63,7 +63,7 @@ def manual_modes(spec: str) -> tuple[str, ...]:
 
 def manual_page_numbers(hag: Hag, max_pages: int) -> list[int]:
     """The pages a model sees as images: product overview, operating and programme pages, in order."""
-    pages = hag.raw.get("pages", [])
+    pages = hag.pages
     chosen = [p["number"] for kind in PAGE_PRIORITY for p in pages if p.get("type") == kind]
     return sorted(chosen[:max_pages])
 

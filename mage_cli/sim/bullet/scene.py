@@ -70,7 +70,7 @@ class ApplianceScene:
 
     def __init__(self, hag: Hag, *, gui: bool = False) -> None:
         self.hag = hag
-        self.appearance: Mapping[str, Any] = hag.raw.get("appearance", {}) or {}
+        self.appearance: Mapping[str, Any] = hag.appearance
         self.dims = g.body_dims(self.appearance)
         self.faces = g.faces(self.dims)
         self.color = hex_rgba(self.appearance.get("color"))
