@@ -18,6 +18,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Iterator
 
+import yaml
+
 from mage_cli import __version__
 from mage_cli.errors import MageError
 from mage_cli.hag.io import save_hag, write_text_atomic
@@ -88,11 +90,63 @@ def _record(folder: Path, hag: dict[str, Any], text: str, resumed: bool) -> Inst
                           bytes=_folder_bytes(folder), resumed=resumed)
 
 
+def _unrendered(data: Any, hag: dict[str, Any]) -> Any:
+    """The HAG document `data` with each part's rendered boxes put back as they are in the un-rendered `hag`."""
+    if not isinstance(data, dict) or not isinstance(data.get("parts"), list) or \
+            len(data["parts"]) != len(hag.get("parts", [])):
+        return None
+    parts = []
+    for part, plain in zip(data["parts"], hag["parts"]):
+        if not isinstance(part, dict):
+            return None
+        part = dict(part)
+        if "boxes" in plain:
+            part["boxes"] = plain["boxes"]  # keeps the key where it was (annotation fills it in place)
+        else:
+            part.pop("boxes", None)
+        parts.append(part)
+    return {**data, "parts": parts}
+
+
+def finished_text(folder: Path, hag: dict[str, Any], boxes: bool) -> str | None:
+    """The hag.yaml text of `folder` when it holds this instance, finished with these settings; else None.
+
+    hag.yaml is written last, so its presence marks a finished instance. With boxes its parts carry
+    the rendered boxes, which the un-rendered `hag` lacks: the file matches when it equals `hag`
+    once its boxes are put back as `hag` has them, so a resumed build need not render the views again
+    to find out.
+    """
+    target = folder / "hag.yaml"
+    if not target.is_file():
+        return None
+    try:
+        text = target.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None  # unreadable: built again
+    expected = dump_yaml(hag)
+    if not boxes:
+        return text if text == expected else None
+    if not (folder / "grounding.jsonl").is_file():
+        return None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError:
+        return None
+    if not isinstance(data, dict) or not all(isinstance(p, dict) and p.get("boxes") for p in data.get("parts") or []):
+        return None  # written without boxes: render them now
+    plain = _unrendered(data, hag)
+    return text if plain is not None and dump_yaml(plain) == expected else None
+
+
 def build_one(task: tuple[str, int, int, str, bool, bool, bool]) -> InstanceRecord:
     """Build (or, when its hag.yaml exists, resume) one instance folder."""
     category, index, seed, out, manuals, images, boxes = task
     folder = Path(out) / instance_id(category, index)
     hag = build_instance(category, index, seed)
+    # Checked before anything is rendered: resuming a box build must not render every appliance again.
+    done = finished_text(folder, hag, boxes)
+    if done is not None:
+        return _record(folder, hag, done, resumed=True)
     if boxes:
         from mage_cli.sim.bullet.annotate import annotate_hag
         from mage_cli.synth.jsonl import dumps
@@ -101,8 +155,6 @@ def build_one(task: tuple[str, int, int, str, bool, bool, bool]) -> InstanceReco
         write_text_atomic(folder / "grounding.jsonl", "".join(dumps(s) + "\n" for s in samples))
     text = dump_yaml(hag)
     target = folder / "hag.yaml"
-    if target.exists() and target.read_text(encoding="utf-8") == text:
-        return _record(folder, hag, text, resumed=True)
     problems = check_hag(hag)
     if problems:
         raise LibraryError(f"generated instance is invalid: {problems[0].message}",
