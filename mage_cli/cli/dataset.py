@@ -27,6 +27,7 @@ def build(
     manuals: Annotated[bool, typer.Option("--manuals/--no-manuals", help="Render manuals.")] = True,
     images: Annotated[bool, typer.Option("--images/--no-images", help="Render page images.")] = True,
     boxes: Annotated[bool, typer.Option("--boxes/--no-boxes", help="Render views and write exact part boxes.")] = True,
+    split: Annotated[str, typer.Option(help="all: from index 0 (a benchmark category's first instances are its held-out bench ones); train: leave those out, so a small library trains on every category.")] = "all",
     observations: Annotated[Optional[bool], typer.Option(
         "--observations/--no-observations",
         help="Render the observation image of every task's initial state and closed-loop state into "
@@ -42,7 +43,7 @@ def build(
         observations = images and pybullet_available()
     config = DatasetConfig(out=out, count=count, tasks_per_appliance=tasks, seed=seed, categories=names,
                            manuals=manuals, images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes,
-                           observations=observations)
+                           observations=observations, split=split)
     bars = {"library": tqdm(total=count, desc="library", unit="inst"),
             "tasks": tqdm(total=count, desc="tasks", unit="appl")}
     manifest = build_dataset(config, lambda stage, n: bars[stage].update(n))

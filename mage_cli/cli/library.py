@@ -63,11 +63,12 @@ def generate(
     manuals: Annotated[bool, typer.Option("--manuals/--no-manuals", help="Render the PDF manual and pages.")] = True,
     images: Annotated[bool, typer.Option("--images/--no-images", help="Render PNG page images.")] = True,
     boxes: Annotated[bool, typer.Option("--boxes/--no-boxes", help="Render views and write exact part boxes (pybullet).")] = False,
+    split: Annotated[str, typer.Option(help="all: from index 0 (a benchmark category's first instances are its held-out bench ones); train: leave those out, so a small library trains on every category.")] = "all",
     force: Annotated[bool, typer.Option(help="Rebuild even if the folder holds other settings.")] = False,
 ) -> None:
     """Generate instances (HAG + manual each) with index.jsonl and library.json; interrupted runs resume."""
     config = BuildConfig(out=out, count=count, seed=seed, categories=_categories(categories_), manuals=manuals,
-                         images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes)
+                         images=images, jobs=jobs or os.cpu_count() or 1, boxes=boxes, split=split)
     records = []
     for record in tqdm(iter_build(config, force=force), total=count, desc="library", unit="inst", file=None):
         records.append(record)

@@ -26,7 +26,7 @@ from mage_cli.hag.io import save_hag, write_text_atomic
 from mage_cli.hag.validate import check_hag
 from mage_cli.hag.yamlio import dump_yaml
 from mage_cli.library.registry import ALL_CATEGORIES
-from mage_cli.library.variants import build_instance, instance_id, library_plan
+from mage_cli.library.variants import SPLITS, build_instance, instance_id, library_plan
 
 MANIFEST = "library.json"
 INDEX = "index.jsonl"
@@ -49,11 +49,15 @@ class BuildConfig:
     images: bool = True
     jobs: int = 1
     boxes: bool = False  # render the canonical views and write exact part boxes (needs pybullet)
+    split: str = "all"  # "train": leave out the held-out benchmark instances (variants.first_index)
 
     def identity(self) -> dict[str, Any]:
         """The fields that define the library's content (resuming requires them to match)."""
-        return {"count": self.count, "seed": self.seed, "categories": list(self.categories),
-                "manuals": self.manuals, "images": self.images, "boxes": self.boxes}
+        out: dict[str, Any] = {"count": self.count, "seed": self.seed, "categories": list(self.categories),
+                               "manuals": self.manuals, "images": self.images, "boxes": self.boxes}
+        if self.split != "all":  # absent by default, so libraries built before the option still resume
+            out["split"] = self.split
+        return out
 
 
 @dataclass(frozen=True)
@@ -207,12 +211,14 @@ def iter_build(config: BuildConfig, *, force: bool = False) -> Iterator[Instance
             from mage_cli.library.registry import category_module
 
             category_module(cat)  # raises ResolveError with a suggestion
+    if config.split not in SPLITS:
+        raise LibraryError(f"unknown split {config.split!r}", fix=f"choose one of: {', '.join(SPLITS)}")
     config.out.mkdir(parents=True, exist_ok=True)
     if not force:
         _check_resume(config)
     write_text_atomic(config.out / MANIFEST, json.dumps(_manifest(config, None), indent=2) + "\n")
     tasks = [(cat, index, config.seed, str(config.out), config.manuals, config.images, config.boxes)
-             for cat, index in library_plan(config.count, config.categories)]
+             for cat, index in library_plan(config.count, config.categories, config.split)]
     if config.jobs <= 1:
         yield from map(build_one, tasks)
         return

@@ -11,6 +11,7 @@ import random
 from typing import Any, Iterator
 
 from mage_cli import __version__
+from mage_cli.errors import ResolveError
 from mage_cli.library.registry import ALL_CATEGORIES, BENCHMARK_CATEGORIES, category_module
 
 GENERATOR = f"mage-library {__version__}"
@@ -18,6 +19,7 @@ BRANDS = ["Kelvor", "Aurelle", "Nordvik", "Brisa", "Tamura", "Hollis", "Verano",
           "Castell", "Orbis", "Pellam", "Quintra", "Sorensen", "Valtera", "Wexford", "Yuma", "Ardent", "Belmora"]
 BENCH_PER_CATEGORY = 7
 BENCH_EXTRA = {"oven": 1, "microwave": 1}  # 14 x 7 + 2 = 100 benchmark instances, as RealAppliance-Bench
+SPLITS = ("all", "train")  # which instances a library draws: from index 0, or only train-split ones
 PAGE_TITLES = {
     "cover": ["Instruction manual", "Owner's manual", "User manual", "Operating instructions"],
     "safety": ["Important safety instructions", "Safety information", "For your safety", "Safety warnings"],
@@ -106,10 +108,28 @@ def plan_pages(parts: list[dict[str, Any]], rng: random.Random) -> list[dict[str
     return pages
 
 
-def library_plan(count: int, categories: tuple[str, ...] = ALL_CATEGORIES) -> Iterator[tuple[str, int]]:
-    """(category, index) for `count` instances spread evenly over `categories`, round-robin."""
+def first_index(category: str, split: str = "all") -> int:
+    """The first instance index a library of `split` draws from `category`.
+
+    `all` starts at 0, so a benchmark category's first instances are its held-out bench ones; `train`
+    starts past them, so that even a small library has training instances of every category.
+    """
+    if split not in SPLITS:
+        raise ResolveError(f"unknown split {split!r}", fix=f"choose one of: {', '.join(SPLITS)}")
+    if split == "train" and category in BENCHMARK_CATEGORIES:
+        return BENCH_PER_CATEGORY + BENCH_EXTRA.get(category, 0)
+    return 0
+
+
+def library_plan(count: int, categories: tuple[str, ...] = ALL_CATEGORIES,
+                 split: str = "all") -> Iterator[tuple[str, int]]:
+    """(category, index) for `count` instances spread evenly over `categories`, round-robin.
+
+    With `split="train"` the held-out benchmark instances are left out (see `first_index`).
+    """
+    starts = [first_index(cat, split) for cat in categories]
     per = [count // len(categories) + (1 if k < count % len(categories) else 0) for k in range(len(categories))]
     for index in range(max(per, default=0)):
-        for cat, n in zip(categories, per):
+        for cat, n, start in zip(categories, per, starts):
             if index < n:
-                yield cat, index
+                yield cat, start + index

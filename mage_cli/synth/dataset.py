@@ -60,6 +60,7 @@ class DatasetConfig:
     observations: bool = True  # observation images of task and closed-loop states (needs pybullet)
     observation_view: str = "front"
     observation_size: int = 224
+    split: str = "all"  # "train": leave out the held-out benchmark instances (library.variants.first_index)
 
 
 def split_for(appliance: str, split: str, seed: int) -> str:
@@ -134,7 +135,7 @@ def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[di
     library = str(Path(config.out) / "library") if config.boxes else None
     observe = (str(config.out), config.observation_view, config.observation_size) if config.observations else None
     work = [(cat, index, config.seed, config.tasks_per_appliance, config.none_share, library, observe)
-            for cat, index in library_plan(config.count, config.categories)]
+            for cat, index in library_plan(config.count, config.categories, config.split)]
     if config.jobs <= 1:
         yield from map(_appliance_records, work)
         return
@@ -157,7 +158,8 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
         raise MageError("rendering boxes and observation images needs pybullet, which is not installed",
                         fix="pip install 'mage-cli[sim]', or pass --no-boxes --no-observations")
     lib = BuildConfig(out=out / "library", count=config.count, seed=config.seed, categories=config.categories,
-                      manuals=config.manuals, images=config.images, jobs=config.jobs, boxes=config.boxes)
+                      manuals=config.manuals, images=config.images, jobs=config.jobs, boxes=config.boxes,
+                      split=config.split)
     records = []
     for record in iter_build(lib):
         records.append(record)
