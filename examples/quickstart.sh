@@ -8,8 +8,11 @@ mkdir -p "$OUT"
 echo "== 1. validate the shipped HAGs (22 categories)" >&2
 mage validate examples/hag/*.yaml
 
-echo "== 2. generate a small library: 44 instances (2 per category) with PDF manuals, page images and text" >&2
-mage library generate --count 44 --seed 0 --out "$OUT/library"
+# --split train: the first 7-8 instances of each of the 14 benchmark categories are mage-bench's held-out
+# appliances (step 6 builds them); a 44-instance library drawn from index 0 would hold only those for the
+# benchmark categories, and the model of step 7 would never train on them.
+echo "== 2. generate a small library: 44 training instances (2 per category, none held out for mage-bench) with PDF manuals, page images and text" >&2
+mage library generate --count 44 --seed 0 --split train --out "$OUT/library"
 mage validate "$OUT/library" --quiet
 
 echo "== 3. the symbolic simulator: a shortest plan, executed step by step" >&2
@@ -27,7 +30,7 @@ mage observe "$OUT/closed_loop.jsonl" --images "$OUT/observations" --out "$OUT/c
 mage view examples/hag/microwave.yaml --sheet "$OUT/microwave_views.png"
 
 echo "== 5. the same in one command: a small UseAppliance-style dataset, its Table 1, plots and a ShareGPT export" >&2
-mage dataset build --out "$OUT/dataset" --count 44 --tasks 10
+mage dataset build --out "$OUT/dataset" --count 44 --tasks 10 --split train
 mage stats "$OUT/dataset" --plots "$OUT/dataset/plots"
 mage dataset export "$OUT/dataset" --split train --out "$OUT/dataset/train.sharegpt.json"
 
@@ -37,9 +40,11 @@ mage eval --bench "$OUT/mage-bench" --planner random --limit 40 --out "$OUT/eval
 mage eval --bench "$OUT/mage-bench" --planner oracle --limit 40 --out "$OUT/eval-oracle" > "$OUT/eval-oracle.md"
 cat "$OUT/eval-oracle.md" >&2
 
-echo "== 7. train the default AppliancePlan model (tiny Qwen2.5-VL from a config) on the small dataset, then evaluate it" >&2
+echo "== 7. train the default AppliancePlan model (tiny Qwen2.5-VL from a config) on the small dataset (2 training appliances of each of the 22 categories), then evaluate it on held-out ones" >&2
 mage train "$OUT/dataset" --out "$OUT/model" --steps 40 --batch-size 8 --save-every 20
 mage eval --bench "$OUT/mage-bench" --model "$OUT/model" --limit 6 --out "$OUT/eval-model" > "$OUT/eval-model.md"
 cat "$OUT/eval-model.md" >&2
+echo "   (40 steps of a tiny model built from a config, not from pretrained weights: a smoke test of the pipeline," >&2
+echo "    so expect scores near 0, grounding included; the model has trained on every category, held-out appliances aside)" >&2
 
 echo "== done: outputs in $OUT" >&2
