@@ -42,3 +42,16 @@ class SearchLimitError(MageError):
 
 class NotLandedError(MageError):
     """A subcommand whose implementation has not landed yet."""
+
+
+class MissingExtraError(MageError):
+    """A command needs an optional dependency group (`pip install "mage-cli[EXTRA]"`) that is not installed."""
+
+    def __init__(self, message: str, *, extra: str, module: str, where: str | None = None) -> None:
+        super().__init__(message, where=where)
+        self.extra = extra
+        self.module = module
+
+
+class InstallError(MageError):
+    """A file that mage ships (schemas, templates, the bench lock) is missing: the installation is incomplete."""

@@ -1,4 +1,10 @@
-"""Locating and applying the JSON Schemas shipped in `schemas/`, with schema_version checks."""
+"""Locating and applying the JSON Schemas shipped in `schemas/`, with schema_version checks.
+
+`schemas/` and `templates/` live at the top level of the repository (one copy, the source of truth).
+The wheel build maps them into the package as `mage_cli/_shipped/schemas` and
+`mage_cli/_shipped/templates` (see `setup.py`), so `shipped_folder` looks there first and falls back
+to the checkout's top level for a plain clone or an editable install.
+"""
 
 from __future__ import annotations
 
@@ -9,9 +15,39 @@ from typing import Any, Iterator
 
 import jsonschema
 
-from mage_cli.errors import SchemaVersionError
+from mage_cli.errors import InstallError, SchemaVersionError
 
-SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
+SHIPPED_FOLDERS = ("schemas", "templates")
+
+
+def shipped_folder(name: str) -> Path:
+    """The folder of shipped data `name` (`schemas` or `templates`), installed or in the checkout.
+
+    Never raises: when neither place exists the packaged path is returned, and readers raise an
+    `InstallError` naming it (see `require_shipped`).
+    """
+    if name not in SHIPPED_FOLDERS:
+        raise ValueError(f"no shipped folder {name!r}")
+    package = Path(__file__).resolve().parent
+    packaged = package / "_shipped" / name  # an installed wheel
+    checkout = package.parent / name  # a clone or an editable install: the top-level folder itself
+    # The packaged copy wins so that an unrelated `schemas/` beside site-packages is never picked up.
+    for candidate in (packaged, checkout):
+        if candidate.is_dir():
+            return candidate
+    return packaged
+
+
+def require_shipped(path: Path) -> Path:
+    """`path` if it exists, else an `InstallError` saying that this mage installation is incomplete."""
+    if not path.exists():
+        raise InstallError(f"{path.name} is missing from this mage installation (looked for {path})",
+                           fix='reinstall mage-cli (pip install --force-reinstall mage-cli), or run from a full '
+                               'clone of the repository')
+    return path
+
+
+SCHEMA_DIR = shipped_folder("schemas")
 
 # The schema_version each file kind of this release reads and writes.
 SUPPORTED_VERSIONS: dict[str, int] = {"hag": 1, "templates": 1, "task": 1, "closed_loop": 1, "aux": 1, "grounding": 1}
@@ -20,7 +56,7 @@ SUPPORTED_VERSIONS: dict[str, int] = {"hag": 1, "templates": 1, "task": 1, "clos
 @lru_cache(maxsize=None)
 def load_schema(name: str) -> dict[str, Any]:
     """The schema `schemas/<name>.schema.json`."""
-    return json.loads((SCHEMA_DIR / f"{name}.schema.json").read_text(encoding="utf-8"))
+    return json.loads(require_shipped(SCHEMA_DIR / f"{name}.schema.json").read_text(encoding="utf-8"))
 
 
 @lru_cache(maxsize=None)
@@ -28,7 +64,7 @@ def _registry() -> Any:
     from referencing import Registry, Resource
 
     resources = []
-    for path in sorted(SCHEMA_DIR.glob("*.schema.json")):
+    for path in sorted(require_shipped(SCHEMA_DIR).glob("*.schema.json")):
         schema = json.loads(path.read_text(encoding="utf-8"))
         resources.append((path.name, Resource.from_contents(schema)))
         if "$id" in schema:

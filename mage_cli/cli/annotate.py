@@ -9,6 +9,7 @@ import typer
 
 from mage_cli.cli.console import hag_inputs, log
 from mage_cli.errors import HagError
+from mage_cli.extras import requires_extra
 from mage_cli.hag.io import save_hag
 from mage_cli.hag.validate import check_hag
 from mage_cli.synth.jsonl import write_records
@@ -31,7 +32,8 @@ def annotate(
     in_place: Annotated[bool, typer.Option("--in-place", help="Overwrite the input HAGs (atomically) instead of writing DIR/<id>.yaml.")] = False,
 ) -> None:
     """Render each appliance, write per-view part boxes into its HAG and grounding samples to DIR/grounding.jsonl."""
-    from mage_cli.sim.bullet.annotate import annotate_hag, parse_views
+    with requires_extra("mage annotate"):
+        from mage_cli.sim.bullet.annotate import annotate_hag, parse_views
 
     paths = hag_inputs(hags, "mage annotate examples/hag/*.yaml --out out/")
     chosen = parse_views(views)

@@ -12,6 +12,7 @@ import typer
 
 from mage_cli.cli.console import log
 from mage_cli.errors import MageError
+from mage_cli.extras import requires_extra
 from mage_cli.hag.io import load_hag
 from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import Simulator
@@ -36,7 +37,8 @@ def observe(
     out: Annotated[Optional[Path], typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
 ) -> None:
     """Render (cached: each distinct state once) and reference the observation image of every state."""
-    from mage_cli.sim.bullet.cache import RenderCache
+    with requires_extra("mage observe"):
+        from mage_cli.sim.bullet.cache import RenderCache
 
     kind, rows = _read(records)
     cache = RenderCache(images)

@@ -9,6 +9,7 @@ import typer
 
 from mage_cli.cli.console import log
 from mage_cli.errors import MageError
+from mage_cli.extras import requires_extra
 
 
 class TrainSetupError(MageError):
@@ -87,13 +88,10 @@ def train(
     until_step: Annotated[Optional[int], typer.Option(help="Stop (and checkpoint) at this step; rerun to resume.")] = None,
 ) -> None:
     """Train on the six objectives (grounding, open loop, closed loop + alignment, key steps, part state)."""
-    try:
-        from tqdm import tqdm
+    from tqdm import tqdm
 
+    with requires_extra("mage train"):
         from mage_cli.train.loop import TrainConfig, Trainer
-    except ImportError as err:
-        raise TrainSetupError(f"training needs torch and transformers ({err.name} is missing)",
-                              fix='pip install -e ".[train]"') from None
     config = TrainConfig(dataset=str(dataset), out=str(out), base=str(base) if base else None, size=size,
                          manual=manual, max_pages=max_pages, observation=observation, no_aux=tuple(no_aux or ()), steps=steps,
                          batch_size=batch_size, grad_accum=grad_accum, lr=lr, warmup=warmup, max_length=max_length, vocab_size=vocab_size,

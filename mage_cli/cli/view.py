@@ -9,6 +9,7 @@ from typing import Annotated, Optional
 import typer
 
 from mage_cli.cli.console import log
+from mage_cli.extras import requires_extra
 from mage_cli.hag.io import load_hag
 
 
@@ -20,8 +21,9 @@ def view(
     gui: Annotated[bool, typer.Option(help="Open the pybullet GUI window instead (needs a display).")] = False,
 ) -> None:
     """Draw the front, oblique and top views with every visible part boxed and named."""
-    from mage_cli.sim.bullet.scene import ApplianceScene
-    from mage_cli.sim.bullet.sheet import contact_sheet
+    with requires_extra("mage view"):
+        from mage_cli.sim.bullet.scene import ApplianceScene
+        from mage_cli.sim.bullet.sheet import contact_sheet
     from mage_cli.sim.symbolic.engine import Simulator
 
     loaded = load_hag(hag)

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from mage_cli.errors import MageError
+from mage_cli.extras import install_hint
 from mage_cli.eval.planners import GroundQuery, PlannerError, PlanQuery, StepQuery, planners
 from mage_cli.hag.model import Hag
 
@@ -42,7 +43,7 @@ class HFPlanner:
             from mage_cli.train.tokenizer import load_tokenizer
         except ImportError as err:
             raise PlannerError(f"the hf planner needs torch and transformers ({err.name} is missing)",
-                               fix='pip install -e ".[train]"') from None
+                               fix=install_hint("train")) from None
         folder = self._folder(Path(path))
         if constrain not in CONSTRAINTS:
             raise PlannerError(f"unknown constraint {constrain!r}", fix=f"choose from {', '.join(CONSTRAINTS)}")

@@ -12,9 +12,10 @@ from typing import Any
 
 from mage_cli.errors import MageError
 from mage_cli.hag.yamlio import line_of, read_yaml_with_lines
-from mage_cli.schemas import check_version, iter_errors
+from mage_cli.schemas import check_version, iter_errors, require_shipped, shipped_folder
 
-TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
+# The shipped templates: inside an installed wheel, else the checkout's top-level `templates/`.
+TEMPLATE_DIR = shipped_folder("templates")
 
 # Placeholders a task text may use, and what fills them.
 PLACEHOLDERS = {
@@ -126,6 +127,8 @@ def templates_for(category: str, folder: Path = TEMPLATE_DIR) -> TemplateSet:
     own = Path(folder) / f"{category}.yaml"
     common = Path(folder) / "_common.yaml"
     if not own.exists():
+        if Path(folder) == TEMPLATE_DIR:
+            require_shipped(TEMPLATE_DIR)  # a broken installation, not a missing category file
         raise TemplateError(f"no templates for category {category!r}", where=str(folder),
                             fix=f"add {own.name} to the template folder (see templates/microwave.yaml)")
     sets = [load_templates(p) for p in (common, own) if p.exists()]

@@ -19,11 +19,11 @@ from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag_dict
 from mage_cli.hag.model import Hag
 from mage_cli.plan.action import Action
+from mage_cli.sim.gym_plugin import ENV_ID, register_envs
 from mage_cli.sim.bullet.render import render
 from mage_cli.sim.bullet.scene import ApplianceScene
 from mage_cli.sim.symbolic.engine import Simulator
 
-ENV_ID = "mage/Appliance-v0"
 DEFAULT_INSTANCES = (("microwave", 3), ("kettle", 0), ("washing_machine", 0))
 GOAL_REWARD = 1.0
 INVALID_REWARD = -0.01
@@ -184,7 +184,6 @@ class ApplianceEnv(gym.Env):
         self._images.clear()
 
 
-def register_envs() -> None:
-    """Register `mage/Appliance-v0` with Gymnasium (safe to call more than once)."""
-    if ENV_ID not in gym.registry:
-        gym.register(id=ENV_ID, entry_point="mage_cli.sim.bullet.env:ApplianceEnv")
+# Importing the environment registers it as well (the Gymnasium >= 1.0 idiom, like `import ale_py`);
+# `register_envs` itself lives in the light `mage_cli.sim.gym_plugin`, the `gymnasium.envs` entry point.
+register_envs()
