@@ -1,0 +1,157 @@
+#!/usr/bin/env bash
+# Wheel smoke: build the wheel from the tracked files, install it (not editable) into fresh venvs
+# without system site-packages, and run mage the way a new user would, outside the checkout.
+#
+#   scripts/wheel_smoke.sh [bare] [all] [gym029]     (default: all three, in that order)
+#
+#   bare    no extras: --help, --version, validate, plan | sim, synth-plans, the shipped data comes
+#           from site-packages, and commands whose extra is missing (train, view, annotate) print
+#           ONE line naming the extra and exit non-zero without a traceback.
+#   all     the wheel with [all]: the same, then the extras' commands get past their imports
+#           (view renders a sheet, train reaches its own input check, the Gymnasium env steps).
+#   gym029  Gymnasium 0.29 (the last with the `gymnasium.envs` plugin loader) in the bare venv:
+#           `import gymnasium; gym.make("mage/Appliance-v0")` with no mage import at all.
+#
+# Every check logs `wheel-smoke[LABEL]: WHAT ... ok (Ns)`; the first failure prints its output and
+# exits 1. Packages come from pip's configured indexes (torch==2.13.0 from the local wheel folder).
+set -euo pipefail
+
+repo=$(cd "$(dirname "$0")/.." && pwd)
+python=${PYTHON:-python}
+stages=("$@")
+[ ${#stages[@]} -gt 0 ] || stages=(bare all gym029)
+unset PYTHONPATH  # the venvs must see the installed wheel only, never this checkout
+export PIP_DISABLE_PIP_VERSION_CHECK=1
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/mage-wheel-smoke.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+label=build
+t0=$SECONDS
+
+log() { echo "wheel-smoke[$label]: $*"; }
+
+fail() {
+    log "$1 ... FAILED"
+    [ -f "$work/out" ] && sed 's/^/    | /' "$work/out" | tail -40
+    exit 1
+}
+
+# check WHAT CMD...: run CMD (stdout+stderr to $work/out), log ok with its duration or fail.
+check() {
+    local what=$1 start=$SECONDS
+    shift
+    if "$@" >"$work/out" 2>&1; then
+        log "$what ... ok ($((SECONDS - start))s)"
+    else
+        fail "$what"
+    fi
+}
+
+# expect_missing_extra EXTRA WHAT CMD...: CMD must exit non-zero with exactly one stderr line that
+# names `pip install "mage-cli[EXTRA]"`, and no traceback.
+expect_missing_extra() {
+    local extra=$1 what=$2 start=$SECONDS rc=0
+    shift 2
+    "$@" >"$work/stdout" 2>"$work/out" || rc=$?
+    local lines
+    lines=$(grep -c . "$work/out" || true)
+    if [ "$rc" -ne 0 ] && [ "$lines" -eq 1 ] && ! grep -q Traceback "$work/out" \
+        && grep -qF "pip install \"mage-cli[$extra]\"" "$work/out"; then
+        log "$what without [$extra] ... ok: exit $rc, one line: $(cat "$work/out") ($((SECONDS - start))s)"
+    else
+        log "(exit $rc, $lines stderr line(s))"
+        fail "$what without [$extra] should print one line naming the extra"
+    fi
+}
+
+# --- build -------------------------------------------------------------------------------------
+# From the tracked (and not ignored) files only, in a copy: what a clean clone would build.
+mkdir -p "$work/src" "$work/dist" "$work/run"
+(cd "$repo" && git ls-files -z --cached --others --exclude-standard \
+    | while IFS= read -r -d '' f; do [ -e "$f" ] && printf '%s\0' "$f"; done \
+    | xargs -0 cp --parents -t "$work/src")
+check "python -m pip wheel --no-deps" "$python" -m pip wheel -q --no-deps -w "$work/dist" "$work/src"
+wheel=$(ls "$work/dist"/mage_cli-*.whl)
+log "built $(basename "$wheel")"
+check "wheel ships schemas/, templates/ and the bench lock" "$python" - "$wheel" <<'EOF'
+import sys, zipfile
+names = set(zipfile.ZipFile(sys.argv[1]).namelist())
+need = ["mage_cli/_shipped/schemas/hag.schema.json", "mage_cli/_shipped/templates/_common.yaml",
+        "mage_cli/_shipped/templates/microwave.yaml", "mage_cli/eval/mage_bench.lock.json"]
+missing = [n for n in need if n not in names]
+assert not missing, missing
+assert not any(n.startswith(("schemas/", "templates/", "tests/")) for n in names), "top-level data outside the package"
+EOF
+
+# Inputs a user would have: copies of the shipped example HAGs, in a folder outside the checkout.
+cp -r "$repo/examples/hag" "$work/run/hag"
+version=$(sed -n 's/^version = "\(.*\)"/\1/p' "$repo/pyproject.toml" | head -1)
+
+# base_checks BIN: what must work with no extras at all.
+base_checks() {
+    local bin=$1
+    cd "$work/run"
+    check "mage --help" bash -c "'$bin/mage' --help | grep -q 'Usage: mage'"
+    check "mage --version" bash -c "'$bin/mage' --version | grep -qx 'mage $version'"
+    check "mage validate hag/*.yaml" bash -c "'$bin/mage' validate hag/*.yaml 2>&1 | grep -q ' 0 problem(s)'"
+    check "mage plan | mage sim" bash -o pipefail -c \
+        "'$bin/mage' plan hag/microwave.yaml --goal status=finished | '$bin/mage' sim hag/microwave.yaml --goal status=finished"
+    check "mage synth-plans hag/microwave.yaml" bash -o pipefail -c \
+        "'$bin/mage' synth-plans hag/microwave.yaml --tasks 3 > plans.jsonl && test -s plans.jsonl \
+         && '$bin/mage' inject plans.jsonl > closed_loop.jsonl && test -s closed_loop.jsonl"
+    check "shipped data is read from site-packages" "$bin/python" -c "
+import json, mage_cli.schemas as s, mage_cli.synth.templates as t, mage_cli.eval.bench as b
+for p in (s.SCHEMA_DIR, t.TEMPLATE_DIR, b.LOCK):
+    assert 'site-packages' in str(p) and p.exists(), p
+json.loads(b.LOCK.read_text())"
+}
+
+for stage in "${stages[@]}"; do
+    label=$stage
+    start=$SECONDS
+    case $stage in
+    bare)
+        check "python -m venv (no system site-packages)" "$python" -m venv "$work/bare"
+        check "pip install <wheel> (no extras)" "$work/bare/bin/python" -m pip install -q "$wheel"
+        base_checks "$work/bare/bin"
+        expect_missing_extra train "mage train" "$work/bare/bin/mage" train data --out run
+        expect_missing_extra sim "mage view" "$work/bare/bin/mage" view hag/microwave.yaml
+        expect_missing_extra sim "mage annotate" "$work/bare/bin/mage" annotate hag/microwave.yaml --out annotated
+        ;;
+    all)
+        check "python -m venv (no system site-packages)" "$python" -m venv "$work/all"
+        check "pip install <wheel>[all]" "$work/all/bin/python" -m pip install -q --find-links "$work/dist" "$wheel[all]"
+        base_checks "$work/all/bin"
+        check "mage view (pybullet)" bash -c "'$work/all/bin/mage' view hag/microwave.yaml --sheet view.png --size 64 && test -s view.png"
+        # Past the torch/transformers imports to train's own check of its input folder.
+        check "mage train gets past its imports" bash -c \
+            "if '$work/all/bin/mage' train no-such-dataset --out run 2> err.txt; then exit 1; fi; cat err.txt; \
+             grep -q . err.txt && ! grep -q -e 'mage-cli\[' -e Traceback err.txt"
+        check "gym.make(\"mage_cli.sim.gym_plugin:mage/Appliance-v0\")" "$work/all/bin/python" -c "
+import gymnasium as gym
+env = gym.make('mage_cli.sim.gym_plugin:mage/Appliance-v0', size=32)
+assert env.reset(seed=0)[0]['image'].shape == (32, 32, 3)"
+        check "gymnasium.envs entry point installed" "$work/all/bin/python" -c "
+from importlib.metadata import entry_points
+assert [ep.value for ep in entry_points(group='gymnasium.envs') if ep.name == 'mage'] == ['mage_cli.sim.gym_plugin:register_envs']"
+        ;;
+    gym029)
+        [ -x "$work/bare/bin/python" ] || { check "python -m venv" "$python" -m venv "$work/bare"
+            check "pip install <wheel>" "$work/bare/bin/python" -m pip install -q "$wheel"; }
+        check "pip install gymnasium==0.29.1 pybullet numpy" "$work/bare/bin/python" -m pip install -q \
+            "gymnasium==0.29.1" "pybullet==3.2.7" "numpy>=1.24"
+        check "import gymnasium; gym.make(\"mage/Appliance-v0\") (plugin loader)" "$work/bare/bin/python" -c "
+import sys, gymnasium as gym
+env = gym.make('mage/Appliance-v0', size=32)
+assert env.reset(seed=0)[0]['image'].shape == (32, 32, 3)
+print('gymnasium', gym.__version__)"
+        ;;
+    *)
+        echo "wheel_smoke.sh: unknown stage $stage (bare, all, gym029)" >&2
+        exit 2
+        ;;
+    esac
+    log "done in $((SECONDS - start))s"
+done
+label=total
+log "all stages passed in $((SECONDS - t0))s"
