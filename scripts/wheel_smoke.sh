@@ -2,7 +2,7 @@
 # Wheel smoke: build the wheel from the tracked files, install it (not editable) into fresh venvs
 # without system site-packages, and run mage the way a new user would, outside the checkout.
 #
-#   scripts/wheel_smoke.sh [bare] [all] [gym029]     (default: all three, in that order)
+#   scripts/wheel_smoke.sh [bare] [all] [gym029] [deepspeed]   (default: bare all gym029)
 #
 #   bare    no extras: --help, --version, validate, plan | sim, synth-plans, the shipped data comes
 #           from site-packages, and commands whose extra is missing (train, view, annotate) print
@@ -11,6 +11,10 @@
 #           (view renders a sheet, train reaches its own input check, the Gymnasium env steps).
 #   gym029  Gymnasium 0.29 (the last with the `gymnasium.envs` plugin loader) in the bare venv:
 #           `import gymnasium; gym.make("mage/Appliance-v0")` with no mage import at all.
+#   deepspeed  [deepspeed] into the [all] venv (DeepSpeed builds from its source archive; on CPU
+#           with DS_BUILD_OPS=0), then the README's `accelerate launch --config_file
+#           configs/accelerate_zero3.yaml -m mage_cli train` gets past "DeepSpeed is not installed"
+#           to mage's own argument parsing (`--help`). Needs the `all` stage before it.
 #
 # Every check logs `wheel-smoke[LABEL]: WHAT ... ok (Ns)`; the first failure prints its output and
 # exits 1. Packages come from pip's configured indexes (torch==2.13.0 from the local wheel folder).
@@ -127,6 +131,7 @@ for stage in "${stages[@]}"; do
         check "mage train gets past its imports" bash -c \
             "if '$work/all/bin/mage' train no-such-dataset --out run 2> err.txt; then exit 1; fi; cat err.txt; \
              grep -q . err.txt && ! grep -q -e 'mage-cli\[' -e Traceback err.txt"
+        log "  (mage train no-such-dataset said: $(tail -1 "$work/run/err.txt"))"
         check "gym.make(\"mage_cli.sim.gym_plugin:mage/Appliance-v0\")" "$work/all/bin/python" -c "
 import gymnasium as gym
 env = gym.make('mage_cli.sim.gym_plugin:mage/Appliance-v0', size=32)
@@ -146,8 +151,20 @@ env = gym.make('mage/Appliance-v0', size=32)
 assert env.reset(seed=0)[0]['image'].shape == (32, 32, 3)
 print('gymnasium', gym.__version__)"
         ;;
+    deepspeed)
+        [ -x "$work/all/bin/python" ] || fail "the deepspeed stage needs the all stage first"
+        check "pip install <wheel>[deepspeed] (DS_BUILD_OPS=0)" env DS_BUILD_OPS=0 "$work/all/bin/python" -m pip install -q \
+            --find-links "$work/dist" "$wheel[deepspeed]"
+        check "import deepspeed" "$work/all/bin/python" -c "import deepspeed; print(deepspeed.__version__)"
+        # The README's launcher line, with `--help` for the 7B run's arguments (8 processes on CPU),
+        # run outside the checkout (with a copy of configs/) so that `-m mage_cli` is the wheel's.
+        check "accelerate launch --config_file configs/accelerate_zero3.yaml -m mage_cli train --help" bash -c \
+            "cd '$work/run' && cp -r '$repo/configs' . && '$work/all/bin/accelerate' launch --config_file configs/accelerate_zero3.yaml \
+             -m mage_cli train --help > '$work/launch.txt' 2>&1; rc=\$?; tail -5 '$work/launch.txt'; \
+             ! grep -q 'DeepSpeed is not installed' '$work/launch.txt' && grep -q 'Usage: mage train' '$work/launch.txt' && [ \$rc -eq 0 ]"
+        ;;
     *)
-        echo "wheel_smoke.sh: unknown stage $stage (bare, all, gym029)" >&2
+        echo "wheel_smoke.sh: unknown stage $stage (bare, all, gym029, deepspeed)" >&2
         exit 2
         ;;
     esac

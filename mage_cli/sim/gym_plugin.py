@@ -25,17 +25,19 @@ def register_envs() -> None:
     Inside Gymnasium's plugin loader the namespace comes from the entry point's name (`mage`), and
     the id registered is the same `mage/Appliance-v0`.
     """
-    import gymnasium as gym
+    # From the registration module, not the `gymnasium` package: Gymnasium < 1.0 runs its plugin
+    # loader (and so this) while `gymnasium/__init__.py` is still half-imported.
+    from gymnasium.envs.registration import register, registry
 
-    if ENV_ID not in gym.registry:
-        gym.register(id=ENV_ID, entry_point=ENTRY_POINT)
+    if ENV_ID not in registry:
+        register(id=ENV_ID, entry_point=ENTRY_POINT)
 
 
 def _register_on_import() -> None:
     # For Gymnasium >= 1.0, whose `gym.make("module:id")` imports the module and expects it to
     # register; without gymnasium installed there is nothing to register with.
     try:
-        import gymnasium  # noqa: F401
+        import gymnasium.envs.registration  # noqa: F401
     except ModuleNotFoundError:
         return
     register_envs()
