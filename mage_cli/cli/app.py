@@ -39,28 +39,12 @@ def _root(version: bool = typer.Option(False, "--version", callback=_version, is
     """Manual-grounded appliance manipulation toolkit."""
 
 
-# Optional dependencies -> the extra that installs them (pyproject's optional-dependencies).
-# Kept here as one mapping so it can give way to `mage_cli.extras` when that module lands.
-EXTRAS: dict[str, str] = {
-    "torch": "train", "transformers": "train", "accelerate": "train", "peft": "train", "tokenizers": "train",
-    "safetensors": "train", "pybullet": "sim", "gymnasium": "sim", "numpy": "sim", "matplotlib": "plots", "pypdf": "pdf",
-}
-
-
 def _missing_extra(err: ModuleNotFoundError) -> str | None:
     """One line naming the extra to install for a missing optional dependency, or None if it is not one."""
-    try:  # the packaging branch's registry, when present, is the one source of truth
-        from mage_cli.extras import MissingExtraError  # type: ignore[import-not-found]
+    from mage_cli.extras import missing_extra  # the one module -> extra mapping (pyproject's optional-dependencies)
 
-        if isinstance(err, MissingExtraError):
-            return f"error: {err.one_line()}"
-    except ImportError:
-        pass
-    top = (err.name or "").split(".")[0]
-    extra = EXTRAS.get(top)
-    if extra is None:
-        return None
-    return f'error: this command needs {top}, which is not installed (fix: pip install "mage-cli[{extra}]")'
+    found = missing_extra(err)
+    return None if found is None else f"error: {found.one_line()}"
 
 
 def _cli_error_types() -> tuple[type[BaseException], ...]:

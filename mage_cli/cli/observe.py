@@ -11,6 +11,7 @@ import typer
 
 from mage_cli.cli.console import check_output_dir, check_output_file, log, read_text_input
 from mage_cli.errors import MageError
+from mage_cli.extras import requires_extra
 
 
 def _read(path: str) -> tuple[str, list[dict]]:
@@ -35,9 +36,11 @@ def observe(
 ) -> None:
     """Render (cached: each distinct state once) and reference the observation image of every state."""
     from mage_cli.hag.io import load_hag
-    from mage_cli.sim.bullet.cache import RenderCache
     from mage_cli.sim.symbolic.engine import Simulator
     from mage_cli.synth.jsonl import write_records
+
+    with requires_extra("mage observe"):
+        from mage_cli.sim.bullet.cache import RenderCache
 
     check_output_file(out)
     check_output_dir(images, "--images")

@@ -9,6 +9,7 @@ from typing import Annotated, Optional
 import typer
 
 from mage_cli.cli.console import check_output_file, log
+from mage_cli.extras import requires_extra
 
 
 def view(
@@ -20,8 +21,10 @@ def view(
 ) -> None:
     """Draw the front, oblique and top views with every visible part boxed and named."""
     from mage_cli.hag.io import load_hag
-    from mage_cli.sim.bullet.scene import ApplianceScene
-    from mage_cli.sim.bullet.sheet import contact_sheet
+
+    with requires_extra("mage view"):
+        from mage_cli.sim.bullet.scene import ApplianceScene
+        from mage_cli.sim.bullet.sheet import contact_sheet
     from mage_cli.sim.symbolic.engine import Simulator
 
     if not gui:

@@ -20,6 +20,7 @@ from typing import Any
 
 from mage_cli.errors import MageError
 from mage_cli.eval.planners import GroundQuery, PlannerError, PlanQuery, StepQuery
+from mage_cli.extras import install_hint
 from mage_cli.hag.model import Hag
 from mage_cli.plan.text import parse_plan
 from mage_cli.sim.symbolic.engine import Simulator
@@ -51,7 +52,7 @@ class HFPlanner:
             raise PlannerError("the hf planner needs a checkpoint", fix="pass --model DIR (a `mage train` output folder)")
         if _MISSING is not None:
             raise PlannerError(f"the hf planner needs torch and transformers ({_MISSING} is missing)",
-                               fix='pip install -e ".[train]"')
+                               fix=install_hint("train"))
         folder = self._folder(Path(path))
         if constrain not in CONSTRAINTS:
             raise PlannerError(f"unknown constraint {constrain!r}", fix=f"choose from {', '.join(CONSTRAINTS)}")
