@@ -9,6 +9,7 @@ import typer
 
 from mage_cli.cli.console import check_output_dir, hag_inputs, log
 from mage_cli.errors import HagError
+from mage_cli.extras import requires_extra
 
 
 
@@ -30,8 +31,10 @@ def annotate(
     """Render each appliance, write per-view part boxes into its HAG and grounding samples to DIR/grounding.jsonl."""
     from mage_cli.hag.io import save_hag
     from mage_cli.hag.validate import check_hag
-    from mage_cli.sim.bullet.annotate import annotate_hag, parse_views
     from mage_cli.synth.jsonl import write_records
+
+    with requires_extra("mage annotate"):
+        from mage_cli.sim.bullet.annotate import annotate_hag, parse_views
 
     check_output_dir(out)
     paths = hag_inputs(hags, "mage annotate examples/hag/*.yaml --out out/")

@@ -11,6 +11,7 @@ import typer
 from mage_cli.cli.console import check_input_dir, check_output_dir, log
 from mage_cli.cli.options import derive
 from mage_cli.errors import MageError
+from mage_cli.extras import check_installed, requires_extra
 from mage_cli.fileio import write_bytes_atomic
 from mage_cli.train.config import TrainConfig
 
@@ -52,6 +53,7 @@ def train(
     until_step: Annotated[Optional[int], typer.Option(min=1, help="Stop (and checkpoint) at this step; rerun to resume.")] = None,
 ) -> None:
     """Train on the six objectives (grounding, open loop, closed loop + alignment, key steps, part state)."""
+    check_installed("mage train", "torch", "transformers")
     # every path is checked before torch is even imported: a bad --out must not cost a training run
     for option, value in (("--lr", config.lr), ("--max-minutes", max_minutes)):
         if value is not None and value <= 0:  # typer's min= is inclusive; zero would train nothing
@@ -63,13 +65,10 @@ def train(
     if base is not None and not base.is_dir():  # a missing local path must not turn into a hub download
         raise TrainSetupError("no such local checkpoint folder" if not base.exists() else "not a folder",
                               where=str(base), fix="pass a local Qwen2.5-VL checkpoint folder as --base, or leave it out")
-    try:
-        from tqdm import tqdm
+    from tqdm import tqdm
 
+    with requires_extra("mage train"):
         from mage_cli.train.loop import Trainer
-    except ImportError as err:
-        raise TrainSetupError(f"training needs torch and transformers ({err.name} is missing)",
-                              fix='pip install "mage-cli[train]"') from None
     trainer = Trainer(config)
     done = trainer.finished_step()
     if done is not None and done >= config.steps and until_step is None:

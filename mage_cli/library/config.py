@@ -58,8 +58,15 @@ class BuildConfig:
     # render the canonical views and write exact part boxes (needs pybullet)
     boxes: bool = setting(False, names=("--boxes/--no-boxes",),
                           help="Render views and write exact part boxes (pybullet).")
+    # "train": leave out the held-out benchmark instances (variants.first_index)
+    split: str = setting("all", help="all: from index 0 (a benchmark category's first instances are its held-out "
+                                     "bench ones); train: leave those out, so a small library trains on every "
+                                     "category.")
 
     def identity(self) -> dict[str, Any]:
         """The fields that define the library's content (resuming requires them to match)."""
-        return {"count": self.count, "seed": self.seed, "categories": list(self.categories),
-                "manuals": self.manuals, "images": self.images, "boxes": self.boxes}
+        out: dict[str, Any] = {"count": self.count, "seed": self.seed, "categories": list(self.categories),
+                               "manuals": self.manuals, "images": self.images, "boxes": self.boxes}
+        if self.split != "all":  # absent by default, so libraries built before the option still resume
+            out["split"] = self.split
+        return out

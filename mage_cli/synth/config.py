@@ -58,4 +58,5 @@ class DatasetConfig:
         return {"count": lib.count, "tasks_per_appliance": self.tasks_per_appliance, "seed": lib.seed,
                 "categories": list(lib.categories), "manuals": lib.manuals, "images": lib.images,
                 "none_share": self.none_share, "boxes": lib.boxes, "observations": self.observations,
-                "observation_view": self.observation_view, "observation_size": self.observation_size}
+                "observation_view": self.observation_view, "observation_size": self.observation_size,
+                "split": lib.split}

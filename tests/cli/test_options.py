@@ -177,9 +177,10 @@ def test_dataset_config_composes_the_library_config():
     assert DatasetConfig(out=Path("d")).library.boxes is True and BuildConfig(out=Path("l")).boxes is False
     # the manifest keeps its keys and their order
     assert list(config.identity()) == ["count", "tasks_per_appliance", "seed", "categories", "manuals", "images",
-                                       "none_share", "boxes", "observations", "observation_view", "observation_size"]
+                                       "none_share", "boxes", "observations", "observation_view", "observation_size",
+                                       "split"]
     names = [leaf.name for leaf in leaves(DatasetConfig)]
-    assert names == ["out", "count", "seed", "categories", "manuals", "images", "jobs", "boxes",
+    assert names == ["out", "count", "seed", "categories", "manuals", "images", "jobs", "boxes", "split",
                      "tasks_per_appliance", "observations"]
 
 
@@ -197,7 +198,7 @@ def test_eval_config_gives_each_planner_its_declared_options():
 
 
 def test_planner_options_name_constructor_parameters():
-    from mage_cli.eval.hf_planner import HFPlanner
+    from mage_cli.train.planner import HFPlanner
     from mage_cli.eval.openai_planner import OpenAIPlanner
 
     for planner in (HFPlanner, OpenAIPlanner):
@@ -221,6 +222,7 @@ BEFORE = {
         '--observations/--no-observations None',
         '--out/-o None required',
         '--seed 0',
+        "--split 'all'",
         '--tasks 26 range 1,None',
         '--yes False',
     ],
@@ -253,6 +255,7 @@ BEFORE = {
         '--manuals/--no-manuals True',
         '--out/-o None required',
         '--seed 0',
+        "--split 'all'",
         '--yes False',
     ],
     'train': [
