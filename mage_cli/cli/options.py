@@ -31,7 +31,7 @@ import typer
 from mage_cli.config import UNSET, Setting, field_default, fields_with_settings
 from mage_cli.library.config import parse_categories
 
-__all__ = ["derive", "leaves", "categories_option", "parse_categories"]
+__all__ = ["build", "derive", "leaves", "parse_categories"]
 
 
 @dataclass(frozen=True)
@@ -39,11 +39,9 @@ class Leaf:
     """One command-line parameter derived from a config field."""
 
     name: str                      # the Python parameter name typer sees (the field's name)
-    path: tuple[str, ...]          # field names from the top config down to this field
     setting: Setting
     annotation: Any                # Annotated[type, typer.Option(...) or typer.Argument(...)]
     default: Any                   # inspect.Parameter.empty for a required one
-    choices: type[enum.Enum] | None = None
 
 
 def _is_config(kind: Any) -> bool:
@@ -67,9 +65,8 @@ def _names(name: str, setting: Setting, kind: Any) -> tuple[str, ...]:
     return (f"{flag}/--no-{flag[2:]}",) if base is bool else (flag,)
 
 
-def _leaf(name: str, path: tuple[str, ...], setting: Setting, kind: Any, default: Any) -> Leaf:
+def _leaf(name: str, setting: Setting, kind: Any, default: Any) -> Leaf:
     kind = _optional(setting.cli_type if setting.cli_type is not None else kind)
-    choices = None
     if setting.choices:  # typer turns an Enum into click's Choice: a bad value is a usage error
         choices = enum.Enum(f"{name}_choices", {c: c for c in setting.choices}, type=str)
         optional = typing.get_origin(kind) is Union
@@ -81,11 +78,10 @@ def _leaf(name: str, path: tuple[str, ...], setting: Setting, kind: Any, default
         info = typer.Argument(help=setting.help, **ranges)
     else:
         info = typer.Option(*_names(name, setting, kind), help=setting.help, **ranges)
-    return Leaf(name, path, setting, Annotated[kind, info], default, choices)
+    return Leaf(name, setting, Annotated[kind, info], default)
 
 
-def leaves(cls: type, *, _path: tuple[str, ...] = (), _defaults: Any = None,
-           _exclude: tuple[str, ...] = ()) -> list[Leaf]:
+def leaves(cls: type, *, _defaults: Any = None, _exclude: tuple[str, ...] = ()) -> list[Leaf]:
     """The command-line parameters of config class `cls`, in field order (nested configs inline)."""
     hints = typing.get_type_hints(cls)
     out: list[Leaf] = []
@@ -95,18 +91,17 @@ def leaves(cls: type, *, _path: tuple[str, ...] = (), _defaults: Any = None,
         kind = hints[field.name]
         default = getattr(_defaults, field.name) if _defaults is not None else field_default(field)
         if _is_config(kind):
-            out += leaves(kind, _path=_path + (field.name,), _defaults=default, _exclude=setting.exclude)
+            out += leaves(kind, _defaults=default, _exclude=setting.exclude)
             continue
         if setting.cli_default is not UNSET:
             default = setting.cli_default
         elif default is dataclasses.MISSING:
             default = inspect.Parameter.empty
-        out.append(_leaf(field.name, _path + (field.name,), setting, kind, default))
+        out.append(_leaf(field.name, setting, kind, default))
     return out
 
 
-def _build(cls: type, values: dict[str, Any], path: tuple[str, ...], defaults: Any, exclude: tuple[str, ...],
-           top: bool) -> Any:
+def _build(cls: type, values: dict[str, Any], defaults: Any, exclude: tuple[str, ...], top: bool) -> Any:
     """The config of class `cls` from the typed-in `values` (by leaf name)."""
     hints = typing.get_type_hints(cls)
     given: dict[str, Any] = {}
@@ -116,7 +111,7 @@ def _build(cls: type, values: dict[str, Any], path: tuple[str, ...], defaults: A
         kind = hints[field.name]
         if _is_config(kind):
             inner = getattr(defaults, field.name) if defaults is not None else field_default(field)
-            given[field.name] = _build(kind, values, path + (field.name,), inner, setting.exclude, top=False)
+            given[field.name] = _build(kind, values, inner, setting.exclude, top=False)
             continue
         value = values[field.name]
         if isinstance(value, enum.Enum):
@@ -130,7 +125,7 @@ def _build(cls: type, values: dict[str, Any], path: tuple[str, ...], defaults: A
 
 def build(cls: type, values: dict[str, Any]) -> Any:
     """The config of class `cls` from command-line values by parameter name (as `derive` passes them)."""
-    return _build(cls, values, (), None, (), top=True)
+    return _build(cls, values, None, (), top=True)
 
 
 def derive(func: Callable[..., Any]) -> Callable[..., Any]:
@@ -164,13 +159,8 @@ def derive(func: Callable[..., Any]) -> Callable[..., Any]:
         built = {name: build(cls, values) for name, cls in configs.items()}
         return func(**{name: values[name] for name in plain}, **built)
 
-    command.__signature__ = inspect.Signature(params, return_annotation=signature.return_annotation)  # type: ignore[attr-defined]
+    derived = inspect.Signature(params, return_annotation=signature.return_annotation)
+    command.__signature__ = derived  # type: ignore[attr-defined]
     command.__annotations__ = {**annotations, "return": signature.return_annotation}
     del command.__wrapped__  # typer must read the derived signature, not the original function's
     return command
-
-
-def categories_option(help: str = "Comma-separated subset of categories.") -> Any:
-    """The `--categories` option for a command without a config field for it: annotate a parameter
-    `Annotated[Optional[str], categories_option()] = None` and pass it to `parse_categories`."""
-    return typer.Option("--categories", help=help)

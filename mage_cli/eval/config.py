@@ -1,8 +1,8 @@
 """What an evaluation run is: `EvalConfig`, and the options each built-in planner declares
 (`OpenAIOptions`, `HFOptions`; random and oracle take none from the command line).
 
-The planners' option classes live here rather than in their modules (`openai_planner.py`,
-`hf_planner.py`) because the command line reads them when it starts, and those modules import the
+The planners' option classes live here rather than in their modules (`eval/openai_planner.py`,
+`train/planner.py`) because the command line reads them when it starts, and those modules import the
 simulator, the HTTP client and torch; each planner class names its options class (`Options`) and
 the tests hold the two to the same parameter names.
 """

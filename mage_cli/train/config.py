@@ -63,10 +63,12 @@ class TrainConfig:
     observation: str = setting("text", help="Observation input: text (state caption) or image.")
     no_aux: tuple[str, ...] = setting((), names=("--no-aux",), cli_type=Optional[List[str]], cli_default=None,
                                       parse=lambda names: tuple(names or ()),
-                                      help="Drop an auxiliary objective: alignment, key_steps, part_state (repeatable).")
+                                      help="Drop an auxiliary objective: alignment, key_steps, part_state "
+                                           "(repeatable).")
     weights: dict[str, float] = setting(default_factory=lambda: dict(DEFAULT_WEIGHTS), names=("--weight",),
                                         cli_type=Optional[List[str]], cli_default=None, parse=parse_weights,
-                                        help="Objective weight in the mixture, NAME=W (repeatable), e.g. --weight grounding=8.")
+                                        help="Objective weight in the mixture, NAME=W (repeatable), e.g. "
+                                             "--weight grounding=8.")
     steps: int = setting(1000, min=1, help="Optimizer steps.")
     # samples per optimizer step on each process
     batch_size: int = setting(16, min=1, help="Samples per optimizer step (global, split over processes).")
