@@ -139,7 +139,7 @@ def compare(
     from mage_cli.eval.report import compare_text, read_summary, run_labels, write_charts
     from mage_cli.eval.runner import EvalError
     from mage_cli.cli.console import check_output_dir
-    from mage_cli.hag.io import write_text_atomic
+    from mage_cli.fileio import write_text_atomic
 
     check_output_dir(out)
     if len(runs) < 2:

@@ -40,7 +40,7 @@ def show(
     seed: Annotated[int, typer.Option(help="Library seed.")] = 0,
 ) -> None:
     """Print one generated instance as HAG YAML (e.g. `mage library show toaster --index 9 > toaster.yaml`)."""
-    from mage_cli.hag.yamlio import dump_yaml
+    from mage_cli.fileio import dump_yaml
     from mage_cli.library.variants import build_instance
 
     name = parse_categories(category)[0]

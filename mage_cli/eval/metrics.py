@@ -135,6 +135,14 @@ def _numbers(text: str) -> list[float]:
     return [float(x.strip()) for x in text.split(",")]
 
 
+def _readable(text: str) -> list[float]:
+    """The comma-separated numbers of `text`, or [] where one is not a number (the authors skip those)."""
+    try:
+        return _numbers(text)
+    except ValueError:
+        return []
+
+
 def authors_coordinates(text: str) -> tuple[list[list[float]] | None, str | None]:
     """(coordinates, "bbox" | "points") in a grounding answer, read in the authors' order of formats, or
     (None, None). 1: `{"bbox_2d": [..]}` with four numbers; 2: a bracketed list of tuples, pairs as points and
@@ -142,43 +150,29 @@ def authors_coordinates(text: str) -> tuple[list[list[float]] | None, str | None
     (a fifth number, a trailing comma or words inside the brackets make one unreadable); 4: `bbox_2d: [..]`
     with four numbers wins over what 3 found. The kind is the kind of the first coordinates found."""
     match = _JSON_BOX.search(text)
-    if match:
-        try:
-            coords = _numbers(match.group(1))
-        except ValueError:
-            coords = []
-        if len(coords) == 4:
-            return [coords], "bbox"
+    if match and len(_readable(match.group(1))) == 4:
+        return [_readable(match.group(1))], "bbox"
     found: list[list[float]] = []
     kind: str | None = None
-    match = _TUPLE_LIST.search(text)
-    if match:
-        for inner in _TUPLE.findall(match.group(1)):
-            try:
-                coords = _numbers(inner)
-            except ValueError:
-                continue
-            if len(coords) in (2, 4):
-                found.append(coords)
-                kind = kind or ("points" if len(coords) == 2 else "bbox")
-        if found:
-            return found, kind
-    for inner in _PLAIN_LIST.findall(text):
-        try:
-            coords = _numbers(inner)
-        except ValueError:
-            continue
+
+    def keep(inner: str) -> None:
+        nonlocal kind
+        coords = _readable(inner)
         if len(coords) in (2, 4):
             found.append(coords)
             kind = kind or ("points" if len(coords) == 2 else "bbox")
-    match = _LABELLED.search(text)
+
+    match = _TUPLE_LIST.search(text)
     if match:
-        try:
-            coords = _numbers(match.group(1))
-        except ValueError:
-            coords = []
-        if len(coords) == 4:
-            return [coords], "bbox"
+        for inner in _TUPLE.findall(match.group(1)):
+            keep(inner)
+        if found:
+            return found, kind
+    for inner in _PLAIN_LIST.findall(text):
+        keep(inner)
+    match = _LABELLED.search(text)
+    if match and len(_readable(match.group(1))) == 4:
+        return [_readable(match.group(1))], "bbox"
     return (found, kind) if found else (None, None)
 
 

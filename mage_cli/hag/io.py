@@ -6,10 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from mage_cli.errors import HagError
-# write_bytes_atomic is re-exported for branches written before `mage_cli.fileio` existed; new code
-# imports the file helpers from there.
-from mage_cli.fileio import dump_yaml, line_of, parse_yaml_with_lines, read_yaml_with_lines, write_bytes_atomic  # noqa: F401
-from mage_cli.fileio import write_text_atomic
+from mage_cli.fileio import dump_yaml, line_of, parse_yaml_with_lines, read_yaml_with_lines, write_text_atomic
 from mage_cli.hag.model import Hag, hag_from_dict
 from mage_cli.hag.validate import Problem, check_hag
 

@@ -30,7 +30,8 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
 from mage_cli.errors import MageError
-from mage_cli.hag.io import load_hag, write_text_atomic
+from mage_cli.fileio import write_text_atomic
+from mage_cli.hag.io import load_hag
 from mage_cli.hag.model import Hag
 from mage_cli.plan.vocabulary import VOCABULARY
 

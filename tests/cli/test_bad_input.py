@@ -365,7 +365,7 @@ def test_main_is_safe_to_call_repeatedly(capsys: pytest.CaptureFixture[str]) -> 
 
 
 def test_atomic_writes_follow_the_umask(tmp_path: Path) -> None:
-    from mage_cli.hag.io import write_bytes_atomic, write_text_atomic
+    from mage_cli.fileio import write_bytes_atomic, write_text_atomic
 
     old = os.umask(0o022)
     try:

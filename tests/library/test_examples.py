@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from mage_cli.hag.io import problems_in_file
-from mage_cli.hag.yamlio import dump_yaml
+from mage_cli.fileio import dump_yaml
 from mage_cli.library.examples import example_instance
 from mage_cli.library.registry import ALL_CATEGORIES
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from mage_cli.hag.yamlio import read_yaml_with_lines
+from mage_cli.fileio import read_yaml_with_lines
 from mage_cli.library.manual import page_texts
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections import Counter
 
-from mage_cli.hag.yamlio import dump_yaml
+from mage_cli.fileio import dump_yaml
 from mage_cli.library.registry import ALL_CATEGORIES, BENCHMARK_CATEGORIES
 from mage_cli.library.variants import build_instance, instance_id, library_plan, split_of
 

@@ -14,7 +14,7 @@ import pytest
 
 from mage_cli.cli.app import main
 from mage_cli.hag.io import load_hag_dict
-from mage_cli.hag.yamlio import dump_yaml
+from mage_cli.fileio import dump_yaml
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance
 from mage_cli.plan.action import Action
