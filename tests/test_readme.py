@@ -246,6 +246,9 @@ def _synopsis_problems(root: Any, text: str) -> list[str]:
     words = parts[0].split()[1:]  # drop `mage`
     path = _subcommand_path(root, tuple(words))
     problems = []
+    if words and words[0].startswith("-"):  # a root option (`mage --version`): checked against the root's own
+        known = {opt for param in root.params for opt in (*param.opts, *param.secondary_opts)}
+        return [f"`mage` has no option {w}" for w in words if w.startswith("--") and w not in known | {"--help"}]
     if not path:
         return [f"no subcommand {words[0] if words else ''!r}"]
     if len(words) > len(path) and re.fullmatch(r"[a-z][a-z0-9-]*", words[len(path)]) and \
