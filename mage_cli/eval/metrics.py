@@ -78,7 +78,12 @@ def step_match(prediction: str, reference: str) -> float:
     `press(start  button, 1)` passes exact match and fails here) before the first mismatch, divided by the
     reference's length."""
     pred, ref = _both(prediction, reference)
-    if not pred or not ref:
+    return _leading_share(pred, ref) if pred else 0.0
+
+
+def _leading_share(pred: list, ref: list) -> float:
+    """The number of leading actions of `pred` equal to `ref`'s, before the first mismatch, over len(ref)."""
+    if not ref:
         return 0.0
     count = 0
     for p, r in zip(pred, ref):
@@ -274,15 +279,7 @@ def exact_match_strict(prediction: str, reference: str) -> float:
 @metrics.decorator("step_match_strict")
 def step_match_strict(prediction: str, reference: str) -> float:
     """mage's task completion: leading actions (by `find_actions`) equal to the reference / reference length."""
-    pred, ref = find_actions(prediction), find_actions(reference)
-    if not ref:
-        return 0.0
-    count = 0
-    for p, r in zip(pred, ref):
-        if p != r:
-            break
-        count += 1
-    return count / len(ref)
+    return _leading_share(find_actions(prediction), find_actions(reference))
 
 
 @metrics.decorator("closed_loop_rule_strict")
