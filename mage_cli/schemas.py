@@ -50,7 +50,9 @@ def require_shipped(path: Path) -> Path:
 SCHEMA_DIR = shipped_folder("schemas")
 
 # The schema_version each file kind of this release reads and writes.
-SUPPORTED_VERSIONS: dict[str, int] = {"hag": 1, "templates": 1, "task": 1, "closed_loop": 1, "aux": 1, "grounding": 1}
+SUPPORTED_VERSIONS: dict[str, int] = {"hag": 2, "templates": 1, "task": 1, "closed_loop": 1, "aux": 1, "grounding": 1}
+# Older versions a kind still reads (HAG v1 files are read as they are: v1 is a subset of v2).
+READABLE_VERSIONS: dict[str, tuple[int, ...]] = {"hag": (1, 2)}
 
 
 @lru_cache(maxsize=None)
@@ -83,6 +85,7 @@ def validator(name: str) -> jsonschema.protocols.Validator:
 def check_version(kind: str, data: Any, where: str) -> None:
     """Refuse a record whose schema_version this release does not read."""
     expected = SUPPORTED_VERSIONS[kind]
+    readable = READABLE_VERSIONS.get(kind, (expected,))
     if not isinstance(data, dict):
         raise SchemaVersionError(f"a {kind} file must be a YAML mapping, not a {type(data).__name__}", where=where,
                                  fix=f"start the file with `schema_version: {expected}` and the top-level keys")
@@ -90,9 +93,11 @@ def check_version(kind: str, data: Any, where: str) -> None:
     if found is None:
         raise SchemaVersionError(f"no schema_version in this {kind} file", where=where,
                                  fix=f"add `schema_version: {expected}` at the top")
-    if found != expected:
+    if isinstance(found, bool) or found not in readable:
+        versions = " and ".join(map(str, readable))
         raise SchemaVersionError(
-            f"schema_version {found!r} is not supported (this mage reads {kind} version {expected})",
+            f"schema_version {found!r} is not supported (this mage reads {kind} version{'s' if len(readable) > 1 else ''} "
+            f"{versions})",
             where=where,
             fix="upgrade mage, or convert the file to version "
                 f"{expected} (see docs/{kind}-format.md)" if isinstance(found, int) and found > expected

@@ -12,7 +12,7 @@ from mage_cli.fileio import json_line
 
 def plan(
     hag: Annotated[Path, typer.Argument(help="HAG YAML file.")],
-    goal: Annotated[list[str], typer.Option("--goal", "-g", help="Target, e.g. --goal door=open --goal 'timer knob=10min'.")],
+    goal: Annotated[list[str], typer.Option("--goal", "-g", help="Target, e.g. --goal door=open --goal 'timer knob=10min'; numeric variables also take >=, <=, >, < and a..b.")],
     start: Annotated[Optional[list[str]], typer.Option("--start", "-s", help="Start state changes from the initial state.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print structured actions as JSON lines.")] = False,
     max_expansions: Annotated[Optional[int], typer.Option(min=1, help="Search budget in expanded states (default: the search's own budget).")] = None,
@@ -25,7 +25,7 @@ def plan(
 
     sim = Simulator(load_hag(hag))
     begin = sim.from_dict(dict(sim.resolve_assignment(s) for s in start or []))
-    target = dict(sim.resolve_assignment(g) for g in goal)
+    target = dict(sim.resolve_condition(g) for g in goal)  # `part=state`, and `var>=1min` on numeric variables
     actions = shortest_plan(sim, begin, target, max_expansions=max_expansions or DEFAULT_MAX_EXPANSIONS)
     if as_json:
         for action in actions:

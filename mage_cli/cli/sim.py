@@ -42,7 +42,7 @@ def sim(
         state = result.state
         typer.echo(json_line({"step": step, "action": str(action), "state": simulator.to_dict(state)}))
     if goal:
-        target = dict(simulator.resolve_assignment(g) for g in goal)
+        target = dict(simulator.resolve_condition(g) for g in goal)
         if not simulator.satisfies(state, target):
             missing = {c: v for c, v in target.items() if state[simulator.index[c]] != v}
             log(f"goal not reached: {missing}")

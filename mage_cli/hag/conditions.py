@@ -5,12 +5,17 @@ from __future__ import annotations
 
 from typing import Any, Callable, Mapping
 
+from mage_cli.hag.numeric import compare
+
 
 def value_matches(actual: Any, spec: Any) -> bool:
-    """Whether one component value satisfies a condition spec (value, list, or {not: ...})."""
+    """Whether one component value satisfies a condition spec: a value, a list (one of), {not: spec}, or
+    for numeric variables a comparison mapping whose keys all hold ({ge: 60, le: 120}; the model reads
+    `{eq: v}` for a plain value and `{in: [...]}` for a list)."""
     if isinstance(spec, dict):
-        inner = spec["not"]
-        return not value_matches(actual, inner)
+        if "not" in spec:
+            return not value_matches(actual, spec["not"])
+        return all(compare(actual, op, bound) for op, bound in spec.items())
     if isinstance(spec, list):
         return any(str(actual) == str(v) for v in spec)
     return str(actual) == str(spec)

@@ -52,6 +52,8 @@ def reading(hag: Hag, comp: str, value: Any) -> str:
             return clock(duration_seconds(float(node.value), part.unit))
         return "" if node.id in DARK_VALUES else node.label.upper()
     var = hag.variable(comp)
+    if var.numeric is not None:  # schema_version 2: the value in the variable's display format
+        return var.numeric.display_text(value)
     text = str(value)
     if text in var.display:
         return var.display[text]

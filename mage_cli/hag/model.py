@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
+from mage_cli.hag.numeric import COMPARISONS, Numeric, numeric_from_dict
 from mage_cli.plan.values import parse_duration
 
 PAGE_TYPES = ("cover", "safety", "product_overview", "installation", "operating_instructions",
@@ -18,21 +19,59 @@ Condition = Mapping[str, Any]
 
 @dataclass(frozen=True)
 class Effects:
-    """What an edge, a rule or the end of a program changes."""
+    """What an edge, a rule or the end of a program changes, applied in this order: set, shift (inc/dec),
+    add, append (keypad digits), clear."""
 
     set: Mapping[str, Any] = field(default_factory=dict)
     append: Mapping[str, str] = field(default_factory=dict)
     clear: tuple[str, ...] = ()
+    shift: Mapping[str, int] = field(default_factory=dict)  # numeric variable -> steps (inc: +N, dec: -N)
+    add: Mapping[str, Any] = field(default_factory=dict)  # numeric variable -> signed amount, in its values' units
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any] | None) -> "Effects":
-        """Build from the `effects` mapping of a HAG."""
+    def from_dict(cls, data: Mapping[str, Any] | None,
+                  numerics: Mapping[str, Numeric] | None = None) -> "Effects":
+        """Build from the `effects` mapping of a HAG; `numerics` (variable id -> Numeric) reads the
+        literals of numeric variables ('1min30s', "8:00") as values."""
         data = data or {}
-        return cls(dict(data.get("set", {})), dict(data.get("append", {})), tuple(data.get("clear", ())))
+        numerics = numerics or {}
+        values = {comp: numerics[comp].parse(value) if comp in numerics else value
+                  for comp, value in data.get("set", {}).items()}
+        shift: dict[str, int] = {}
+        for key, sign in (("inc", 1), ("dec", -1)):
+            named = data.get(key)
+            if named is None:
+                continue
+            counts = {named: 1} if isinstance(named, str) else dict(named)
+            for comp, steps in counts.items():
+                shift[comp] = shift.get(comp, 0) + sign * int(steps)
+        add = {comp: numerics[comp].parse(amount, amount=True) for comp, amount in data.get("add", {}).items()}
+        return cls(values, dict(data.get("append", {})), tuple(data.get("clear", ())), shift, add)
 
     def touched(self) -> set[str]:
         """Components these effects may change."""
-        return set(self.set) | set(self.append) | set(self.clear)
+        return set(self.set) | set(self.append) | set(self.clear) | set(self.shift) | set(self.add)
+
+
+def normalise_condition(cond: Mapping[str, Any] | None, numerics: Mapping[str, Numeric]) -> dict[str, Any]:
+    """A condition with the literals of numeric variables read as values, so the one evaluator compares
+    numbers ({ge: 1min} becomes {ge: 60}); clauses on other components are kept as written."""
+    out: dict[str, Any] = {}
+    for comp, spec in (cond or {}).items():
+        out[comp] = _normalise_spec(spec, numerics[comp]) if comp in numerics else spec
+    return out
+
+
+def _normalise_spec(spec: Any, numeric: Numeric) -> dict[str, Any]:
+    # Always a comparison mapping ({eq: 90}, {in: (60, 90)}, {ge: 60, le: 120}): a plain 90 would be
+    # compared as text, and a partial keypad entry '90' must not equal the value 90.
+    if isinstance(spec, dict):
+        if "not" in spec:
+            return {"not": _normalise_spec(spec["not"], numeric)}
+        return {op: numeric.parse(bound) for op, bound in spec.items() if op in COMPARISONS}
+    if isinstance(spec, list):
+        return {"in": tuple(numeric.parse(v) for v in spec)}
+    return {"eq": numeric.parse(spec)}
 
 
 @dataclass(frozen=True)
@@ -113,11 +152,12 @@ class Variable:
 
     id: str
     name: str
-    type: str  # enum | digits
+    type: str  # enum | digits | number | duration | time
     values: tuple[str, ...]
-    initial: str
+    initial: Any  # a str for enum and digits variables, a number for numeric ones
     max_length: int = 4
     display: Mapping[str, str] = field(default_factory=dict)  # value -> what a display shows for it
+    numeric: Numeric | None = None  # range, step, ends, keypad entry (numeric variables only)
 
 
 @dataclass(frozen=True)
@@ -196,6 +236,17 @@ class Hag:
     appearance: Mapping[str, Any] = field(default_factory=dict)  # body shape, size, colour, panel (renderers)
     raw: Mapping[str, Any] = field(repr=False, compare=False, default_factory=dict)
     source: str = "<memory>"
+    schema_version: int = 1  # the version the file was written in; the model itself is v2 (v1 is a subset)
+
+    @property
+    def numerics(self) -> dict[str, Numeric]:
+        """Numeric variable id -> its declaration."""
+        return {v.id: v.numeric for v in self.variables if v.numeric is not None}
+
+    @property
+    def counts_presses(self) -> bool:
+        """Whether plan length counts presses (v2: `press(part, N)` is N) or plan lines (v1, as before)."""
+        return self.schema_version >= 2
 
     @property
     def display_name(self) -> str:
@@ -236,7 +287,7 @@ def duration_seconds(value: float, unit: str | None) -> int:
     return int(round(value * UNIT_SECONDS.get(unit or "min", 60)))
 
 
-def _edge(data: Mapping[str, Any]) -> Edge:
+def _edge(data: Mapping[str, Any], numerics: Mapping[str, Numeric]) -> Edge:
     return Edge(
         action=data["action"],
         source=data.get("from"),
@@ -244,15 +295,15 @@ def _edge(data: Mapping[str, Any]) -> Edge:
         direction=data.get("direction"),
         angle=float(data["angle"]) if "angle" in data else None,
         duration=parse_duration(data["duration"]) if "duration" in data else None,
-        when=dict(data.get("when", {})),
-        requires=dict(data.get("requires", {})),
+        when=normalise_condition(data.get("when"), numerics),
+        requires=normalise_condition(data.get("requires"), numerics),
         message=data.get("message"),
-        effects=Effects.from_dict(data.get("effects")),
+        effects=Effects.from_dict(data.get("effects"), numerics),
         irreversible=bool(data.get("irreversible", False)),
     )
 
 
-def _part(data: Mapping[str, Any]) -> Part:
+def _part(data: Mapping[str, Any], numerics: Mapping[str, Numeric]) -> Part:
     graph = data["states"]
     return Part(
         id=data["id"],
@@ -263,52 +314,66 @@ def _part(data: Mapping[str, Any]) -> Part:
         initial=graph.get("initial"),
         nodes=tuple(Node(n["id"], n["label"], n.get("value"), n.get("angle"), n.get("display"))
                     for n in graph.get("nodes", ())),
-        edges=tuple(_edge(e) for e in graph.get("edges", ())),
+        edges=tuple(_edge(e, numerics) for e in graph.get("edges", ())),
         unit=graph.get("unit"),
         quantity=graph.get("quantity"),
         max_presses=int(graph.get("max_presses", 1)),
         pages=tuple(data.get("pages", ())),
         layout=dict(data.get("layout", {})),
         shows=tuple(data.get("shows", ())),
-        lit=dict(data.get("lit", {})),
+        lit=normalise_condition(data.get("lit"), numerics),
         boxes=dict(data.get("boxes") or {}),
     )
 
 
+def _variable(v: Mapping[str, Any]) -> Variable:
+    if v["type"] in ("enum", "digits"):
+        return Variable(v["id"], v["name"], v["type"], tuple(v.get("values", ())),
+                        v.get("initial", v.get("values", [""])[0] if v["type"] == "enum" else ""),
+                        int(v.get("max_length", 4)), dict(v.get("display", {})))
+    numeric = numeric_from_dict(v)
+    initial = numeric.parse(v["initial"]) if "initial" in v else numeric.min
+    return Variable(v["id"], v["name"], v["type"], (), initial, numeric.max_digits, dict(v.get("display", {})), numeric)
+
+
 def hag_from_dict(data: Mapping[str, Any], source: str = "<memory>") -> Hag:
-    """Build the typed view of a HAG document that already passed validation."""
+    """Build the typed view of a HAG document that already passed validation.
+
+    A v1 document is read as it is: v1 is a subset of v2 (no numeric variables), so the model is the same.
+    """
     logic = data.get("logic", {})
     program = logic.get("program")
+    variables = tuple(_variable(v) for v in data.get("variables", ()))
+    numerics = {v.id: v.numeric for v in variables if v.numeric is not None}
     return Hag(
         id=data["id"],
         category=data["category"],
         split=data["split"],
         document=dict(data["document"]),
         pages=tuple(data["pages"]),
-        parts=tuple(_part(p) for p in data["parts"]),
-        variables=tuple(
-            Variable(v["id"], v["name"], v["type"], tuple(v.get("values", ())),
-                     v.get("initial", v.get("values", [""])[0] if v["type"] == "enum" else ""),
-                     int(v.get("max_length", 4)), dict(v.get("display", {})))
-            for v in data.get("variables", ())
-        ),
+        parts=tuple(_part(p, numerics) for p in data["parts"]),
+        variables=variables,
         objects=tuple(ObjectSpec(o["id"], o["name"], tuple(o.get("aliases", ())), o["initial"], tuple(o["locations"]))
                       for o in data.get("objects", ())),
-        locations=tuple(Location(l["id"], l["name"], dict(l.get("access", {})), bool(l.get("inside", False)))
+        locations=tuple(Location(l["id"], l["name"], normalise_condition(l.get("access"), numerics),
+                                 bool(l.get("inside", False)))
                         for l in data.get("locations", ())),
         interlocks=tuple(
-            Interlock(i["id"], dict(i["when"]),
+            Interlock(i["id"], normalise_condition(i["when"], numerics),
                       tuple(i["blocks"]["parts"]) if "parts" in i["blocks"] else None,
                       tuple(i["blocks"]["all_except"]) if "all_except" in i["blocks"] else None,
                       i.get("message", f"blocked by {i['id']}"))
             for i in logic.get("interlocks", ())
         ),
-        rules=tuple(Rule(r["id"], dict(r["when"]), Effects(dict(r["set"]), {}, tuple(r.get("clear", ()))))
+        rules=tuple(Rule(r["id"], normalise_condition(r["when"], numerics),
+                         Effects.from_dict({"set": r["set"], "clear": r.get("clear", [])}, numerics))
                     for r in logic.get("rules", ())),
-        program=Program(program["status"], dict(program["duration"]), Effects.from_dict(program.get("on_finish")))
+        program=Program(program["status"], dict(program["duration"]),
+                        Effects.from_dict(program.get("on_finish"), numerics))
         if program else None,
         instance=dict(data.get("instance") or {}),
         appearance=dict(data.get("appearance") or {}),
         raw=data,
         source=source,
+        schema_version=int(data.get("schema_version", 1)),
     )

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from typing import Any, Iterator, Mapping
 
 from mage_cli.errors import MageError, PlanSyntaxError
+from mage_cli.hag.numeric import (COMPARISONS, ENTRY_TYPES, FORMAT_TYPES, NUMERIC_TYPES, Numeric, NumericValueError,
+                                  numeric_from_dict)
 from mage_cli.plan.values import parse_duration
 from mage_cli.plan.vocabulary import APPLIANCE_ACTIONS
 from mage_cli.schemas import SUPPORTED_VERSIONS, check_version, iter_errors
@@ -48,6 +50,10 @@ def _components(data: Mapping[str, Any]) -> dict[str, tuple[str, Any]]:
     return out
 
 
+def _is_numeric(comps: Mapping[str, tuple[str, Any]], comp: str) -> bool:
+    return comp in comps and comps[comp][0] == "variable" and comps[comp][1]["type"] in NUMERIC_TYPES
+
+
 def _allowed_values(kind: str, item: Mapping[str, Any]) -> set[str] | None:
     if kind == "part":
         return {n["id"] for n in item["states"].get("nodes", ())}
@@ -61,6 +67,12 @@ def _check_condition(cond: Mapping[str, Any], comps: Mapping[str, tuple[str, Any
         if comp not in comps:
             yield Problem(path + (comp,), f"condition names unknown component {comp!r}")
             continue
+        if _is_numeric(comps, comp):
+            yield from _check_numeric_spec(spec, comps[comp][1], path + (comp,))
+            continue
+        if _has_comparison(spec):
+            yield Problem(path + (comp,), f"{comp!r} is not a numeric variable; ge/gt/le/lt compare numbers only")
+            continue
         kind, item = comps[comp]
         allowed = _allowed_values(kind, item)
         values = spec["not"] if isinstance(spec, dict) else spec
@@ -70,17 +82,107 @@ def _check_condition(cond: Mapping[str, Any], comps: Mapping[str, tuple[str, Any
                 yield Problem(path + (comp,), f"{comp!r} has no value {value!r} (values: {', '.join(sorted(allowed))})")
 
 
+def _has_comparison(spec: Any) -> bool:
+    if isinstance(spec, dict):
+        return _has_comparison(spec["not"]) if "not" in spec else True
+    return False
+
+
+def _numeric_of(var: Mapping[str, Any]) -> Numeric | None:
+    return numeric_from_dict(var) if not list(_check_numeric(var, ())) else None
+
+
+def _check_numeric_spec(spec: Any, var: Mapping[str, Any], path: tuple) -> Iterator[Problem]:
+    """Every literal of a condition on a numeric variable reads as one of its values."""
+    numeric = _numeric_of(var)
+    if numeric is None:
+        return  # the declaration itself is reported
+    if isinstance(spec, dict) and "not" in spec:
+        yield from _check_numeric_spec(spec["not"], var, path + ("not",))
+        return
+    if isinstance(spec, dict):
+        items = [(op, bound) for op, bound in spec.items() if op in COMPARISONS]
+    elif isinstance(spec, list):
+        items = list(enumerate(spec))
+    else:
+        items = [(None, spec)]
+    for key, literal in items:
+        where = path if key is None else path + (key,)
+        try:
+            numeric.parse(literal)
+        except NumericValueError as err:
+            yield Problem(where, f"{var['id']!r}: {err}")
+
+
 def _check_effects(effects: Mapping[str, Any], comps: Mapping[str, tuple[str, Any]], path: tuple) -> Iterator[Problem]:
-    yield from _check_condition(effects.get("set", {}), comps, path + ("set",))
-    for key in ("append", "clear"):
-        names = effects.get(key, {})
-        for i, comp in enumerate(names):
-            where = path + (key, comp if key == "append" else i)
-            if comp not in comps or comps[comp][0] != "variable" or comps[comp][1]["type"] != "digits":
-                yield Problem(where, f"{key} needs a digits variable, {comp!r} is not one")
+    plain_set = {c: v for c, v in effects.get("set", {}).items() if not _is_numeric(comps, c)}
+    yield from _check_condition(plain_set, comps, path + ("set",))
+    for comp, value in effects.get("set", {}).items():
+        if _is_numeric(comps, comp):
+            yield from _check_numeric_value(comps[comp][1], value, path + ("set", comp), "set")
+    for i, comp in enumerate(effects.get("clear", ())):
+        if comp not in comps or comps[comp][0] != "variable" or comps[comp][1]["type"] not in ("digits", *NUMERIC_TYPES):
+            yield Problem(path + ("clear", i), f"clear needs a digits or numeric variable, {comp!r} is not one")
+    for comp, digits in effects.get("append", {}).items():
+        where = path + ("append", comp)
+        if _is_numeric(comps, comp):
+            if "entry" not in comps[comp][1]:
+                yield Problem(where, f"append types keypad digits, but numeric variable {comp!r} has no `entry` "
+                                     f"(add entry: number, mmss, hhmm, minutes or seconds)")
+            elif not str(digits).isdigit():
+                yield Problem(where, f"a keypad types digits, not {digits!r}")
+        elif comp not in comps or comps[comp][0] != "variable" or comps[comp][1]["type"] != "digits":
+            yield Problem(where, f"append needs a digits variable or a numeric variable with a keypad entry, "
+                                 f"{comp!r} is not one")
+    for key in ("inc", "dec"):
+        named = effects.get(key)
+        if named is None:
+            continue
+        for comp in ([named] if isinstance(named, str) else list(named)):
+            where = path + (key,) if isinstance(named, str) else path + (key, comp)
+            if not _is_numeric(comps, comp):
+                what = "unknown component" if comp not in comps else "not a numeric variable"
+                yield Problem(where, f"{key} needs a numeric variable (schema_version 2); {comp!r} is {what}")
+    for comp, amount in effects.get("add", {}).items():
+        where = path + ("add", comp)
+        if not _is_numeric(comps, comp):
+            what = "unknown component" if comp not in comps else "not a numeric variable"
+            yield Problem(where, f"add needs a numeric variable (schema_version 2); {comp!r} is {what}")
+            continue
+        numeric = _numeric_of(comps[comp][1])
+        if numeric is None:
+            continue
+        try:
+            value = numeric.parse(amount, amount=True)
+        except NumericValueError as err:
+            yield Problem(where, f"add to {comp!r}: {err}")
+            continue
+        if value == 0:
+            yield Problem(where, f"add to {comp!r} changes nothing")
+        elif not numeric.on_grid(numeric.min + abs(value)):
+            yield Problem(where, f"add to {comp!r}: {amount} is not a whole number of steps "
+                                 f"of {numeric.amount_text(numeric.step)}")
     for comp in effects.get("set", {}):
         if comp in comps and comps[comp][0] == "variable" and comps[comp][1]["type"] == "digits":
             yield Problem(path + ("set", comp), f"set cannot write digits variable {comp!r}; use append/clear")
+
+
+def _check_numeric_value(var: Mapping[str, Any], literal: Any, path: tuple, what: str) -> Iterator[Problem]:
+    """A literal written into a numeric variable (set, initial) reads as a value it can hold."""
+    numeric = _numeric_of(var)
+    if numeric is None:
+        return
+    try:
+        value = numeric.parse(literal)
+    except NumericValueError as err:
+        yield Problem(path, f"{what} {var['id']!r}: {err}")
+        return
+    if not numeric.min <= value <= numeric.max and not (numeric.entry and value == numeric.lowest):
+        yield Problem(path, f"{what} {var['id']!r} to {numeric.text(value)}, outside its range "
+                            f"{numeric.text(numeric.min)}..{numeric.text(numeric.max)}")
+    elif not numeric.entry and not numeric.on_grid(value):
+        yield Problem(path, f"{what} {var['id']!r} to {numeric.text(value)}, which is not min plus whole steps "
+                            f"of {numeric.amount_text(numeric.step)}")
 
 
 def _semantic(data: Mapping[str, Any]) -> Iterator[Problem]:
@@ -282,9 +384,74 @@ def _values_set_elsewhere(data: Mapping[str, Any], comp: str) -> set[str]:
     return out
 
 
+NUMERIC_KEYS = ("min", "max", "step", "unit", "at_end", "entry", "max_digits", "format")
+
+
+def _check_numeric(var: Mapping[str, Any], path: tuple) -> Iterator[Problem]:
+    """The declaration of a numeric variable: bounds that read, min <= max, a step dividing the range,
+    an entry and a display format that fit the type."""
+    kind = var["type"]
+    for key in ("values", "max_length"):
+        if key in var:
+            yield Problem(path + (key,), f"a {kind} variable has min/max/step, not {key}")
+    for key in ("min", "max"):
+        if key not in var:
+            yield Problem(path, f"{kind} variable {var['id']!r} needs {key}")
+    if "min" not in var or "max" not in var:
+        return
+    probe = Numeric(kind, 0, 0, 1, var.get("unit"))
+    if kind != "number" and "unit" in var:
+        yield Problem(path + ("unit",), f"a {kind} counts in h/min/s; drop unit (write values such as 1min30s)")
+        return
+    if kind == "number":
+        for key in ("min", "max", "step"):
+            if key in var and (isinstance(var[key], bool) or not isinstance(var[key], (int, float))):
+                yield Problem(path + (key,), f"{key} of number variable {var['id']!r} must be a plain number, "
+                                             f"not {var[key]!r}")
+                return
+    else:
+        for key in ("min", "max", "step"):
+            if key not in var:
+                continue
+            try:
+                probe.parse(var[key], amount=key == "step")
+            except NumericValueError as err:
+                yield Problem(path + (key,), f"{key} of {var['id']!r}: {err}")
+                return
+    numeric = numeric_from_dict(var)
+    if numeric.min > numeric.max:
+        yield Problem(path + ("min",), f"min {numeric.text(numeric.min)} is above max {numeric.text(numeric.max)}")
+        return
+    if numeric.step <= 0:
+        yield Problem(path + ("step",), f"step must be positive, not {numeric.amount_text(numeric.step)}")
+        return
+    if not numeric.on_grid(numeric.max):
+        yield Problem(path + ("step",), f"step {numeric.amount_text(numeric.step)} does not divide the range "
+                                        f"{numeric.text(numeric.min)}..{numeric.text(numeric.max)}; "
+                                        f"max must be min plus whole steps")
+        return
+    entry, fmt = var.get("entry"), var.get("format")
+    if entry is not None and kind not in ENTRY_TYPES[entry]:
+        yield Problem(path + ("entry",), f"entry {entry} reads digits as a {' or '.join(ENTRY_TYPES[entry])}, "
+                                         f"not a {kind}")
+    if fmt is not None and kind not in FORMAT_TYPES[fmt]:
+        yield Problem(path + ("format",), f"format {fmt} shows a {' or '.join(FORMAT_TYPES[fmt])}, not a {kind}")
+    if entry is not None and kind == "number" and numeric.decimals:
+        yield Problem(path + ("entry",), "a keypad types whole numbers; this variable has decimals")
+
+
 def _check_variables(data: Mapping[str, Any]) -> Iterator[Problem]:
     for i, var in enumerate(data.get("variables", ())):
         path = ("variables", i)
+        if var["type"] in NUMERIC_TYPES:
+            declared = list(_check_numeric(var, path))
+            yield from declared
+            if not declared and "initial" in var:
+                yield from _check_numeric_value(var, var["initial"], path + ("initial",), "initial")
+            continue
+        for key in NUMERIC_KEYS:
+            if key in var:
+                yield Problem(path + (key,), f"{key} is for number, duration and time variables, not {var['type']}")
         if var["type"] == "enum":
             if "values" not in var:
                 yield Problem(path, f"enum variable {var['id']!r} needs values")
@@ -332,8 +499,9 @@ def _check_logic(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[
                 yield Problem(path + ("duration", "part"), f"{duration['part']!r} is not a part whose states have values")
         if "variable" in duration:
             comp = comps.get(duration["variable"])
-            if comp is None or comp[0] != "variable" or comp[1]["type"] != "digits":
-                yield Problem(path + ("duration", "variable"), f"{duration['variable']!r} is not a digits variable")
+            if comp is None or comp[0] != "variable" or comp[1]["type"] not in ("digits", "duration"):
+                yield Problem(path + ("duration", "variable"),
+                              f"{duration['variable']!r} is not a digits or duration variable")
         yield from _check_effects(program.get("on_finish", {}), comps, path + ("on_finish",))
 
 

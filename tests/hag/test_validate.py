@@ -67,10 +67,12 @@ def test_fixture_is_valid(tiny_oven_path: Path) -> None:
 
 def test_load_refuses_broken_file_with_location(tiny_oven_text: str, tmp_path: Path) -> None:
     path = tmp_path / "bad.yaml"
-    path.write_text(tiny_oven_text.replace("schema_version: 1", "schema_version: 2"), encoding="utf-8")
+    path.write_text(tiny_oven_text.replace("schema_version: 1", "schema_version: 3"), encoding="utf-8")
     with pytest.raises(HagError) as info:
         load_hag(path)
-    assert info.value.one_line().startswith(f"{path}:1: schema_version 2 is not supported")
+    line = info.value.one_line()
+    assert line.startswith(f"{path}:1: schema_version 3 is not supported (this mage reads hag versions 1 and 2)")
+    assert "upgrade mage" in line
 
 
 def test_cli_validate_reports_and_exits_1(tiny_oven_text: str, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:

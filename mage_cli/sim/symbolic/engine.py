@@ -8,8 +8,9 @@ from dataclasses import dataclass
 from typing import Any, Iterable, Iterator, Mapping
 
 from mage_cli.errors import ResolveError
-from mage_cli.hag.conditions import first_failing, holds
-from mage_cli.hag.model import Edge, Effects, Hag, Part, duration_seconds
+from mage_cli.hag.conditions import first_failing, holds, value_matches
+from mage_cli.hag.model import Edge, Effects, Hag, Part, duration_seconds, normalise_condition
+from mage_cli.hag.numeric import NumericValueError
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import parse_action
 from mage_cli.plan.values import Rotation, parse_duration
@@ -118,6 +119,7 @@ class Simulator:
             tuple(p.id for p in hag.parts if p.stateful) + tuple(self.variables) + tuple(self.objects)
         )
         self.index = {c: i for i, c in enumerate(self.components)}
+        self.numerics = hag.numerics  # numeric variable id -> declaration (schema_version 2)
         self._part_names = self._name_index([(p.id, p.name, p.aliases) for p in hag.parts])
         self._object_names = self._name_index([(o.id, o.name, o.aliases) for o in hag.objects])
         self._location_names = self._name_index([(l.id, l.name, ()) for l in hag.locations])
@@ -176,6 +178,14 @@ class Simulator:
             if comp not in self.index:
                 raise ResolveError(f"unknown component {comp!r}", where=self.hag.source,
                                    fix=f"use one of: {', '.join(self.components)}")
+            numeric = self.numerics.get(comp)
+            if numeric is not None:
+                if not numeric.holds_value(value):
+                    raise ResolveError(f"{comp!r} cannot hold {value!r}", where=self.hag.source,
+                                       fix=f"use a value from {numeric.text(numeric.min)} to {numeric.text(numeric.max)}"
+                                           f" in steps of {numeric.amount_text(numeric.step)}")
+                work[self.index[comp]] = value
+                continue
             allowed = self.domain(comp)
             if allowed is not None and value not in allowed:
                 raise ResolveError(f"{comp!r} has no value {value!r}", where=self.hag.source,
@@ -184,24 +194,27 @@ class Simulator:
         return tuple(work)
 
     def domain(self, comp: str) -> tuple[Any, ...] | None:
-        """All values of a component (None for an open digits variable)."""
+        """All values of a component (None for an open digits variable or a numeric one)."""
         if comp in self.parts:
             return tuple(n.id for n in self.parts[comp].nodes)
         if comp in self.variables:
             var = self.variables[comp]
-            return var.values if var.type == "enum" else None
+            return var.values if var.type == "enum" else None  # digits and numeric variables: open
         locs = self.objects[comp].locations
         return tuple(locs) + tuple(HELD + loc for loc in locs)
 
     def satisfies(self, state: State, goal: Mapping[str, Any]) -> bool:
-        """Whether `state` meets every component of a (full or partial) goal."""
-        return all(state[self.index[c]] == v for c, v in goal.items())
+        """Whether `state` meets every component of a (full or partial) goal. A goal value is a value
+        (equals) or, for numeric variables, a comparison mapping such as {"ge": 60, "le": 120}."""
+        return all(state[self.index[c]] == v if v.__class__ is not dict else value_matches(state[self.index[c]], v)
+                   for c, v in goal.items())
 
     def goal_progress(self, state: State, goal: Mapping[str, Any]) -> float:
         """Share of the goal's conditions met in `state` (1.0 for an empty goal)."""
         if not goal:
             return 1.0
-        return sum(state[self.index[c]] == v for c, v in goal.items()) / len(goal)
+        return sum(state[self.index[c]] == v if v.__class__ is not dict else value_matches(state[self.index[c]], v)
+                   for c, v in goal.items()) / len(goal)
 
     def diff(self, a: State, b: State) -> dict[str, Any]:
         """Components whose value differs, with their value in `b`."""
@@ -264,8 +277,42 @@ class Simulator:
                 raise ResolveError(f"{self.objects[comp].name} cannot be at {loc!r}", where=self.hag.id,
                                    fix=f"use one of: {', '.join(self.objects[comp].locations)} (or held:<location>)")
             return comp, (HELD + loc_id) if held else loc_id
+        numeric = self.numerics.get(comp)
+        if numeric is not None:
+            try:
+                number = numeric.parse(value)
+            except NumericValueError as err:
+                raise ResolveError(f"{self.variables[comp].name}: {err}", where=self.hag.id,
+                                   fix=f"write a value such as {numeric.text(numeric.max)}") from None
+            return comp, self.from_dict({comp: number})[self.index[comp]]
         state = self.from_dict({comp: value})
         return comp, state[self.index[comp]]
+
+    def resolve_condition(self, text: str) -> tuple[str, Any]:
+        """A goal clause: `door=open` as resolve_assignment reads it, and for numeric variables also
+        `cook time>=1min`, `temp<200`, `temp=150..200` (a range): (component id, value or comparison)."""
+        for op, key in ((">=", "ge"), ("<=", "le"), (">", "gt"), ("<", "lt")):
+            name, sep, bound = text.partition(op)
+            if sep:
+                comp, _ = self._numeric_clause(name)
+                return comp, normalise_condition({comp: {key: bound.strip()}}, self.numerics)[comp]
+        name, sep, value = text.partition("=")
+        if sep and ".." in value:
+            comp, _ = self._numeric_clause(name)
+            low, _, high = value.partition("..")
+            return comp, normalise_condition({comp: {"ge": low.strip(), "le": high.strip()}}, self.numerics)[comp]
+        return self.resolve_assignment(text)
+
+    def _numeric_clause(self, name: str) -> tuple[str, Any]:
+        key = _key(name)
+        for comp, var in self.variables.items():
+            if comp == name.strip() or _key(comp.replace("_", " ")) == key or _key(var.name) == key:
+                if var.numeric is None:
+                    raise ResolveError(f"{var.name} is not a numeric variable; comparisons need one", where=self.hag.id,
+                                       fix=f"write {var.name}=value")
+                return comp, var.numeric
+        raise ResolveError(f"no numeric variable called {name.strip()!r}", where=self.hag.id,
+                           fix=f"use one of: {', '.join(self.numerics) or '(this HAG has none)'}")
 
     # ----- applying actions
     def apply(self, state: State, action: Action | str) -> StepResult:
@@ -385,19 +432,41 @@ class Simulator:
             label = self.variables[comp].name
         elif comp in self.objects:
             label = self.objects[comp].name
+        if comp in self.numerics and isinstance(spec, dict):
+            return f"{label} {self._numeric_words(comp, spec)}"
         if isinstance(spec, dict):
             return f"{label} not {spec['not']}"
         if isinstance(spec, list):
             return f"{label} one of {', '.join(map(str, spec))}"
         return f"{label} {spec}"
 
+    def _numeric_words(self, comp: str, spec: Mapping[str, Any]) -> str:
+        """A numeric condition in words: 'at least 1min', 'not 0s', 'one of 1min, 2min'."""
+        numeric = self.numerics[comp]
+        if "not" in spec:
+            return "not " + self._numeric_words(comp, spec["not"])
+        words = {"eq": "", "ge": "at least ", "gt": "above ", "le": "at most ", "lt": "below "}
+        parts = [f"one of {', '.join(numeric.text(v) for v in bound)}" if op == "in" else words[op] + numeric.text(bound)
+                 for op, bound in spec.items()]
+        return " and ".join(parts)
+
     def _apply_effects(self, work: list[Any], effects: Effects) -> None:
         for comp, value in effects.set.items():
             work[self.index[comp]] = value
+        if effects.shift or effects.add:  # schema_version 2 arithmetic; v1 effects never get here
+            for comp, steps in effects.shift.items():
+                work[self.index[comp]] = self.numerics[comp].shift(work[self.index[comp]], steps)
+            for comp, amount in effects.add.items():
+                work[self.index[comp]] = self.numerics[comp].add(work[self.index[comp]], amount)
         for comp, digits in effects.append.items():
             var = self.variables[comp]
             current = work[self.index[comp]]
-            if len(current) + len(digits) <= var.max_length:
+            if var.numeric is not None:
+                try:
+                    work[self.index[comp]] = var.numeric.type_digits(current, digits)
+                except NumericValueError as err:  # the panel beeps and ignores the key: the plan wasted a press
+                    raise _Refused(BAD_PARAMETER, f"{var.name} does not take {digits}: {err}") from None
+            elif len(current) + len(digits) <= var.max_length:
                 work[self.index[comp]] = current + digits
         for comp in effects.clear:
             work[self.index[comp]] = self._initial_value(comp) if comp in self.variables else ""
@@ -554,6 +623,9 @@ class Simulator:
             part = self.parts[spec["part"]]
             node = part.node(state[self.index[part.id]])
             return duration_seconds(node.value or 0, part.unit)
+        if spec["variable"] in self.numerics:  # a duration variable counts seconds; a partial entry none
+            value = state[self.index[spec["variable"]]]
+            return int(value) if not isinstance(value, str) else 0
         digits = state[self.index[spec["variable"]]] or "0"
         fmt = spec.get("format", "mmss")
         if fmt == "minutes":

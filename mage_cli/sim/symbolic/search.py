@@ -126,6 +126,11 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
             raise SearchLimitError(f"goal names unknown component {comp!r}", where=sim.hag.id,
                                    fix=f"use one of: {', '.join(sim.components)}")
     heuristic = _heuristic_for(sim)
+    if sim.hag.counts_presses:  # schema_version 2: fewest presses, numeric variables by arithmetic
+        from mage_cli.sim.symbolic.numeric_search import shortest_plan_in_presses
+
+        return shortest_plan_in_presses(sim, start, goal, max_expansions=max_expansions, lines_bound=heuristic,
+                                        abstract=_abstraction(sim, goal))
     if sim.satisfies(start, goal):
         return []
     relevant = sim.relevance(goal)
