@@ -131,6 +131,10 @@ def _describe(error: jsonschema.ValidationError) -> str:
         return f"{where}: {error.instance!r} must be {rule}"
     if error.validator is None or error.validator == "false":  # a `false` subschema: the field is forbidden here
         return f"{where}: not allowed on this part (only display parts have it)"
+    if error.validator == "oneOf" and isinstance(error.instance, dict) and any(
+            k in ("when", "requires", "lit", "access") for k in error.absolute_path):
+        return (f"{where}: {error.instance!r} is not a condition spec (a value, a list, {{not: ...}}, or for "
+                f"numeric variables comparisons ge, gt, le, lt)")
     if error.validator == "not":
         return f"{where}: {error.instance!r} is not allowed here (only display parts use it)"
     return f"{where}: {error.message}"

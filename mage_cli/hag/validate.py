@@ -141,12 +141,12 @@ def _check_effects(effects: Mapping[str, Any], comps: Mapping[str, tuple[str, An
         for comp in ([named] if isinstance(named, str) else list(named)):
             where = path + (key,) if isinstance(named, str) else path + (key, comp)
             if not _is_numeric(comps, comp):
-                what = "unknown component" if comp not in comps else "not a numeric variable"
+                what = "an unknown component" if comp not in comps else "not a numeric variable"
                 yield Problem(where, f"{key} needs a numeric variable (schema_version 2); {comp!r} is {what}")
     for comp, amount in effects.get("add", {}).items():
         where = path + ("add", comp)
         if not _is_numeric(comps, comp):
-            what = "unknown component" if comp not in comps else "not a numeric variable"
+            what = "an unknown component" if comp not in comps else "not a numeric variable"
             yield Problem(where, f"add needs a numeric variable (schema_version 2); {comp!r} is {what}")
             continue
         numeric = _numeric_of(comps[comp][1])
