@@ -108,6 +108,8 @@ class Numeric:
             if not isinstance(raw, str):
                 hint = "\"8:00\" in quotes" if self.type == "time" and not amount else "a duration such as 30s or 1min30s"
                 raise NumericValueError(f"{raw!r} has no unit; write {hint} (YAML reads an unquoted 1:30 as a number)")
+            if re.fullmatch(r"\s*[+-]?\d+(\.\d+)?\s*", raw) and not (self.type == "time" and not amount):
+                raise NumericValueError(f"{raw!r} has no unit; write a duration such as {raw.strip()}s or {raw.strip()}min")
             try:
                 if self.type == "time" and not amount:
                     return parse_clock(raw)
