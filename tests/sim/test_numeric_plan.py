@@ -1,0 +1,131 @@
+"""The v2 planner: shortest in presses, checked against brute-force breadth-first search on small random
+panels (range, step, wrap or clamp, +/- keys of several steps, an add key, a keypad, a clear key, a guard)."""
+
+from __future__ import annotations
+
+from collections import deque
+from pathlib import Path
+from typing import Any
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from mage_cli.errors import SearchLimitError
+from mage_cli.hag.io import load_hag, load_hag_dict
+from mage_cli.plan.action import Action
+from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.numeric_search import presses
+from mage_cli.sim.symbolic.search import shortest_plan
+
+MICROWAVE = Path(__file__).parent.parent.parent / "examples" / "hag_v2" / "keypad_microwave.yaml"
+PROV = {"page": 1, "status": "verified", "by": "test"}
+
+
+def _key(pid: str, effects: dict[str, Any], requires: dict[str, Any] | None = None) -> dict[str, Any]:
+    edge: dict[str, Any] = {"action": "press", "effects": effects}
+    if requires:
+        edge["requires"] = requires
+    return {"id": pid, "name": pid.replace("_", " "), "kind": "button", "provenance": PROV,
+            "states": {"type": "momentary", "edges": [edge]}}
+
+
+@st.composite
+def panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A random one-variable panel and a goal on it."""
+    step = draw(st.sampled_from([1, 2, 5]))
+    low = draw(st.integers(0, 3)) * step
+    count = draw(st.integers(2, 14))  # values in the range
+    high = low + (count - 1) * step
+    at_end = draw(st.sampled_from(["clamp", "wrap"]))
+    keypad = draw(st.booleans()) and low == 0 and step == 1
+    start = draw(st.integers(0, count - 1)) * step + low
+    var: dict[str, Any] = {"id": "x", "name": "x", "type": "number", "min": low, "max": high, "step": step,
+                           "at_end": at_end, "initial": start}
+    parts = [_key("up", {"inc": {"x": draw(st.integers(1, 3))}})]
+    if draw(st.booleans()):
+        parts.append(_key("down", {"dec": {"x": draw(st.integers(1, 3))}}))
+    if draw(st.booleans()):
+        parts.append(_key("jump", {"add": {"x": draw(st.sampled_from([-4, -3, 3, 4, 6])) * step}}))
+    if draw(st.booleans()):
+        parts.append(_key("reset", {"clear": ["x"]}))
+    if keypad:
+        var.update(entry="number", max_digits=2)
+        for digit in draw(st.sets(st.sampled_from("0123"), min_size=1, max_size=3)):
+            parts.append(_key(f"key_{digit}", {"append": {"x": digit}}))
+    guarded = draw(st.booleans())
+    threshold = draw(st.integers(0, count - 1)) * step + low
+    if guarded:
+        parts.append(_key("go", {"set": {"status": "running"}}, {"x": {"ge": threshold}}))
+    target = draw(st.integers(0, count - 1)) * step + low
+    kind = draw(st.sampled_from(["value", "range"]))
+    goal: dict[str, Any] = {"x": target if kind == "value" else {"ge": min(target, threshold),
+                                                                 "le": max(target, threshold)}}
+    if guarded and draw(st.booleans()):
+        goal["status"] = "running"
+    hag = {"schema_version": 2, "id": "random_panel", "category": "oven", "split": "train",
+           "document": {"id": "m", "brand": "T", "model": "T", "language": "en", "source": "test", "page_count": 1},
+           "pages": [{"number": 1, "type": "cover"}], "parts": parts,
+           "variables": [{"id": "status", "name": "status", "type": "enum", "values": ["idle", "running"]}, var]}
+    return hag, goal
+
+
+def brute_force_presses(sim: Simulator, goal: dict[str, Any]) -> int | None:
+    """Fewest single presses from the initial state to the goal (None: unreachable)."""
+    singles = [Action("press", (p.name, 1)) for p in sim.hag.parts]
+    start = sim.initial_state()
+    seen, queue = {start: 0}, deque([start])
+    while queue:
+        state = queue.popleft()
+        if sim.satisfies(state, goal):
+            return seen[state]
+        for action in singles:
+            result = sim.apply(state, action)
+            if result.ok and result.state not in seen:
+                seen[result.state] = seen[state] + 1
+                queue.append(result.state)
+    return None
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(panels())
+def test_plan_is_shortest_in_presses(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
+    data, goal = panel
+    sim = Simulator(load_hag_dict(data))
+    expected = brute_force_presses(sim, goal)
+    if expected is None:
+        with pytest.raises(SearchLimitError):
+            shortest_plan(sim, sim.initial_state(), goal)
+        return
+    plan = shortest_plan(sim, sim.initial_state(), goal)
+    path = sim.trajectory(sim.initial_state(), plan)
+    assert path.ok and sim.satisfies(path.end, goal)
+    assert sum(presses(a) for a in plan) == expected, plan
+
+
+def test_press_n_is_one_line() -> None:
+    """Twenty presses of + come out as one `press(+, 20)` line, not twenty."""
+    hag = {"schema_version": 2, "id": "stepper", "category": "oven", "split": "train",
+           "document": {"id": "m", "brand": "T", "model": "T", "language": "en", "source": "test", "page_count": 1},
+           "pages": [{"number": 1, "type": "cover"}],
+           "parts": [_key("plus", {"inc": "t"}), _key("minus", {"dec": "t"})],
+           "variables": [{"id": "t", "name": "delay", "type": "duration", "min": "0s", "max": "13h",
+                          "step": "10min", "at_end": "wrap"}]}
+    sim = Simulator(load_hag_dict(hag))
+    assert shortest_plan(sim, sim.initial_state(), {"t": 200 * 60}) == [Action("press", ("plus", 20))]
+    # 12 h 50 min is one step below the start going down, round the ring
+    assert shortest_plan(sim, sim.initial_state(), {"t": 770 * 60}) == [Action("press", ("minus", 2))]
+
+
+def test_microwave_numeric_goals() -> None:
+    sim = Simulator(load_hag(MICROWAVE))
+    goal = dict(sim.resolve_condition(g) for g in ("status=running", "cook time=1min30s", "power=7"))
+    plan = shortest_plan(sim, sim.initial_state(), goal)
+    assert [str(a) for a in plan] == ["press(power level, 3)", "press(start/+30 sec, 3)"]
+    goal = dict(sim.resolve_condition(g) for g in ("status=running", "cook time=2min45s"))
+    plan = shortest_plan(sim, sim.initial_state(), goal)
+    assert [str(a) for a in plan] == ["press(time cook, 1)", "press(digit 2, 1)", "press(digit 4, 1)",
+                                      "press(digit 5, 1)", "press(start/+30 sec, 1)"]
+    goal = dict(sim.resolve_condition(g) for g in ("clock=8:00", "entry field=none"))
+    plan = shortest_plan(sim, sim.initial_state(), goal)
+    assert sum(presses(a) for a in plan) == 5  # clock, 8, 0, 0, clock
