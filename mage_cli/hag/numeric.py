@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import re
 from functools import lru_cache
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from decimal import Decimal, InvalidOperation
 from typing import Any, Iterator, Mapping
 
@@ -88,13 +88,18 @@ class Numeric:
     max_digits: int = 4
     format: str | None = None  # display format
 
-    # ----- reading and writing literals
-    @property
-    def decimals(self) -> int:
-        """Decimals of the finest of min, max and step (0 for durations and times)."""
-        if self.type != "number":
-            return 0
-        return max(_decimals(self.min), _decimals(self.max), _decimals(self.step))
+    def __post_init__(self) -> None:
+        # Arithmetic runs millions of times in search: fix the integer scale and the ticks of the range once.
+        decimals = 0 if self.type != "number" else max(_decimals(self.min), _decimals(self.max), _decimals(self.step))
+        object.__setattr__(self, "decimals", decimals)
+        object.__setattr__(self, "_scale", 10 ** decimals)
+        scale = 10 ** decimals
+        object.__setattr__(self, "_lo", int(round(float(self.min) * scale)))
+        object.__setattr__(self, "_hi", int(round(float(self.max) * scale)))
+        object.__setattr__(self, "_st", int(round(float(self.step) * scale)))
+
+    decimals: int = field(init=False, repr=False, compare=False, default=0)
+    """Decimals of the finest of min, max and step (0 for durations and times)."""
 
     def parse(self, raw: Any, *, amount: bool = False) -> int | float:
         """A literal from a HAG or a goal as a value (`amount`: a signed difference, for `add`).
@@ -165,18 +170,20 @@ class Numeric:
         return self.entry is not None or self.on_grid(value)
 
     def _ticks(self, value: float | int) -> int:
-        return int(round(float(value) * 10 ** self.decimals))
+        if not self.decimals:
+            return int(value)
+        return int(round(float(value) * self._scale))  # type: ignore[attr-defined]
 
     def _value(self, ticks: int) -> int | float:
-        return canonical(ticks / 10 ** self.decimals, self.decimals) if self.decimals else int(ticks)
+        return canonical(ticks / self._scale, self.decimals) if self.decimals else int(ticks)  # type: ignore[attr-defined]
 
     def on_grid(self, value: float | int) -> bool:
         """Whether `value` is min plus a whole number of steps."""
-        return (self._ticks(value) - self._ticks(self.min)) % self._ticks(self.step) == 0
+        return (self._ticks(value) - self._lo) % self._st == 0  # type: ignore[attr-defined]
 
     def grid(self) -> Iterator[int | float]:
         """Every value from min to max by step."""
-        lo, hi, step = self._ticks(self.min), self._ticks(self.max), self._ticks(self.step)
+        lo, hi, step = self._lo, self._hi, self._st  # type: ignore[attr-defined]
         for ticks in range(lo, hi + 1, step):
             yield self._value(ticks)
 
@@ -187,7 +194,7 @@ class Numeric:
         Wrapping treats min..max as a ring of (max - min) / step + 1 values: one step above max is min,
         one step below min is max. A value below min (a partial keypad entry) that is raised stops at min.
         """
-        lo, hi, step = self._ticks(self.min), self._ticks(self.max), self._ticks(self.step)
+        lo, hi, step = self._lo, self._hi, self._st  # type: ignore[attr-defined]
         value = self.lenient(value)
         delta = self._ticks(amount)
         new = self._ticks(value) + delta

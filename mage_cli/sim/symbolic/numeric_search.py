@@ -102,6 +102,7 @@ class NumericPlanner:
                     self.thresholds[comp] += [spec, {"not": spec}]
         self._bounds: dict[tuple, int] = {}
         self._suffixes: dict[tuple, str | None] = {}
+        self.group = _independent_groups(sim)
 
     # ----- the heuristic
     def bound(self, state: State, goal: Mapping[str, Spec]) -> int:
@@ -237,7 +238,9 @@ class NumericPlanner:
             if not keys:
                 continue
             typed = numeric.digits_of(state[sim.index[comp]])
-            for spec in self.targets(comp, goal):
+            # only the goal's value: a condition's bound is met by a shorter entry or single presses,
+            # which stay in the search anyway (these sequences are shortcuts, not the only way)
+            for spec in ([goal[comp]] if comp in goal else []):
                 memo = (comp, typed, _spec_key(spec), tuple(sorted(keys)))
                 if memo not in self._suffixes:
                     self._suffixes[memo] = _shortest_suffix(numeric, typed, spec, sorted(keys))
@@ -262,8 +265,17 @@ def _shortest_suffix(numeric: Numeric, typed: str, spec: Any, digits: Sequence[s
     """The shortest digits that, typed after `typed`, give a value meeting `spec` (None if none fit).
     Typing several digits at once is what typing them one by one gives: a keypad accepts each prefix of
     an entry that reads as a value in the end."""
+    want = spec["eq"] if spec.__class__ is dict and set(spec) == {"eq"} else spec
+    if want.__class__ is not dict:  # one value: its digits, if they extend what is typed
+        if isinstance(want, str) or not numeric.holds_value(want):
+            return None
+        full = numeric.digits_of(want)
+        if not full.startswith(typed) or len(full) == len(typed):
+            return None
+        suffix = full[len(typed):]
+        return suffix if set(suffix) <= set(digits) else None
     frontier = [""]
-    for _ in range(numeric.max_digits):
+    for _ in range(min(numeric.max_digits, 3)):  # a range: the shortest entry, searched up to 3 digits
         grown: list[str] = []
         for suffix in frontier:
             for d in digits:
@@ -276,6 +288,41 @@ def _shortest_suffix(numeric: Numeric, typed: str, spec: Any, digits: Sequence[s
                 grown.append(suffix + d)
         frontier = grown
     return None
+
+
+def _independent_groups(sim: Simulator) -> dict[str, int]:
+    """Component -> group, such that no action changes components of two groups: a part's own state and
+    everything its edges' effects touch are one group; a rule joins what it touches with what it reads (an
+    action that changes what a rule reads may fire it); the program's end joins its status and effects.
+    An object is its own group (an object action moves one object)."""
+    parent = {c: c for c in sim.components}
+
+    def find(c: str) -> str:
+        while parent[c] != c:
+            parent[c] = parent[parent[c]]
+            c = parent[c]
+        return c
+
+    def join(comps: set[str]) -> None:
+        comps = {c for c in comps if c in parent}
+        if comps:
+            first = find(next(iter(sorted(comps))))
+            for c in comps:
+                parent[find(c)] = first
+
+    for part in sim.hag.parts:
+        touched = {part.id} if part.stateful else set()
+        for edge in part.edges:
+            touched |= edge.effects.touched()
+        join(touched)
+    for rule in sim.hag.rules:
+        join(rule.effects.touched() | set(rule.when))
+    program = sim.hag.program
+    if program is not None:
+        join(program.on_finish.touched() | {program.status})
+    roots = {c: find(c) for c in sim.components}
+    ids = {root: i for i, root in enumerate(dict.fromkeys(roots.values()))}
+    return {c: ids[root] for c, root in roots.items()}
 
 
 def _conditions(sim: Simulator) -> Iterator[Mapping[str, Any]]:
@@ -306,12 +353,22 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
         return []
     planner = numeric_planner(sim)
     relevant = sim.relevance(goal)
-    plain_goal = {c: v for c, v in goal.items() if c not in sim.numerics}
+    by_group: dict[int, dict[str, Spec]] = {}
+    for comp, spec in goal.items():
+        by_group.setdefault(planner.group[comp], {})[comp] = spec
+    groups = list(by_group.values())
 
     def h(state: State) -> int:
-        lines = lines_bound(state, plain_goal)
-        need = planner.bound(state, goal)
-        return PRESS * max(lines, need) + max(lines, 1 if need else 0)  # presses, then lines (each >= 1)
+        # No action changes components of two groups, so the groups' bounds add up; within a group one
+        # action may serve several clauses, so the max.
+        total_presses = total_lines = 0
+        for part in groups:
+            plain = {c: v for c, v in part.items() if c not in planner.numerics}
+            lines = lines_bound(state, plain) if plain else 0
+            need = planner.bound(state, part)
+            total_presses += max(lines, need)
+            total_lines += max(lines, 1 if need else 0)
+        return PRESS * total_presses + total_lines
 
     counter = itertools.count()
     best_g = {abstract(start): 0}
