@@ -27,7 +27,7 @@ from functools import lru_cache
 from typing import Any, Callable, Hashable, Iterator, Mapping, Sequence
 
 from mage_cli.errors import SearchLimitError
-from mage_cli.hag.conditions import value_matches
+from mage_cli.hag.conditions import holds, value_matches
 from mage_cli.hag.numeric import Numeric, NumericValueError
 from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import Relevance, Simulator, State
@@ -36,6 +36,7 @@ PRESS = 1024  # the cost of one press; each plan line adds 1, so fewer lines bre
 BOUND_BUDGET = 600  # values one heuristic search may visit before it settles for the depth reached
 
 BIG = 10 ** 6  # "no bound known"
+OPEN: frozenset[int] = frozenset()  # no gate shut
 Spec = Any  # a goal or condition spec: a value, or a numeric comparison mapping
 
 
@@ -63,26 +64,29 @@ class NumericPlanner:
     def __init__(self, sim: Simulator) -> None:
         self.sim = sim
         self.numerics = sim.numerics
-        # variable -> relaxed one-press operations ("shift", k) | ("add", a) | ("digit", d) | ("const", c)
-        self.ops: dict[str, list[tuple[str, Any]]] = {v: [] for v in self.numerics}
-        # values a rule or the program's end gives a variable without a press of their own
-        self.free: dict[str, set[Any]] = {v: set() for v in self.numerics}
+        # variable -> relaxed one-press operations (kind, argument, gate, enables): kind "shift" | "add" |
+        # "digit" | "const"; gate: index into self.gates[variable], the conditions under which the edge
+        # fires (other components only); enables: the edge also changes other components (it may open gates)
+        self.ops: dict[str, list[tuple[str, Any, int, bool]]] = {v: [] for v in self.numerics}
+        self.gates: dict[str, list[tuple[str, tuple[Mapping[str, Any], ...]]]] = {v: [] for v in self.numerics}
         for part in sim.hag.parts:
             for edge in part.edges:
                 effects = edge.effects
-                for comp, value in effects.set.items():
-                    if comp in self.ops:
-                        self.ops[comp].append(("const", value))
-                for comp, steps in effects.shift.items():
-                    self.ops[comp].append(("shift", steps))
-                for comp, amount in effects.add.items():
-                    self.ops[comp].append(("add", amount))
-                for comp, digits in effects.append.items():
-                    if comp in self.ops:
-                        self.ops[comp].append(("digit", digits))
-                for comp in effects.clear:
-                    if comp in self.ops:
-                        self.ops[comp].append(("const", sim.variables[comp].initial))
+                moves: list[tuple[str, str, Any]] = []
+                moves += [(comp, "const", value) for comp, value in effects.set.items() if comp in self.ops]
+                moves += [(comp, "shift", steps) for comp, steps in effects.shift.items()]
+                moves += [(comp, "add", amount) for comp, amount in effects.add.items()]
+                moves += [(comp, "digit", d) for comp, d in effects.append.items() if comp in self.ops]
+                moves += [(comp, "const", sim.variables[comp].initial) for comp in effects.clear if comp in self.ops]
+                for comp, kind, arg in moves:
+                    gate = (part.id, tuple({k: v for k, v in cond.items() if k != comp}
+                                           for cond in (edge.when, edge.requires)))
+                    if gate not in self.gates[comp]:
+                        self.gates[comp].append(gate)
+                    enables = part.stateful or bool(effects.touched() - {comp})
+                    self.ops[comp].append((kind, arg, self.gates[comp].index(gate), enables))
+        # values a rule or the program's end gives a variable without a press of their own
+        self.free: dict[str, set[Any]] = {v: set() for v in self.numerics}
         others = [rule.effects for rule in sim.hag.rules]
         if sim.hag.program is not None:
             others.append(sim.hag.program.on_finish)
@@ -102,7 +106,7 @@ class NumericPlanner:
                     self.thresholds[comp] += [spec, {"not": spec}]
         self._bounds: dict[tuple, int] = {}
         self._suffixes: dict[tuple, str | None] = {}
-        self.group = _independent_groups(sim)
+        self.touch = _touch_sets(sim)
 
     # ----- the heuristic
     def bound(self, state: State, goal: Mapping[str, Spec]) -> int:
@@ -114,18 +118,29 @@ class NumericPlanner:
             value = state[self.sim.index[comp]]
             if _matches(value, spec):
                 continue
-            key = (comp, value, _spec_key(spec))
+            shut = self._shut_gates(state, comp)
+            key = (comp, value, _spec_key(spec), shut)
             need = self._bounds.get(key)
             if need is None:
-                need = self._relaxed_distance(comp, value, spec, self._restart(comp, spec))
+                need = self._relaxed_distance(comp, value, spec, self._restart(comp, spec), shut)
                 if len(self._bounds) > 200_000:
                     self._bounds.clear()
                 self._bounds[key] = need
             best = max(best, need)
         return best
 
-    def _apply_op(self, numeric: Numeric, value: Any, op: tuple[str, Any]) -> Any:
-        kind, arg = op
+    def _shut_gates(self, state: State, comp: str) -> frozenset[int]:
+        """The gates of `comp`'s operations that are shut in `state` (a condition fails or an interlock blocks)."""
+        sim = self.sim
+        get = lambda c: state[sim.index[c]]  # noqa: E731
+        shut = set()
+        for i, (part_id, conds) in enumerate(self.gates[comp]):
+            if not all(holds(cond, get) for cond in conds) or any(holds(lock.when, get) for lock in sim._locks[part_id]):
+                shut.add(i)
+        return frozenset(shut)
+
+    def _apply_op(self, numeric: Numeric, value: Any, op: tuple[str, Any, int, bool]) -> Any:
+        kind, arg = op[0], op[1]
         if kind == "shift":
             return numeric.shift(value, arg)
         if kind == "add":
@@ -146,42 +161,53 @@ class NumericPlanner:
         if cached is not None:
             return cached
         free = self.free[comp]
-        consts = [arg for kind, arg in self.ops[comp] if kind == "const"]
+        consts = [op[1] for op in self.ops[comp] if op[0] == "const"]
         best = BIG
         if None in free:
             best = 0
         else:
             for value in free:
-                best = min(best, 0 if _matches(value, spec) else self._relaxed_distance(comp, value, spec, BIG))
+                best = min(best, 0 if _matches(value, spec) else self._relaxed_distance(comp, value, spec, BIG, OPEN))
             for value in consts:
-                best = min(best, 1 + (0 if _matches(value, spec) else self._relaxed_distance(comp, value, spec, BIG)))
+                best = min(best, 1 + (0 if _matches(value, spec) else
+                                      self._relaxed_distance(comp, value, spec, BIG, OPEN)))
         self._bounds[key] = best
         return best
 
-    def _relaxed_distance(self, comp: str, value: Any, spec: Spec, cap: int) -> int:
-        """Presses from `value` to a value meeting `spec` using every operation on `comp` without guards,
-        at most `cap` (a bound known by other means); when the budget of values runs out, the depth fully
-        searched (still a lower bound)."""
+    def _relaxed_distance(self, comp: str, value: Any, spec: Spec, cap: int, shut: frozenset[int]) -> int:
+        """Presses from `value` to a value meeting `spec` using every operation on `comp`, at most `cap` (a
+        bound known by other means); when the budget of values runs out, the depth fully searched (still a
+        lower bound).
+
+        The relaxation keeps one thing of the guards: an operation whose gate is `shut` now needs one press
+        first that opens it, either an operation on `comp` that changes other components too (Time Cook
+        clears the time and selects the field) or one press of something else (the search state then
+        carries `opened`). After that, every gate counts as open."""
         numeric, ops = self.numerics[comp], self.ops[comp]
         if not ops:
             return 1  # nothing presses it: only rules move it, or the goal is unreachable (search says which)
-        seen = {value}
-        layer = [value]
+        start = (value, not shut)
+        seen = {start}
+        layer = [start]
         depth = 0
         while layer:
             depth += 1
             if depth >= cap:
                 return cap
-            nxt: list[Any] = []
-            for current in layer:
+            nxt: list[tuple[Any, bool]] = []
+            for current, opened in layer:
+                moves = [((current, True), False)] if not opened else []  # one press of something else
                 for op in ops:
-                    new = self._apply_op(numeric, current, op)
-                    if new in seen:
+                    if not opened and op[2] in shut:
                         continue
-                    if _matches(new, spec):
+                    moves.append(((self._apply_op(numeric, current, op), opened or op[3]), True))
+                for node, changed in moves:
+                    if node in seen:
+                        continue
+                    if changed and _matches(node[0], spec):
                         return depth
-                    seen.add(new)
-                    nxt.append(new)
+                    seen.add(node)
+                    nxt.append(node)
             if len(seen) > BOUND_BUDGET:
                 return depth
             layer = nxt
@@ -274,8 +300,28 @@ def _shortest_suffix(numeric: Numeric, typed: str, spec: Any, digits: Sequence[s
             return None
         suffix = full[len(typed):]
         return suffix if set(suffix) <= set(digits) else None
+    low = max([numeric.lowest] + [v for k, v in want.items() if k in ("ge", "gt")])
+    high = min([numeric.max] + [v for k, v in want.items() if k in ("le", "lt")])
+    if numeric.entry != "number" or numeric.type != "number":
+        low, high = int(low), int(high)
+    if "not" not in want and "in" not in want and high - low <= 600:
+        # a narrow range (a few minutes, a few degrees): the shortest entry among its values
+        best: str | None = None
+        for number in range(int(low), int(high) + 1):
+            if not _matches(number, want) or not numeric.holds_value(number):
+                continue
+            full = numeric.digits_of(number)
+            if full.startswith(typed) and len(full) > len(typed) and set(full[len(typed):]) <= set(digits):
+                try:
+                    if numeric.from_digits(full) != number:
+                        continue
+                except NumericValueError:
+                    continue
+                if best is None or len(full) < len(typed) + len(best):
+                    best = full[len(typed):]
+        return best
     frontier = [""]
-    for _ in range(min(numeric.max_digits, 3)):  # a range: the shortest entry, searched up to 3 digits
+    for _ in range(min(numeric.max_digits, 3)):  # a wide range: the shortest entry, searched up to 3 digits
         grown: list[str] = []
         for suffix in frontier:
             for d in digits:
@@ -290,39 +336,50 @@ def _shortest_suffix(numeric: Numeric, typed: str, spec: Any, digits: Sequence[s
     return None
 
 
-def _independent_groups(sim: Simulator) -> dict[str, int]:
-    """Component -> group, such that no action changes components of two groups: a part's own state and
-    everything its edges' effects touch are one group; a rule joins what it touches with what it reads (an
-    action that changes what a rule reads may fire it); the program's end joins its status and effects.
-    An object is its own group (an object action moves one object)."""
-    parent = {c: c for c in sim.components}
+def _touch_sets(sim: Simulator) -> list[frozenset[str]]:
+    """What one press (or one other action) can change at once: each edge's effects with its part's own
+    state; a rotation walks several edges, so a part's rotate edges together; a rule changes what it sets
+    in the same step as what it reads (the action that fires it changed one of those); the program's end
+    changes its status and effects together. An object action moves one object."""
+    out: set[frozenset[str]] = set()
+    for part in sim.hag.parts:
+        own = {part.id} if part.stateful else set()
+        rotate: set[str] = set()
+        for edge in part.edges:
+            touched = own | edge.effects.touched()
+            if edge.action == "rotate":
+                rotate |= touched
+            else:
+                out.add(frozenset(touched))
+        if rotate:
+            out.add(frozenset(rotate))
+    for rule in sim.hag.rules:
+        out.add(frozenset(rule.effects.touched() | set(rule.when)))
+    program = sim.hag.program
+    if program is not None:
+        out.add(frozenset(program.on_finish.touched() | {program.status}))
+    return sorted(out, key=sorted)
+
+
+def independent_groups(touch: Sequence[frozenset[str]], goal: Mapping[str, Any]) -> list[dict[str, Any]]:
+    """The goal's clauses split into groups such that no single press changes components of two groups
+    (their bounds then add up)."""
+    comps = list(goal)
+    parent = {c: c for c in comps}
 
     def find(c: str) -> str:
         while parent[c] != c:
-            parent[c] = parent[parent[c]]
             c = parent[c]
         return c
 
-    def join(comps: set[str]) -> None:
-        comps = {c for c in comps if c in parent}
-        if comps:
-            first = find(next(iter(sorted(comps))))
-            for c in comps:
-                parent[find(c)] = first
-
-    for part in sim.hag.parts:
-        touched = {part.id} if part.stateful else set()
-        for edge in part.edges:
-            touched |= edge.effects.touched()
-        join(touched)
-    for rule in sim.hag.rules:
-        join(rule.effects.touched() | set(rule.when))
-    program = sim.hag.program
-    if program is not None:
-        join(program.on_finish.touched() | {program.status})
-    roots = {c: find(c) for c in sim.components}
-    ids = {root: i for i, root in enumerate(dict.fromkeys(roots.values()))}
-    return {c: ids[root] for c, root in roots.items()}
+    for changed in touch:
+        hit = [c for c in comps if c in changed]
+        for other in hit[1:]:
+            parent[find(other)] = find(hit[0])
+    groups: dict[str, dict[str, Any]] = {}
+    for comp in comps:
+        groups.setdefault(find(comp), {})[comp] = goal[comp]
+    return list(groups.values())
 
 
 def _conditions(sim: Simulator) -> Iterator[Mapping[str, Any]]:
@@ -353,10 +410,7 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
         return []
     planner = numeric_planner(sim)
     relevant = sim.relevance(goal)
-    by_group: dict[int, dict[str, Spec]] = {}
-    for comp, spec in goal.items():
-        by_group.setdefault(planner.group[comp], {})[comp] = spec
-    groups = list(by_group.values())
+    groups = independent_groups(planner.touch, goal)
 
     def h(state: State) -> int:
         # No action changes components of two groups, so the groups' bounds add up; within a group one
