@@ -4,6 +4,10 @@ A* with an admissible heuristic: parts that only their own actions change (and o
 least their own graph distance each, summed; the other components (variables, parts moved by
 effects) need at least one action each, taken as a max. Each macro action (press N, rotate to a
 detent, ...) costs 1, so a plan's length is its number of lines.
+
+That is the measure of v1 HAGs, and it is unchanged. A schema_version 2 HAG is planned in presses by
+`numeric_search.shortest_plan_in_presses` (numeric variables reached by computed jumps and keypad
+entries); `shortest_plan` dispatches on the HAG's version.
 """
 
 from __future__ import annotations
