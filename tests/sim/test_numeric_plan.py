@@ -1,5 +1,6 @@
 """The v2 planner: shortest in presses, checked against brute-force breadth-first search on small random
-panels (range, step, wrap or clamp, +/- keys of several steps, an add key, a keypad, a clear key, a guard)."""
+panels (range, step, wrap or clamp, +/- keys of several steps, an add key, a keypad, a clear key, a guard,
+and a second variable with keys that move or reset both at once)."""
 
 from __future__ import annotations
 
@@ -53,6 +54,15 @@ def panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
         var.update(entry="number", max_digits=2)
         for digit in draw(st.sets(st.sampled_from("0123"), min_size=1, max_size=3)):
             parts.append(_key(f"key_{digit}", {"append": {"x": digit}}))
+    second = draw(st.booleans())
+    if second:  # a second variable with its own key, and maybe a key that resets both (the two then interact)
+        parts.append(_key("y_up", {"inc": "y"}))
+        if draw(st.booleans()):
+            parts.append(_key("y_down", {"dec": {"y": 2}}))
+        if draw(st.booleans()):
+            parts.append(_key("reset_all", {"clear": ["x", "y"]}))
+        if draw(st.booleans()):
+            parts.append(_key("both_up", {"inc": {"x": 1, "y": 1}}))
     guarded = draw(st.booleans())
     threshold = draw(st.integers(0, count - 1)) * step + low
     if guarded:
@@ -63,10 +73,16 @@ def panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
                                                                  "le": max(target, threshold)}}
     if guarded and draw(st.booleans()):
         goal["status"] = "running"
+    variables = [{"id": "status", "name": "status", "type": "enum", "values": ["idle", "running"]}, var]
+    if second:
+        size = draw(st.integers(2, 9))
+        variables.append({"id": "y", "name": "y", "type": "number", "min": 0, "max": size - 1,
+                          "at_end": draw(st.sampled_from(["clamp", "wrap"])), "initial": draw(st.integers(0, size - 1))})
+        if draw(st.booleans()):
+            goal["y"] = draw(st.integers(0, size - 1))
     hag = {"schema_version": 2, "id": "random_panel", "category": "oven", "split": "train",
            "document": {"id": "m", "brand": "T", "model": "T", "language": "en", "source": "test", "page_count": 1},
-           "pages": [{"number": 1, "type": "cover"}], "parts": parts,
-           "variables": [{"id": "status", "name": "status", "type": "enum", "values": ["idle", "running"]}, var]}
+           "pages": [{"number": 1, "type": "cover"}], "parts": parts, "variables": variables}
     return hag, goal
 
 
@@ -87,7 +103,7 @@ def brute_force_presses(sim: Simulator, goal: dict[str, Any]) -> int | None:
     return None
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(panels())
 def test_plan_is_shortest_in_presses(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
     data, goal = panel
