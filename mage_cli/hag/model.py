@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any, Iterator, Mapping
 
 from mage_cli.hag.numeric import COMPARISONS, Numeric, numeric_from_dict
 from mage_cli.plan.values import parse_duration
@@ -252,6 +252,22 @@ class Hag:
     def display_name(self) -> str:
         """What the appliance is called in prose ('rice cooker'): the instance's display name, else the category."""
         return str(self.instance.get("display_name") or self.category.replace("_", " "))
+
+    def conditions(self, *, with_lit: bool = False) -> Iterator[Mapping[str, Any]]:
+        """Every condition the HAG states: edge guards and requirements, interlocks, rules and location
+        access; with `with_lit`, also the conditions that light displays."""
+        for part in self.parts:
+            for edge in part.edges:
+                yield edge.when
+                yield edge.requires
+            if with_lit:
+                yield part.lit
+        for lock in self.interlocks:
+            yield lock.when
+        for rule in self.rules:
+            yield rule.when
+        for loc in self.locations:
+            yield loc.access
 
     def part(self, part_id: str) -> Part:
         """The part with this id."""

@@ -100,7 +100,7 @@ class NumericPlanner:
                     self.free[comp].add(None)  # arithmetic in a rule: no value to start from, bound 0
         self.ops = {comp: list(dict.fromkeys(ops)) for comp, ops in self.ops.items()}
         self.thresholds: dict[str, list[Spec]] = {v: [] for v in self.numerics}
-        for cond in _conditions(sim):
+        for cond in sim.hag.conditions(with_lit=True):
             for comp, spec in cond.items():
                 if comp in self.thresholds:
                     self.thresholds[comp] += [spec, {"not": spec}]
@@ -380,20 +380,6 @@ def independent_groups(touch: Sequence[frozenset[str]], goal: Mapping[str, Any])
     for comp in comps:
         groups.setdefault(find(comp), {})[comp] = goal[comp]
     return list(groups.values())
-
-
-def _conditions(sim: Simulator) -> Iterator[Mapping[str, Any]]:
-    for part in sim.hag.parts:
-        for edge in part.edges:
-            yield edge.when
-            yield edge.requires
-        yield part.lit
-    for lock in sim.hag.interlocks:
-        yield lock.when
-    for rule in sim.hag.rules:
-        yield rule.when
-    for loc in sim.hag.locations:
-        yield loc.access
 
 
 @lru_cache(maxsize=64)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import heapq
 import itertools
 from functools import lru_cache
-from typing import Any, Callable, Hashable, Iterator, Mapping
+from typing import Any, Callable, Hashable, Mapping
 
 import networkx as nx
 
@@ -166,21 +166,8 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
                            fix="check irreversible edges and guards, or pick another goal")
 
 
-def _conditions(sim: Simulator) -> Iterator[Mapping[str, Any]]:
-    for part in sim.hag.parts:
-        for edge in part.edges:
-            yield edge.when
-            yield edge.requires
-    for lock in sim.hag.interlocks:
-        yield lock.when
-    for rule in sim.hag.rules:
-        yield rule.when
-    for loc in sim.hag.locations:
-        yield loc.access
-
-
 def _only_emptiness_tested(sim: Simulator, var: str) -> bool:
-    for cond in _conditions(sim):
+    for cond in sim.hag.conditions():
         spec = cond.get(var)
         if spec is not None and spec not in ("", {"not": ""}):
             return False
