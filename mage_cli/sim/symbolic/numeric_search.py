@@ -20,17 +20,14 @@ space: jumps and typed entries are shortcuts with exactly the cost of their pres
 
 from __future__ import annotations
 
-import heapq
-import itertools
-from collections import deque
 from functools import lru_cache
 from typing import Any, Callable, Hashable, Iterator, Mapping, Sequence
 
-from mage_cli.errors import SearchLimitError
 from mage_cli.hag.conditions import holds, value_matches
 from mage_cli.hag.numeric import Numeric, NumericValueError
 from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import Relevance, Simulator, State
+from mage_cli.sim.symbolic.search import best_first
 
 PRESS = 1024  # the cost of one press; each plan line adds 1, so fewer lines break ties between equal presses
 BOUND_BUDGET = 600  # values one heuristic search may visit before it settles for the depth reached
@@ -410,31 +407,9 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
             total_lines += max(lines, 1 if need else 0)
         return PRESS * total_presses + total_lines
 
-    counter = itertools.count()
-    best_g = {abstract(start): 0}
-    parent: dict[State, tuple[State, tuple[Action, ...]]] = {}
-    frontier = [(h(start), 0, next(counter), start)]
-    expansions = 0
-    while frontier:
-        _, neg_g, _, state = heapq.heappop(frontier)
-        g = -neg_g
-        if g > best_g.get(abstract(state), g):
-            continue
-        if sim.satisfies(state, goal):
-            return _merge_presses(sim, start, _path(parent, state))
-        expansions += 1
-        if expansions > max_expansions:
-            raise SearchLimitError(f"no plan found within {max_expansions} expanded states", where=sim.hag.id,
-                                   fix="raise max_expansions, or check that the goal is reachable")
-        for actions, nxt, cost in _successors(sim, planner, state, relevant, goal):
-            total = g + cost
-            key = abstract(nxt)
-            if total < best_g.get(key, total + 1):
-                best_g[key] = total
-                parent[nxt] = (state, actions)
-                heapq.heappush(frontier, (total + h(nxt), -total, next(counter), nxt))
-    raise SearchLimitError("the goal is unreachable from this state", where=sim.hag.id,
-                           fix="check irreversible edges and guards, or pick another goal")
+    steps = best_first(sim, start, goal, h, lambda state: _successors(sim, planner, state, relevant, goal),
+                       abstract, max_expansions)
+    return _merge_presses(sim, start, [action for step in steps for action in step])
 
 
 def _successors(sim: Simulator, planner: NumericPlanner, state: State, relevant: Relevance,
@@ -472,14 +447,6 @@ def _successors(sim: Simulator, planner: NumericPlanner, state: State, relevant:
             offer(actions, current)
     for nxt, (cost, actions) in best.items():
         yield actions, nxt, cost
-
-
-def _path(parent: Mapping[State, tuple[State, tuple[Action, ...]]], state: State) -> list[Action]:
-    steps: list[tuple[Action, ...]] = []
-    while state in parent:
-        state, actions = parent[state]
-        steps.append(actions)
-    return [action for actions in reversed(steps) for action in actions]
 
 
 def _merge_presses(sim: Simulator, start: State, actions: Sequence[Action]) -> list[Action]:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import heapq
 import itertools
 from functools import lru_cache
-from typing import Any, Callable, Hashable, Mapping
+from typing import Any, Callable, Hashable, Iterator, Mapping
 
 import networkx as nx
 
@@ -138,11 +138,28 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
     if sim.satisfies(start, goal):
         return []
     relevant = sim.relevance(goal)
-    abstract = _abstraction(sim, goal)
+    steps = best_first(sim, start, goal, lambda state: heuristic(state, goal),
+                       lambda state: (((action,), nxt, 1) for action, nxt in sim.successors(state, relevant)),
+                       _abstraction(sim, goal), max_expansions)
+    return [action for step in steps for action in step]
+
+
+Step = tuple[Action, ...]
+
+
+def best_first(sim: Simulator, start: State, goal: Mapping[str, Any], h: Callable[[State], float],
+               successors: Callable[[State], Iterator[tuple[Step, State, int]]], abstract: Callable[[State], Hashable],
+               max_expansions: int) -> list[Step]:
+    """A* from `start` to a state meeting `goal`: the steps (each a tuple of actions) of a cheapest path.
+
+    `successors(state)` gives (step, next state, cost); states equal under `abstract` are one search
+    node. Ties go to the deeper node, then to the order pushed, so the result is deterministic; both
+    planners (lines for v1, presses for v2) share this loop.
+    """
     counter = itertools.count()
     best_g = {abstract(start): 0}
-    parent: dict[State, tuple[State, Action]] = {}
-    frontier = [(heuristic(start, goal), 0, next(counter), start)]
+    parent: dict[State, tuple[State, Step]] = {}
+    frontier = [(h(start), 0, next(counter), start)]
     expansions = 0
     while frontier:
         _, neg_g, _, state = heapq.heappop(frontier)
@@ -155,13 +172,13 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
         if expansions > max_expansions:
             raise SearchLimitError(f"no plan found within {max_expansions} expanded states", where=sim.hag.id,
                                    fix="raise max_expansions, or check that the goal is reachable")
-        for action, nxt in sim.successors(state, relevant):
-            cost = g + 1
+        for step, nxt, cost in successors(state):
+            total = g + cost
             key = abstract(nxt)
-            if cost < best_g.get(key, cost + 1):
-                best_g[key] = cost
-                parent[nxt] = (state, action)
-                heapq.heappush(frontier, (cost + heuristic(nxt, goal), -cost, next(counter), nxt))
+            if total < best_g.get(key, total + 1):
+                best_g[key] = total
+                parent[nxt] = (state, step)
+                heapq.heappush(frontier, (total + h(nxt), -total, next(counter), nxt))
     raise SearchLimitError("the goal is unreachable from this state", where=sim.hag.id,
                            fix="check irreversible edges and guards, or pick another goal")
 
@@ -191,12 +208,12 @@ def _abstraction(sim: Simulator, goal: Mapping[str, Any]) -> Callable[[State], H
     return key
 
 
-def _path(parent: dict[State, tuple[State, Action]], state: State) -> list[Action]:
-    actions: list[Action] = []
+def _path(parent: dict[State, tuple[State, Step]], state: State) -> list[Step]:
+    steps: list[Step] = []
     while state in parent:
-        state, action = parent[state]
-        actions.append(action)
-    return actions[::-1]
+        state, step = parent[state]
+        steps.append(step)
+    return steps[::-1]
 
 
 def distance(sim: Simulator, start: State, goal: Mapping[str, Any], **kwargs: Any) -> int:
