@@ -282,50 +282,37 @@ def measure(bench: Bench, count: int, seed: int) -> list[dict[str, Any]]:
     subset = select(bench, limit=count)
     rows = []
 
-    answers, styles = [], []
-    for task in subset.tasks:
-        name, (make, rng) = _style(PLAN_STYLES, seed, task["id"])
-        answers.append(make(_split(task["plan_text"]), rng))
-        styles.append(name)
-    records = run_track("open_loop", bench, _Scripted(answers), limit=count)
-    old = new = 0
-    sums = {"old": 0.0, "authors": 0.0, "new": 0.0}
-    misses: dict[str, int] = {}
-    for record, task, style in zip(records, subset.tasks, styles):
-        truth = Authors.plan(record["output"], task["plan_text"])
-        s = record["scores"]
-        old_ok = (s["task_success_strict"], s["task_completion_strict"]) == truth
-        old += old_ok
-        new += (s["task_success"], s["task_completion"]) == truth
-        misses[style] = misses.get(style, 0) + (not old_ok)
-        sums["old"] += s["task_success_strict"]
-        sums["authors"] += truth[0]
-        sums["new"] += s["task_success"]
-    rows.append({"track": "open_loop", "records": len(records), "agree_old": old, "agree_new": new,
-                 "metric": "task success", **{f"{k}_value": 100 * v / len(records) for k, v in sums.items()},
-                 "old_misses": misses})
+    def string_row(track: str, items: list[dict[str, Any]], styles_of: dict, reference: str, rule: Callable,
+                   old_key: str, new_key: str, metric: str) -> dict[str, Any]:
+        """Score re-styled references of a string track; count agreement of both scorers with `rule`."""
+        answers, styles = [], []
+        for item in items:
+            name, (make, rng) = _style(styles_of, seed, item["id"])
+            answers.append(make(_split(item[reference]), rng))
+            styles.append(name)
+        records = run_track(track, bench, _Scripted(answers), limit=count)
+        old = new = 0
+        sums = {"old": 0.0, "authors": 0.0, "new": 0.0}
+        misses: dict[str, int] = {}
+        for record, item, style in zip(records, items, styles):
+            truth = rule(record["output"], item[reference])
+            scores = record["scores"]
+            old_ok = tuple(scores[k] for k in old_key) == truth
+            old += old_ok
+            new += tuple(scores[k] for k in new_key) == truth
+            misses[style] = misses.get(style, 0) + (not old_ok)
+            sums["old"] += scores[old_key[0]]
+            sums["authors"] += truth[0]
+            sums["new"] += scores[new_key[0]]
+        return {"track": track, "records": len(records), "agree_old": old, "agree_new": new, "metric": metric,
+                **{f"{k}_value": 100 * v / len(records) for k, v in sums.items()}, "old_misses": misses}
 
-    answers, styles = [], []
-    for step in subset.steps:
-        name, (make, rng) = _style(STEP_STYLES, seed, step["id"])
-        answers.append(make(_split(step["corrective_text"]), rng))
-        styles.append(name)
-    records = run_track("closed_loop", bench, _Scripted(answers), limit=count)
-    old = new = 0
-    sums = {"old": 0.0, "authors": 0.0, "new": 0.0}
-    misses = {}
-    for record, step, style in zip(records, subset.steps, styles):
-        truth = Authors.step(record["output"], step["corrective_text"])
-        s = record["scores"]
-        old += s["step_success_strict"] == truth
-        new += s["step_success"] == truth
-        misses[style] = misses.get(style, 0) + (s["step_success_strict"] != truth)
-        sums["old"] += s["step_success_strict"]
-        sums["authors"] += truth
-        sums["new"] += s["step_success"]
-    rows.append({"track": "closed_loop", "records": len(records), "agree_old": old, "agree_new": new,
-                 "metric": "step success", **{f"{k}_value": 100 * v / len(records) for k, v in sums.items()},
-                 "old_misses": misses})
+    rows.append(string_row("open_loop", subset.tasks, PLAN_STYLES, "plan_text", Authors.plan,
+                           ("task_success_strict", "task_completion_strict"), ("task_success", "task_completion"),
+                           "task success"))
+    rows.append(string_row("closed_loop", subset.steps, STEP_STYLES, "corrective_text",
+                           lambda output, ref: (Authors.step(output, ref),),
+                           ("step_success_strict",), ("step_success",), "step success"))
 
     answers, styles = [], []
     for query in subset.grounding:
