@@ -407,7 +407,7 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
             total_lines += max(lines, 1 if need else 0)
         return PRESS * total_presses + total_lines
 
-    steps = best_first(sim, start, goal, h, lambda state: _successors(sim, planner, state, relevant, goal),
+    steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), h, lambda state: _successors(sim, planner, state, relevant, goal),
                        abstract, max_expansions)
     return _merge_presses(sim, start, [action for step in steps for action in step])
 

@@ -138,7 +138,7 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
     if sim.satisfies(start, goal):
         return []
     relevant = sim.relevance(goal)
-    steps = best_first(sim, start, goal, lambda state: heuristic(state, goal),
+    steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), lambda state: heuristic(state, goal),
                        lambda state: (((action,), nxt, 1) for action, nxt in sim.successors(state, relevant)),
                        _abstraction(sim, goal), max_expansions)
     return [action for step in steps for action in step]
@@ -147,14 +147,15 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
 Step = tuple[Action, ...]
 
 
-def best_first(sim: Simulator, start: State, goal: Mapping[str, Any], h: Callable[[State], float],
+def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h: Callable[[State], float],
                successors: Callable[[State], Iterator[tuple[Step, State, int]]], abstract: Callable[[State], Hashable],
                max_expansions: int) -> list[Step]:
-    """A* from `start` to a state meeting `goal`: the steps (each a tuple of actions) of a cheapest path.
+    """A* from `start` to a state where `is_goal` holds: the steps (each a tuple of actions) of a cheapest path.
 
     `successors(state)` gives (step, next state, cost); states equal under `abstract` are one search
     node. Ties go to the deeper node, then to the order pushed, so the result is deterministic; both
-    planners (lines for v1, presses for v2) share this loop.
+    planners (lines for v1, presses for v2) share this loop. Search states are opaque here: a caller may
+    search a product of simulator states and its own bookkeeping (a goal monitor, say).
     """
     counter = itertools.count()
     best_g = {abstract(start): 0}
@@ -166,7 +167,7 @@ def best_first(sim: Simulator, start: State, goal: Mapping[str, Any], h: Callabl
         g = -neg_g
         if g > best_g.get(abstract(state), g):
             continue
-        if sim.satisfies(state, goal):
+        if is_goal(state):
             return _path(parent, state)
         expansions += 1
         if expansions > max_expansions:
