@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any, Iterator, Mapping
 
 from mage_cli.hag.numeric import COMPARISONS, Numeric, numeric_from_dict
+from mage_cli.hag.program import DELAYED, KEEP_WARM, Delay, Expr, KeepWarm, Stage, Timer, parse_expr, parse_timer
 from mage_cli.plan.values import parse_duration
 
 PAGE_TYPES = ("cover", "safety", "product_overview", "installation", "operating_instructions",
@@ -209,11 +210,27 @@ class Rule:
 
 @dataclass(frozen=True)
 class Program:
-    """What `wait` does: the running program finishes after its duration."""
+    """What `wait` does: the running program finishes after its duration.
+
+    schema_version 2 adds a computed duration (`expr`), stages run in order, a delayed start, keep-warm
+    after finishing, and two variables the simulator keeps: `stage` (the current stage's id) and
+    `remaining` (the time left in the current phase). See `mage_cli.hag.program`."""
 
     status: str
-    duration: Mapping[str, Any]
+    duration: Mapping[str, Any]  # the `duration` mapping as written ({} with stages)
     on_finish: Effects
+    expr: Expr | None = None  # v2: the parsed duration (None with stages, and in v1 files)
+    stages: tuple[Stage, ...] = ()
+    stage: str | None = None
+    remaining: str | None = None
+    delay: Delay | None = None
+    keep_warm: KeepWarm | None = None
+
+    def phases(self) -> tuple[Expr, ...]:
+        """The durations of the running program, in order: its stages, or its one duration."""
+        if self.stages:
+            return tuple(stage.duration for stage in self.stages)
+        return (self.expr,) if self.expr is not None else ()
 
 
 @dataclass(frozen=True)
@@ -237,6 +254,7 @@ class Hag:
     raw: Mapping[str, Any] = field(repr=False, compare=False, default_factory=dict)
     source: str = "<memory>"
     schema_version: int = 1  # the version the file was written in; the model itself is v2 (v1 is a subset)
+    timers: tuple[Timer, ...] = ()  # v2: idle timeouts and time-driven moves
 
     @property
     def numerics(self) -> dict[str, Numeric]:
@@ -268,6 +286,8 @@ class Hag:
             yield rule.when
         for loc in self.locations:
             yield loc.access
+        for timer in self.timers:
+            yield timer.when
 
     def part(self, part_id: str) -> Part:
         """The part with this id."""
@@ -352,6 +372,33 @@ def _variable(v: Mapping[str, Any]) -> Variable:
     return Variable(v["id"], v["name"], v["type"], (), initial, numeric.max_digits, dict(v.get("display", {})), numeric)
 
 
+def _program(data: Mapping[str, Any], numerics: Mapping[str, Numeric], parts: frozenset[str],
+             version: int) -> Program:
+    on_finish = Effects.from_dict(data.get("on_finish"), numerics)
+    if version < 2:  # v1: the duration mapping as it always was read (by the simulator's v1 wait)
+        return Program(data["status"], dict(data["duration"]), on_finish)
+    delay = data.get("delay")
+    warm = data.get("keep_warm")
+    return Program(
+        status=data["status"],
+        duration=dict(data.get("duration", {})),
+        on_finish=on_finish,
+        expr=parse_expr(data["duration"], numerics, parts) if "duration" in data else None,
+        stages=tuple(Stage(s["id"], parse_expr(s["duration"], numerics, parts)) for s in data.get("stages", ())),
+        stage=data.get("stage"),
+        remaining=data.get("remaining"),
+        delay=Delay(parse_expr(delay["duration"], numerics, parts), delay.get("status", DELAYED),
+                    delay.get("until", "start")) if delay else None,
+        keep_warm=KeepWarm(parse_expr(warm["for"], numerics, parts), warm.get("status", KEEP_WARM),
+                           Effects.from_dict(warm.get("on_end"), numerics)) if warm else None,
+    )
+
+
+def _timer(data: Mapping[str, Any], numerics: Mapping[str, Numeric], parts: frozenset[str]) -> Timer:
+    return parse_timer(data, numerics, parts, normalise_condition(data.get("when"), numerics),
+                       Effects.from_dict(data.get("effects"), numerics))
+
+
 def hag_from_dict(data: Mapping[str, Any], source: str = "<memory>") -> Hag:
     """Build the typed view of a HAG document that already passed validation.
 
@@ -384,9 +431,10 @@ def hag_from_dict(data: Mapping[str, Any], source: str = "<memory>") -> Hag:
         rules=tuple(Rule(r["id"], normalise_condition(r["when"], numerics),
                          Effects.from_dict({"set": r["set"], "clear": r.get("clear", [])}, numerics))
                     for r in logic.get("rules", ())),
-        program=Program(program["status"], dict(program["duration"]),
-                        Effects.from_dict(program.get("on_finish"), numerics))
-        if program else None,
+        program=_program(program, numerics, frozenset(p["id"] for p in data["parts"]),
+                         int(data.get("schema_version", 1))) if program else None,
+        timers=tuple(_timer(t, numerics, frozenset(p["id"] for p in data["parts"]))
+                     for t in logic.get("timers", ())),
         instance=dict(data.get("instance") or {}),
         appearance=dict(data.get("appearance") or {}),
         raw=data,

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import Any, Iterator, Mapping
 
 from mage_cli.errors import MageError, PlanSyntaxError
+from mage_cli.hag.program import table_leaves
 from mage_cli.hag.numeric import (COMPARISONS, ENTRY_TYPES, FORMAT_TYPES, NUMERIC_TYPES, Numeric, NumericValueError,
                                   numeric_from_dict)
 from mage_cli.plan.values import parse_duration
@@ -381,6 +382,11 @@ def _values_set_elsewhere(data: Mapping[str, Any], comp: str) -> set[str]:
     finish = logic.get("program", {}).get("on_finish", {}).get("set", {})
     if comp in finish:
         out.add(str(finish[comp]))
+    timed = [t.get("effects", {}) for t in logic.get("timers", ())]  # v2: what timers and keep-warm set
+    timed.append(logic.get("program", {}).get("keep_warm", {}).get("on_end", {}))
+    for effects in timed:
+        if comp in effects.get("set", {}):
+            out.add(str(effects["set"][comp]))
     return out
 
 
@@ -490,6 +496,9 @@ def _check_logic(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[
             missing = {"idle", "running", "finished"} - set(status[1].get("values", ()))
             if missing:
                 yield Problem(path + ("status",), f"status variable needs values {', '.join(sorted(missing))}")
+        if int(data.get("schema_version", 1)) >= 2:
+            yield from _check_program_time(data, comps)
+            return
         duration = program["duration"]
         if len(duration.keys() & {"part", "variable", "value"}) != 1:
             yield Problem(path + ("duration",), "duration needs exactly one of part, variable, value")
@@ -503,6 +512,259 @@ def _check_logic(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[
                 yield Problem(path + ("duration", "variable"),
                               f"{duration['variable']!r} is not a digits or duration variable")
         yield from _check_effects(program.get("on_finish", {}), comps, path + ("on_finish",))
+    if int(data.get("schema_version", 1)) >= 2 and not program:
+        yield from _check_timers(data, comps)
+
+
+def _check_program_time(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[Problem]:
+    """schema_version 2 programs: computed durations, stages, delayed start, keep-warm, the stage and
+    time-left variables; then the timers."""
+    program = data["logic"]["program"]
+    path = ("logic", "program")
+    status = comps.get(program["status"])
+    values = set(status[1].get("values", ())) if status and status[0] == "variable" else set()
+    has_duration, stages = "duration" in program, program.get("stages", ())
+    if has_duration == bool(stages):
+        yield Problem(path, "a program needs either `duration` or `stages` (not both)")
+    if has_duration:
+        yield from _check_expr(program["duration"], path + ("duration",), comps)
+    yield from _check_effects(program.get("on_finish", {}), comps, path + ("on_finish",))
+    seen: set[str] = set()
+    for i, stage in enumerate(stages):
+        where = path + ("stages", i)
+        if stage["id"] in seen:
+            yield Problem(where + ("id",), f"two stages are called {stage['id']!r}")
+        seen.add(stage["id"])
+        yield from _check_expr(stage["duration"], where + ("duration",), comps)
+        if i < len(stages) - 1 and _expr_infinite(stage["duration"]):
+            yield Problem(where + ("duration",), f"stage {stage['id']!r} never ends, so the stages after it never run; "
+                                                 f"make it the last stage or give it a duration")
+    infinite = _expr_infinite(program["duration"]) if has_duration else bool(stages) and _expr_infinite(stages[-1]["duration"])
+    if infinite and program.get("on_finish"):
+        yield Problem(path + ("on_finish",), "an infinite program never finishes, so on_finish never applies; "
+                                             "drop on_finish (stopping it is an edge's effect)")
+    if "stage" in program:
+        var = comps.get(program["stage"])
+        if not stages:
+            yield Problem(path + ("stage",), "`stage` names the variable that shows the current stage; add `stages`")
+        elif var is None or var[0] != "variable" or var[1]["type"] != "enum":
+            yield Problem(path + ("stage",), f"stage variable {program['stage']!r} is not an enum variable")
+        else:
+            missing = [s["id"] for s in stages if s["id"] not in var[1].get("values", ())]
+            if missing:
+                yield Problem(path + ("stage",), f"stage variable {program['stage']!r} has no value "
+                                                 f"{', '.join(map(repr, missing))} (add the stage ids to its values)")
+    if "remaining" in program:
+        yield from _check_remaining(program, path, comps)
+    delay = program.get("delay")
+    if delay:
+        yield from _check_expr(delay["duration"], path + ("delay", "duration"), comps, zero_ok=True)
+        if _expr_infinite(delay["duration"]):
+            yield Problem(path + ("delay", "duration"), "a delay must end; an infinite delay never starts the program")
+        if delay.get("status", "delayed") not in values:
+            yield Problem(path + ("delay",), f"status variable {program['status']!r} needs the value "
+                                             f"{delay.get('status', 'delayed')!r} for the delayed start")
+    warm = program.get("keep_warm")
+    if warm:
+        where = path + ("keep_warm",)
+        if infinite:
+            yield Problem(where, "keep_warm follows the program's end, but this program never finishes")
+        if program["status"] in program.get("on_finish", {}).get("set", {}):
+            yield Problem(path + ("on_finish", "set", program["status"]),
+                          "with keep_warm the program's end sets the status to the keep-warm one; "
+                          "drop the status from on_finish")
+        yield from _check_expr(warm["for"], where + ("for",), comps)
+        if warm.get("status", "keep_warm") not in values:
+            yield Problem(where, f"status variable {program['status']!r} needs the value "
+                                 f"{warm.get('status', 'keep_warm')!r} for keep-warm")
+        yield from _check_effects(warm.get("on_end", {}), comps, where + ("on_end",))
+        if warm.get("on_end") and _expr_infinite(warm["for"]):
+            yield Problem(where + ("on_end",), "keep-warm for ever never ends, so on_end never applies")
+    yield from _check_timers(data, comps)
+
+
+def _check_remaining(program: Mapping[str, Any], path: tuple, comps: Mapping[str, Any]) -> Iterator[Problem]:
+    var = comps.get(program["remaining"])
+    if var is None or var[0] != "variable" or var[1]["type"] != "duration":
+        yield Problem(path + ("remaining",), f"remaining {program['remaining']!r} is not a duration variable")
+        return
+    read: set[str] = set()
+    exprs = [program.get("duration")] + [s["duration"] for s in program.get("stages", ())]
+    exprs += [program.get("delay", {}).get("duration"), program.get("keep_warm", {}).get("for")]
+    for raw in exprs:
+        read |= _expr_reads(raw)
+    if program["remaining"] in read:
+        yield Problem(path + ("remaining",), f"the simulator writes the time left into {program['remaining']!r}, "
+                                             f"but a duration reads it; show the time left in a variable of its own")
+
+
+def _check_timers(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[Problem]:
+    """Timers: unique ids, a positive `after`, valid conditions and effects, known restart parts."""
+    part_ids = {p["id"] for p in data["parts"]}
+    seen: set[str] = set()
+    for i, timer in enumerate(data.get("logic", {}).get("timers", ())):
+        path = ("logic", "timers", i)
+        if timer["id"] in seen:
+            yield Problem(path + ("id",), f"two timers are called {timer['id']!r}")
+        seen.add(timer["id"])
+        if "after" not in timer:
+            yield Problem(path, f"timer {timer['id']!r} needs `after`: how long until it fires, e.g. after: 5s")
+        else:
+            yield from _check_expr(timer["after"], path + ("after",), comps)
+            if _expr_infinite(timer["after"]):
+                yield Problem(path + ("after",), f"timer {timer['id']!r} would never fire; give it a duration")
+        yield from _check_condition(timer.get("when", {}), comps, path + ("when",))
+        yield from _check_effects(timer["effects"], comps, path + ("effects",))
+        restart = timer.get("restart")
+        if isinstance(restart, Mapping):
+            for j, pid in enumerate(restart["parts"]):
+                if pid not in part_ids:
+                    yield Problem(path + ("restart", "parts", j), f"timer restart names unknown part {pid!r}")
+
+
+EXPR_KEYS = ("value", "part", "variable", "sum", "table", "per", "infinite")
+
+
+def _expr_infinite(raw: Any) -> bool:
+    if not isinstance(raw, Mapping):
+        return False
+    if raw.get("infinite"):
+        return True
+    if "sum" in raw:
+        return any(_expr_infinite(t) for t in raw["sum"])
+    if "table" in raw:
+        spec = raw["table"]
+        depth = 1 if isinstance(spec["by"], str) else len(spec["by"])
+        return _expr_infinite(spec.get("default")) or any(_expr_infinite(leaf) for _, leaf in
+                                                           table_leaves(spec["values"], depth))
+    return False
+
+
+def _expr_reads(raw: Any) -> set[str]:
+    """Components a (well-formed) duration expression reads."""
+    if not isinstance(raw, Mapping):
+        return set()
+    out = {raw[k] for k in ("part", "variable") if k in raw}
+    for term in raw.get("sum", ()):
+        out |= _expr_reads(term)
+    if "per" in raw:
+        out.add(raw["per"]["variable"])
+    if "table" in raw:
+        spec = raw["table"]
+        by = [spec["by"]] if isinstance(spec["by"], str) else list(spec["by"])
+        out |= set(by) | _expr_reads(spec.get("default"))
+        for _, leaf in table_leaves(spec["values"], len(by)):
+            out |= _expr_reads(leaf)
+    return out
+
+
+def _check_expr(raw: Any, path: tuple, comps: Mapping[str, Any], *, zero_ok: bool = False) -> Iterator[Problem]:
+    """One duration expression: exactly one kind, known components of the right type, durations with
+    units, positive constants (`zero_ok`: a delay may be 0), tables that cover every value of their keys."""
+    if isinstance(raw, str):
+        yield from _check_constant(raw, path, zero_ok)
+        return
+    if not isinstance(raw, Mapping):
+        yield Problem(path, f"{raw!r} is not a duration; write one with its unit (3h, 1h30min, 90s)")
+        return
+    kinds = [k for k in EXPR_KEYS if k in raw]
+    if len(kinds) != 1:
+        yield Problem(path, f"a duration needs exactly one of {', '.join(EXPR_KEYS)}"
+                            + (f", not {' and '.join(kinds)}" if kinds else ""))
+        return
+    kind = kinds[0]
+    if "format" in raw and kind != "variable":
+        yield Problem(path + ("format",), "format reads a digits variable; it goes with `variable`")
+    if kind == "value":
+        yield from _check_constant(raw["value"], path + ("value",), zero_ok)
+    elif kind == "part":
+        comp = comps.get(raw["part"])
+        if comp is None or comp[0] != "part" or any("value" not in n for n in comp[1]["states"]["nodes"]):
+            yield Problem(path + ("part",), f"{raw['part']!r} is not a part whose states have values")
+    elif kind == "variable":
+        comp = comps.get(raw["variable"])
+        if comp is None:
+            yield Problem(path + ("variable",), f"unknown variable {raw['variable']!r} in a duration")
+        elif comp[0] != "variable" or comp[1]["type"] not in ("digits", "duration"):
+            yield Problem(path + ("variable",), f"{raw['variable']!r} is not a digits or duration variable "
+                                                f"(a number is read with `per`)")
+    elif kind == "sum":
+        for i, term in enumerate(raw["sum"]):
+            yield from _check_expr(term, path + ("sum", i), comps, zero_ok=True)
+    elif kind == "table":
+        yield from _check_table(raw["table"], path + ("table",), comps)
+    elif kind == "per":
+        yield from _check_per(raw["per"], path + ("per",), comps)
+
+
+def _check_constant(text: Any, path: tuple, zero_ok: bool) -> Iterator[Problem]:
+    try:
+        seconds = parse_duration(str(text))
+    except PlanSyntaxError as err:
+        yield Problem(path, err.message)
+        return
+    if seconds <= 0 and not zero_ok:
+        yield Problem(path, f"a duration of {text} never lasts; times must be positive")
+
+
+def _check_table(spec: Mapping[str, Any], path: tuple, comps: Mapping[str, Any]) -> Iterator[Problem]:
+    by = [spec["by"]] if isinstance(spec["by"], str) else list(spec["by"])
+    keys: list[list[str]] = []
+    for j, comp in enumerate(by):
+        where = path + (("by",) if isinstance(spec["by"], str) else ("by", j))
+        item = comps.get(comp)
+        allowed = _allowed_values(*item) if item is not None and item[0] != "object" else None
+        if allowed is None:
+            yield Problem(where, f"a table is keyed by an enum variable or a part with states; {comp!r} is not one")
+            return
+        keys.append([str(v) for v in (item[1].get("values", ()) if item[0] == "variable"
+                                      else [n["id"] for n in item[1]["states"]["nodes"]])])
+    yield from _check_table_values(spec["values"], path + ("values",), by, keys, comps, "default" in spec)
+    if "default" in spec:
+        yield from _check_expr(spec["default"], path + ("default",), comps)
+
+
+def _check_table_values(values: Any, path: tuple, by: list[str], keys: list[list[str]], comps: Mapping[str, Any],
+                        has_default: bool) -> Iterator[Problem]:
+    if not isinstance(values, Mapping):
+        yield Problem(path, f"a table by {by[0]!r} maps each of its values to a duration")
+        return
+    for key in values:
+        if str(key) not in keys[0]:
+            yield Problem(path + (key,), f"{by[0]!r} has no value {key!r} (values: {', '.join(keys[0])})")
+    missing = [v for v in keys[0] if v not in {str(k) for k in values}]
+    if missing and not has_default:
+        yield Problem(path, f"the table by {by[0]!r} has no duration for {', '.join(map(repr, missing))}; "
+                            f"add them or a `default`")
+    for key, leaf in values.items():
+        if str(key) not in keys[0]:
+            continue
+        if len(by) > 1:
+            yield from _check_table_values(leaf, path + (key,), by[1:], keys[1:], comps, has_default)
+        else:
+            yield from _check_expr(leaf, path + (key,), comps)
+
+
+def _check_per(spec: Mapping[str, Any], path: tuple, comps: Mapping[str, Any]) -> Iterator[Problem]:
+    comp = comps.get(spec["variable"])
+    if comp is None:
+        yield Problem(path + ("variable",), f"unknown variable {spec['variable']!r} in a duration")
+        return
+    if comp[0] != "variable" or comp[1]["type"] != "number":
+        yield Problem(path + ("variable",), f"per reads a number variable (a weight, a quantity); "
+                                            f"{spec['variable']!r} is not one")
+        return
+    yield from _check_constant(spec["takes"], path + ("takes",), False)
+    numeric = _numeric_of(comp[1])
+    if numeric is None:
+        return
+    try:
+        each = numeric.parse(spec["each"], amount=True)
+    except NumericValueError as err:
+        yield Problem(path + ("each",), f"each: {err}")
+        return
+    if each <= 0:
+        yield Problem(path + ("each",), f"each must be a positive amount of {spec['variable']!r}")
 
 
 def _check_objects(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[Problem]:

@@ -11,9 +11,11 @@ from mage_cli.errors import ResolveError
 from mage_cli.hag.conditions import first_failing, holds, value_matches
 from mage_cli.hag.model import Edge, Effects, Hag, Part, duration_seconds, normalise_condition
 from mage_cli.hag.numeric import NumericValueError
+from mage_cli.hag.program import components as program_components
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import parse_action
 from mage_cli.plan.values import Rotation, parse_duration
+from mage_cli.sim.symbolic.clock import Clock, EventLoopError, clock_components
 
 State = tuple  # one value per component, in Simulator.components order
 HELD = "held:"
@@ -117,14 +119,18 @@ class Simulator:
         self.locations = {loc.id: loc for loc in hag.locations}
         self.components: tuple[str, ...] = (
             tuple(p.id for p in hag.parts if p.stateful) + tuple(self.variables) + tuple(self.objects)
+            + clock_components(hag)  # v2: the program's clock and the timers (none in v1)
         )
         self.index = {c: i for i, c in enumerate(self.components)}
         self.numerics = hag.numerics  # numeric variable id -> declaration (schema_version 2)
+        self._clock = Clock(self) if clock_components(hag) else None  # None: v1 semantics, no overhead
         self._part_names = self._name_index([(p.id, p.name, p.aliases) for p in hag.parts])
         self._object_names = self._name_index([(o.id, o.name, o.aliases) for o in hag.objects])
         self._location_names = self._name_index([(l.id, l.name, ()) for l in hag.locations])
         self._labels = {p.id: self._label_index(p) for p in hag.parts if p.stateful}
         self._initial = tuple(self._initial_value(c) for c in self.components)
+        if self._clock is not None:
+            self._initial = self._clock.settle_initial(self._initial)
         self._relevance: dict[frozenset[str], Relevance] = {}
         self._memo: dict[tuple[State, Action], StepResult] = {}
         self._candidates: dict[State, tuple[Action, ...]] = {}
@@ -160,7 +166,9 @@ class Simulator:
             return self.parts[comp].initial
         if comp in self.variables:
             return self.variables[comp].initial
-        return self.objects[comp].initial
+        if comp in self.objects:
+            return self.objects[comp].initial
+        return 0 if comp == "program:elapsed" else None  # v2 clock components: nothing counted yet
 
     # ----- states
     def initial_state(self) -> State:
@@ -200,6 +208,8 @@ class Simulator:
         if comp in self.variables:
             var = self.variables[comp]
             return var.values if var.type == "enum" else None  # digits and numeric variables: open
+        if comp not in self.objects:
+            return None  # v2 clock components count seconds
         locs = self.objects[comp].locations
         return tuple(locs) + tuple(HELD + loc for loc in locs)
 
@@ -365,15 +375,20 @@ class Simulator:
 
     def _execute(self, work: list[Any], action: Action) -> None:
         name = action.name
+        before = tuple(work) if self._clock is not None else None
+        part_id = None
         if name == "wait":
             self._wait(work, int(action.args[0]))
         elif name in ("pick", "move", "place"):
             self._object_action(work, action)
         else:
             part = self.parts[self._resolve(self._part_names, str(action.args[0]), "part", UNKNOWN_PART)]
+            part_id = part.id
             self._part_action(work, part, action)
             self._check_gripper_clear(work, part)
         self._apply_rules(work)
+        if before is not None and name != "wait":  # v2: start/stop the program's clock, restart timers
+            self._clock.sync(before, work, part_id)
 
     def _check_gripper_clear(self, work: list[Any], part: Part) -> None:
         """A door or lid cannot shut on the gripper: refuse a part action that closes off a held object's place."""
@@ -612,10 +627,14 @@ class Simulator:
         return None
 
     def program_duration(self, state: State) -> int | None:
-        """Seconds the current program runs for (None without a program)."""
+        """Seconds the current program runs for (None without a program). In v2, the whole program as
+        the settings say now: its stages added up (None for an infinite run); see `time_left` for what
+        is left of a running one."""
         program = self.hag.program
         if program is None:
             return None
+        if self._clock is not None:
+            return self._clock.total(state)
         spec = program.duration
         if "value" in spec:
             return parse_duration(spec["value"])
@@ -634,7 +653,32 @@ class Simulator:
             return int(digits)
         return int(digits[:-2] or "0") * 60 + int(digits[-2:])
 
+    def time_left(self, state: State) -> int | None:
+        """v2: seconds left in the program's current phase (the delay, the current stage, the keep-warm);
+        None while nothing counts down (idle, paused, an infinite run) and for v1 HAGs."""
+        return self._clock.time_left(state) if self._clock is not None and self.hag.program is not None else None
+
+    def wait_effects(self) -> tuple[Effects, ...]:
+        """Every effect waiting may apply (for the planners' relaxations): the program's end in v1; in v2
+        also keep-warm, timers and the clock's own writes (status, stage, time left)."""
+        if self._clock is not None:
+            return self._clock.effects()
+        return (self.hag.program.on_finish,) if self.hag.program is not None else ()
+
+    def wait_touches(self) -> set[str]:
+        """Components one wait may change."""
+        touched: set[str] = set()
+        for effects in self.wait_effects():
+            touched |= effects.touched()
+        return touched
+
     def _wait(self, work: list[Any], seconds: int) -> None:
+        if self._clock is not None:  # v2: everything advances by `seconds`, events in time order
+            try:
+                self._clock.wait(work, seconds)
+            except EventLoopError as err:
+                raise _Refused(BAD_PARAMETER, f"{err}; check that the timers' effects end their conditions") from None
+            return
         program = self.hag.program
         if program is None or work[self.index[program.status]] != "running":
             return
@@ -673,6 +717,11 @@ class Simulator:
                 yield Action("place", (obj.name, self.locations[where].name))
             else:
                 yield Action("pick", (obj.name,))
+        if self._clock is not None:  # v2: a wait to each coming instant something happens by itself
+            if relevant is None or relevant.wait:
+                for seconds in self._clock.event_times(state):
+                    yield Action("wait", (seconds,))
+            return
         program = self.hag.program
         if program is not None and state[self.index[program.status]] == "running" and (
                 relevant is None or relevant.wait):
@@ -706,7 +755,12 @@ class Simulator:
                     needed |= set(rule.when)
                     changed = True
             program = self.hag.program
-            if program is not None and not wait and (program.status in needed or program.on_finish.touched() & needed):
+            if self._clock is not None:
+                if not wait and self._wait_matters(needed):
+                    wait = True
+                    needed |= self._wait_reads()
+                    changed = True
+            elif program is not None and not wait and (program.status in needed or program.on_finish.touched() & needed):
                 wait = True
                 needed |= {program.status} | {v for k, v in program.duration.items() if k in ("part", "variable")}
                 changed = True
@@ -718,6 +772,30 @@ class Simulator:
         result = Relevance(frozenset(parts), objects, wait)
         self._relevance[key] = result
         return result
+
+    def _wait_matters(self, needed: set[str]) -> bool:
+        """v2: whether waiting can change a needed component (the program's status or clock, what its end,
+        keep-warm or a timer writes)."""
+        program = self.hag.program
+        if program is not None and program.status in needed:
+            return True
+        return bool(self.wait_touches() & needed)
+
+    def _wait_reads(self) -> set[str]:
+        """v2: what decides what waiting does: the status, every duration, the timers' conditions."""
+        program = self.hag.program
+        reads: set[str] = set()
+        if program is not None:
+            reads.add(program.status)
+            for expr in program.phases():
+                reads |= program_components(expr)
+            if program.delay is not None:
+                reads |= program_components(program.delay.duration)
+            if program.keep_warm is not None:
+                reads |= program_components(program.keep_warm.duration)
+        for timer in self.hag.timers:
+            reads |= set(timer.when) | program_components(timer.after)
+        return reads
 
     def _part_candidates(self, state: State, part: Part) -> Iterator[Action]:
         current = state[self.index[part.id]] if part.stateful else None

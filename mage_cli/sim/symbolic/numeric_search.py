@@ -84,9 +84,7 @@ class NumericPlanner:
                     self.ops[comp].append((kind, arg, self.gates[comp].index(gate), enables))
         # values a rule or the program's end gives a variable without a press of their own
         self.free: dict[str, set[Any]] = {v: set() for v in self.numerics}
-        others = [rule.effects for rule in sim.hag.rules]
-        if sim.hag.program is not None:
-            others.append(sim.hag.program.on_finish)
+        others = [rule.effects for rule in sim.hag.rules] + list(sim.wait_effects())
         for effects in others:
             for comp in effects.touched() & set(self.numerics):
                 if comp in effects.set:
@@ -355,6 +353,8 @@ def _touch_sets(sim: Simulator) -> list[frozenset[str]]:
     program = sim.hag.program
     if program is not None:
         out.add(frozenset(program.on_finish.touched() | {program.status}))
+    if sim.wait_touches():  # one wait may run through several events (stages, keep-warm, timers) at once
+        out.add(frozenset(sim.wait_touches() | ({program.status} if program is not None else set())))
     return sorted(out, key=sorted)
 
 

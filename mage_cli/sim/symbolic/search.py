@@ -43,8 +43,7 @@ class _Heuristic:
                 touched |= edge.effects.touched()
         for rule in sim.hag.rules:
             touched |= rule.effects.touched()
-        if sim.hag.program is not None:
-            touched |= sim.hag.program.on_finish.touched()
+        touched |= sim.wait_touches()  # the program's end (v1); v2: also keep-warm, timers, the clock
         return touched
 
     def _distances(self, comp: str) -> dict[Any, dict[Any, int]]:
