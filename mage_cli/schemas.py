@@ -129,6 +129,9 @@ def _describe(error: jsonschema.ValidationError) -> str:
     if error.validator == "pattern":
         rule = _PATTERN_RULES.get(error.validator_value, f"the form {error.validator_value}")
         return f"{where}: {error.instance!r} must be {rule}"
+    if error.validator is None and "dependentSchemas" in error.schema_path:  # HAG v2 programs and timers in a v1 file
+        return (f"{where}: {error.instance!r} is schema_version 2 only (timers, stages, delay, keep_warm, remaining, "
+                f"computed durations); set schema_version: 2")
     if error.validator is None or error.validator == "false":  # a `false` subschema: the field is forbidden here
         return f"{where}: not allowed on this part (only display parts have it)"
     if error.validator == "oneOf" and isinstance(error.instance, dict) and any(

@@ -661,7 +661,7 @@ def _expr_reads(raw: Any) -> set[str]:
 def _check_expr(raw: Any, path: tuple, comps: Mapping[str, Any], *, zero_ok: bool = False) -> Iterator[Problem]:
     """One duration expression: exactly one kind, known components of the right type, durations with
     units, positive constants (`zero_ok`: a delay may be 0), tables that cover every value of their keys."""
-    if isinstance(raw, str):
+    if isinstance(raw, (str, int, float)) and not isinstance(raw, bool):
         yield from _check_constant(raw, path, zero_ok)
         return
     if not isinstance(raw, Mapping):
@@ -698,6 +698,12 @@ def _check_expr(raw: Any, path: tuple, comps: Mapping[str, Any], *, zero_ok: boo
 
 
 def _check_constant(text: Any, path: tuple, zero_ok: bool) -> Iterator[Problem]:
+    if isinstance(text, (int, float)):
+        yield Problem(path, f"{text} has no unit; write a duration such as {text}s, {text}min or {text}h")
+        return
+    if str(text).strip().startswith("-"):
+        yield Problem(path, f"{text} is negative; times must be positive")
+        return
     try:
         seconds = parse_duration(str(text))
     except PlanSyntaxError as err:
