@@ -219,6 +219,19 @@ def test_timed_shutdown_with_an_off_timer() -> None:
     assert get(sim, off, "status") == "idle" and get(sim, off, "delay") == 0
 
 
+def test_timers_without_a_program() -> None:
+    data = fixture()
+    del data["logic"]["program"]
+    sim = sim_of(data)
+    assert "program:elapsed" not in sim.components and sim.time_left(sim.initial_state()) is None
+    assert get(sim, run(sim, "press(timer key, 1)", "wait(10s)"), "mode") == "normal"
+    goal = {"mode": "normal", "hours": 7200, "minutes": 0}
+    plan = shortest_plan(sim, sim.initial_state(), goal)
+    assert sim.satisfies(sim.trajectory(sim.initial_state(), plan).end, goal)
+    # timer key, plus x2, (wait 5 s or timer key), plus x3 (30 -> 0 min round the ring), (wait or timer key)
+    assert sum(presses(a) for a in plan) == brute_force_presses(sim, goal) == 8
+
+
 # ----- planning with waits
 def test_wait_candidates_are_the_next_events() -> None:
     sim = Simulator(load_hag(TIME))

@@ -52,8 +52,9 @@ def clock_components(hag: Hag) -> tuple[str, ...]:
 class Clock:
     """Time-driven semantics of one v2 HAG, bound to its simulator's component index."""
 
-    def __init__(self, sim: Any) -> None:
+    def __init__(self, sim: Any, refused: type[Exception]) -> None:
         self.sim = sim
+        self.refused = refused  # the simulator's refusal: an effect the panel refuses (a digit too many)
         hag = sim.hag
         index = sim.index
         program = hag.program
@@ -225,7 +226,10 @@ class Clock:
                 break
             self._advance(work, event[0])
             elapsed += event[0]
-            self._process(work, event[1])
+            try:
+                self._process(work, event[1])
+            except self.refused:
+                break  # the wait to this instant is refused; nothing beyond it is worth offering
             if not out or out[-1] != elapsed:
                 out.append(elapsed)
         return out

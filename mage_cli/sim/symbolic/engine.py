@@ -123,7 +123,7 @@ class Simulator:
         )
         self.index = {c: i for i, c in enumerate(self.components)}
         self.numerics = hag.numerics  # numeric variable id -> declaration (schema_version 2)
-        self._clock = Clock(self) if clock_components(hag) else None  # None: v1 semantics, no overhead
+        self._clock = Clock(self, _Refused) if clock_components(hag) else None  # None: v1 semantics, no overhead
         self._part_names = self._name_index([(p.id, p.name, p.aliases) for p in hag.parts])
         self._object_names = self._name_index([(o.id, o.name, o.aliases) for o in hag.objects])
         self._location_names = self._name_index([(l.id, l.name, ()) for l in hag.locations])
