@@ -381,7 +381,7 @@ def _program(data: Mapping[str, Any], numerics: Mapping[str, Numeric], parts: fr
     warm = data.get("keep_warm")
     return Program(
         status=data["status"],
-        duration=dict(data.get("duration", {})),
+        duration=_duration_mapping(data.get("duration", {})),
         on_finish=on_finish,
         expr=parse_expr(data["duration"], numerics, parts) if "duration" in data else None,
         stages=tuple(Stage(s["id"], parse_expr(s["duration"], numerics, parts)) for s in data.get("stages", ())),
@@ -392,6 +392,11 @@ def _program(data: Mapping[str, Any], numerics: Mapping[str, Numeric], parts: fr
         keep_warm=KeepWarm(parse_expr(warm["for"], numerics, parts), warm.get("status", KEEP_WARM),
                            Effects.from_dict(warm.get("on_end"), numerics)) if warm else None,
     )
+
+
+def _duration_mapping(raw: Any) -> dict[str, Any]:
+    # readers of `Program.duration` (roles, the display) look up `part`/`variable`; `3h` is `{value: 3h}`
+    return dict(raw) if isinstance(raw, Mapping) else {"value": raw}
 
 
 def _timer(data: Mapping[str, Any], numerics: Mapping[str, Numeric], parts: frozenset[str]) -> Timer:

@@ -70,6 +70,19 @@ def test_table_default_covers_unlisted_values() -> None:
     assert sim.program_duration(sim.from_dict({"menu": "white", "minutes": 0})) == 15 * 60
 
 
+def test_one_stage_program_with_a_plain_duration() -> None:
+    data = fixture()
+    program = data["logic"]["program"]
+    for key in ("stages", "stage"):
+        program.pop(key)
+    program["duration"] = "45min"
+    sim = sim_of(data)
+    assert sim.hag.program.duration == {"value": "45min"}
+    running = run(sim, "press(start, 1)")
+    assert sim.time_left(running) == 45 * 60 and sim.program_duration(running) == 45 * 60
+    assert get(sim, run(sim, "wait(45min)", state=running), "status") == "keep_warm"
+
+
 def test_duration_by_weight() -> None:
     data = fixture()
     data["variables"].append({"id": "weight", "name": "weight", "type": "number", "min": 100, "max": 2000,
