@@ -10,8 +10,10 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from mage_cli.errors import HagError
+from mage_cli.errors import HagError, SearchLimitError
 from mage_cli.fileio import read_yaml_with_lines
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.plan.action import Action
@@ -303,6 +305,62 @@ def test_plans_are_shortest_in_presses(goal: dict[str, Any]) -> None:
     end = sim.trajectory(sim.initial_state(), plan)
     assert end.ok and sim.satisfies(end.end, goal)
     assert sum(presses(a) for a in plan) == brute_force_presses(sim, goal)
+
+
+def test_events_in_one_wait_run_in_time_order() -> None:
+    data = fixture()
+    # 10 min into the soak a timer switches the menu to quick, whose soak (5 min) is then already over
+    data["logic"]["timers"].append({"id": "switch", "when": {"status": "running", "menu": "white"},
+                                    "after": "10min", "restart": "none", "effects": {"set": {"menu": "quick"}}})
+    sim = sim_of(data)
+    running = run(sim, "press(start, 1)")
+    later = run(sim, "wait(30min)", state=running)
+    assert get(sim, later, "menu") == "quick" and get(sim, later, "stage") == "cook"
+    assert sim.time_left(later) == 10 * 60  # the cook stage started at 10 min, not at 20
+    assert run(sim, "wait(10min)", "wait(20min)", state=running) == later
+
+
+@st.composite
+def cookers(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The fixture with random stage lengths, an optional delay and keep-warm, and a random goal."""
+    data = fixture()
+    program = data["logic"]["program"]
+    white, quick = draw(st.integers(1, 4)), draw(st.integers(1, 4))
+    program["stages"][0]["duration"] = {"table": {"by": "menu", "values": {"white": f"{white}min",
+                                                                          "quick": f"{quick}min"}}}
+    warm = draw(st.booleans())
+    if not warm:
+        program.pop("keep_warm")
+    if draw(st.booleans()):
+        program["delay"]["until"] = "end"
+    # reachable goals only (an unreachable one is a search to exhaustion on both sides: slow, and not
+    # what this test is about)
+    goal: dict[str, Any] = {}
+    goal["status"] = draw(st.sampled_from(["running", "delayed", "keep_warm" if warm else "finished", "idle"]))
+    if goal["status"] == "running" and draw(st.booleans()):
+        goal["stage"] = draw(st.sampled_from(["soak", "cook"]))
+    if draw(st.booleans()):
+        goal["menu"] = draw(st.sampled_from(["white", "quick"]))
+    if goal["status"] == "delayed" or draw(st.booleans()):
+        goal["delay"] = draw(st.sampled_from([3600, 7200] if goal["status"] == "delayed" else [0, 3600, 7200]))
+    return data, goal
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(cookers())
+def test_plans_with_waits_are_shortest_against_brute_force(case: tuple[dict[str, Any], dict[str, Any]]) -> None:
+    data, goal = case
+    sim = sim_of(data)
+    expected = brute_force_presses(sim, goal, limit=8)
+    try:
+        plan = shortest_plan(sim, sim.initial_state(), goal, max_expansions=5_000)
+    except SearchLimitError:
+        assert expected is None
+        return
+    end = sim.trajectory(sim.initial_state(), plan)
+    assert end.ok and sim.satisfies(end.end, goal)
+    cost = sum(presses(a) for a in plan)
+    assert expected is None and cost > 8 or cost == expected
 
 
 # ----- v1 is unchanged
