@@ -12,7 +12,9 @@ from mage_cli.fileio import json_line
 
 def plan(
     hag: Annotated[Path, typer.Argument(help="HAG YAML file.")],
-    goal: Annotated[list[str], typer.Option("--goal", "-g", help="Target, e.g. --goal door=open --goal 'timer knob=10min'; numeric variables also take >=, <=, >, < and a..b.")],
+    goal: Annotated[list[str], typer.Option("--goal", "-g", help="Target, e.g. --goal door=open --goal 'timer knob=10min'; numeric variables also take >=, <=, >, < and a..b; "
+                                                                  "clauses join with ';', alternatives with '||'; name=a|b is one of, name=* any; "
+                                                                  "'A before B' orders (see docs/hag-format.md, Goals).")],
     start: Annotated[Optional[list[str]], typer.Option("--start", "-s", help="Start state changes from the initial state.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print structured actions as JSON lines.")] = False,
     max_expansions: Annotated[Optional[int], typer.Option(min=1, help="Search budget in expanded states (default: the search's own budget).")] = None,
@@ -21,12 +23,14 @@ def plan(
     from mage_cli.hag.io import load_hag
     from mage_cli.plan.text import format_plan
     from mage_cli.sim.symbolic.engine import Simulator
-    from mage_cli.sim.symbolic.search import DEFAULT_MAX_EXPANSIONS, shortest_plan
+    from mage_cli.plan.goal import parse_goal
+    from mage_cli.sim.symbolic.goal_search import plan_for_goal
+    from mage_cli.sim.symbolic.search import DEFAULT_MAX_EXPANSIONS
 
     sim = Simulator(load_hag(hag))
     begin = sim.from_dict(dict(sim.resolve_assignment(s) for s in start or []))
-    target = dict(sim.resolve_condition(g) for g in goal)  # `part=state`, and `var>=1min` on numeric variables
-    actions = shortest_plan(sim, begin, target, max_expansions=max_expansions or DEFAULT_MAX_EXPANSIONS)
+    target = parse_goal(sim, goal)  # a plain goal plans through shortest_plan as before
+    actions = plan_for_goal(sim, begin, target, max_expansions=max_expansions or DEFAULT_MAX_EXPANSIONS)
     if as_json:
         for action in actions:
             typer.echo(json_line(action.to_json()))

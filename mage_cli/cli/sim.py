@@ -20,10 +20,11 @@ def sim(
     hag: Annotated[Path, typer.Argument(help="HAG YAML file.")],
     plan_file: Annotated[Optional[Path], typer.Argument(help="Plan text file, one action per line (default: stdin).")] = None,
     start: Annotated[Optional[list[str]], typer.Option("--start", "-s", help="Start state changes, e.g. door=open.")] = None,
-    goal: Annotated[Optional[list[str]], typer.Option("--goal", "-g", help="Check the end state against a goal.")] = None,
+    goal: Annotated[Optional[list[str]], typer.Option("--goal", "-g", help="Check the run against a goal (the language of mage plan --goal; orderings are judged on every state visited).")] = None,
 ) -> int:
     """Run a plan step by step; print {step, action, state} per line; exit 1 on a refusal or a missed goal."""
     from mage_cli.hag.io import load_hag
+    from mage_cli.plan.goal import parse_goal
     from mage_cli.plan.text import parse_plan
     from mage_cli.sim.symbolic.engine import Simulator
 
@@ -33,6 +34,8 @@ def sim(
     if not actions:  # nothing executed is not a pass: an empty file is a mistake upstream
         raise NoInputError("the plan is empty", where=source, fix="give one action per line, e.g. open(door)")
     state = simulator.from_dict(dict(simulator.resolve_assignment(s) for s in start or []))
+    target = parse_goal(simulator, goal) if goal else None  # read before running: a bad goal fails first
+    begin = state
     typer.echo(json_line({"step": 0, "action": None, "state": simulator.to_dict(state)}, ensure_ascii=True))
     for step, action in enumerate(actions, start=1):
         result = simulator.apply(state, action)
@@ -41,11 +44,10 @@ def sim(
                                    where=f"{source}:{step}", fix="correct this step of the plan")
         state = result.state
         typer.echo(json_line({"step": step, "action": str(action), "state": simulator.to_dict(state)}))
-    if goal:
-        target = dict(simulator.resolve_condition(g) for g in goal)
-        if not simulator.satisfies(state, target):
-            missing = {c: v for c, v in target.items() if state[simulator.index[c]] != v}
-            log(f"goal not reached: {missing}")
+    if target is not None:
+        trajectory = simulator.trajectory(begin, actions)
+        if not target.met_by(simulator, trajectory):
+            log(f"goal not reached: {target.explain(simulator, trajectory)}")
             return 1
         log("goal reached")
     return 0

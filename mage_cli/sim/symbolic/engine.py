@@ -289,19 +289,59 @@ class Simulator:
         return comp, state[self.index[comp]]
 
     def resolve_condition(self, text: str) -> tuple[str, Any]:
-        """A goal clause: `door=open` as resolve_assignment reads it, and for numeric variables also
-        `cook time>=1min`, `temp<200`, `temp=150..200` (a range): (component id, value or comparison)."""
-        for op, key in ((">=", "ge"), ("<=", "le"), (">", "gt"), ("<", "lt")):
-            name, sep, bound = text.partition(op)
-            if sep:
-                comp, _ = self._numeric_clause(name)
-                return comp, normalise_condition({comp: {key: bound.strip()}}, self.numerics)[comp]
-        name, sep, value = text.partition("=")
-        if sep and ".." in value:
+        """A goal clause: `door=open` as resolve_assignment reads it, `program=a|b` (one of), and for
+        numeric variables also `cook time>=1min`, `temp<200`, `temp=150..200` (a range): (component id,
+        value or spec). The operator is the first `>=`, `<=`, `>`, `<` or `=` outside double quotes."""
+        from mage_cli.plan.goal import GoalError, split_condition
+
+        try:
+            name, op, value = split_condition(text)
+        except GoalError as err:
+            raise ResolveError(err.message, where=self.hag.id, fix=err.fix) from None
+        return self.resolve_clause(name, op, value)
+
+    def resolve_clause(self, name: str, op: str, value: str) -> tuple[str, Any]:
+        """(component id, spec) of a goal clause given as its name, operator and value text (quotes allowed)."""
+        from mage_cli.plan.goal import split_outside_quotes, unquote
+
+        name, value = unquote(name), value.strip()
+        key = {">=": "ge", "<=": "le", ">": "gt", "<": "lt"}.get(op)
+        if key is not None:
+            comp, _ = self._numeric_clause(name)
+            return comp, normalise_condition({comp: {key: unquote(value)}}, self.numerics)[comp]
+        if ".." in value and not value.startswith('"') and self._numeric_named(name) is not None:
             comp, _ = self._numeric_clause(name)
             low, _, high = value.partition("..")
             return comp, normalise_condition({comp: {"ge": low.strip(), "le": high.strip()}}, self.numerics)[comp]
-        return self.resolve_assignment(text)
+        options = [unquote(v) for v in split_outside_quotes(value, "|")]
+        if len(options) == 1:
+            return self.resolve_assignment(f"{name}={options[0]}")
+        resolved = [self.resolve_assignment(f"{name}={v}") for v in options]
+        comp = resolved[0][0]
+        values = list(dict.fromkeys(v for _, v in resolved))
+        if comp in self.numerics:
+            return comp, {"in": values}
+        return comp, values if len(values) > 1 else values[0]
+
+    def resolve_component(self, name: str) -> str:
+        """The component id called `name` (id, part name or alias, variable or object name, any case)."""
+        key = _key(name)
+        comp = next((c for c in self.components if c == name.strip() or _key(c.replace("_", " ")) == key), None)
+        if comp is None and key in self._part_names:
+            comp = self._part_names[key]
+        if comp is None:
+            for table in (self.variables, self.objects):
+                comp = next((c for c, item in table.items() if _key(item.name) == key), comp)
+        if comp is None or comp not in self.index:
+            close = difflib.get_close_matches(key, [_key(c) for c in self.components], n=1)
+            raise ResolveError(f"no stateful part, variable or object called {name.strip()!r}", where=self.hag.id,
+                               fix=f"did you mean {close[0]!r}?" if close else f"use one of: {', '.join(self.components)}")
+        return comp
+
+    def _numeric_named(self, name: str) -> str | None:
+        key = _key(name)
+        return next((c for c, var in self.variables.items() if var.numeric is not None and (
+            c == name.strip() or _key(c.replace("_", " ")) == key or _key(var.name) == key)), None)
 
     def _numeric_clause(self, name: str) -> tuple[str, Any]:
         key = _key(name)
