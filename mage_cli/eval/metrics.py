@@ -17,9 +17,10 @@ from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Sequence
 
 from mage_cli.errors import PlanSyntaxError
+from mage_cli.plan.goal import GOAL_KEY, Goal
 from mage_cli.plan.text import find_actions, parse_action
 from mage_cli.registry import Registry
-from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.engine import Simulator, Trajectory
 
 Metric = Callable[..., Any]
 metrics: Registry[Metric] = Registry("metrics", "metric")
@@ -332,16 +333,34 @@ def execute(sim: Simulator, initial: Mapping[str, Any], text: str) -> tuple[dict
     return sim.to_dict(state), len(lines), None
 
 
+def executed(sim: Simulator, initial: Mapping[str, Any], text: str) -> Trajectory:
+    """The trajectory `execute` walks: the prediction's lines from `initial` up to the first line that
+    does not parse or is refused."""
+    actions = []
+    for line in (line for line in text.splitlines() if line.strip()):
+        try:
+            actions.append(parse_action(line))
+        except PlanSyntaxError:
+            break
+    return sim.trajectory(sim.from_dict(initial), actions)
+
+
 @metrics.decorator("sim_success")
 def sim_success(sim: Simulator, initial: Mapping[str, Any], goal: Mapping[str, Any], prediction: str) -> float:
-    """1 when executing the prediction from the initial state meets every goal condition."""
+    """1 when executing the prediction from the initial state meets every goal condition (an extended
+    goal, `{"$goal": 2, ...}`: met by the states the execution visits, ordering constraints included)."""
+    if GOAL_KEY in goal:
+        return float(Goal.from_json(goal).met_by(sim, executed(sim, initial, prediction)))
     end, _, _ = execute(sim, initial, prediction)
     return float(all(end.get(c) == v for c, v in goal.items()))
 
 
 @metrics.decorator("sim_completion")
 def sim_completion(sim: Simulator, initial: Mapping[str, Any], goal: Mapping[str, Any], prediction: str) -> float:
-    """Share of goal conditions met where execution ends (at the first invalid action, if any)."""
+    """Share of goal conditions met where execution ends (at the first invalid action, if any); for an
+    extended goal, the best alternative's share of end conditions and ordering constraints met."""
+    if GOAL_KEY in goal:
+        return Goal.from_json(goal).progress(sim, executed(sim, initial, prediction))
     end, _, _ = execute(sim, initial, prediction)
     return sum(end.get(c) == v for c, v in goal.items()) / len(goal) if goal else 1.0
 

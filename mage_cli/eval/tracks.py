@@ -27,9 +27,10 @@ from mage_cli.eval.planners import GroundQuery, Planner, PlanQuery, StepQuery
 from mage_cli.hag.manual import read_page_texts
 from mage_cli.hag.model import Hag
 from mage_cli.plan.action import Action
+from mage_cli.plan.goal import GOAL_KEY, Goal, Monitor, step_states
 from mage_cli.plan.text import find_actions, parse_action
 from mage_cli.registry import Registry
-from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.engine import Simulator, State
 from mage_cli.sim.symbolic.search import distance
 from mage_cli.synth.inject import Injector
 
@@ -206,6 +207,36 @@ def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[
                "failure": error or (why if not on_path else None)}
 
 
+class _Episode:
+    """A task's goal judged along an episode: a plain goal on the current state (`Simulator.satisfies`,
+    as always), an extended one (`{"$goal": 2, ...}`) on every state visited so far (its ordering
+    constraints follow the monitor's flags)."""
+
+    def __init__(self, sim: Simulator, goal: dict[str, Any], start: State) -> None:
+        self.sim, self.goal = sim, goal
+        self.monitor = Monitor(sim, Goal.from_json(goal)) if GOAL_KEY in goal else None
+        self.flags = self.monitor.step(self.monitor.none_pending, start) if self.monitor else ()
+
+    def visit(self, state: State, action: Action, reached: State, disturbed: bool) -> None:
+        """The episode moved from `state` by `action` to `reached` (a disturbance: no states in between)."""
+        if self.monitor is None:
+            return
+        for here in ([reached] if disturbed else step_states(self.sim, state, action, reached)):
+            self.flags = self.monitor.step(self.flags, here)
+
+    def met(self, state: State) -> bool:
+        """Whether the episode, now in `state`, meets the goal."""
+        if self.monitor is None:
+            return self.sim.satisfies(state, self.goal)
+        return self.monitor.accepts(self.flags, state)
+
+    def progress(self, state: State) -> float:
+        """Share of the goal met now (best alternative, ordering constraints counted)."""
+        if self.monitor is None:
+            return self.sim.goal_progress(state, self.goal)
+        return max(self.monitor.share(i, self.flags, state) for i in range(len(self.monitor.slots)))
+
+
 @track("sequential", items="tasks", metrics=("task_success", "task_completion"))
 def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) -> Iterator[dict[str, Any]]:
     """Plan, execute in the simulator with disturbances injected at sampled steps, re-plan after every step."""
@@ -220,12 +251,13 @@ def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) 
                           goal=task["goal_conditions"])
         plan_text, error = _ask(lambda: planner.plan(query))
         state = sim.from_dict(task["initial"])
+        episode = _Episode(sim, task["goal_conditions"], state)
         history: list[str] = []
         budget = 2 * task["steps"] + 4
         disturb_at = set(rng.sample(range(1, task["steps"] + 1), k=min(2, task["steps"]))) if task["steps"] > 1 else set()
         failure = error
         for turn in range(1, budget + 1):
-            if sim.satisfies(state, task["goal_conditions"]):
+            if episode.met(state):
                 break
             current = sim.to_dict(state)
             seen = ctx.observe(hag, current) if turn > 1 else first  # the state after the last executed step
@@ -245,17 +277,18 @@ def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) 
                 break
             history.append(str(action))
             expected = result.state
-            state = expected
+            before, state = state, expected
             if turn in disturb_at:  # the world does not do what was asked
                 options = list(ctx.injector(hag.id).disturbances(sim.from_dict(step.state), action, expected))
                 if options:
                     state = rng.choice(options)[3]
-        success = float(sim.satisfies(state, task["goal_conditions"]))
+            episode.visit(before, action, state, state != expected)
+        success = float(episode.met(state))
         yield {"track": "sequential", "id": task["id"], "appliance": hag.id, "category": task["category"],
                "observations": observations if ctx.observations is not None else [], "plan": plan_text,
                "output": "\n".join(history), "parsed": history,
                "scores": {"task_success": success,
-                          "task_completion": sim.goal_progress(state, task["goal_conditions"])},
+                          "task_completion": episode.progress(state)},
                "failure": None if success else (failure or "step budget used up")}
 
 
