@@ -95,7 +95,13 @@ class _GoalSearch:
     def _readable(self, conds: Mapping[str, Any]) -> dict[str, Any]:
         """The clauses the bounds can read: values, and any spec on a numeric variable."""
         numerics = self.sim.numerics
-        return {c: s for c, s in conds.items() if c in numerics or s.__class__ not in (dict, list, tuple)}
+        out = {}
+        for comp, spec in conds.items():
+            if comp in numerics:  # the numeric planner reads a list as a comparison: one of
+                out[comp] = {"in": list(spec)} if isinstance(spec, (list, tuple)) else spec
+            elif spec.__class__ not in (dict, list, tuple):
+                out[comp] = spec
+        return out
 
     # ----- best_first's functions
     def is_goal(self, node: Node) -> bool:
