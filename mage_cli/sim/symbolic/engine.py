@@ -351,8 +351,13 @@ class Simulator:
                     raise ResolveError(f"{var.name} is not a numeric variable; comparisons need one", where=self.hag.id,
                                        fix=f"write {var.name}=value")
                 return comp, var.numeric
-        raise ResolveError(f"no numeric variable called {name.strip()!r}", where=self.hag.id,
-                           fix=f"use one of: {', '.join(self.numerics) or '(this HAG has none)'}")
+        try:
+            comp = self.resolve_component(name)
+        except ResolveError:
+            raise ResolveError(f"no numeric variable called {name.strip()!r}", where=self.hag.id,
+                               fix=f"use one of: {', '.join(self.numerics) or '(this HAG has none)'}") from None
+        raise ResolveError(f"{comp!r} is not a numeric variable; comparisons (>=, <=, >, <, a..b) need one",
+                           where=self.hag.id, fix=f"write {name.strip()}=value, or name=a|b for one of several")
 
     # ----- applying actions
     def apply(self, state: State, action: Action | str) -> StepResult:
