@@ -104,3 +104,58 @@ def test_manual_pages_are_read_from_the_files_the_library_wrote(bench, tmp_path:
     first.unlink()
     with pytest.raises(ManualFilesError, match="page 1 has no text file"):
         read_page_texts(hag, folder)
+
+
+# ----- extended goals (the goal language of docs/hag-format.md, Goals) in the scorers
+class _Scripted:
+    """Answers one fixed plan, and in the sequential track its next line (then waits)."""
+
+    name = "scripted"
+
+    def __init__(self, lines: list[str]) -> None:
+        self.lines = lines
+
+    def plan(self, query: PlanQuery) -> str:
+        return "\n".join(self.lines)
+
+    def next_action(self, query: StepQuery) -> str:
+        done = len(query.history)
+        return self.lines[done] if done < len(self.lines) else "wait(1s)"
+
+
+def _ordering_bench(tmp_path: Path):
+    from mage_cli.eval.bench import Bench
+    from mage_cli.hag.io import load_hag
+    from mage_cli.hag.manual import page_text_path
+    from mage_cli.sim.symbolic.engine import Simulator
+
+    hag = load_hag(Path(__file__).parent.parent.parent / "examples" / "hag_v2" / "keypad_microwave.yaml")
+    for page in hag.raw["pages"]:
+        path = page_text_path(tmp_path / "manuals" / hag.id, page)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(f"page {page['number']}")
+    sim = Simulator(hag)
+    goal = {"$goal": 2, "all": {"status": "finished"},
+            "order": [{"holds": {"power": 7}, "before": {"status": "running"}}]}
+    task = {"id": "keypad_microwave-t0001", "appliance": hag.id, "category": "microwave", "split": "bench",
+            "instruction": "Cook at power 7 until done.", "initial": sim.to_dict(sim.initial_state()),
+            "goal_conditions": goal, "plan_text": "press(power level, 3)\npress(start/+30 sec, 1)\nwait(30s)",
+            "steps": 1}
+    return Bench(tmp_path, {hag.id: hag}, [task], [])
+
+
+@pytest.mark.parametrize("lines, success, completion", [
+    (["press(power level, 3)", "press(start/+30 sec, 1)", "wait(30s)"], 1.0, 1.0),
+    # the same end state, but the power was set after cooking: the ordering fails, the end condition holds
+    (["press(start/+30 sec, 1)", "wait(30s)", "press(power level, 3)"], 0.0, 0.5),
+])
+def test_tracks_judge_ordering_on_the_trajectory(tmp_path: Path, lines: list[str], success: float,
+                                                 completion: float) -> None:
+    bench = _ordering_bench(tmp_path)
+    planner = _Scripted(lines)
+    [open_loop] = run_track("open_loop", bench, planner)
+    assert open_loop["scores"]["sim_success"] == success
+    assert open_loop["scores"]["sim_completion"] == completion
+    [sequential] = run_track("sequential", bench, planner)
+    assert sequential["scores"]["task_success"] == success
+    assert sequential["scores"]["task_completion"] == completion
