@@ -23,9 +23,11 @@ from typing import Any, Callable, Protocol, runtime_checkable
 from mage_cli.errors import MageError
 from mage_cli.hag.model import Hag
 from mage_cli.plan.action import Action
+from mage_cli.plan.goal import GOAL_KEY
 from mage_cli.plan.text import format_plan, parse_plan
 from mage_cli.registry import Registry
 from mage_cli.sim.symbolic.engine import Simulator, State
+from mage_cli.sim.symbolic.goal_search import plan_for_goal
 from mage_cli.sim.symbolic.search import shortest_plan
 
 
@@ -169,6 +171,8 @@ class OraclePlanner(_Cache):
 
     def shortest(self, sim: Simulator, state: State, goal: dict[str, Any], *, continuing: bool = False) -> list[Action]:
         """A shortest plan from `state` to `goal` (memoised; `continuing` also accepts a remembered suffix)."""
+        if GOAL_KEY in goal:  # an extended goal (docs/hag-format.md, Goals): planned afresh from `state`
+            return plan_for_goal(sim, state, goal)
         key = (sim.hag.id, state, tuple(sorted(goal.items(), key=lambda kv: kv[0])))
         found = self._exact.get(key)
         if found is None and continuing:

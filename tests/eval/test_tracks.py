@@ -159,3 +159,10 @@ def test_tracks_judge_ordering_on_the_trajectory(tmp_path: Path, lines: list[str
     [sequential] = run_track("sequential", bench, planner)
     assert sequential["scores"]["task_success"] == success
     assert sequential["scores"]["task_completion"] == completion
+
+
+def test_the_oracle_plans_extended_goals(tmp_path: Path) -> None:
+    bench = _ordering_bench(tmp_path)
+    [record] = run_track("open_loop", bench, get_planner("oracle"))
+    assert record["output"] == "press(power level, 3)\npress(start/+30 sec, 1)\nwait(30s)"
+    assert record["scores"]["sim_success"] == 1.0
