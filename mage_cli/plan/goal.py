@@ -27,7 +27,8 @@ component id can start with `$`):
     {"$goal": 2, "any_of": [{"all": {...}}, {"all": {...}, "order": [...]}]}
 
 `Goal.to_json` writes the plain form whenever the goal has one alternative without order, free
-components or value lists on non-numeric components, so existing records are written as they were.
+components or value lists (`[a, b]`; one of several numbers reads `{in: [a, b]}`, which is plain), so
+existing records are written as they were.
 
 Text form (`--goal`, one or more; all of them must hold): clauses joined by `;`, alternatives by `||`
 (`;` binds tighter), each clause `name=value`, `name=a|b` (one of), `name=*` (free), on numeric
@@ -149,7 +150,7 @@ class Goal:
     @property
     def plain(self) -> dict[str, Spec] | None:
         """The condition mapping when the goal is one that `Simulator.satisfies` reads as it is (one
-        alternative, no ordering, no free components, no value lists off numeric variables), else None."""
+        alternative, no ordering, no free components, no value lists), else None."""
         if len(self.alternatives) != 1:
             return None
         alt = self.alternatives[0]
