@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -151,3 +153,25 @@ def test_a_plain_goal_is_met_exactly_when_satisfies_says(actions: list[str]) -> 
     for plain in ({"status": "running"}, {"power": {"le": 8}, "door": "closed"}):
         assert Goal.from_json(plain).met_by(SIM, path) == SIM.satisfies(path.end, plain)
         assert Goal.from_json(plain).progress(SIM, path) == SIM.goal_progress(path.end, plain)
+
+
+# ----- the command line
+def _mage(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "mage_cli", *args], capture_output=True, text=True, input=stdin,
+                          timeout=300)
+
+
+def test_mage_plan_and_sim_speak_the_goal_language() -> None:
+    goal = ["-g", "power=7 before status=running", "-g", "status=finished"]
+    planned = _mage("plan", str(MICROWAVE), *goal)
+    assert planned.returncode == 0, planned.stderr
+    assert planned.stdout.splitlines() == ["press(power level, 3)", "press(start/+30 sec, 1)", "wait(30s)"]
+    assert _mage("sim", str(MICROWAVE), *goal, stdin=planned.stdout).returncode == 0
+    late = _mage("sim", str(MICROWAVE), *goal, stdin="press(start/+30 sec, 1)\nwait(30s)\npress(power level, 3)\n")
+    assert late.returncode == 1
+    assert late.stderr.strip().splitlines()[-1] == ("goal not reached: power=7 before status=running "
+                                                     "(the latter held first without the former)")
+    bad = _mage("plan", str(MICROWAVE), "-g", "door=open; door=closed")
+    assert bad.returncode == 1 and "Traceback" not in bad.stderr
+    assert bad.stderr.strip() == ("error: two conditions on 'door': 'open' and 'closed' "
+                                  "(fix: state one condition per component (a range is name=a..b))")
