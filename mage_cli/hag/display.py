@@ -1,7 +1,8 @@
 """What a display part shows for a given state: the text the renderer draws and the manual names.
 
 A display (`kind: display`, `states: {type: display}`) names in `shows` the stateful parts and
-variables it reads out, main reading first. `display_lines` turns their current values into two
+variables it reads out, main reading first (numeric variables of schema_version 2 in their `format`,
+numbers with their unit: see `numeric_reading`). `display_lines` turns their current values into two
 lines: the main reading (a time as ``12:00`` / ``1:30``, a setting's label) and the rest, joined
 (``100%  RUN  LOCK``). Values that a real display leaves dark (status idle, a switch that is off,
 an empty entry) give no text. While the display's `lit` condition fails both lines are empty.
@@ -13,6 +14,7 @@ from typing import Any, Mapping
 
 from mage_cli.hag.conditions import holds
 from mage_cli.hag.model import Hag, Part, duration_seconds
+from mage_cli.hag.numeric import Numeric
 
 STATUS_TEXT = {"idle": "", "running": "RUN", "paused": "PAUSE", "finished": "END"}
 DARK_VALUES = {"", "off", "idle", "none"}  # enum values a display shows as nothing
@@ -53,7 +55,7 @@ def reading(hag: Hag, comp: str, value: Any) -> str:
         return "" if node.id in DARK_VALUES else node.label.upper()
     var = hag.variable(comp)
     if var.numeric is not None:  # schema_version 2: the value in the variable's display format
-        return var.numeric.display_text(value)
+        return numeric_reading(var.numeric, value)
     text = str(value)
     if text in var.display:
         return var.display[text]
@@ -68,6 +70,25 @@ def reading(hag: Hag, comp: str, value: Any) -> str:
     if text == "on" and set(var.values) == {"on", "off"}:  # an indicator: a lock symbol, an ECO lamp
         return "LOCK" if var.name.lower().endswith("lock") else var.name.upper()
     return text.replace("_", " ").upper()
+
+
+def with_unit(text: str, unit: str | None) -> str:
+    """A number with its unit as a display prints it: a symbol or a short unit glued after it (``180°C``,
+    ``50%``, ``1.5kg``), a word before it in capitals like the other readings (``LEVEL 7``)."""
+    if not unit:
+        return text
+    if len(unit) <= 3 or not unit[0].isalpha():
+        return text + unit.replace(" ", "")
+    return f"{unit.upper()} {text}"
+
+
+def numeric_reading(numeric: Numeric, value: Any) -> str:
+    """A numeric variable (schema_version 2) on a display: the value in its `format` (``1:30``, ``8:00``),
+    a number with its unit (``180°C``); a partial keypad entry as typed, in the field's layout (``0:80``)."""
+    text = numeric.display_text(value)
+    if numeric.type == "number" and not isinstance(value, str):
+        return with_unit(text, numeric.unit)
+    return text
 
 
 def initial_values(hag: Hag) -> dict[str, Any]:

@@ -146,3 +146,75 @@ def test_synthesis_never_acts_on_a_display(category: str) -> None:
             assert "it is not a control" in operating or "has no buttons of its own" in operating
         return
     pytest.skip(f"no {category} instance with a display among the first 14")
+
+
+# ----- schema_version 2: numeric variables on a display
+
+V2_FIXTURE = Path(__file__).parent.parent / "fixtures" / "tiny_v2.yaml"
+V2_EXAMPLES = Path(__file__).parent.parent.parent / "examples" / "hag_v2"
+
+
+def _v2_with_display() -> dict:
+    """tiny_v2 with a display over its numeric fields, a fan percentage, a delay in h:mm and keys 8 and 0
+    (8 0 is on the way to 8:00 in m:ss, a partial entry); the parts, like the fixture's, have no layout."""
+    data = yaml.safe_load(V2_FIXTURE.read_text(encoding="utf-8"))
+    data["variables"] += [
+        {"id": "fan", "name": "fan", "type": "number", "min": 0, "max": 100, "step": 10, "unit": "%", "initial": 50},
+        {"id": "delay", "name": "delay", "type": "duration", "min": "0s", "max": "13h", "step": "10min",
+         "initial": "0s", "format": "hmm"},
+        {"id": "weight", "name": "weight", "type": "number", "min": 0.5, "max": 3, "step": 0.5, "unit": "kg",
+         "initial": 1.5},
+        {"id": "power", "name": "power", "type": "number", "min": 1, "max": 10, "unit": "level", "initial": 10}]
+    for digit in ("8", "0"):
+        data["parts"].append({"id": f"key_{digit}", "name": f"digit {digit}", "kind": "key",
+                              "provenance": {"page": 2, "status": "verified", "by": "test"},
+                              "states": {"type": "momentary", "edges": [
+                                  {"action": "press", "effects": {"append": {"cook_time": digit}}}]}})
+    data["parts"].append({"id": "display", "name": "display", "kind": "display",
+                          "provenance": {"page": 2, "status": "verified", "by": "test"},
+                          "shows": ["cook_time", "temp", "clock", "fan", "delay", "weight", "power", "status"],
+                          "states": {"type": "display"}})
+    return data
+
+
+def test_v2_display_shows_numbers_in_their_format_and_unit() -> None:
+    data = _v2_with_display()
+    assert check_hag(data) == []
+    hag = load_hag_dict(data)
+    part = hag.part("display")
+    assert display_lines(hag, part, {}) == ("0:00", "150°C  12:00  50%  0:00  1.5kg  LEVEL 10")
+    values = {"cook_time": 90, "temp": 180, "clock": 8 * 3600, "fan": 100, "delay": 8 * 3600 + 30 * 60,
+              "weight": 0.5, "power": 7, "status": "running"}
+    assert display_lines(hag, part, values) == ("1:30", "180°C  8:00  100%  8:30  0.5kg  LEVEL 7  RUN")
+
+
+def test_v2_display_follows_the_simulator_and_shows_a_partial_entry_as_typed() -> None:
+    hag = load_hag_dict(_v2_with_display())
+    sim, part = Simulator(hag), hag.part("display")
+    shown = []
+    state = sim.initial_state()
+    for action in ("press(digit 8, 1)", "press(digit 0, 1)", "press(digit 0, 1)", "press(plus, 3)",
+                   "press(temperature up, 3)", "press(hour, 2)", "press(clear, 1)"):
+        result = sim.apply(state, action)
+        assert result.ok, (action, result.refusal)
+        state = result.state
+        shown.append(display_lines(hag, part, sim.to_dict(state)))
+    assert [main for main, _ in shown] == ["0:08", "0:80", "8:00", "8:30", "8:30", "8:30", "0:00"]
+    assert sim.to_dict(state)["cook_time"] == 0
+    # temperature: 3 presses of 2 steps of 10 from 150, past 200 round to 100 (a ring); the clock: 12:00
+    # plus 1 h wraps past 12:59 to 1:00, then 2:00
+    assert shown[4][1].startswith("100°C  12:00") and shown[5][1].startswith("100°C  2:00")
+    assert shown[6][1].startswith("150°C  2:00")  # Clear restores the temperature, not the clock
+
+
+@pytest.mark.parametrize("name, values, expected", [
+    ("keypad_microwave.yaml", {}, ("0:00", "LEVEL 10")),
+    ("keypad_microwave.yaml", {"cook_time": 90, "power": 7, "status": "running"}, ("1:30", "LEVEL 7  RUN")),
+    ("bread_maker.yaml", {}, ("0:00", "1")),
+    ("bread_maker.yaml", {"delay": 8 * 3600 + 30 * 60, "menu": 5}, ("8:30", "5")),
+])
+def test_v2_examples_render_their_displays(name: str, values: dict, expected: tuple[str, str]) -> None:
+    from mage_cli.hag.io import load_hag
+
+    hag = load_hag(V2_EXAMPLES / name)
+    assert display_lines(hag, hag.part("display"), values) == expected
