@@ -4,7 +4,8 @@ and one small body per object.
 Each scene owns its own DIRECT client, so several scenes can coexist in one process. Joints are
 only ever *set* (`resetJointState`), never simulated, so `set_state` / `read_state` are exact.
 Display parts are flat textured panels whose image (`mage_cli.hag.display.display_lines`) follows
-the values of the parts and variables they show.
+the values of the parts and variables they show. A schema_version 2 HAG without any layout is given a
+plain panel first (`mage_cli.sim.bullet.autolayout`).
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import pybullet as p
 from mage_cli.hag.display import display_lines, initial_values
 from mage_cli.hag.model import Hag, Part
 from mage_cli.sim.bullet import geometry as g
+from mage_cli.sim.bullet.autolayout import auto_layout
 from mage_cli.sim.bullet.display import DisplayTextures, texture_size
 
 JOINT_TYPES = {"revolute": p.JOINT_REVOLUTE, "prismatic": p.JOINT_PRISMATIC, "fixed": p.JOINT_FIXED}
@@ -69,6 +71,7 @@ class ApplianceScene:
     """The pybullet twin of a HAG instance."""
 
     def __init__(self, hag: Hag, *, gui: bool = False) -> None:
+        hag = auto_layout(hag)  # a v2 HAG written without a layout gets a plain panel (else unchanged)
         self.hag = hag
         self.appearance: Mapping[str, Any] = hag.appearance
         self.dims = g.body_dims(self.appearance)
