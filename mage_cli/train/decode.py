@@ -10,12 +10,22 @@ Three levels (`constrain=`):
   lines already written to the state the observation shows; rotation angles and press counts then
   always land on a position the manual defines.
 
+On a schema_version 2 HAG (numeric variables, plans counted in presses) a press count is a number, not a
+position: `press(timer +, 51)`. There `state` allows every press count the simulator accepts that leads
+somewhere new, found by pressing once more until a press is refused or brings nothing new (an end of a
+clamped range, once round a wrapping one, a full keypad field), so the counts of a stepper run up to the
+distance to its end (or the size of its ring); keypad digits are those the field still takes; hold
+durations are those the manual names. Every such line is allowed, not only the first one found per next
+state. `grammar` adds to the walked actions the press counts a stepper can take in some state (the
+length of its range in its steps, a keypad field's digits).
+
 Each line is tokenized on its own (as in training, see `encode_lines`) and the allowed lines form a
 token trie; after a complete line the model may write a newline (another action) or end the answer.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections import deque
 from typing import Any, Callable, Sequence
@@ -23,12 +33,16 @@ from typing import Any, Callable, Sequence
 from transformers import PreTrainedTokenizerFast
 
 from mage_cli.errors import MageError
+from mage_cli.hag.model import Hag, Part
+from mage_cli.hag.numeric import Numeric
+from mage_cli.plan.action import Action
 from mage_cli.plan.text import parse_action
 from mage_cli.sim.symbolic.engine import Simulator, State
 from mage_cli.train.tokenizer import newline_id
 
 CONSTRAINTS = ("none", "grammar", "state")
 BOX = re.compile(r"\[\d{1,3}, \d{1,3}, \d{1,3}, \d{1,3}\]")
+MAX_PRESSES = 10_000  # the longest press walk: a safety cap, above any one range a panel steps through
 
 
 class TokenTrie:
@@ -55,7 +69,8 @@ class TokenTrie:
 
 
 def reachable_actions(sim: Simulator, start: State, limit: int = 4000) -> list[str]:
-    """Every action allowed in some state reachable from `start` (breadth first, at most `limit` states)."""
+    """Every action allowed in some state reachable from `start` (breadth first, at most `limit` states);
+    on a v2 HAG also every press count its steppers and keypads can take (see `press_counts`)."""
     seen, queue, actions = {start}, deque([start]), set()
     while queue and len(seen) <= limit:
         state = queue.popleft()
@@ -64,7 +79,77 @@ def reachable_actions(sim: Simulator, start: State, limit: int = 4000) -> list[s
             if after not in seen:
                 seen.add(after)
                 queue.append(after)
+    if sim.hag.counts_presses:
+        for part in sim.hag.parts:
+            actions.update(str(Action("press", (part.name, n))) for n in range(1, press_counts(sim.hag, part) + 1))
     return sorted(actions)
+
+
+def press_counts(hag: Hag, part: Part) -> int:
+    """An upper bound on the presses of momentary `part` that can each change something, over all states
+    (0 for a part without press edges): the steps across its variable's range (less one, once round a
+    wrapping ring) or a keypad field's digits, plus one for each other press edge (Start, then +30 s)."""
+    if part.stateful:
+        return 0
+    longest, others = 0, 0
+    for edge in part.edges:
+        if edge.action != "press":
+            continue
+        effects = edge.effects
+        runs = [_run_length(hag.numerics[comp], hag.numerics[comp].step * n) for comp, n in effects.shift.items()]
+        runs += [_run_length(hag.numerics[comp], amount) for comp, amount in effects.add.items()]
+        runs += [hag.numerics[comp].max_digits for comp in effects.append if comp in hag.numerics]
+        if runs:
+            longest = max(longest, *runs)
+        else:
+            others += 1
+    return min(longest + others, MAX_PRESSES)
+
+
+def _run_length(numeric: Numeric, amount: int | float) -> int:
+    """How many presses moving `numeric` by `amount` each can change it in a row: to the far end of a
+    clamped range (from an empty keypad field when it has one), or once round a wrapping one."""
+    steps = max(1, int(round(abs(amount) / numeric.step)))
+    if numeric.at_end == "wrap":
+        ring = int(round((numeric.max - numeric.min) / numeric.step)) + 1
+        return ring // math.gcd(ring, steps) - 1 + (1 if numeric.lowest < numeric.min else 0)
+    return math.ceil((numeric.max - numeric.lowest) / abs(amount))
+
+
+def press_walk(sim: Simulator, state: State, part: Part) -> list[tuple[Action, State]]:
+    """(`press(part, N)`, the state after it) for N = 1, 2, ... while each further press is accepted and
+    leads to a state the walk has not been in (so it stops at a clamped end, once round a wrapping range,
+    at a full keypad field, or at a guard). Pressing N times is pressing once N times over."""
+    out: list[tuple[Action, State]] = []
+    seen, current = {state}, state
+    one = Action("press", (part.name, 1))
+    for count in range(1, MAX_PRESSES + 1):
+        result = sim.apply(current, one)
+        if not result.ok or result.state in seen:
+            break
+        current = result.state
+        seen.add(current)
+        out.append((Action("press", (part.name, count)), current))
+    return out
+
+
+def legal_actions(sim: Simulator, state: State) -> list[tuple[Action, State]]:
+    """Every action the simulator accepts in `state` that changes it, with the state it leads to, for a
+    v2 HAG: the simulator's candidates (knobs, doors, holds of the durations the manual names, objects,
+    waiting) with the presses of momentary parts replaced by their press walks."""
+    out: list[tuple[Action, State]] = []
+    walked = set()
+    for action in sim.candidate_actions(state):
+        part = sim.resolve_part(str(action.args[0])) if action.name == "press" else None
+        if part is not None and not part.stateful:
+            if part.id not in walked:
+                walked.add(part.id)
+                out += press_walk(sim, state, part)
+            continue
+        result = sim.apply(state, action)
+        if result.ok and result.state != state:
+            out.append((action, result.state))
+    return out
 
 
 class LineConstraint:
@@ -79,6 +164,7 @@ class LineConstraint:
         self.max_lines = max_lines
         self.newline, self.eos = newline_id(tok), tok.eos_token_id
         self._tries: dict[Any, TokenTrie] = {}
+        self._line_ids: dict[str, list[int]] = {}
         self._states: dict[tuple[int, ...], State] = {(): state}
         self.grammar = grammar
 
@@ -95,10 +181,15 @@ class LineConstraint:
                 lines = self.grammar
             else:
                 seen = set(visited)
-                lines = sorted({str(a) for a, after in self.sim.successors(visited[-1]) if after not in seen})
+                moves = legal_actions(self.sim, visited[-1]) if self.sim.hag.counts_presses else \
+                    self.sim.successors(visited[-1])
+                lines = sorted({str(a) for a, after in moves if after not in seen})
             trie = TokenTrie()
             for line in lines:
-                trie.add(self.tok.encode(line, add_special_tokens=False))
+                ids = self._line_ids.get(line)
+                if ids is None:  # v2 steppers offer hundreds of counts per state; tokenize each line once
+                    ids = self._line_ids[line] = self.tok.encode(line, add_special_tokens=False)
+                trie.add(ids)
             self._tries[key] = trie
         return self._tries[key]
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import Any, Mapping, Sequence
 
 from mage_cli.hag.model import Hag, Part
+from mage_cli.hag.numeric import Numeric
 from mage_cli.plan.values import format_degrees
 from mage_cli.synth.export import describe_state
 
@@ -33,10 +34,113 @@ def _part_line(part: Part) -> str:
     return f"{head}: {', '.join(states)}{endless}"
 
 
+ENTRY_TEXT = {"mmss": "m:ss", "hhmm": "h:mm", "number": "number", "minutes": "minutes", "seconds": "seconds"}
+COMPARE_TEXT = {"ge": ">=", "gt": ">", "le": "<=", "lt": "<", "eq": "is"}
+
+
+def _numeric_text(numeric: Numeric, value: Any, *, amount: bool = False) -> str:
+    """A numeric value (or, with `amount`, a signed change) as plans and goals write it, numbers with their
+    unit ('1min30s', '8:00', '180 °C', '+10s'); a partial keypad entry as `typed 80`."""
+    if isinstance(value, str):
+        return f"typed {value}"
+    text = numeric.amount_text(value) if amount else numeric.text(value)
+    if amount and value > 0:
+        text = "+" + text
+    return f"{text} {numeric.unit}" if numeric.type == "number" and numeric.unit else text
+
+
+def _value_text(hag: Hag, comp: str, value: Any) -> str:
+    """A value of a component as the digest writes it: a node's label, a numeric value as plan text."""
+    numerics = hag.numerics
+    if comp in numerics:
+        return _numeric_text(numerics[comp], value)
+    part = next((p for p in hag.parts if p.id == comp), None)
+    if part is not None and part.nodes:
+        return next((n.label for n in part.nodes if n.id == value), str(value))
+    return str(value).replace("_", " ")
+
+
+def _condition_text(hag: Hag, cond: Mapping[str, Any]) -> str:
+    """A condition in a few words: `status is running`, `cook time >= 1s`, `entry field is cook time or none`."""
+    names = {p.id: p.name for p in hag.parts} | {v.id: v.name for v in hag.variables}
+    clauses = []
+    for comp, spec in cond.items():
+        name = names.get(comp, comp)
+        if isinstance(spec, Mapping) and "not" in spec:
+            clauses.append(f"{name} is not {_value_text(hag, comp, spec['not'])}")
+        elif isinstance(spec, Mapping) and "in" in spec:
+            clauses.append(f"{name} is " + " or ".join(_value_text(hag, comp, v) for v in spec["in"]))
+        elif isinstance(spec, Mapping):
+            clauses.append(" and ".join(f"{name} {COMPARE_TEXT.get(op, op)} {_value_text(hag, comp, v)}"
+                                        for op, v in spec.items()))
+        elif isinstance(spec, (list, tuple)):
+            clauses.append(f"{name} is " + " or ".join(_value_text(hag, comp, v) for v in spec))
+        else:
+            clauses.append(f"{name} is {_value_text(hag, comp, spec)}")
+    return ", ".join(clauses)
+
+
+def _change_texts(hag: Hag, comp: str) -> list[str]:
+    """How the parts change numeric variable `comp` (keypad digits apart): `timer + +10min`, `clear sets 0s`,
+    each with the condition under which it does (`when status is running`)."""
+    numeric = hag.numerics[comp]
+    out: list[str] = []
+    for part in hag.parts:
+        for edge in part.edges:
+            fx = edge.effects
+            changes = []
+            if comp in fx.set:
+                changes.append(f"sets {_value_text(hag, comp, fx.set[comp])}")
+            if comp in fx.shift:
+                changes.append(_numeric_text(numeric, numeric.step * fx.shift[comp], amount=True))
+            if comp in fx.add:
+                changes.append(_numeric_text(numeric, fx.add[comp], amount=True))
+            if comp in fx.clear:
+                changes.append(f"clears to {_value_text(hag, comp, hag.variable(comp).initial)}")
+            if not changes:
+                continue
+            verb = "" if edge.action == "press" else f" ({edge.action}{f' {edge.duration}s' if edge.duration else ''})"
+            when = f" when {_condition_text(hag, edge.when)}" if edge.when else ""
+            out.append(f"{part.name}{verb} {' and '.join(changes)}{when}")
+    return list(dict.fromkeys(out))
+
+
+def _keypad_texts(hag: Hag, comp: str) -> list[str]:
+    """The keypad that types into `comp`: its keys from the lowest digit to the highest, per condition."""
+    numeric = hag.numerics[comp]
+    groups: dict[str, dict[str, str]] = {}
+    for part in hag.parts:
+        for edge in part.edges:
+            digit = edge.effects.append.get(comp)
+            if digit is not None:
+                when = f" when {_condition_text(hag, edge.when)}" if edge.when else ""
+                groups.setdefault(when, {}).setdefault(digit, part.name)
+    out = []
+    for when, keys in groups.items():
+        ordered = [keys[d] for d in sorted(keys)]
+        named = ordered[0] if len(ordered) == 1 else f"{ordered[0]} .. {ordered[-1]}"
+        out.append(f"keypad {ENTRY_TEXT.get(numeric.entry or '', numeric.entry)} ({named}){when}")
+    return out
+
+
+def numeric_line(hag: Hag, comp: str) -> str:
+    """One numeric variable (schema_version 2) in the digest: its range, step, unit and ends, then the
+    keys that change it, instead of every value (a 13-hour delay timer is one line, not 79 states)."""
+    var, numeric = hag.variable(comp), hag.numerics[comp]
+    unit = f" {numeric.unit}" if numeric.unit else ""
+    head = f"- {var.name}: {numeric.text(numeric.min)} to {numeric.text(numeric.max)}{unit}, " \
+           f"step {numeric.amount_text(numeric.step)}{', wraps' if numeric.at_end == 'wrap' else ''}"
+    return "; ".join([head, *_keypad_texts(hag, comp), *_change_texts(hag, comp)])
+
+
 def manual_digest(hag: Hag) -> str:
-    """The manual as a part digest: parts with states (and knob angles), objects, locations."""
+    """The manual as a part digest: parts with states (and knob angles), numeric settings (v2: range,
+    step, unit, keys and keypad), objects, locations."""
     lines = [f"Appliance: {hag.display_name}", "Parts:"]
     lines += [_part_line(part) for part in hag.parts if part.actions()]  # displays and labels take no action
+    if hag.numerics:
+        lines.append("Settings:")
+        lines += [numeric_line(hag, comp) for comp in hag.numerics]
     if hag.objects:
         lines.append("Objects: " + "; ".join(o.name for o in hag.objects))
     if hag.locations:
@@ -81,11 +185,23 @@ def manual_block(hag: Hag, spec: str, pages: Sequence[str] = (), max_chars: int 
     return "\n".join(blocks)
 
 
+def readable_state(hag: Hag, state: Mapping[str, Any]) -> Mapping[str, Any]:
+    """`state` with numeric values (schema_version 2) written as plans and goals write them ('1min30s',
+    '8:00', '180 °C') and a partial keypad entry as `typed 80`; a v1 state is returned as it is."""
+    numerics = hag.numerics
+    if not numerics:
+        return state
+    out: dict[str, Any] = {}
+    for comp, value in state.items():
+        out[comp] = _numeric_text(numerics[comp], value) if comp in numerics else value
+    return out
+
+
 def observation_block(hag: Hag, state: Mapping[str, Any] | None, image: bool) -> str:
     """The observation: an image slot, or the state caption when the model reads text."""
     if image:
         return f"Observation: {IMAGE_SLOT}"
-    return f"Observation: {describe_state(state or {}, hag)}"
+    return f"Observation: {describe_state(readable_state(hag, state or {}), hag)}"
 
 
 def plan_progress(lines: Sequence[str], history: Sequence[str]) -> int:
