@@ -74,12 +74,10 @@ def reading(hag: Hag, comp: str, value: Any) -> str:
 
 def with_unit(text: str, unit: str | None) -> str:
     """A number with its unit as a display prints it: a symbol or a short unit glued after it (``180°C``,
-    ``50%``, ``1.5kg``), a word before it in capitals like the other readings (``LEVEL 7``)."""
-    if not unit:
-        return text
-    if len(unit) <= 3 or not unit[0].isalpha():
+    ``50%``, ``1.5kg``); a unit written as a word (``level``) is not printed, as panels print symbols."""
+    if unit and (len(unit) <= 3 or not unit[0].isalpha()):
         return text + unit.replace(" ", "")
-    return f"{unit.upper()} {text}"
+    return text
 
 
 def numeric_reading(numeric: Numeric, value: Any) -> str:

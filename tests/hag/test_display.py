@@ -182,10 +182,10 @@ def test_v2_display_shows_numbers_in_their_format_and_unit() -> None:
     assert check_hag(data) == []
     hag = load_hag_dict(data)
     part = hag.part("display")
-    assert display_lines(hag, part, {}) == ("0:00", "150°C  12:00  50%  0:00  1.5kg  LEVEL 10")
+    assert display_lines(hag, part, {}) == ("0:00", "150°C  12:00  50%  0:00  1.5kg  10")
     values = {"cook_time": 90, "temp": 180, "clock": 8 * 3600, "fan": 100, "delay": 8 * 3600 + 30 * 60,
               "weight": 0.5, "power": 7, "status": "running"}
-    assert display_lines(hag, part, values) == ("1:30", "180°C  8:00  100%  8:30  0.5kg  LEVEL 7  RUN")
+    assert display_lines(hag, part, values) == ("1:30", "180°C  8:00  100%  8:30  0.5kg  7  RUN")
 
 
 def test_v2_display_follows_the_simulator_and_shows_a_partial_entry_as_typed() -> None:
@@ -208,8 +208,8 @@ def test_v2_display_follows_the_simulator_and_shows_a_partial_entry_as_typed() -
 
 
 @pytest.mark.parametrize("name, values, expected", [
-    ("keypad_microwave.yaml", {}, ("0:00", "LEVEL 10")),
-    ("keypad_microwave.yaml", {"cook_time": 90, "power": 7, "status": "running"}, ("1:30", "LEVEL 7  RUN")),
+    ("keypad_microwave.yaml", {}, ("0:00", "10")),
+    ("keypad_microwave.yaml", {"cook_time": 90, "power": 7, "status": "running"}, ("1:30", "7  RUN")),
     ("bread_maker.yaml", {}, ("0:00", "1")),
     ("bread_maker.yaml", {"delay": 8 * 3600 + 30 * 60, "menu": 5}, ("8:30", "5")),
 ])

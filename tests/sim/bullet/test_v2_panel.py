@@ -121,6 +121,6 @@ def test_a_v2_example_in_the_env_types_a_time_on_its_keypad() -> None:
             assert info["valid"], (line, info["refusal"])
             texts.append(env.scene(hag.id).display_text["display"])
         assert [t[0] for t in texts] == ["0:00", "0:01", "0:13", "1:30", "1:30", "1:30"]
-        assert texts[-1][1] == "LEVEL 7  RUN" and terminated and reward == 1.0
+        assert texts[-1][1] == "7  RUN" and terminated and reward == 1.0
     finally:
         env.close()
