@@ -1,0 +1,76 @@
+# Planning tasks on the HAG v2 dev set (issue #12): each goal is a list of `mage plan --goal` clauses,
+# planned from the HAG's initial state. expect: plan (the manual's use case can be set up) or
+# unreachable (the manual rules it out; `why` says which rule). tests/hag/test_devset.py plans every
+# `plan` task and replays the plan in the simulator.
+
+# --- De'Longhi ESAM3300 espresso machine
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: [status=running, delivery=coffee, cups=2, "coffee flavor dial=strong"], expect: plan, why: "two strong coffees from beans: flavor dial clockwise, switch on, two cup button"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: [status=running, delivery=coffee, "ground coffee function=on", "coffee quantity dial=long"], expect: plan, why: "one long coffee from pre-ground coffee (ground coffee button, then the one cup button)"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: ["hot water selection=on", "steam knob=open", "milk frother=outside"], expect: plan, why: "hot water from the frother: frother out, hot water button, steam knob open"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: ["steam knob=open", "hot water selection=off", "milk frother=outside", status=idle], expect: plan, why: "steam for a cappuccino: the steam knob opened with hot water not selected"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: ["water hardness=2", setting=none], expect: plan, why: "water hardness 2: hold the rinse button 5 s with the machine off, ground coffee button to step the lights, rinse button saves"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: [delivery=descale, status=running], expect: plan, why: "descaling: hold the rinse button 5 s when ready, then open the steam knob"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: [delivery=rinse, status=running], expect: plan, why: "a rinse (pre-heat the infuser) with the rinse button"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: ["grinding coarseness regulator=coarser"], expect: plan, why: "the grinder is adjusted one click, only while it grinds (a coffee is being made)"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: [status=running, delivery=coffee, cups=2, "ground coffee function=on"], expect: unreachable, why: "with pre-ground coffee only one cup can be made at a time"}
+- {hag: examples/hag_v2/delonghi_esam3300.yaml, goal: [infuser=removed, status=idle], expect: unreachable, why: "the infuser comes out only with the machine off, and the service door (needed to switch on) closes only with the infuser in"}
+
+# --- Zanussi ZDLN5521 dishwasher
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=eco, "extra power=on", status=running], expect: plan, why: "ECO with Extra Power, started by closing the door"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=eco, delay=3h, status=delayed], expect: plan, why: "delay start 3 h on ECO: select, Delay start, close the door to start the countdown"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=pre_rinse, status=running], expect: plan, why: "Pre-rinse: hold 30 min for 3 s, close the door"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=machine_care, status=running], expect: plan, why: "Machine Care: hold Extra Power and AUTO together for 3 s, close the door"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: ["water hardness=8", mode=programmes], expect: plan, why: "water softener level 8 in setting mode (30 min + ECO for 3 s, OK, Next, OK, leave)"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: ["auto door open=off", mode=programmes], expect: plan, why: "AirDry (auto door open) switched off in setting mode (setting 4)"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=min30, status=running], expect: plan, why: "the 30 min programme"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=auto, "extra power=on"], expect: unreachable, why: "Extra Power does not apply to AUTO"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=eco, delay=3h, status=delayed, "extra power=on", "end sound=on"], expect: plan, why: "end sound on in setting mode, then ECO + Extra Power with the 3 h delay"}
+
+# --- DW 395 HCG microwave with grill
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, "cook time=2min", power=100], expect: plan, why: "express cooking: each Start/Quick Start press adds 30 s at full power"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=dis2], expect: plan, why: "disinfection mode 2: Disinfect key, dial to dIS2, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=deodorize], expect: plan, why: "deodorize: Disinfect key, dial to dEo, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, "menu code=10", "defrost weight=600"], expect: plan, why: "auto defrost 600 g: dial anticlockwise twice, Start, weight on the dial, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=auto_cook, "menu code=3"], expect: plan, why: "auto cook menu 3 (rice)"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=microwave, power=50, "cook time=1min"], expect: plan, why: "microwave at 50 % for a minute: Power/Clock six presses, dial, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=grill, "cook time=12min"], expect: plan, why: "grill for 12 minutes: Grill/Combi. once, dial, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: ["child lock=on"], expect: plan, why: "child lock: hold Stop/Cancel 3 s in standby"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: ["child lock=on", status=running], expect: unreachable, why: "the child lock is set in standby only and disables every key, Start included"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [door=open, status=running], expect: unreachable, why: "the oven never cooks with the door open (opening it pauses cooking)"}
+
+# --- Samsung SW75V9W top-load washer
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Quick", delay=5h, status=delayed], expect: plan, why: "Quick programme to finish in 5 h: Delay Start pressed until 5 h, then Start/Pause"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Blanket", "air turbo=min15", status=running], expect: plan, why: "Blanket with Air Turbo 15 Min"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["manual course=on", "wash cycle=off", "spin cycle=off", "rinse cycle=on", rinses=3, status=running], expect: plan, why: "rinse only, raised to three rinses while rinsing"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["manual course=on", "wash cycle=off", "rinse cycle=off", "spin time=7min", status=running], expect: plan, why: "spin only for 7 minutes"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Wool", "water level=low", status=running, lid=closed], expect: plan, why: "Wool at a low water level"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["child lock=on", status=running], expect: plan, why: "child lock during a wash: Rinse and Spin held together for 3 s"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Water Saving", "water supply=cold_hot", status=running], expect: plan, why: "Water Saving with cold and hot water"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Wool", "water supply=hot"], expect: unreachable, why: "Wool takes cold water only"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: [error=CL, "child lock=off"], expect: unreachable, why: "the child lock cannot be released while CL is shown"}
+
+# --- rice cooker with Hr/Min keys (hand-written panel)
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=brown_rice, status=preset, "preset hours=7", "preset minutes=30"], expect: plan, why: "brown rice ready in 7:30: Menu, Timer, Hr x7, Min x3, Start"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=porridge, status=preset, "preset hours=6", "preset minutes=0"], expect: plan, why: "porridge preset 6 hours ahead"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=steam, "steam time=25min", status=running], expect: plan, why: "steam for 25 minutes with the Min key"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=slow_cook, "slow cook hours=8h", status=running], expect: plan, why: "slow cook 8 hours with the Hr key"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=quick, status=running], expect: plan, why: "quick rice"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [status=keep_warm], expect: plan, why: "keep warm on its own"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=white_rice, status=preset, "preset hours=23", "preset minutes=50"], expect: plan, why: "the longest preset, 23:50 (Hr wraps after 23, Min after 50)"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=quick, status=preset], expect: unreachable, why: "Quick and Steam take no preset"}
+
+# --- keypad microwave (hand-written panel)
+- {hag: examples/hag_v2/keypad_microwave.yaml, goal: [status=running, "cook time=1min30s", power=7], expect: plan, why: "1:30 at power 7"}
+- {hag: examples/hag_v2/keypad_microwave.yaml, goal: ["cook time>=5min", status=running], expect: plan, why: "at least five minutes of cooking"}
+- {hag: examples/hag_v2/keypad_microwave.yaml, goal: [clock=8:00, "entry field=none"], expect: plan, why: "set the clock to 8:00 (Clock, 8 0 0, Clock)"}
+- {hag: examples/hag_v2/keypad_microwave.yaml, goal: [soup=turntable, status=running, "cook time=2min"], expect: plan, why: "soup inside, two minutes"}
+- {hag: examples/hag_v2/keypad_microwave.yaml, goal: ["child lock=on", status=idle], expect: plan, why: "child lock on while idle"}
+- {hag: examples/hag_v2/keypad_microwave.yaml, goal: [status=running, door=open], expect: unreachable, why: "opening the door pauses cooking"}
+
+# --- bread maker with a +/- delay timer (hand-written panel)
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [menu=5, delay=8h30min, status=running], expect: plan, why: "menu 5 ready after an 8:30 delay"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [menu=12, "crust key=dark", "loaf size key=small"], expect: plan, why: "menu 12, dark crust, 1.5 lb loaf"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [delay=13h, status=running], expect: plan, why: "the longest delay, 13 h"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [status=running, lid=open, delay=0s, menu=1], expect: plan, why: "the lid may be lifted once baking has started"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [status=running, menu=3, "crust key=light"], expect: plan, why: "menu 3 with a light crust"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [status=finished, "delay>=10min"], expect: unreachable, why: "the delay is set only before the start and is cleared when the bread is done"}
