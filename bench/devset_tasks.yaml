@@ -39,14 +39,14 @@
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [door=open, status=running], expect: unreachable, why: "the oven never cooks with the door open (opening it pauses cooking)"}
 
 # --- Samsung SW75V9W top-load washer
-- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Quick", delay=5h, status=delayed], expect: plan, why: "Quick programme to finish in 5 h: Delay Start pressed until 5 h, then Start/Pause"}
-- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Blanket", "air turbo=min15", status=running], expect: plan, why: "Blanket with Air Turbo 15 Min"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Quick", delay=5h, status=delayed], expect: plan, why: "Quick programme to finish in 5 h: Delay Start pressed until 5 h, then Start/Pause"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Blanket", "air turbo=min15", status=running], expect: plan, why: "Blanket with Air Turbo 15 Min"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["manual course=on", "wash cycle=off", "spin cycle=off", "rinse cycle=on", rinses=3, status=running], expect: plan, why: "rinse only, raised to three rinses while rinsing"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["manual course=on", "wash cycle=off", "rinse cycle=off", "spin time=7min", status=running], expect: plan, why: "spin only for 7 minutes"}
-- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Wool", "water level=low", status=running, lid=closed], expect: plan, why: "Wool at a low water level"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Wool", "water level=low", status=running, lid=closed], expect: plan, why: "Wool at a low water level"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["child lock=on", status=running], expect: plan, why: "child lock during a wash: Rinse and Spin held together for 3 s"}
-- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Water Saving", "water supply=cold_hot", status=running], expect: plan, why: "Water Saving with cold and hot water"}
-- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["programs selection button=Wool", "water supply=hot"], expect: unreachable, why: "Wool takes cold water only"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Water Saving", "water supply=cold_hot", status=running], expect: plan, why: "Water Saving with cold and hot water"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Wool", "water supply=hot"], expect: unreachable, why: "Wool takes cold water only"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: [error=CL, "child lock=off"], expect: unreachable, why: "the child lock cannot be released while CL is shown"}
 
 # --- rice cooker with Hr/Min keys (hand-written panel)
@@ -74,3 +74,13 @@
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [status=running, lid=open, delay=0s, menu=1], expect: plan, why: "the lid may be lifted once baking has started"}
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [status=running, menu=3, "crust key=light"], expect: plan, why: "menu 3 with a light crust"}
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [status=finished, "delay>=10min"], expect: unreachable, why: "the delay is set only before the start and is cleared when the bread is done"}
+
+# --- dehumidifier with hold gestures, a two-button chord and a bucket precondition (hand-written panel)
+- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "target humidity=45", "fan speed=high"], expect: plan, why: "the bucket light is on at the start: empty the bucket, switch on, 45 % with the high fan"}
+- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, mode=continuous, timer=8h], expect: plan, why: "continuous drying that switches off after 8 h"}
+- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "child lock=on"], expect: plan, why: "child lock: Fan and Timer held together for 3 s"}
+- {hag: examples/hag_v2/dehumidifier.yaml, goal: ["filter reminder=off"], expect: plan, why: "filter reminder reset by holding Mode 3 s"}
+- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=off, timer=3h, "water bucket=in_place"], expect: plan, why: "switch on by itself in 3 h"}
+- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, mode=dry, "target humidity=35", "fan speed=high"], expect: plan, why: "Dry mode at the lowest target, 35 %"}
+- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "water bucket=removed"], expect: unreachable, why: "pulling the bucket out stops the unit and it does not start without the bucket"}
+- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "bucket water=full"], expect: unreachable, why: "the unit does not run while the bucket is full"}

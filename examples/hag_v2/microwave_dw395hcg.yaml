@@ -34,7 +34,9 @@ variables:
   - {id: menu_code, name: menu code, type: number, min: 1, max: 10, at_end: wrap, initial: 1}
   - {id: weight, name: defrost weight, type: number, min: 100, max: 1800, step: 100, initial: 100, unit: g}
   - {id: clock_format, name: clock format, type: enum, values: [h12, h24], initial: h12}
-  - {id: clock, name: clock, type: time, min: "0:00", max: "23:59", step: 1min, at_end: wrap, initial: "1:00", format: clock}
+  # the clock is set hour digits first, then minute digits, each with the dial (no carry between them)
+  - {id: clock_h, name: clock hours, type: number, min: 0, max: 23, at_end: wrap, initial: 1, unit: h}
+  - {id: clock_min, name: clock minutes, type: number, min: 0, max: 59, at_end: wrap, initial: 0, unit: min}
   - {id: child_lock, name: child lock, type: enum, values: ["off", "on"], initial: "off"}
 parts:
   - id: door
@@ -54,7 +56,7 @@ parts:
     kind: display
     pages: [1]
     provenance: {page: 1, status: verified, by: hand}
-    shows: [cook_time, power, mode, clock, child_lock]
+    shows: [cook_time, power, mode, clock_h, clock_min, child_lock]
     states: {type: display}
   - id: power_clock
     name: power/clock button
@@ -105,8 +107,8 @@ parts:
       edges:
         - {action: press, when: {field: power}, effects: {set: {field: time}, inc: cook_time}}
         - {action: press, when: {field: time}, effects: {inc: cook_time}}
-        - {action: press, when: {field: [clock_format, clock_hour]}, effects: {set: {field: clock_hour}, add: {clock: 1h}}}
-        - {action: press, when: {field: clock_minute}, effects: {add: {clock: 1min}}}
+        - {action: press, when: {field: [clock_format, clock_hour]}, effects: {set: {field: clock_hour}, inc: clock_h}}
+        - {action: press, when: {field: clock_minute}, effects: {inc: clock_min}}
         - {action: press, when: {mode: dis1}, effects: {set: {mode: dis2}}}
         - {action: press, when: {mode: dis2}, effects: {set: {mode: deodorize}}}
         - {action: press, when: {mode: deodorize}, effects: {set: {mode: eco}}}
@@ -125,8 +127,8 @@ parts:
       type: momentary
       edges:
         - {action: press, when: {field: [power, time]}, effects: {set: {field: time}, dec: cook_time}}
-        - {action: press, when: {field: [clock_format, clock_hour]}, effects: {set: {field: clock_hour}, add: {clock: -1h}}}
-        - {action: press, when: {field: clock_minute}, effects: {add: {clock: -1min}}}
+        - {action: press, when: {field: [clock_format, clock_hour]}, effects: {set: {field: clock_hour}, dec: clock_h}}
+        - {action: press, when: {field: clock_minute}, effects: {dec: clock_min}}
         - {action: press, when: {mode: dis2}, effects: {set: {mode: dis1}}}
         - {action: press, when: {mode: deodorize}, effects: {set: {mode: dis2}}}
         - {action: press, when: {mode: eco}, effects: {set: {mode: deodorize}}}

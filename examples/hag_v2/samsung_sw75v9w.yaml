@@ -98,7 +98,7 @@ parts:
         - {action: press, when: {status: [idle, finished], delay: {ge: 3h}}, effects: {set: {status: delayed}}}
         - {action: press, requires: {status: [idle, finished], error: none}, message: switch the washer on first, effects: {set: {status: running}}}
   - id: programs
-    name: programs selection button
+    name: program select button
     kind: button
     pages: [11, 12, 13]
     provenance: {page: 11, status: verified, by: hand}
