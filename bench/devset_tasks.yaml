@@ -29,7 +29,7 @@
 # --- DW 395 HCG microwave with grill
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, "cook time=2min", power=100], expect: plan, why: "express cooking: each Start/Quick Start press adds 30 s at full power"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=dis2], expect: plan, why: "disinfection mode 2: Disinfect key, dial to dIS2, Start"}
-- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=deodorize], expect: plan, why: "deodorize: Disinfect key, dial to dEo, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: ["clock hours=20", "clock minutes=30", "clock format=h24", field=none], expect: plan, why: "clock 20:30 on the 24 h clock: hold Power/Clock 3 s, press it for 24 h, hours on the dial, confirm, minutes, confirm"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, "menu code=10", "defrost weight=600"], expect: plan, why: "auto defrost 600 g: dial anticlockwise twice, Start, weight on the dial, Start"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=auto_cook, "menu code=3"], expect: plan, why: "auto cook menu 3 (rice)"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=microwave, power=50, "cook time=1min"], expect: plan, why: "microwave at 50 % for a minute: Power/Clock six presses, dial, Start"}

@@ -38,6 +38,14 @@ def _squash(text: str) -> str:
     return re.sub(r"\s+", " ", text)
 
 
+def _pdf_reader(path: Path):  # noqa: ANN202 (pypdf is optional: the `pdf` extra)
+    """A pypdf reader, for machines without poppler-utils."""
+    from pypdf import PdfReader
+
+    logging.getLogger("pypdf").setLevel(logging.ERROR)  # its repair warnings on these files are not ours
+    return PdfReader(path)
+
+
 def manual_text(path: Path) -> str:
     """The text of a manual: a .txt as it is, a PDF through pdftotext (or pypdf when it is missing)."""
     if path.suffix == ".txt":
@@ -45,11 +53,7 @@ def manual_text(path: Path) -> str:
     if shutil.which("pdftotext"):
         return subprocess.run(["pdftotext", "-layout", str(path), "-"], check=True, capture_output=True,
                               text=True).stdout
-    from pypdf import PdfReader  # the `pdf` extra
-
-    logging.getLogger("pypdf").setLevel(logging.ERROR)  # its layout warnings are not ours to report
-
-    return "\n".join(page.extract_text() or "" for page in PdfReader(path).pages)
+    return "\n".join(page.extract_text() or "" for page in _pdf_reader(path).pages)
 
 
 def page_count(path: Path) -> int:
@@ -59,9 +63,7 @@ def page_count(path: Path) -> int:
     if shutil.which("pdfinfo"):
         out = subprocess.run(["pdfinfo", str(path)], check=True, capture_output=True, text=True).stdout
         return int(re.search(r"^Pages:\s+(\d+)", out, re.M).group(1))
-    from pypdf import PdfReader
-
-    return len(PdfReader(path).pages)
+    return len(_pdf_reader(path).pages)
 
 
 def control_names(hag: dict) -> list[str]:
