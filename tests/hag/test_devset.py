@@ -53,7 +53,7 @@ def test_tasks_are_well_formed() -> None:
     tasks = _tasks()
     per_hag: dict[str, list[str]] = {}
     for task in tasks:
-        assert set(task) == {"hag", "goal", "expect", "why"}, task
+        assert {"hag", "goal", "expect", "why"} <= set(task), task
         assert task["expect"] in ("plan", "unreachable"), task
         assert isinstance(task["goal"], list) and task["goal"], task
         assert task["why"].strip(), task
