@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Sequence
 
 from mage_cli.errors import PlanSyntaxError
-from mage_cli.plan.text import find_actions, parse_action
+from mage_cli.plan.quoting import scan_arguments
+from mage_cli.plan.text import find_actions, format_call, parse_action
 from mage_cli.registry import Registry
 from mage_cli.sim.symbolic.engine import Simulator
 
@@ -34,15 +35,30 @@ _SPACE = re.compile(r"\s+")
 # actions), then anything up to the first `)`, line breaks included. Digits or `_` end a name: in
 # `set_state(x)` they read the action `state`.
 _AUTHORS_ACTION = re.compile(r"([A-Za-z]+)\(([^)]*)\)")
+_AUTHORS_START = re.compile(r"([A-Za-z]+)\(")
 
 
 def authors_actions(text: str) -> Actions:
     """`(name, args)` of every action in `text` as the authors' parser reads it: text lower-cased first (their
     inference lower-cases the answer and the reference before any parsing), arguments split on commas and
-    stripped, empty arguments dropped (`press(x, 1,)` has two arguments)."""
+    stripped, empty arguments dropped (`press(x, 1,)` has two arguments).
+
+    One addition for labels their appliances never had: a quoted argument (`set(program, "cottons, 40 °c")`,
+    mage's plan text for a label with a comma or a parenthesis) is one argument, unescaped, and its `)` does
+    not end the action. Text without a well-formed quoted argument reads exactly as theirs."""
+    lowered = text.lower()
     found: Actions = []
-    for name, body in _AUTHORS_ACTION.findall(text.lower()):
-        found.append((name, [a.strip() for a in body.split(",") if a.strip()]))
+    if '"' not in lowered:
+        for name, body in _AUTHORS_ACTION.findall(lowered):
+            found.append((name, [a.strip() for a in body.split(",") if a.strip()]))
+        return found
+    pos = 0
+    while (match := _AUTHORS_START.search(lowered, pos)) is not None:
+        got = scan_arguments(lowered, match.end(), inner_parens=True, line_breaks=True)
+        if got is None:  # no `)` after this start: their pattern finds no action here or later
+            return found
+        found.append((match.group(1), [a for a in got[0] if a.strip()]))
+        pos = got[1]
     return found
 
 
@@ -117,7 +133,8 @@ def closed_loop_rule(prediction: str, reference: str) -> float:
     found = authors_actions(first_line)
     if found:  # they store the first action re-written, then parse that text again when scoring
         name, args = found[0]
-        first_line = f"{name}({', '.join(args)})"
+        # a quoted label stays quoted in the re-written action (else its commas would split it)
+        first_line = format_call(name, args) if '"' in first_line else f"{name}({', '.join(args)})"
     pred, ref = _both(first_line, reference)
     if not pred or not ref or len(pred) != len(ref):
         return 0.0

@@ -27,7 +27,7 @@ from mage_cli.eval.planners import GroundQuery, Planner, PlanQuery, StepQuery
 from mage_cli.hag.manual import read_page_texts
 from mage_cli.hag.model import Hag
 from mage_cli.plan.action import Action
-from mage_cli.plan.text import find_actions, parse_action
+from mage_cli.plan.text import find_actions, format_call, parse_action
 from mage_cli.registry import Registry
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.search import distance
@@ -125,7 +125,7 @@ def _ask(call: Callable[[], str]) -> tuple[str, str | None]:
 
 
 def _parsed(text: str) -> list[str]:
-    return [f"{name}({', '.join(args)})" for name, args in find_actions(text)]
+    return [format_call(name, args) for name, args in find_actions(text)]
 
 
 def _first_action(text: str) -> tuple[Action | None, str | None]:
@@ -139,7 +139,7 @@ def _first_action(text: str) -> tuple[Action | None, str | None]:
                 if found:
                     try:
                         name, args = found[0]
-                        return parse_action(f"{name}({', '.join(args)})"), None
+                        return parse_action(format_call(name, args)), None
                     except PlanSyntaxError as inner:
                         return None, inner.message
                 return None, err.message

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from typing import Any, Union
 
 from mage_cli.errors import PlanSyntaxError
+from mage_cli.plan.quoting import format_argument
 from mage_cli.plan.values import Rotation, format_duration
 from mage_cli.plan.vocabulary import VOCABULARY
 
@@ -67,5 +68,10 @@ class Action:
     def __str__(self) -> str:
         parts = []
         for (_, ptype), value in zip(VOCABULARY[self.name].params, self.args):
-            parts.append(format_duration(int(value)) if ptype == "duration" else str(value))
+            if ptype == "duration":
+                parts.append(format_duration(int(value)))
+            elif isinstance(value, str):  # a name or label: quoted only when it would not read back bare
+                parts.append(format_argument(value))
+            else:
+                parts.append(str(value))
         return f"{self.name}({', '.join(parts)})"
