@@ -115,6 +115,7 @@ def iter_errors(name: str, data: Any) -> Iterator[tuple[tuple, str]]:
 _PATTERN_RULES = {
     "^[a-z0-9_]+$": "an id of lowercase letters, digits and _",
     "^[^,()\\n]+$": "a name without commas, parentheses or line breaks",
+    "^[^\\n]+$": "a name on one line",
 }
 
 

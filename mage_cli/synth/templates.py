@@ -57,6 +57,7 @@ class TemplateSet:
     templates: tuple[Template, ...]
     words: dict[str, tuple[str, ...]]
     source: str
+    generic: bool = False  # the category has no templates: these are the generic ones
 
 
 def _placeholders(text: str) -> set[str]:
@@ -119,20 +120,41 @@ def _load(path: Path, data: Any, lines: dict[tuple, int]) -> TemplateSet:
     return TemplateSet(category=data["category"], templates=tuple(templates), words=words, source=str(path))
 
 
+GENERIC = "_generic.yaml"  # templates for any appliance, drawn from its HAG alone (no category words)
+
+
 @lru_cache(maxsize=None)
-def templates_for(category: str, folder: Path = TEMPLATE_DIR) -> TemplateSet:
-    """The templates of `category`: `<folder>/<category>.yaml` plus the shared `_common.yaml`."""
+def templates_for(category: str, folder: Path = TEMPLATE_DIR, *, generic: bool = False) -> TemplateSet:
+    """The templates of `category`: `<folder>/<category>.yaml` plus the shared `_common.yaml`. With
+    `generic` (a schema_version 2 HAG), a category without a file of its own gets the generic templates,
+    `_generic.yaml` plus `_common.yaml` (the folder's copies, else the shipped ones): every task they make
+    is filled from the appliance's own parts, states, variables, objects and program."""
     own = Path(folder) / f"{category}.yaml"
     common = Path(folder) / "_common.yaml"
     if not own.exists():
         if Path(folder) == TEMPLATE_DIR:
             require_shipped(TEMPLATE_DIR)  # a broken installation, not a missing category file
+        if generic:
+            return _generic_set(category, Path(folder))
         raise TemplateError(f"no templates for category {category!r}", where=str(folder),
-                            fix=f"add {own.name} to the template folder (see templates/microwave.yaml)")
-    sets = [load_templates(p) for p in (common, own) if p.exists()]
+                            fix=f"add {own.name} to the template folder (see templates/microwave.yaml); "
+                                f"a schema_version 2 HAG uses the generic templates instead")
+    return _merged(category, [p for p in (common, own) if p.exists()], own)
+
+
+def _generic_set(category: str, folder: Path) -> TemplateSet:
+    """`_generic.yaml` and `_common.yaml` for a category that has no templates of its own."""
+    paths = [folder / name if (folder / name).exists() else TEMPLATE_DIR / name for name in ("_common.yaml", GENERIC)]
+    tset = _merged(category, paths, paths[1])
+    return TemplateSet(category=category, templates=tset.templates, words=tset.words, source=tset.source,
+                       generic=True)
+
+
+def _merged(category: str, paths: list[Path], source: Path) -> TemplateSet:
+    sets = [load_templates(p) for p in paths]
     words: dict[str, tuple[str, ...]] = {}
     templates: list[Template] = []
     for item in sets:
         words.update(item.words)
         templates.extend(item.templates)
-    return TemplateSet(category=category, templates=tuple(templates), words=words, source=str(own))
+    return TemplateSet(category=category, templates=tuple(templates), words=words, source=str(source))

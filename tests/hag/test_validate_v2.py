@@ -126,3 +126,63 @@ def test_v2_examples_are_valid_and_small() -> None:
     for path in paths:
         assert problems_in_file(path) == [], path
         assert len(path.read_text(encoding="utf-8").splitlines()) <= 300, path
+
+
+# ----- labels as real panels print them (v2), the v1 name rule, categories outside the library's 22
+
+PANEL_LABELS = [("    name: plus\n", '    name: "Start/+30 sec, quick"\n'),
+                ("    name: minus\n", "    name: Pizza (12\")\n"),
+                ("{id: open, label: open}", "{id: open, label: 'open (1/2 way): 180 °C'}"),
+                ("{id: status, name: status,", "{id: status, name: \"status, \\\"run\\\" (P)\",")]
+
+
+def _with_labels(text: str) -> str:
+    for old, new in PANEL_LABELS:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    return text
+
+
+def test_v2_names_and_labels_may_hold_commas_parentheses_and_quotes(tiny_v2_text: str, tmp_path: Path) -> None:
+    path = tmp_path / "labels.yaml"
+    path.write_text(_with_labels(tiny_v2_text), encoding="utf-8")
+    assert problems_in_file(path) == []
+    hag = load_hag(path)
+    names = {p.id: p.name for p in hag.parts}
+    assert names["plus"] == "Start/+30 sec, quick" and names["minus"] == 'Pizza (12")'
+    assert hag.variable("status").name == 'status, "run" (P)'
+
+
+def test_v1_keeps_its_name_rule_with_file_and_line(tiny_oven_path: Path, tmp_path: Path) -> None:
+    text = tiny_oven_path.read_text(encoding="utf-8")
+    name = next(line for line in text.splitlines() if line.strip().startswith("name:") and "(" not in line)
+    path = tmp_path / "v1.yaml"
+    path.write_text(text.replace(name, name.rstrip() + " (main), left", 1), encoding="utf-8")
+    line = text[:text.index(name)].count("\n") + 1
+    problems = problems_in_file(path)
+    assert problems and problems[0].startswith(f"{path}:{line}: ")
+    assert "must be a name without commas, parentheses or line breaks" in problems[0]
+
+
+def test_v2_name_with_a_line_break_is_refused_with_its_line(tiny_v2_text: str, tmp_path: Path) -> None:
+    path = tmp_path / "broken.yaml"
+    text = tiny_v2_text.replace("    name: plus\n", '    name: "plus\\nminus"\n', 1)
+    path.write_text(text, encoding="utf-8")
+    line = text[:text.index('"plus\\nminus"')].count("\n") + 1
+    problems = problems_in_file(path)
+    assert problems and problems[0].startswith(f"{path}:{line}: ") and "must be a name on one line" in problems[0]
+
+
+def test_any_id_shaped_category_is_accepted(tiny_v2_text: str, tmp_path: Path) -> None:
+    path = tmp_path / "washer.yaml"
+    for version in ("2", "1"):
+        text = tiny_v2_text.replace("category: microwave", "category: bottle_washer")
+        if version == "1":  # a v1 file of a new category (no numeric variables)
+            text = (FIXTURES / "tiny_oven.yaml").read_text(encoding="utf-8")
+            text = text.replace(f"category: {load_hag(FIXTURES / 'tiny_oven.yaml').category}", "category: juicer")
+        assert "category: bottle_washer" in text or "category: juicer" in text
+        path.write_text(text, encoding="utf-8")
+        assert problems_in_file(path) == [], version
+    path.write_text(tiny_v2_text.replace("category: microwave", "category: Bottle Washer"), encoding="utf-8")
+    problems = problems_in_file(path)
+    assert problems and "an id of lowercase letters, digits and _" in problems[0] and f"{path}:3: " in problems[0]
