@@ -9,6 +9,7 @@ argument is an ordinary character (`12" pizza` reads as written), so every bare 
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 from typing import Optional
 
 # Characters `str.splitlines` breaks a line at: inside quotes they are escaped, so an action stays one line.
@@ -43,6 +44,7 @@ def quote(text: str) -> str:
     return '"' + "".join(out) + '"'
 
 
+@lru_cache(maxsize=8192)  # plans repeat a few names; formatting runs for every action synthesis writes
 def format_argument(text: str) -> str:
     """A name or label as a plan argument: bare when it reads back bare, else quoted."""
     return quote(text) if needs_quotes(text) else text
