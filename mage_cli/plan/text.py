@@ -50,7 +50,7 @@ def parse_action(text: str) -> Action:
         raw_args = split_arguments(match.group(2))
     except QuoteError as err:
         raise PlanSyntaxError(f"{err} in {text.strip()!r}",
-                              fix='write a quoted name as "..." with \\" for a quote and \\\\ for a backslash') from None
+                              fix='quote a name as "..." with \\" for a quote and \\\\ for a backslash') from None
     if len(raw_args) != len(spec.params):
         raise PlanSyntaxError(
             f"{name} takes {len(spec.params)} argument(s), got {len(raw_args)}",

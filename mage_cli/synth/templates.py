@@ -144,7 +144,8 @@ def templates_for(category: str, folder: Path = TEMPLATE_DIR, *, generic: bool =
 
 def _generic_set(category: str, folder: Path) -> TemplateSet:
     """`_generic.yaml` and `_common.yaml` for a category that has no templates of its own."""
-    paths = [folder / name if (folder / name).exists() else TEMPLATE_DIR / name for name in ("_common.yaml", GENERIC)]
+    paths = [folder / name if (folder / name).exists() else TEMPLATE_DIR / name
+             for name in ("_common.yaml", GENERIC)]
     tset = _merged(category, paths, paths[1])
     return TemplateSet(category=category, templates=tset.templates, words=tset.words, source=tset.source,
                        generic=True)
