@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
+from decimal import Decimal
 from typing import Any, Iterator, Mapping
 
 from mage_cli.hag.numeric import COMPARISONS, Numeric, numeric_from_dict
@@ -13,6 +15,10 @@ PAGE_TYPES = ("cover", "safety", "product_overview", "installation", "operating_
 STATEFUL_TYPES = ("binary", "discrete", "continuous")
 DISPLAY = "display"  # the state-graph type (and part kind) of a display: it shows state, nothing operates it
 UNIT_SECONDS = {"s": 1, "sec": 1, "min": 60, "h": 3600}
+FOCUS = "focus"  # v2: the variable type of a "current field": its value is the id of the field +/- keys edit now
+NO_FOCUS = "none"  # the value of a focus variable while no field is focused
+FOCUS_REF = "@"  # `inc: "@field"`: the variable the focus variable `field` points at now
+_MILLIS_PART = re.compile(r"(\d+(?:\.\d+)?)\s*(h|min|s)")
 
 Condition = Mapping[str, Any]
 
@@ -20,37 +26,77 @@ Condition = Mapping[str, Any]
 @dataclass(frozen=True)
 class Effects:
     """What an edge, a rule or the end of a program changes, applied in this order: set, shift (inc/dec),
-    add, append (keypad digits), clear."""
+    add, append (keypad digits), clear; then (v2) the effects on focused fields and `next`."""
 
     set: Mapping[str, Any] = field(default_factory=dict)
     append: Mapping[str, str] = field(default_factory=dict)
     clear: tuple[str, ...] = ()
     shift: Mapping[str, int] = field(default_factory=dict)  # numeric variable -> steps (inc: +N, dec: -N)
     add: Mapping[str, Any] = field(default_factory=dict)  # numeric variable -> signed amount, in its values' units
+    # v2 focus: keyed by the focus variable; they act on the field it points at when they apply
+    focus_shift: Mapping[str, int] = field(default_factory=dict)  # `inc: "@field"` -> {"field": 1}
+    focus_append: Mapping[str, str] = field(default_factory=dict)  # `append: {"@field": "7"}`
+    focus_clear: tuple[str, ...] = ()  # `clear: ["@field"]`
+    next: tuple[str, ...] = ()  # `next: field`: focus moves to the next of its fields (cyclic)
+    focus_fields: Mapping[str, tuple[str, ...]] = field(default_factory=dict, compare=False)  # focus -> its fields
+
+    @property
+    def focus(self) -> bool:
+        """Whether these effects act on a focused field or move a focus (schema_version 2)."""
+        return bool(self.focus_shift or self.focus_append or self.focus_clear or self.next)
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any] | None,
-                  numerics: Mapping[str, Numeric] | None = None) -> "Effects":
+                  numerics: Mapping[str, Numeric] | None = None,
+                  focuses: Mapping[str, tuple[str, ...]] | None = None) -> "Effects":
         """Build from the `effects` mapping of a HAG; `numerics` (variable id -> Numeric) reads the
-        literals of numeric variables ('1min30s', "8:00") as values."""
+        literals of numeric variables ('1min30s', "8:00") as values; `focuses` (focus variable id -> its
+        fields) lets `touched` name every field an `@focus` effect may change."""
         data = data or {}
         numerics = numerics or {}
         values = {comp: numerics[comp].parse(value) if comp in numerics else value
                   for comp, value in data.get("set", {}).items()}
         shift: dict[str, int] = {}
+        focus_shift: dict[str, int] = {}
         for key, sign in (("inc", 1), ("dec", -1)):
             named = data.get(key)
             if named is None:
                 continue
             counts = {named: 1} if isinstance(named, str) else dict(named)
             for comp, steps in counts.items():
-                shift[comp] = shift.get(comp, 0) + sign * int(steps)
+                target, name = (focus_shift, comp[1:]) if comp.startswith(FOCUS_REF) else (shift, comp)
+                target[name] = target.get(name, 0) + sign * int(steps)
         add = {comp: numerics[comp].parse(amount, amount=True) for comp, amount in data.get("add", {}).items()}
-        return cls(values, dict(data.get("append", {})), tuple(data.get("clear", ())), shift, add)
+        append = {c: d for c, d in data.get("append", {}).items() if not c.startswith(FOCUS_REF)}
+        focus_append = {c[1:]: d for c, d in data.get("append", {}).items() if c.startswith(FOCUS_REF)}
+        clear = tuple(c for c in data.get("clear", ()) if not c.startswith(FOCUS_REF))
+        focus_clear = tuple(c[1:] for c in data.get("clear", ()) if c.startswith(FOCUS_REF))
+        named_next = data.get("next", ())
+        moves = (named_next,) if isinstance(named_next, str) else tuple(named_next)
+        used = set(focus_shift) | set(focus_append) | set(focus_clear) | set(moves)
+        fields = {f: tuple((focuses or {}).get(f, ())) for f in sorted(used)}
+        return cls(values, append, clear, shift, add, focus_shift, focus_append, focus_clear, moves, fields)
 
     def touched(self) -> set[str]:
-        """Components these effects may change."""
-        return set(self.set) | set(self.append) | set(self.clear) | set(self.shift) | set(self.add)
+        """Components these effects may change (for an `@focus` effect: every field of the focus)."""
+        out = set(self.set) | set(self.append) | set(self.clear) | set(self.shift) | set(self.add)
+        if self.focus:
+            for focus in (*self.focus_shift, *self.focus_append, *self.focus_clear):
+                out |= set(self.focus_fields.get(focus, ()))
+            out |= set(self.next)
+        return out
+
+    def reads(self) -> set[str]:
+        """Components whose value decides what these effects change: the focus variables of `@` effects."""
+        return set(self.focus_shift) | set(self.focus_append) | set(self.focus_clear) | set(self.next)
+
+
+def parse_millis(text: str) -> int:
+    """A duration literal with fractions ('0.5s', '1min', '1.5s') as whole milliseconds (repeat rates)."""
+    total = Decimal(0)
+    for number, unit in _MILLIS_PART.findall(str(text)):
+        total += Decimal(number) * UNIT_SECONDS[unit] * 1000
+    return int(total)
 
 
 def normalise_condition(cond: Mapping[str, Any] | None, numerics: Mapping[str, Numeric]) -> dict[str, Any]:
@@ -100,6 +146,26 @@ class Edge:
     message: str | None = None
     effects: Effects = field(default_factory=Effects)
     irreversible: bool = False
+    repeat: "Repeat | None" = None  # v2 hold edges: auto-repeat while held
+
+
+@dataclass(frozen=True)
+class Repeat:
+    """Hold-to-repeat (v2) on a hold edge: held for the edge's `duration`, the key fires its effects, then
+    again every `every_ms` milliseconds while still held. The touch itself is a press (the part's press
+    edge fires first, when one fires now)."""
+
+    every_ms: int
+
+    def firings(self, duration_s: int, held_s: int) -> int:
+        """How often the hold edge's effects fire in a hold of `held_s` seconds (0: a shorter hold)."""
+        held, start = held_s * 1000, duration_s * 1000
+        return 0 if held < start else 1 + (held - start) // self.every_ms
+
+    def hold_for(self, duration_s: int, firings: int) -> int:
+        """The shortest hold in whole seconds that fires the effects at least `firings` times (>= 1)."""
+        millis = duration_s * 1000 + (firings - 1) * self.every_ms
+        return -(-millis // 1000)
 
 
 @dataclass(frozen=True)
@@ -158,6 +224,12 @@ class Variable:
     max_length: int = 4
     display: Mapping[str, str] = field(default_factory=dict)  # value -> what a display shows for it
     numeric: Numeric | None = None  # range, step, ends, keypad entry (numeric variables only)
+    fields: tuple[str, ...] = ()  # focus variables: the fields it can point at, in `next` order
+
+    @property
+    def is_focus(self) -> bool:
+        """Whether this is a focus variable (its value names the field +/- keys edit now)."""
+        return self.type == FOCUS
 
 
 @dataclass(frozen=True)
@@ -208,6 +280,28 @@ class Rule:
 
 
 @dataclass(frozen=True)
+class Chord:
+    """A two-(or more-)button gesture (v2): its keys pressed or held together. `part` is a momentary
+    pseudo-part carrying the chord's id, name and edges, so the simulator runs it like a key."""
+
+    id: str
+    name: str
+    keys: tuple[str, ...]
+    part: "Part"
+
+
+@dataclass(frozen=True)
+class Event:
+    """Something the environment causes (v2): the water runs low, the tank fills. It can happen while
+    `when` holds; a plan cannot choose it (`Simulator.happen` applies it)."""
+
+    id: str
+    name: str
+    when: Condition
+    effects: Effects
+
+
+@dataclass(frozen=True)
 class Program:
     """What `wait` does: the running program finishes after its duration."""
 
@@ -232,6 +326,8 @@ class Hag:
     interlocks: tuple[Interlock, ...]
     rules: tuple[Rule, ...]
     program: Program | None
+    chords: tuple[Chord, ...] = ()  # v2
+    events: tuple[Event, ...] = ()  # v2
     instance: Mapping[str, Any] = field(default_factory=dict)  # library instances: seed, index, style, specs
     appearance: Mapping[str, Any] = field(default_factory=dict)  # body shape, size, colour, panel (renderers)
     raw: Mapping[str, Any] = field(repr=False, compare=False, default_factory=dict)
@@ -262,6 +358,12 @@ class Hag:
                 yield edge.requires
             if with_lit:
                 yield part.lit
+        for chord in self.chords:
+            for edge in chord.part.edges:
+                yield edge.when
+                yield edge.requires
+        for event in self.events:
+            yield event.when
         for lock in self.interlocks:
             yield lock.when
         for rule in self.rules:
@@ -303,7 +405,9 @@ def duration_seconds(value: float, unit: str | None) -> int:
     return int(round(value * UNIT_SECONDS.get(unit or "min", 60)))
 
 
-def _edge(data: Mapping[str, Any], numerics: Mapping[str, Numeric]) -> Edge:
+def _edge(data: Mapping[str, Any], numerics: Mapping[str, Numeric],
+          focuses: Mapping[str, tuple[str, ...]] | None = None) -> Edge:
+    repeat = data.get("repeat")
     return Edge(
         action=data["action"],
         source=data.get("from"),
@@ -314,12 +418,14 @@ def _edge(data: Mapping[str, Any], numerics: Mapping[str, Numeric]) -> Edge:
         when=normalise_condition(data.get("when"), numerics),
         requires=normalise_condition(data.get("requires"), numerics),
         message=data.get("message"),
-        effects=Effects.from_dict(data.get("effects"), numerics),
+        effects=Effects.from_dict(data.get("effects"), numerics, focuses),
         irreversible=bool(data.get("irreversible", False)),
+        repeat=Repeat(parse_millis(repeat["every"])) if repeat else None,
     )
 
 
-def _part(data: Mapping[str, Any], numerics: Mapping[str, Numeric]) -> Part:
+def _part(data: Mapping[str, Any], numerics: Mapping[str, Numeric],
+          focuses: Mapping[str, tuple[str, ...]] | None = None) -> Part:
     graph = data["states"]
     return Part(
         id=data["id"],
@@ -330,7 +436,7 @@ def _part(data: Mapping[str, Any], numerics: Mapping[str, Numeric]) -> Part:
         initial=graph.get("initial"),
         nodes=tuple(Node(n["id"], n["label"], n.get("value"), n.get("angle"), n.get("display"))
                     for n in graph.get("nodes", ())),
-        edges=tuple(_edge(e, numerics) for e in graph.get("edges", ())),
+        edges=tuple(_edge(e, numerics, focuses) for e in graph.get("edges", ())),
         unit=graph.get("unit"),
         quantity=graph.get("quantity"),
         max_presses=int(graph.get("max_presses", 1)),
@@ -343,6 +449,10 @@ def _part(data: Mapping[str, Any], numerics: Mapping[str, Numeric]) -> Part:
 
 
 def _variable(v: Mapping[str, Any]) -> Variable:
+    if v["type"] == FOCUS:
+        fields = tuple(v["fields"])
+        return Variable(v["id"], v["name"], FOCUS, fields + (NO_FOCUS,), v.get("initial", fields[0]),
+                        display=dict(v.get("display", {})), fields=fields)
     if v["type"] in ("enum", "digits"):
         return Variable(v["id"], v["name"], v["type"], tuple(v.get("values", ())),
                         v.get("initial", v.get("values", [""])[0] if v["type"] == "enum" else ""),
@@ -350,6 +460,33 @@ def _variable(v: Mapping[str, Any]) -> Variable:
     numeric = numeric_from_dict(v)
     initial = numeric.parse(v["initial"]) if "initial" in v else numeric.min
     return Variable(v["id"], v["name"], v["type"], (), initial, numeric.max_digits, dict(v.get("display", {})), numeric)
+
+
+CHORD_EDGE_KEYS = ("action", "duration", "when", "requires", "message", "effects", "repeat")
+
+
+def chord_edges(chord: Mapping[str, Any]) -> list[Mapping[str, Any]]:
+    """The edges of a chord as written: its `edges`, or the one edge its own action keys describe."""
+    if "edges" in chord:
+        return list(chord["edges"])
+    return [{k: chord[k] for k in CHORD_EDGE_KEYS if k in chord}]
+
+
+def chord_names(name: str, key_names: tuple[str, ...]) -> tuple[str, ...]:
+    """What a chord answers to in plan text: its name and its key names joined by ' + ' in either order
+    of two keys ('timer + power', 'power + timer')."""
+    joined = [" + ".join(key_names)]
+    if len(key_names) == 2:
+        joined.append(" + ".join(reversed(key_names)))
+    return tuple(dict.fromkeys([name, *joined]))
+
+
+def _chord(data: Mapping[str, Any], numerics: Mapping[str, Numeric],
+           focuses: Mapping[str, tuple[str, ...]]) -> Chord:
+    part = Part(id=data["id"], name=data["name"], aliases=tuple(data.get("aliases", ())), kind="chord",
+                type="momentary", initial=None, nodes=(),
+                edges=tuple(_edge(e, numerics, focuses) for e in chord_edges(data)))
+    return Chord(data["id"], data["name"], tuple(data["keys"]), part)
 
 
 def hag_from_dict(data: Mapping[str, Any], source: str = "<memory>") -> Hag:
@@ -361,13 +498,14 @@ def hag_from_dict(data: Mapping[str, Any], source: str = "<memory>") -> Hag:
     program = logic.get("program")
     variables = tuple(_variable(v) for v in data.get("variables", ()))
     numerics = {v.id: v.numeric for v in variables if v.numeric is not None}
+    focuses = {v.id: v.fields for v in variables if v.is_focus}
     return Hag(
         id=data["id"],
         category=data["category"],
         split=data["split"],
         document=dict(data["document"]),
         pages=tuple(data["pages"]),
-        parts=tuple(_part(p, numerics) for p in data["parts"]),
+        parts=tuple(_part(p, numerics, focuses) for p in data["parts"]),
         variables=variables,
         objects=tuple(ObjectSpec(o["id"], o["name"], tuple(o.get("aliases", ())), o["initial"], tuple(o["locations"]))
                       for o in data.get("objects", ())),
@@ -387,6 +525,10 @@ def hag_from_dict(data: Mapping[str, Any], source: str = "<memory>") -> Hag:
         program=Program(program["status"], dict(program["duration"]),
                         Effects.from_dict(program.get("on_finish"), numerics))
         if program else None,
+        chords=tuple(_chord(c, numerics, focuses) for c in logic.get("chords", ())),
+        events=tuple(Event(e["id"], e["name"], normalise_condition(e.get("when"), numerics),
+                           Effects.from_dict(e["effects"], numerics, focuses))
+                     for e in logic.get("events", ())),
         instance=dict(data.get("instance") or {}),
         appearance=dict(data.get("appearance") or {}),
         raw=data,

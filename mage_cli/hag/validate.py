@@ -9,6 +9,7 @@ from typing import Any, Iterator, Mapping
 from mage_cli.errors import MageError, PlanSyntaxError
 from mage_cli.hag.numeric import (COMPARISONS, ENTRY_TYPES, FORMAT_TYPES, NUMERIC_TYPES, Numeric, NumericValueError,
                                   numeric_from_dict)
+from mage_cli.hag.model import FOCUS, FOCUS_REF, NO_FOCUS, chord_edges, chord_names, parse_millis
 from mage_cli.plan.values import parse_duration
 from mage_cli.plan.vocabulary import APPLIANCE_ACTIONS
 from mage_cli.schemas import SUPPORTED_VERSIONS, check_version, iter_errors
@@ -58,6 +59,8 @@ def _allowed_values(kind: str, item: Mapping[str, Any]) -> set[str] | None:
     if kind == "part":
         return {n["id"] for n in item["states"].get("nodes", ())}
     if kind == "variable":
+        if item["type"] == FOCUS:
+            return set(item.get("fields", ())) | {NO_FOCUS}
         return set(item.get("values", ())) if item["type"] == "enum" else None
     return set(item["locations"]) | {f"held:{loc}" for loc in item["locations"]}
 
@@ -114,7 +117,10 @@ def _check_numeric_spec(spec: Any, var: Mapping[str, Any], path: tuple) -> Itera
             yield Problem(where, f"{var['id']!r}: {err}")
 
 
-def _check_effects(effects: Mapping[str, Any], comps: Mapping[str, tuple[str, Any]], path: tuple) -> Iterator[Problem]:
+def _check_effects(effects: Mapping[str, Any], comps: Mapping[str, tuple[str, Any]], path: tuple,
+                   when: Mapping[str, Any] | None = None) -> Iterator[Problem]:
+    yield from _check_focus_effects(effects, comps, path, when or {})
+    effects = _without_focus_refs(effects)
     plain_set = {c: v for c, v in effects.get("set", {}).items() if not _is_numeric(comps, c)}
     yield from _check_condition(plain_set, comps, path + ("set",))
     for comp, value in effects.get("set", {}).items():
@@ -185,6 +191,89 @@ def _check_numeric_value(var: Mapping[str, Any], literal: Any, path: tuple, what
                             f"of {numeric.amount_text(numeric.step)}")
 
 
+def _without_focus_refs(effects: Mapping[str, Any]) -> Mapping[str, Any]:
+    """The effects with every `@focus` entry (and `next`) left out: `_check_focus_effects` checks those."""
+    refs = [k for k in ("inc", "dec", "append", "clear") if k in effects]
+    if "next" not in effects and not any(_refs_focus(effects[k]) for k in refs):
+        return effects
+    out = {k: v for k, v in effects.items() if k != "next"}
+    for key in refs:
+        value = effects[key]
+        if isinstance(value, str):
+            if value.startswith(FOCUS_REF):
+                del out[key]
+        elif isinstance(value, list):
+            out[key] = [c for c in value if not str(c).startswith(FOCUS_REF)]
+        else:
+            out[key] = {c: v for c, v in value.items() if not c.startswith(FOCUS_REF)}
+    return out
+
+
+def _refs_focus(value: Any) -> bool:
+    names = [value] if isinstance(value, str) else list(value)
+    return any(str(n).startswith(FOCUS_REF) for n in names)
+
+
+def _focus_refs(effects: Mapping[str, Any]) -> Iterator[tuple[str, str, tuple]]:
+    """(effect key, focus variable id, path suffix) for every `@focus` entry of `effects`."""
+    for key in ("inc", "dec", "append", "clear"):
+        value = effects.get(key)
+        if value is None:
+            continue
+        if isinstance(value, str):
+            if value.startswith(FOCUS_REF):
+                yield key, value[1:], (key,)
+            continue
+        for i, name in enumerate(value):
+            if str(name).startswith(FOCUS_REF):
+                yield key, str(name)[1:], (key, i) if isinstance(value, list) else (key, name)
+
+
+def _is_focus(comps: Mapping[str, tuple[str, Any]], comp: str) -> bool:
+    return comp in comps and comps[comp][0] == "variable" and comps[comp][1]["type"] == FOCUS
+
+
+def _check_focus_effects(effects: Mapping[str, Any], comps: Mapping[str, tuple[str, Any]], path: tuple,
+                         when: Mapping[str, Any]) -> Iterator[Problem]:
+    """`inc: "@f"`, `append: {"@f": "7"}`, `clear: ["@f"]` and `next: f` (v2): `f` is a focus variable, and
+    each field it may point at here (its fields, or those the edge's `when` allows) takes the effect."""
+    for key, focus, suffix in _focus_refs(effects):
+        where = path + suffix
+        if not _is_focus(comps, focus):
+            what = "an unknown component" if focus not in comps else "not a focus variable"
+            yield Problem(where, f"{key} @{focus}: {focus!r} is {what}; @ names a focus variable "
+                                 f"(type: focus, schema_version 2)")
+            continue
+        for fld in _fields_here(comps[focus][1], when.get(focus)):
+            if fld not in comps or comps[fld][0] != "variable":
+                continue  # the focus declaration reports it
+            var = comps[fld][1]
+            if key in ("inc", "dec", "clear") and var["type"] not in NUMERIC_TYPES:
+                yield Problem(where, f"{key} @{focus} would {key} field {fld!r}, which is not a numeric variable")
+            elif key == "append" and (var["type"] not in NUMERIC_TYPES or "entry" not in var):
+                yield Problem(where, f"append @{focus} types digits into field {fld!r}, which has no keypad `entry`;"
+                                     f" guard the edge with when: {{{focus}: ...}} or add an entry")
+            elif key == "append" and not str(effects["append"]["@" + focus]).isdigit():
+                yield Problem(where, f"a keypad types digits, not {effects['append']['@' + focus]!r}")
+    named = effects.get("next")
+    if named is not None:
+        for i, focus in enumerate([named] if isinstance(named, str) else named):
+            if not _is_focus(comps, focus):
+                what = "an unknown component" if focus not in comps else "not a focus variable"
+                yield Problem(path + (("next",) if isinstance(named, str) else ("next", i)),
+                              f"next moves a focus; {focus!r} is {what}")
+
+
+def _fields_here(focus: Mapping[str, Any], pinned: Any) -> list[str]:
+    """The fields a focus may name where a condition pins it (a value, a list, or nothing)."""
+    fields = list(focus.get("fields", ()))
+    if isinstance(pinned, str):
+        return [f for f in fields if f == pinned]
+    if isinstance(pinned, list):
+        return [f for f in fields if f in pinned]
+    return fields
+
+
 def _semantic(data: Mapping[str, Any]) -> Iterator[Problem]:
     yield from _check_ids(data)
     comps = _components(data)
@@ -201,6 +290,7 @@ def _semantic(data: Mapping[str, Any]) -> Iterator[Problem]:
     yield from _check_variables(data)
     yield from _check_logic(data, comps)
     yield from _check_objects(data, comps)
+    yield from _check_v2_actions(data, comps)
 
 
 def _check_ids(data: Mapping[str, Any]) -> Iterator[Problem]:
@@ -327,7 +417,36 @@ def _check_edge(edge: Mapping[str, Any], path: tuple, graph: Mapping[str, Any], 
             yield Problem(path + ("duration",), err.message)
     for key in ("when", "requires"):
         yield from _check_condition(edge.get(key, {}), comps, path + (key,))
-    yield from _check_effects(edge.get("effects", {}), comps, path + ("effects",))
+    yield from _check_effects(edge.get("effects", {}), comps, path + ("effects",), edge.get("when", {}))
+    if "repeat" in edge:
+        yield from _check_repeat(edge, path, graph["type"], comps)
+
+
+def _check_repeat(edge: Mapping[str, Any], path: tuple, part_type: str,
+                  comps: Mapping[str, Any]) -> Iterator[Problem]:
+    """Hold-to-repeat: on a hold edge of a momentary key, with a numeric step to repeat, an interval above
+    zero, and a hold duration at least one interval long."""
+    where = path + ("repeat",)
+    if edge["action"] != "hold":
+        yield Problem(where, f"repeat is for hold edges (auto-repeat while held), not {edge['action']!r}")
+        return
+    if part_type != "momentary":
+        yield Problem(where, "repeat needs a momentary key (a part with states changes on each firing)")
+        return
+    effects = edge.get("effects", {})
+    steps = [c for key in ("inc", "dec") if key in effects
+             for c in ([effects[key]] if isinstance(effects[key], str) else list(effects[key]))]
+    steps += list(effects.get("add", {}))
+    numeric = [c for c in steps if _is_numeric(comps, c) or (c.startswith(FOCUS_REF) and _is_focus(comps, c[1:]))]
+    if not numeric:
+        yield Problem(where, "repeat without a numeric effect: a repeating key steps a number "
+                             "(effects: {inc: var}, {dec: var}, {add: {var: amount}} or inc: \"@focus\")")
+    every = parse_millis(edge["repeat"]["every"])
+    if every <= 0:
+        yield Problem(where + ("every",), "repeat every must be longer than 0s")
+    elif "duration" in edge and parse_millis(edge["duration"]) < every:
+        yield Problem(path + ("duration",), f"hold duration {edge['duration']} is shorter than the repeat interval "
+                                            f"{edge['repeat']['every']}; the key counts as held before it repeats")
 
 
 def _reachable(graph: Mapping[Any, set], start: Any) -> set:
@@ -381,6 +500,11 @@ def _values_set_elsewhere(data: Mapping[str, Any], comp: str) -> set[str]:
     finish = logic.get("program", {}).get("on_finish", {}).get("set", {})
     if comp in finish:
         out.add(str(finish[comp]))
+    others = [e.get("effects", {}) for c in logic.get("chords", ()) for e in chord_edges(c)]
+    others += [e.get("effects", {}) for e in logic.get("events", ())]
+    for effects in others:  # v2: a chord or an event may set a part too
+        if comp in effects.get("set", {}):
+            out.add(str(effects["set"][comp]))
     return out
 
 
@@ -443,6 +567,11 @@ def _check_numeric(var: Mapping[str, Any], path: tuple) -> Iterator[Problem]:
 def _check_variables(data: Mapping[str, Any]) -> Iterator[Problem]:
     for i, var in enumerate(data.get("variables", ())):
         path = ("variables", i)
+        if "fields" in var and var["type"] != FOCUS:
+            yield Problem(path + ("fields",), f"fields is for focus variables, not {var['type']}")
+        if var["type"] == FOCUS:
+            yield from _check_focus_variable(var, path, data)
+            continue
         if var["type"] in NUMERIC_TYPES:
             declared = list(_check_numeric(var, path))
             yield from declared
@@ -462,6 +591,79 @@ def _check_variables(data: Mapping[str, Any]) -> Iterator[Problem]:
         for value in var.get("display", {}):
             if var["type"] != "enum" or value not in var.get("values", ()):
                 yield Problem(path + ("display", value), f"display text for {value!r}, which is not a value of {var['id']!r}")
+
+
+def _check_focus_variable(var: Mapping[str, Any], path: tuple, data: Mapping[str, Any]) -> Iterator[Problem]:
+    """A focus variable names the numeric variables (its fields) that +/- keys edit in turn."""
+    for key in ("values", "max_length", *NUMERIC_KEYS):
+        if key in var:
+            yield Problem(path + (key,), f"a focus variable has fields, not {key}")
+    fields = var.get("fields")
+    if not fields:
+        yield Problem(path, f"focus variable {var['id']!r} needs fields (the numeric variables it points at)")
+        return
+    variables = {v["id"]: v for v in data.get("variables", ())}
+    for j, fld in enumerate(fields):
+        if fld not in variables:
+            yield Problem(path + ("fields", j), f"focus field {fld!r} is not a variable of this HAG")
+        elif variables[fld]["type"] not in NUMERIC_TYPES:
+            yield Problem(path + ("fields", j), f"focus field {fld!r} is a {variables[fld]['type']} variable; "
+                                                f"a focus points at numeric variables (number, duration, time)")
+        elif fields.index(fld) != j:
+            yield Problem(path + ("fields", j), f"focus field {fld!r} is listed twice")
+    if "initial" in var and var["initial"] not in (*fields, NO_FOCUS):
+        yield Problem(path + ("initial",), f"initial focus {var['initial']!r} is not one of its fields "
+                                           f"({', '.join(fields)}) or {NO_FOCUS}")
+
+
+def _check_v2_actions(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[Problem]:
+    """Chords (keys that exist, are momentary and on the panel, a name no part uses) and events (a
+    condition on known components, effects that change something)."""
+    logic = data.get("logic", {})
+    parts = {p["id"]: p for p in data["parts"]}
+    names = {n.strip().lower(): p["id"] for p in data["parts"] for n in [p["name"], *p.get("aliases", ())]}
+    taken = set(comps) | set(parts)
+    for i, chord in enumerate(logic.get("chords", ())):
+        path = ("logic", "chords", i)
+        if chord["id"] in taken:
+            yield Problem(path + ("id",), f"chord id {chord['id']!r} is already used by a part or variable")
+        taken.add(chord["id"])
+        for j, key in enumerate(chord["keys"]):
+            if key not in parts:
+                yield Problem(path + ("keys", j), f"chord names unknown key {key!r} (keys are part ids)")
+            elif parts[key]["states"]["type"] != "momentary":
+                yield Problem(path + ("keys", j), f"chord key {key!r} is a {parts[key]['states']['type']} part; "
+                                                  f"a chord presses momentary keys")
+            elif chord["keys"].index(key) != j:
+                yield Problem(path + ("keys", j), f"chord names key {key!r} twice")
+        key_names = tuple(parts[k]["name"] for k in chord["keys"] if k in parts)
+        for name in chord_names(chord["name"], key_names) + tuple(chord.get("aliases", ())):
+            owner = names.get(name.strip().lower())
+            if owner is not None:
+                yield Problem(path + ("name",), f"chord name {name!r} is also the name of part {owner!r}")
+            names.setdefault(name.strip().lower(), chord["id"])
+        edges_path = path + ("edges",) if "edges" in chord else path
+        for k, edge in enumerate(chord_edges(chord)):
+            where = edges_path + (k,) if "edges" in chord else path
+            if edge.get("action") not in ("press", "hold"):
+                yield Problem(where + ("action",), f"a chord is pressed or held, not {edge.get('action')!r}")
+            if edge.get("action") == "hold" and "duration" not in edge:
+                yield Problem(where, "a held chord needs a duration, e.g. 3s")
+            for key in ("when", "requires"):
+                yield from _check_condition(edge.get(key, {}), comps, where + (key,))
+            yield from _check_effects(edge.get("effects", {}), comps, where + ("effects",), edge.get("when", {}))
+            if "repeat" in edge:
+                yield from _check_repeat(edge, where, "momentary", comps)
+    for i, event in enumerate(logic.get("events", ())):
+        path = ("logic", "events", i)
+        if event["id"] in taken:
+            yield Problem(path + ("id",), f"event id {event['id']!r} is already used")
+        taken.add(event["id"])
+        yield from _check_condition(event.get("when", {}), comps, path + ("when",))
+        if not any(event["effects"].get(k) for k in ("set", "inc", "dec", "add", "append", "clear", "next")):
+            yield Problem(path + ("effects",), f"event {event['id']!r} has no effects; say what it changes "
+                                               f"(e.g. set: {{water: low}})")
+        yield from _check_effects(event["effects"], comps, path + ("effects",), event.get("when", {}))
 
 
 def _check_logic(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[Problem]:

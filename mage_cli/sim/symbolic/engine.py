@@ -9,7 +9,8 @@ from typing import Any, Iterable, Iterator, Mapping
 
 from mage_cli.errors import ResolveError
 from mage_cli.hag.conditions import first_failing, holds, value_matches
-from mage_cli.hag.model import Edge, Effects, Hag, Part, duration_seconds, normalise_condition
+from mage_cli.hag.model import (NO_FOCUS, Edge, Effects, Event, Hag, Part, chord_names, duration_seconds,
+                                normalise_condition)
 from mage_cli.hag.numeric import NumericValueError
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import parse_action
@@ -27,6 +28,7 @@ ILLEGAL_TRANSITION = "illegal_transition"
 GUARD_VIOLATED = "guard_violated"
 NOT_REACHABLE = "not_reachable"
 BAD_PARAMETER = "bad_parameter"
+REPEAT_LIMIT = 1000  # hold durations one hold-to-repeat key offers at most (a range of up to this many values)
 REFUSAL_KINDS = (UNKNOWN_PART, UNKNOWN_OBJECT, UNKNOWN_LOCATION, UNKNOWN_STATE, ILLEGAL_TRANSITION,
                  GUARD_VIOLATED, NOT_REACHABLE, BAD_PARAMETER)
 
@@ -131,11 +133,26 @@ class Simulator:
         # Lookup tables for the hot path (search applies actions millions of times); pure functions of the HAG.
         self._stateful = {p.id: p.stateful for p in hag.parts}
         self._locks = {p.id: tuple(lock for lock in hag.interlocks if lock.blocks(p.id)) for p in hag.parts}
+        # v2 chords act like momentary keys of their own: their pseudo-parts join the parts a plan operates
+        # (resolved by name like a part, e.g. `hold(timer + power, 3s)`); interlocks block parts, not chords
+        self._operables: tuple[Part, ...] = hag.parts + tuple(c.part for c in hag.chords)
+        for chord in hag.chords:
+            self.parts[chord.id] = chord.part
+            self._stateful[chord.id] = False
+            self._locks[chord.id] = ()
+            keys = tuple(self.parts[k].name for k in chord.keys)
+            for text in (*chord_names(chord.name, keys), *chord.part.aliases, chord.id):
+                self._part_names.setdefault(_key(text), chord.id)
         self._edges: dict[tuple[str, str, str | None], tuple[Edge, ...]] = {}
-        for part in hag.parts:
+        for part in self._operables:
             for edge in part.edges:
                 key = (part.id, edge.action, edge.source if part.stateful else None)
                 self._edges[key] = self._edges.get(key, ()) + (edge,)
+        self._v2_holds = hag.schema_version >= 2  # v2: a shorter hold is a press; hold-to-repeat
+        self._repeating = frozenset(p.id for p in self._operables if any(e.repeat for e in p.edges))
+        self.events_by_id: dict[str, Event] = {e.id: e for e in hag.events}
+        self._event_names = self._name_index([(e.id, e.name, ()) for e in hag.events])
+        self.loose_numerics = self._loose_numerics()
 
     # ----- construction helpers
     @staticmethod
@@ -161,6 +178,16 @@ class Simulator:
         if comp in self.variables:
             return self.variables[comp].initial
         return self.objects[comp].initial
+
+    def _loose_numerics(self) -> frozenset[str]:
+        """Numeric variables a hold-to-repeat key moves: one hold changes them by many steps, so a planner
+        that counts presses per step must not count steps for them (one action may do it)."""
+        out: set[str] = set()
+        for part in self._operables:
+            for edge in part.edges:
+                if edge.repeat is not None:
+                    out |= edge.effects.touched() & set(self.numerics)
+        return frozenset(out)
 
     # ----- states
     def initial_state(self) -> State:
@@ -459,17 +486,107 @@ class Simulator:
             for comp, amount in effects.add.items():
                 work[self.index[comp]] = self.numerics[comp].add(work[self.index[comp]], amount)
         for comp, digits in effects.append.items():
-            var = self.variables[comp]
-            current = work[self.index[comp]]
-            if var.numeric is not None:
-                try:
-                    work[self.index[comp]] = var.numeric.type_digits(current, digits)
-                except NumericValueError as err:  # the panel beeps and ignores the key: the plan wasted a press
-                    raise _Refused(BAD_PARAMETER, f"{var.name} does not take {digits}: {err}") from None
-            elif len(current) + len(digits) <= var.max_length:
-                work[self.index[comp]] = current + digits
+            self._type_into(work, comp, digits)
         for comp in effects.clear:
             work[self.index[comp]] = self._initial_value(comp) if comp in self.variables else ""
+        if effects.focus:  # schema_version 2 focus; effects without one never get here
+            self._apply_focus(work, effects)
+
+    def _type_into(self, work: list[Any], comp: str, digits: str) -> None:
+        var = self.variables[comp]
+        current = work[self.index[comp]]
+        if var.numeric is not None:
+            try:
+                work[self.index[comp]] = var.numeric.type_digits(current, digits)
+            except NumericValueError as err:  # the panel beeps and ignores the key: the plan wasted a press
+                raise _Refused(BAD_PARAMETER, f"{var.name} does not take {digits}: {err}") from None
+        elif len(current) + len(digits) <= var.max_length:
+            work[self.index[comp]] = current + digits
+
+    def _apply_focus(self, work: list[Any], effects: Effects) -> None:
+        """Effects on the focused field (`inc: "@field"` acts on the variable `field` names now; nothing
+        while the focus is `none`), then `next` (the focus moves on to its next field, cyclic)."""
+        index = self.index
+        for focus, steps in effects.focus_shift.items():
+            target = work[index[focus]]
+            if target != NO_FOCUS:
+                work[index[target]] = self.numerics[target].shift(work[index[target]], steps)
+        for focus, digits in effects.focus_append.items():
+            target = work[index[focus]]
+            if target != NO_FOCUS:
+                self._type_into(work, target, digits)
+        for focus in effects.focus_clear:
+            target = work[index[focus]]
+            if target != NO_FOCUS:
+                work[index[target]] = self._initial_value(target)
+        for focus in effects.next:
+            fields = self.variables[focus].fields
+            current = work[index[focus]]
+            work[index[focus]] = fields[(fields.index(current) + 1) % len(fields)] if current in fields else fields[0]
+
+    def resolved_effects(self, state: State, effects: Effects) -> Effects:
+        """`effects` with every `@focus` effect written on the field the focus names in `state` (what a
+        press does now, as plain inc/dec/append/clear: for planners that compute jumps); `next` stays."""
+        if not effects.focus:
+            return effects
+        shift, append, clear = dict(effects.shift), dict(effects.append), list(effects.clear)
+        for focus, steps in effects.focus_shift.items():
+            target = state[self.index[focus]]
+            if target != NO_FOCUS:
+                shift[target] = shift.get(target, 0) + steps
+        for focus, digits in effects.focus_append.items():
+            target = state[self.index[focus]]
+            if target != NO_FOCUS:
+                append[target] = append.get(target, "") + digits
+        for focus in effects.focus_clear:
+            target = state[self.index[focus]]
+            if target != NO_FOCUS:
+                clear.append(target)
+        return Effects(effects.set, append, tuple(clear), shift, effects.add, next=effects.next,
+                       focus_fields={f: effects.focus_fields.get(f, ()) for f in effects.next})
+
+    def focus_moves(self, effects: Effects) -> Iterator[tuple[str, str, str, Any]]:
+        """(focus, field, kind, argument) for each way `effects` may move a field through a focus: kind
+        "shift" (steps), "digit" (typed digits) or "const" (a clear, to the field's initial value)."""
+        for focus, steps in effects.focus_shift.items():
+            for fld in effects.focus_fields.get(focus, ()):
+                yield focus, fld, "shift", steps
+        for focus, digits in effects.focus_append.items():
+            for fld in effects.focus_fields.get(focus, ()):
+                yield focus, fld, "digit", digits
+        for focus in effects.focus_clear:
+            for fld in effects.focus_fields.get(focus, ()):
+                yield focus, fld, "const", self.variables[fld].initial
+
+    # ----- exogenous events (v2): the environment causes them, a plan cannot choose them
+    def events(self, state: State) -> tuple[str, ...]:
+        """The ids of the events that can happen in `state` (their `when` holds), in file order."""
+        get = lambda comp: state[self.index[comp]]  # noqa: E731
+        return tuple(e.id for e in self.hag.events if holds(e.when, get))
+
+    def resolve_event(self, name: str) -> str:
+        """The id of the event called `name` (id or name, any case); raises ResolveError."""
+        ident = self._event_names.get(_key(name))
+        if ident is None:
+            known = ", ".join(self.events_by_id) or "(this HAG declares no events)"
+            raise ResolveError(f"no event called {name!r}", where=self.hag.source, fix=f"use one of: {known}")
+        return ident
+
+    def happen(self, state: State, event_id: str) -> StepResult:
+        """The state after event `event_id` happens (its effects, then the rules); refused (guard_violated)
+        when its `when` does not hold in `state`."""
+        event = self.events_by_id[self.resolve_event(event_id)]
+        work = list(state)
+        failing = first_failing(event.when, self._get(work))
+        if failing is not None:
+            return StepResult(state, Refusal(GUARD_VIOLATED, f"{event.name} cannot happen now: needs "
+                                                             f"{self._describe(*failing)}", failing))
+        try:
+            self._apply_effects(work, event.effects)
+            self._apply_rules(work)
+        except _Refused as err:
+            return StepResult(state, err.refusal)
+        return StepResult(tuple(work))
 
     def settle(self, state: State) -> State:
         """The state after the appliance's rules react to a change made outside any action (a disturbance)."""
@@ -512,6 +629,9 @@ class Simulator:
                 self._check_interlocks(work, part)
                 self._fire(work, part, edge)
         elif name == "hold":
+            if self._v2_holds:
+                self._hold(work, part, int(action.args[1]))
+                return
             edge = self._select(work, part, "hold")
             if edge is None:
                 raise self._illegal(work, part, "hold")
@@ -536,6 +656,61 @@ class Simulator:
             if edge is None:
                 raise self._illegal(work, part, name)
             self._fire(work, part, edge)
+
+    def _hold(self, work: list[Any], part: Part, held: int) -> None:
+        """A v2 hold of `held` seconds: the hold edge (whose `when` holds) with the longest duration up to
+        `held` fires; a hold shorter than every such edge is a press (the panel reads it on release).
+        A hold-to-repeat edge is a touch first (the press edge fires, when one fires now), then the edge's
+        effects at its duration and every `repeat.every` after, while its `requires` still holds."""
+        get = self._get(work)
+        edges = [e for e in self._edges.get((part.id, "hold", self._current(work, part)), ()) if holds(e.when, get)]
+        if not edges:
+            raise self._illegal(work, part, "hold")
+        fitting = [e for e in edges if (e.duration or 0) <= held]
+        if not fitting:
+            press = self._select(work, part, "press")
+            if press is None:
+                shortest = min(e.duration or 0 for e in edges)
+                raise _Refused(BAD_PARAMETER, f"{part.name} must be held at least {shortest}s, not {held}s")
+            self._fire(work, part, press)
+            return
+        longest = max(e.duration or 0 for e in fitting)
+        edge = next(e for e in fitting if (e.duration or 0) == longest)
+        if edge.repeat is None:
+            self._fire(work, part, edge)
+            return
+        touch = self._select(work, part, "press")
+        if touch is not None:
+            self._fire(work, part, touch)
+        for count in range(edge.repeat.firings(edge.duration or 0, held)):
+            if count and first_failing(edge.requires, self._get(work)) is not None:
+                break  # the key stops repeating once its requirement fails
+            self._fire(work, part, edge)
+
+    def repeat_holds(self, state: State, part: Part) -> Iterator[Action]:
+        """Holds of a hold-to-repeat key that land on distinct states, shortest first: the whole seconds
+        after which the key has fired 1, 2, 3, ... more times, until the value stops moving (a clamped end)
+        or comes round again (a wrapping range). Search offers these, so one hold reaches any value a
+        hold can reach."""
+        current = self._current(list(state), part)
+        for edge in self._edges.get((part.id, "hold", current), ()):
+            if edge.repeat is None:
+                continue
+            seen, last, offered = {state}, state, set()
+            for firings in range(1, REPEAT_LIMIT + 1):
+                held = edge.repeat.hold_for(edge.duration or 0, firings)
+                if held in offered:
+                    continue
+                offered.add(held)
+                action = Action("hold", (part.name, held))
+                result = self.apply(state, action)
+                if not result.ok:
+                    break
+                if result.state == last or (result.state in seen and firings > 1):
+                    break
+                seen.add(result.state)
+                last = result.state
+                yield action
 
     def _rotate(self, work: list[Any], part: Part, label: str, rotation: Any) -> None:
         if not isinstance(rotation, Rotation):
@@ -660,7 +835,7 @@ class Simulator:
         yield from self._all_candidates(state, relevant)
 
     def _all_candidates(self, state: State, relevant: "Relevance | None") -> Iterator[Action]:
-        for part in self.hag.parts:
+        for part in self._operables:
             if relevant is None or part.id in relevant.parts:
                 yield from self._part_candidates(state, part)
         for obj in (self.hag.objects if relevant is None or relevant.objects else ()):
@@ -689,14 +864,14 @@ class Simulator:
         changed = True
         while changed:
             changed = False
-            for part in self.hag.parts:
+            for part in self._operables:
                 if part.id in parts:
                     continue
                 if (part.stateful and part.id in needed) or any(e.effects.touched() & needed for e in part.edges):
                     parts.add(part.id)
                     needed |= {part.id} if part.stateful else set()
                     for edge in part.edges:
-                        needed |= set(edge.when) | set(edge.requires)
+                        needed |= set(edge.when) | set(edge.requires) | edge.effects.reads()
                     for lock in self.hag.interlocks:
                         if lock.blocks(part.id):
                             needed |= set(lock.when)
@@ -731,6 +906,8 @@ class Simulator:
             elif action == "hold":
                 for duration in dict.fromkeys(e.duration or 0 for e in edges if e.action == "hold"):
                     yield Action("hold", (part.name, duration))
+                if part.id in self._repeating:
+                    yield from self.repeat_holds(state, part)
             elif action == "rotate":
                 yield from self._rotate_candidates(part, current)
             elif action == "set":

@@ -75,9 +75,12 @@ class NumericPlanner:
                 moves += [(comp, "add", amount) for comp, amount in effects.add.items()]
                 moves += [(comp, "digit", d) for comp, d in effects.append.items() if comp in self.ops]
                 moves += [(comp, "const", sim.variables[comp].initial) for comp in effects.clear if comp in self.ops]
-                for comp, kind, arg in moves:
+                # v2 focus: `inc: "@f"` moves each field of f, gated on f pointing at it
+                focused = [(fld, kind, arg, {focus: fld}) for focus, fld, kind, arg in sim.focus_moves(effects)
+                           if fld in self.ops]
+                for comp, kind, arg, *extra in moves + focused:
                     gate = (part.id, tuple({k: v for k, v in cond.items() if k != comp}
-                                           for cond in (edge.when, edge.requires)))
+                                           for cond in (edge.when, edge.requires, *extra)))
                     if gate not in self.gates[comp]:
                         self.gates[comp].append(gate)
                     enables = part.stateful or bool(effects.touched() - {comp})
@@ -114,6 +117,9 @@ class NumericPlanner:
                 continue
             value = state[self.sim.index[comp]]
             if _matches(value, spec):
+                continue
+            if comp in self.sim.loose_numerics:  # one hold-to-repeat may do every step: at least one action
+                best = max(best, 1)
                 continue
             shut = self._shut_gates(state, comp)
             key = (comp, value, _spec_key(spec), shut)
@@ -222,10 +228,13 @@ class NumericPlanner:
         part = sim.parts[part_id]
         work = list(state)
         edge = sim._select(work, part, "press")  # the edge a press fires now
-        if edge is None or not (edge.effects.shift or edge.effects.add):
+        if edge is None:
+            return
+        effects = sim.resolved_effects(state, edge.effects)  # v2 focus: the field it edits now
+        if not (effects.shift or effects.add):
             return
         counts: set[int] = set()
-        for comp in {*edge.effects.shift, *edge.effects.add}:
+        for comp in {*effects.shift, *effects.add}:
             numeric = self.numerics[comp]
             specs = self.targets(comp, goal)
             if not specs:
@@ -235,10 +244,10 @@ class NumericPlanner:
             value, found = start, [False] * len(specs)
             for n in range(1, cycle + 1):
                 new = value
-                if comp in edge.effects.shift:
-                    new = numeric.shift(new, edge.effects.shift[comp])
-                if comp in edge.effects.add:
-                    new = numeric.add(new, edge.effects.add[comp])
+                if comp in effects.shift:
+                    new = numeric.shift(new, effects.shift[comp])
+                if comp in effects.add:
+                    new = numeric.add(new, effects.add[comp])
                 if new == value or (n > 1 and new == start):
                     break  # clamped at an end, or round the ring
                 value = new
