@@ -39,11 +39,12 @@ class Effects:
     focus_clear: tuple[str, ...] = ()  # `clear: ["@field"]`
     next: tuple[str, ...] = ()  # `next: field`: focus moves to the next of its fields (cyclic)
     focus_fields: Mapping[str, tuple[str, ...]] = field(default_factory=dict, compare=False)  # focus -> its fields
+    focus: bool = field(init=False, default=False, compare=False)
+    """Whether these effects act on a focused field or move a focus (v2); fixed at construction, so the
+    simulator's hot path reads one attribute."""
 
-    @property
-    def focus(self) -> bool:
-        """Whether these effects act on a focused field or move a focus (schema_version 2)."""
-        return bool(self.focus_shift or self.focus_append or self.focus_clear or self.next)
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "focus", bool(self.focus_shift or self.focus_append or self.focus_clear or self.next))
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any] | None,

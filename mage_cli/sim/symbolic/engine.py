@@ -152,7 +152,7 @@ class Simulator:
         self._repeating = frozenset(p.id for p in self._operables if any(e.repeat for e in p.edges))
         self.events_by_id: dict[str, Event] = {e.id: e for e in hag.events}
         self._event_names = self._name_index([(e.id, e.name, ()) for e in hag.events])
-        self.loose_numerics = self._loose_numerics()
+        self._repeat_memo: dict[tuple[State, str], tuple[Action, ...]] = {}
 
     # ----- construction helpers
     @staticmethod
@@ -178,16 +178,6 @@ class Simulator:
         if comp in self.variables:
             return self.variables[comp].initial
         return self.objects[comp].initial
-
-    def _loose_numerics(self) -> frozenset[str]:
-        """Numeric variables a hold-to-repeat key moves: one hold changes them by many steps, so a planner
-        that counts presses per step must not count steps for them (one action may do it)."""
-        out: set[str] = set()
-        for part in self._operables:
-            for edge in part.edges:
-                if edge.repeat is not None:
-                    out |= edge.effects.touched() & set(self.numerics)
-        return frozenset(out)
 
     # ----- states
     def initial_state(self) -> State:
@@ -662,55 +652,108 @@ class Simulator:
         `held` fires; a hold shorter than every such edge is a press (the panel reads it on release).
         A hold-to-repeat edge is a touch first (the press edge fires, when one fires now), then the edge's
         effects at its duration and every `repeat.every` after, while its `requires` still holds."""
-        get = self._get(work)
-        edges = [e for e in self._edges.get((part.id, "hold", self._current(work, part)), ()) if holds(e.when, get)]
+        edges = self._hold_edges(work, part)
         if not edges:
             raise self._illegal(work, part, "hold")
-        fitting = [e for e in edges if (e.duration or 0) <= held]
-        if not fitting:
+        edge = self._pick_hold(edges, held)
+        if edge is None:
             press = self._select(work, part, "press")
             if press is None:
                 shortest = min(e.duration or 0 for e in edges)
                 raise _Refused(BAD_PARAMETER, f"{part.name} must be held at least {shortest}s, not {held}s")
             self._fire(work, part, press)
-            return
-        longest = max(e.duration or 0 for e in fitting)
-        edge = next(e for e in fitting if (e.duration or 0) == longest)
-        if edge.repeat is None:
+        elif edge.repeat is None:
             self._fire(work, part, edge)
-            return
+        else:
+            for _ in self._repeat_firings(work, part, edge, edge.repeat.firings(edge.duration or 0, held)):
+                pass
+
+    def _hold_edges(self, work: list[Any], part: Part) -> list[Edge]:
+        get = self._get(work)
+        return [e for e in self._edges.get((part.id, "hold", self._current(work, part)), ()) if holds(e.when, get)]
+
+    @staticmethod
+    def _pick_hold(edges: list[Edge], held: int) -> Edge | None:
+        """The edge a hold of `held` seconds fires: the longest duration up to `held`, first listed on a tie."""
+        best: Edge | None = None
+        for edge in edges:
+            if (edge.duration or 0) <= held and (best is None or (edge.duration or 0) > (best.duration or 0)):
+                best = edge
+        return best
+
+    def _repeat_firings(self, work: list[Any], part: Part, edge: Edge, limit: int) -> Iterator[int]:
+        """Run a hold-to-repeat on `work`: the touch (a press), then up to `limit` firings of `edge`,
+        yielding the count after each; it ends early once the edge's `requires` fails."""
         touch = self._select(work, part, "press")
         if touch is not None:
             self._fire(work, part, touch)
-        for count in range(edge.repeat.firings(edge.duration or 0, held)):
+        for count in range(limit):
             if count and first_failing(edge.requires, self._get(work)) is not None:
-                break  # the key stops repeating once its requirement fails
+                return  # the key stops repeating once its requirement fails
             self._fire(work, part, edge)
+            yield count + 1
 
-    def repeat_holds(self, state: State, part: Part) -> Iterator[Action]:
+    def repeat_holds(self, state: State, part: Part) -> tuple[Action, ...]:
         """Holds of a hold-to-repeat key that land on distinct states, shortest first: the whole seconds
-        after which the key has fired 1, 2, 3, ... more times, until the value stops moving (a clamped end)
-        or comes round again (a wrapping range). Search offers these, so one hold reaches any value a
-        hold can reach."""
-        current = self._current(list(state), part)
-        for edge in self._edges.get((part.id, "hold", current), ()):
-            if edge.repeat is None:
-                continue
-            seen, last, offered = {state}, state, set()
-            for firings in range(1, REPEAT_LIMIT + 1):
-                held = edge.repeat.hold_for(edge.duration or 0, firings)
-                if held in offered:
-                    continue
-                offered.add(held)
-                action = Action("hold", (part.name, held))
-                result = self.apply(state, action)
-                if not result.ok:
-                    break
-                if result.state == last or (result.state in seen and firings > 1):
-                    break
-                seen.add(result.state)
-                last = result.state
-                yield action
+        after which the key has fired 1, 2, 3, ... times, until the value stops moving (a clamped end) or
+        comes round again (a wrapping range). Search offers these, so one hold reaches any state a hold
+        can reach (the v2 planner gets them through `candidate_actions`)."""
+        key = (state, part.id)
+        cached = self._repeat_memo.get(key)
+        if cached is None:
+            if len(self._repeat_memo) >= MEMO_SIZE:
+                self._repeat_memo.clear()
+            try:
+                cached = tuple(self._repeat_walk(state, part))
+            except _Refused:
+                cached = ()
+            self._repeat_memo[key] = cached
+        return cached
+
+    def _repeat_walk(self, state: State, part: Part) -> Iterator[Action]:
+        """One run of the repeat, snapshotting the state `apply` gives for each whole-second hold (the
+        same steps as `_execute`: interlocks, the hold, the gripper check, the rules), in linear time."""
+        if part.is_display:
+            return
+        work = list(state)
+        self._check_interlocks(work, part)
+        edges = self._hold_edges(work, part)
+        edge = next((e for e in edges if e.repeat is not None), None)
+        if edge is None:
+            return
+        start = edge.duration or 0
+        firings = self._repeat_firings(work, part, edge, REPEAT_LIMIT)
+        done, wanted, last, seen = 0, 0, state, {state}
+        for held in range(start, start + REPEAT_LIMIT):
+            if self._pick_hold(edges, held) is not edge:
+                return  # a longer gesture on this key takes over (the generic candidates offer it)
+            want = edge.repeat.firings(start, held)
+            if want == wanted:
+                continue  # a repeat slower than a second: this hold lands where the last one did
+            wanted = want
+            stopped = False
+            snapshot = list(work)
+            try:  # a refusal ends the walk; the holds found so far stand (apply refuses the longer ones)
+                while done < want and not stopped:
+                    got = next(firings, None)
+                    stopped = got is None
+                    done = got if got is not None else done
+                snapshot = list(work)
+                self._check_gripper_clear(snapshot, part)
+                self._apply_rules(snapshot)
+            except _Refused:
+                return
+            landing = tuple(snapshot)
+            if landing == last or landing in seen:
+                return  # clamped at an end, or round a wrapping range: longer holds add nothing new
+            seen.add(landing)
+            last = landing
+            action = Action("hold", (part.name, held))
+            if len(self._memo) < MEMO_SIZE:  # what apply would compute for this hold, found in one run
+                self._memo[(state, action)] = StepResult(landing)
+            yield action
+            if stopped:
+                return
 
     def _rotate(self, work: list[Any], part: Part, label: str, rotation: Any) -> None:
         if not isinstance(rotation, Rotation):
@@ -904,10 +947,12 @@ class Simulator:
                 for count in range(1, limit + 1):
                     yield Action("press", (part.name, count))
             elif action == "hold":
-                for duration in dict.fromkeys(e.duration or 0 for e in edges if e.action == "hold"):
+                durations = tuple(dict.fromkeys(e.duration or 0 for e in edges if e.action == "hold"))
+                for duration in durations:
                     yield Action("hold", (part.name, duration))
-                if part.id in self._repeating:
-                    yield from self.repeat_holds(state, part)
+                if part.id in self._repeating:  # hold-to-repeat: every distinct landing (v2)
+                    offered = {Action("hold", (part.name, d)) for d in durations}
+                    yield from (a for a in self.repeat_holds(state, part) if a not in offered)
             elif action == "rotate":
                 yield from self._rotate_candidates(part, current)
             elif action == "set":

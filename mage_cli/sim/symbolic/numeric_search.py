@@ -66,7 +66,10 @@ class NumericPlanner:
         # fires (other components only); enables: the edge also changes other components (it may open gates)
         self.ops: dict[str, list[tuple[str, Any, int, bool]]] = {v: [] for v in self.numerics}
         self.gates: dict[str, list[tuple[str, tuple[Mapping[str, Any], ...]]]] = {v: [] for v in self.numerics}
-        for part in sim.hag.parts:
+        # a hold-to-repeat key (v2) does many of its part's steps in one action: its op is "repeat", and
+        # part_ops[(variable, part)] are that part's single steps, whose closure one hold may reach
+        self.part_ops: dict[tuple[str, str], list[tuple[str, Any]]] = {}
+        for part in sim.parts.values():  # with v2 chords (pseudo-parts)
             for edge in part.edges:
                 effects = edge.effects
                 moves: list[tuple[str, str, Any]] = []
@@ -84,6 +87,9 @@ class NumericPlanner:
                     if gate not in self.gates[comp]:
                         self.gates[comp].append(gate)
                     enables = part.stateful or bool(effects.touched() - {comp})
+                    self.part_ops.setdefault((comp, part.id), []).append((kind, arg))
+                    if edge.repeat is not None:
+                        kind, arg = "repeat", part.id
                     self.ops[comp].append((kind, arg, self.gates[comp].index(gate), enables))
         # values a rule or the program's end gives a variable without a press of their own
         self.free: dict[str, set[Any]] = {v: set() for v in self.numerics}
@@ -106,6 +112,7 @@ class NumericPlanner:
                     self.thresholds[comp] += [spec, {"not": spec}]
         self._bounds: dict[tuple, int] = {}
         self._suffixes: dict[tuple, str | None] = {}
+        self._reach: dict[tuple, tuple[Any, ...]] = {}
         self.touch = _touch_sets(sim)
 
     # ----- the heuristic
@@ -117,9 +124,6 @@ class NumericPlanner:
                 continue
             value = state[self.sim.index[comp]]
             if _matches(value, spec):
-                continue
-            if comp in self.sim.loose_numerics:  # one hold-to-repeat may do every step: at least one action
-                best = max(best, 1)
                 continue
             shut = self._shut_gates(state, comp)
             key = (comp, value, _spec_key(spec), shut)
@@ -154,6 +158,27 @@ class NumericPlanner:
             except NumericValueError:
                 return value
         return arg
+
+    def _repeat_reach(self, comp: str, part_id: str, value: Any) -> tuple[Any, ...]:
+        """Values one hold of a hold-to-repeat key may leave `comp` at (relaxed: any number of its part's
+        single steps, guards ignored), in a fixed order; a superset of what the hold reaches."""
+        key = (comp, part_id, value)
+        cached = self._reach.get(key)
+        if cached is None:
+            numeric = self.numerics[comp]
+            steps = sorted(set(self.part_ops.get((comp, part_id), ())), key=repr)
+            seen, todo = {value}, [value]
+            while todo and len(seen) <= BOUND_BUDGET:
+                current = todo.pop()
+                for kind, arg in steps:
+                    nxt = self._apply_op(numeric, current, (kind, arg, 0, False))
+                    if nxt not in seen:
+                        seen.add(nxt)
+                        todo.append(nxt)
+            if len(self._reach) > 200_000:
+                self._reach.clear()
+            cached = self._reach[key] = tuple(sorted((v for v in seen if v != value), key=repr))
+        return cached
 
     def _restart(self, comp: str, spec: Spec) -> int:
         """The fewest presses to meet `spec` after some effect set the variable to a constant (a clear, a
@@ -202,6 +227,9 @@ class NumericPlanner:
                 moves = [((current, True), False)] if not opened else []  # one press of something else
                 for op in ops:
                     if not opened and op[2] in shut:
+                        continue
+                    if op[0] == "repeat":
+                        moves += [((value, opened or op[3]), True) for value in self._repeat_reach(comp, op[1], current)]
                         continue
                     moves.append(((self._apply_op(numeric, current, op), opened or op[3]), True))
                 for node, changed in moves:
@@ -348,7 +376,7 @@ def _touch_sets(sim: Simulator) -> list[frozenset[str]]:
     in the same step as what it reads (the action that fires it changed one of those); the program's end
     changes its status and effects together. An object action moves one object."""
     out: set[frozenset[str]] = set()
-    for part in sim.hag.parts:
+    for part in sim.parts.values():  # with v2 chords
         own = {part.id} if part.stateful else set()
         rotate: set[str] = set()
         for edge in part.edges:
