@@ -112,6 +112,7 @@ def iter_errors(name: str, data: Any) -> Iterator[tuple[tuple, str]]:
         yield tuple(error.absolute_path), _describe(error)
 
 
+V2_ONLY_KEYS = ("chords", "events", "repeat")  # HAG keys the schema forbids in schema_version 1 files (`then`)
 _PATTERN_RULES = {
     "^[a-z0-9_]+$": "an id of lowercase letters, digits and _",
     "^[^,()\\n]+$": "a name without commas, parentheses or line breaks",
@@ -130,6 +131,8 @@ def _describe(error: jsonschema.ValidationError) -> str:
         rule = _PATTERN_RULES.get(error.validator_value, f"the form {error.validator_value}")
         return f"{where}: {error.instance!r} must be {rule}"
     if error.validator is None or error.validator == "false":  # a `false` subschema: the field is forbidden here
+        if error.schema_path and error.schema_path[0] == "then":  # the HAG schema's block of v1-only limits
+            return f"{where}: {', '.join(V2_ONLY_KEYS)} need schema_version: 2 (set schema_version: 2 to use them)"
         return f"{where}: not allowed on this part (only display parts have it)"
     if error.validator == "oneOf" and isinstance(error.instance, dict) and any(
             k in ("when", "requires", "lit", "access") for k in error.absolute_path):

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, Any, Optional
 
 import typer
 
@@ -21,6 +21,9 @@ def sim(
     plan_file: Annotated[Optional[Path], typer.Argument(help="Plan text file, one action per line (default: stdin).")] = None,
     start: Annotated[Optional[list[str]], typer.Option("--start", "-s", help="Start state changes, e.g. door=open.")] = None,
     goal: Annotated[Optional[list[str]], typer.Option("--goal", "-g", help="Check the end state against a goal.")] = None,
+    event: Annotated[Optional[list[str]], typer.Option(
+        "--event", "-e", help="v2: an exogenous event happens, e.g. water_low (before step 1) or 2:water_low "
+                              "(after step 2).")] = None,
 ) -> int:
     """Run a plan step by step; print {step, action, state} per line; exit 1 on a refusal or a missed goal."""
     from mage_cli.hag.io import load_hag
@@ -33,7 +36,9 @@ def sim(
     if not actions:  # nothing executed is not a pass: an empty file is a mistake upstream
         raise NoInputError("the plan is empty", where=source, fix="give one action per line, e.g. open(door)")
     state = simulator.from_dict(dict(simulator.resolve_assignment(s) for s in start or []))
+    events = _events_by_step(simulator, event or [], len(actions))
     typer.echo(json_line({"step": 0, "action": None, "state": simulator.to_dict(state)}, ensure_ascii=True))
+    state = _happen(simulator, state, events.get(0, []), 0)
     for step, action in enumerate(actions, start=1):
         result = simulator.apply(state, action)
         if not result.ok:
@@ -41,6 +46,7 @@ def sim(
                                    where=f"{source}:{step}", fix="correct this step of the plan")
         state = result.state
         typer.echo(json_line({"step": step, "action": str(action), "state": simulator.to_dict(state)}))
+        state = _happen(simulator, state, events.get(step, []), step)
     if goal:
         target = dict(simulator.resolve_condition(g) for g in goal)
         if not simulator.satisfies(state, target):
@@ -49,6 +55,31 @@ def sim(
             return 1
         log("goal reached")
     return 0
+
+
+def _events_by_step(simulator: Any, specs: list[str], steps: int) -> dict[int, list[str]]:
+    """`--event` values as step -> event ids: `water_low` happens before step 1, `2:water_low` after step 2."""
+    out: dict[int, list[str]] = {}
+    for spec in specs:
+        when, sep, name = spec.partition(":")
+        if not sep:
+            when, name = "0", spec
+        if not when.strip().isdigit() or int(when) > steps:
+            raise NoInputError(f"bad --event {spec!r}", fix=f"write EVENT or STEP:EVENT with STEP from 0 to {steps}")
+        out.setdefault(int(when), []).append(simulator.resolve_event(name.strip()))
+    return out
+
+
+def _happen(simulator: Any, state: Any, event_ids: list[str], step: int) -> Any:
+    """Apply the events due after `step`, printing {step, event, state} for each."""
+    for event_id in event_ids:
+        result = simulator.happen(state, event_id)
+        if not result.ok:
+            raise PlanRefusedError(f"event {event_id} refused ({result.refusal.kind}): {result.refusal.message}",
+                                   where=f"--event {step}:{event_id}", fix="let it happen where its condition holds")
+        state = result.state
+        typer.echo(json_line({"step": step, "event": event_id, "state": simulator.to_dict(state)}))
+    return state
 
 
 def register(app: typer.Typer) -> None:

@@ -5,6 +5,8 @@ variables it reads out, main reading first. `display_lines` turns their current 
 lines: the main reading (a time as ``12:00`` / ``1:30``, a setting's label) and the rest, joined
 (``100%  RUN  LOCK``). Values that a real display leaves dark (status idle, a switch that is off,
 an empty entry) give no text. While the display's `lit` condition fails both lines are empty.
+A field that a focus variable (v2) points at flashes on the panel; its reading is written in brackets
+(``[8]  30``) and `flashing` names it.
 """
 
 from __future__ import annotations
@@ -84,7 +86,20 @@ def display_lines(hag: Hag, part: Part, values: Mapping[str, Any]) -> tuple[str,
     full.update({k: v for k, v in values.items() if k in full})
     if not holds(part.lit, lambda comp: full[comp]):
         return "", ""
+    focused = flashing(hag, part, full)
     texts = [reading(hag, comp, full[comp]) for comp in part.shows]
+    if focused:
+        texts = [f"[{text}]" if comp in focused else text for comp, text in zip(part.shows, texts)]
     main = texts[0] if texts else ""
     return main, "  ".join(t for t in texts[1:] if t)
 
+
+
+def flashing(hag: Hag, part: Part, values: Mapping[str, Any]) -> tuple[str, ...]:
+    """The components display `part` shows that flash in the state `values`: the fields focus variables
+    point at now (v2), in `shows` order; () for a HAG without focus variables."""
+    focuses = [v for v in hag.variables if v.is_focus]
+    if not focuses:
+        return ()
+    pointed = {values.get(v.id, v.initial) for v in focuses}
+    return tuple(comp for comp in part.shows if comp in pointed)
