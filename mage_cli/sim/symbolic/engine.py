@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import math
 import random
 from dataclasses import dataclass
 from typing import Any, Iterable, Iterator, Mapping
@@ -712,7 +713,11 @@ class Simulator:
 
     def _repeat_walk(self, state: State, part: Part) -> Iterator[Action]:
         """One run of the repeat, snapshotting the state `apply` gives for each whole-second hold (the
-        same steps as `_execute`: interlocks, the hold, the gripper check, the rules), in linear time."""
+        same steps as `_execute`: interlocks, the hold, the gripper check, the rules), in linear time.
+
+        The state after k firings is a function of the state after k - 1, so once one repeats (a clamped
+        end, a ring gone round, a requirement that stopped the key) the sequence is periodic; the walk
+        then reads states off the cycle and stops after a whole period of held seconds."""
         if part.is_display:
             return
         work = list(state)
@@ -721,39 +726,50 @@ class Simulator:
         edge = next((e for e in edges if e.repeat is not None), None)
         if edge is None:
             return
-        start = edge.duration or 0
+        start, every = edge.duration or 0, edge.repeat.every_ms
         firings = self._repeat_firings(work, part, edge, REPEAT_LIMIT)
-        done, wanted, last, seen = 0, 0, state, {state}
+        after: list[State] = []  # after[k - 1]: the work state after k firings
+        first_seen: dict[State, int] = {}
+        cycle: tuple[int, int] | None = None  # (first index of the cycle, its length)
+        landings, wanted, until = {state}, 0, start + REPEAT_LIMIT
         for held in range(start, start + REPEAT_LIMIT):
-            if self._pick_hold(edges, held) is not edge:
-                return  # a longer gesture on this key takes over (the generic candidates offer it)
+            if held > until or self._pick_hold(edges, held) is not edge:
+                return  # a whole period walked, or a longer gesture on this key takes over
             want = edge.repeat.firings(start, held)
             if want == wanted:
                 continue  # a repeat slower than a second: this hold lands where the last one did
             wanted = want
-            stopped = False
-            snapshot = list(work)
             try:  # a refusal ends the walk; the holds found so far stand (apply refuses the longer ones)
-                while done < want and not stopped:
-                    got = next(firings, None)
-                    stopped = got is None
-                    done = got if got is not None else done
-                snapshot = list(work)
+                while cycle is None and len(after) < want:
+                    if next(firings, None) is None:  # the requirement failed: the key stays put from here
+                        cycle = (len(after) - 1, 1)
+                        break
+                    now = tuple(work)
+                    if now in first_seen:
+                        cycle = (first_seen[now], len(after) - first_seen[now])
+                        break
+                    first_seen[now] = len(after)
+                    after.append(now)
+                if cycle is not None and until == start + REPEAT_LIMIT:
+                    # held seconds T such that T * 1000 ms is a whole number of periods of `every` ms
+                    span = cycle[1] * every
+                    until = held + span // math.gcd(span, 1000)
+                k = want - 1
+                if cycle is not None and k >= len(after):
+                    k = cycle[0] + (k - cycle[0]) % cycle[1]
+                snapshot = list(after[k])
                 self._check_gripper_clear(snapshot, part)
                 self._apply_rules(snapshot)
             except _Refused:
                 return
             landing = tuple(snapshot)
-            if landing == last or landing in seen:
-                return  # clamped at an end, or round a wrapping range: longer holds add nothing new
-            seen.add(landing)
-            last = landing
+            if landing in landings:
+                continue
+            landings.add(landing)
             action = Action("hold", (part.name, held))
             if len(self._memo) < MEMO_SIZE:  # what apply would compute for this hold, found in one run
                 self._memo[(state, action)] = StepResult(landing)
             yield action
-            if stopped:
-                return
 
     def _rotate(self, work: list[Any], part: Part, label: str, rotation: Any) -> None:
         if not isinstance(rotation, Rotation):
