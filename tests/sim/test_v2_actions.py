@@ -236,6 +236,8 @@ def repeat_panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
                 "effects": {sign: {target_var: steps} if steps > 1 else target_var}}
 
     up = [{"action": "press", "effects": {"inc": {target_var: draw(st.integers(1, 2))}}}]
+    if focus and draw(st.booleans()):  # the touch itself may give the focus (then the hold repeats on it)
+        up.insert(0, {"action": "press", "when": {"f": "none"}, "effects": {"set": {"f": "x"}}})
     up.append(repeat_edge("inc"))
     parts = [_key("up", up)]
     if draw(st.booleans()):

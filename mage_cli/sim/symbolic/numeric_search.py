@@ -84,6 +84,8 @@ class NumericPlanner:
                 for comp, kind, arg, *extra in moves + focused:
                     gate = (part.id, tuple({k: v for k, v in cond.items() if k != comp}
                                            for cond in (edge.when, edge.requires, *extra)))
+                    if edge.repeat is not None:  # the touch (a press) may open the edge's gate within the hold
+                        gate = (part.id, ())
                     if gate not in self.gates[comp]:
                         self.gates[comp].append(gate)
                     enables = part.stateful or bool(effects.touched() - {comp})

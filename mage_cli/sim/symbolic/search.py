@@ -38,7 +38,7 @@ class _Heuristic:
     @staticmethod
     def _touched_by_effects(sim: Simulator) -> set[str]:
         touched: set[str] = set()
-        for part in sim.hag.parts:
+        for part in sim.parts.values():  # with v2 chords (pseudo-parts of the simulator)
             for edge in part.edges:
                 touched |= edge.effects.touched()
         for rule in sim.hag.rules:
