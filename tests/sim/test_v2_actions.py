@@ -298,3 +298,17 @@ def test_plans_with_hold_to_repeat_are_shortest(panel: tuple[dict[str, Any], dic
     path = sim.trajectory(sim.initial_state(), plan)
     assert path.ok and sim.satisfies(path.end, goal)
     assert sum(presses(a) for a in plan) == expected, plan
+
+
+def test_inline_chord_with_a_requirement() -> None:
+    """A chord of one edge may be written inline; its `requires` guards it (interlocks do not)."""
+    import yaml
+
+    data = yaml.safe_load(EXAMPLE.read_text(encoding="utf-8"))
+    chord = data["logic"]["chords"][0]
+    del chord["edges"]
+    chord.update(action="hold", duration="3s", requires={"power": "on"}, effects={"set": {"child_lock": "on"}})
+    sim = Simulator(load_hag_dict(data))
+    refusal = sim.apply(sim.initial_state(), "hold(power + timer, 3s)").refusal
+    assert refusal.kind == "guard_violated" and refusal.message == "timer + power: needs power on"
+    assert _get(sim, _run(sim, "press(power, 1)", "hold(power + timer, 3s)"), "child_lock") == "on"
