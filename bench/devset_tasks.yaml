@@ -84,3 +84,9 @@
 - {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, mode=dry, "target humidity=35", "fan speed=high"], expect: plan, why: "Dry mode at the lowest target, 35 %"}
 - {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "water bucket=removed"], expect: unreachable, why: "pulling the bucket out stops the unit and it does not start without the bucket"}
 - {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "bucket water=full"], expect: unreachable, why: "the unit does not run while the bucket is full"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["power=on", "target humidity=65"], expect: plan, why: "switch on and raise the target to 65 %"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["timer hours=8", "timer minutes=30"], expect: plan, why: "off-timer 8 h 30 min: Timer, hours, Timer again, minutes"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["child lock=on"], expect: plan, why: "child lock: Timer and Power held together for 3 s"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["power=on", "child lock=on", "target humidity=30"], expect: plan, why: "set the lowest target, then lock the keys"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["power=on", "bucket=out"], expect: plan, why: "the unit keeps its power state with the bucket out"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["power=on", "water level=full"], expect: unreachable, why: "a full bucket switches the unit off, and it only fills while the unit runs"}
