@@ -28,8 +28,8 @@ class SynthConfig:
 
 def tasks_for_hag(hag: Hag, config: SynthConfig, hag_path: str | None = None) -> list[dict[str, Any]]:
     """All task records of one appliance, in order."""
-    # a v2 HAG of a category without templates (a real panel's) gets the generic ones; v1 keeps its rule
-    tset = templates_for(hag.category, Path(config.templates_dir), generic=hag.schema_version >= 2)
+    # a HAG of a category without templates (a real panel's) gets the generic ones, drawn from the HAG itself
+    tset = templates_for(hag.category, Path(config.templates_dir), generic=True)
     synth = TaskSynthesizer(hag, tset)
     usable = [t for t in tset.templates if synth.applicable(t)
               and (not config.select or any(fnmatch.fnmatch(t.id, p) for p in config.select))]

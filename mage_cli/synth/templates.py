@@ -126,7 +126,7 @@ GENERIC = "_generic.yaml"  # templates for any appliance, drawn from its HAG alo
 @lru_cache(maxsize=None)
 def templates_for(category: str, folder: Path = TEMPLATE_DIR, *, generic: bool = False) -> TemplateSet:
     """The templates of `category`: `<folder>/<category>.yaml` plus the shared `_common.yaml`. With
-    `generic` (a schema_version 2 HAG), a category without a file of its own gets the generic templates,
+    `generic` (what `mage synth-plans` asks for), a category without a file of its own gets the generic templates,
     `_generic.yaml` plus `_common.yaml` (the folder's copies, else the shipped ones): every task they make
     is filled from the appliance's own parts, states, variables, objects and program."""
     own = Path(folder) / f"{category}.yaml"
@@ -138,7 +138,7 @@ def templates_for(category: str, folder: Path = TEMPLATE_DIR, *, generic: bool =
             return _generic_set(category, Path(folder))
         raise TemplateError(f"no templates for category {category!r}", where=str(folder),
                             fix=f"add {own.name} to the template folder (see templates/microwave.yaml); "
-                                f"a schema_version 2 HAG uses the generic templates instead")
+                                f"or ask for the generic templates (generic=True)")
     return _merged(category, [p for p in (common, own) if p.exists()], own)
 
 

@@ -126,9 +126,6 @@ def test_bad_inputs_give_one_line_and_write_nothing(tmp_path: Path, capsys: pyte
     broken = tmp_path / "broken.yaml"
     broken.write_text(Path(paths[0]).read_text().replace("schema_version: 1", "schema_version: 9"))
     cases.append((["synth-plans", paths[1], str(broken), "-o", str(out)], "schema_version 9 is not supported"))
-    unknown = tmp_path / "unknown.yaml"
-    unknown.write_text(Path(paths[0]).read_text().replace("category: microwave", "category: juicer"))
-    cases.append((["synth-plans", str(unknown), "-o", str(out)], "no templates for category 'juicer'"))
     for argv, words in cases:
         capsys.readouterr()
         assert main(argv) == 1, argv
@@ -139,3 +136,15 @@ def test_bad_inputs_give_one_line_and_write_nothing(tmp_path: Path, capsys: pyte
     assert empty.returncode == 1 and "no HAG files given" in empty.stderr
     garbage = _run("inject", "-", stdin="not json\n")
     assert garbage.returncode == 1 and "<stdin>:1: not JSON" in garbage.stderr
+
+
+def test_a_v1_hag_of_a_category_without_templates_gets_the_generic_ones(tmp_path: Path) -> None:
+    # a category outside the library's 22 is not an error anywhere in the pipeline, v1 files included
+    source = Path(__file__).resolve().parents[2] / "examples" / "hag" / "microwave.yaml"
+    unknown = tmp_path / "juicer.yaml"
+    unknown.write_text(source.read_text(encoding="utf-8").replace("category: microwave", "category: juicer"))
+    out = tmp_path / "tasks.jsonl"
+    assert main(["synth-plans", str(unknown), "-n", "8", "-o", str(out)]) == 0
+    records = [json.loads(line) for line in out.read_text().splitlines()]
+    assert records and all(r["category"] == "juicer" for r in records)
+    assert all(r["template"].split(".")[0] in ("generic", "common") for r in records)
