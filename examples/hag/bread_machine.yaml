@@ -1,4 +1,4 @@
-schema_version: 1
+schema_version: 2
 id: bread_machine_00012
 category: bread_machine
 split: train
@@ -8,9 +8,9 @@ instance:
   generator: mage-library 0.1.0
   style: lcd_keys
   display_name: bread machine
-  specs: {Rated power: 600 W, Rated voltage: 230 V ~ 50 Hz, Maximum loaf weight: 2.0 lb, Keep warm: 80 min after
+  specs: {Rated power: 850 W, Rated voltage: 230 V ~ 50 Hz, Maximum loaf weight: 2.0 lb, Keep warm: 60 min after
       baking, Number of programmes: '10'}
-document: {id: manual_bread_machine_00012, brand: Aurelle, model: AU-142H, language: en, source: 'mage-library 0.1.0
+document: {id: manual_bread_machine_00012, brand: Verano, model: VE-848P, language: en, source: 'mage-library 0.1.0
     (seed 0, index 12)', file: manual.pdf, page_count: 16}
 pages:
 - number: 1
@@ -21,7 +21,7 @@ pages:
   provenance: {page: 1, status: verified, by: mage-library}
 - number: 2
   type: safety
-  title: Safety information
+  title: For your safety
   file: pages/page-02.png
   text_file: pages/page-02.txt
   provenance: {page: 2, status: verified, by: mage-library}
@@ -32,20 +32,20 @@ pages:
   text_file: pages/page-03.txt
   provenance: {page: 3, status: verified, by: mage-library}
 - number: 4
-  type: installation
-  title: Installation guide
+  type: safety
+  title: For your safety
   file: pages/page-04.png
   text_file: pages/page-04.txt
   provenance: {page: 4, status: verified, by: mage-library}
 - number: 5
   type: installation
-  title: Before first use
+  title: Installation
   file: pages/page-05.png
   text_file: pages/page-05.txt
   provenance: {page: 5, status: verified, by: mage-library}
 - number: 6
   type: product_overview
-  title: Know your appliance
+  title: Parts and features
   file: pages/page-06.png
   text_file: pages/page-06.txt
   provenance: {page: 6, status: verified, by: mage-library}
@@ -69,19 +69,19 @@ pages:
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
   type: operating_instructions
-  title: Operating instructions
+  title: How to use
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
 - number: 11
   type: programs_settings
-  title: Programme chart
+  title: Programs and settings
   file: pages/page-11.png
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
 - number: 12
-  type: programs_settings
-  title: Cooking guide
+  type: cleaning_maintenance
+  title: Cleaning
   file: pages/page-12.png
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
@@ -105,7 +105,7 @@ pages:
   provenance: {page: 15, status: verified, by: mage-library}
 - number: 16
   type: specifications
-  title: Specifications
+  title: Technical specifications
   file: pages/page-16.png
   text_file: pages/page-16.txt
   provenance: {page: 16, status: verified, by: mage-library}
@@ -263,7 +263,7 @@ parts:
       message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
   layout: {face: top, x: 0.3767, y: 0.78, w: 0.1, h: 0.07}
 - id: timer_down
-  name: time - button
+  name: timer down button
   kind: button
   pages: [6, 9]
   boxes: {}
@@ -272,30 +272,10 @@ parts:
     type: momentary
     edges:
     - action: press
-      when: {delay: h1}
-      requires: &id002 {status: idle}
-      effects:
-        set: {delay: none}
+      requires: {status: idle}
+      effects: {dec: delay}
       message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - action: press
-      when: {delay: h2}
-      requires: *id002
-      effects:
-        set: {delay: h1}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - action: press
-      when: {delay: h3}
-      requires: *id002
-      effects:
-        set: {delay: h2}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - action: press
-      when: {delay: h4}
-      requires: *id002
-      effects:
-        set: {delay: h3}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    max_presses: 4
+    max_presses: 3
   layout: {face: top, x: 0.5233, y: 0.78, w: 0.1, h: 0.07}
 - id: timer_up
   name: timer up button
@@ -307,33 +287,13 @@ parts:
     type: momentary
     edges:
     - action: press
-      when: {delay: none}
-      requires: *id002
-      effects:
-        set: {delay: h1}
+      requires: {status: idle}
+      effects: {inc: delay}
       message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - action: press
-      when: {delay: h1}
-      requires: *id002
-      effects:
-        set: {delay: h2}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - action: press
-      when: {delay: h2}
-      requires: *id002
-      effects:
-        set: {delay: h3}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - action: press
-      when: {delay: h3}
-      requires: *id002
-      effects:
-        set: {delay: h4}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    max_presses: 4
+    max_presses: 3
   layout: {face: top, x: 0.67, y: 0.78, w: 0.1, h: 0.07}
 - id: start_stop
-  name: start/stop key
+  name: start/cancel button
   kind: button
   pages: [6, 10]
   boxes: {}
@@ -348,14 +308,14 @@ parts:
       effects:
         set: {status: running}
     - action: hold
-      duration: 3s
+      duration: 2s
       when:
         status: [running, finished]
       effects:
         set: {status: idle}
   layout: {face: top, x: 0.8167, y: 0.78, w: 0.1, h: 0.07}
 - id: display
-  name: LCD display
+  name: LCD panel
   kind: display
   pages: [6, 10]
   layout: {face: top, x: 0.3, y: 0.655, w: 0.4, h: 0.09}
@@ -372,32 +332,35 @@ variables:
   provenance: {status: verified, by: mage-library}
 - id: delay
   name: timer delay
-  type: enum
-  values: [none, h1, h2, h3, h4]
-  initial: none
+  type: duration
+  min: 0s
+  max: 13h
+  step: 10min
+  at_end: clamp
+  initial: 0s
+  format: hmm
   provenance: {status: verified, by: mage-library}
-  display: {h1: +1H, h2: +2H, h3: +3H, h4: +4H}
 logic:
   program:
     status: status
     duration: {part: menu}
     on_finish:
-      set: {status: finished, delay: none}
+      set: {status: finished, delay: 0s}
 objects:
 - id: bread_pan
   name: baking pan
   initial: counter
   locations: [counter, chamber]
 locations:
-- {id: counter, name: counter}
+- {id: counter, name: worktop}
 - id: chamber
-  name: pan holder
+  name: baking chamber
   access:
     lid: open
     status: [idle, finished]
   inside: true
 appearance:
   shape: box
-  size: [0.275, 0.388, 0.316]
-  color: '#b5b5b5'
+  size: [0.281, 0.379, 0.339]
+  color: '#ffffff'
   panel: top

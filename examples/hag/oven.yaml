@@ -1,4 +1,4 @@
-schema_version: 1
+schema_version: 2
 id: oven_00012
 category: oven
 split: train
@@ -417,9 +417,15 @@ variables:
   display: {'off': '', bake: BAKE, broil_hi: BROIL HI, broil_lo: BROIL LO}
 - id: oven_temp
   name: set temperature
-  type: digits
-  max_length: 3
-  initial: ''
+  type: number
+  min: 170
+  max: 550
+  step: 5
+  unit: °F
+  at_end: clamp
+  initial: 0
+  entry: number
+  max_digits: 3
   provenance: {status: verified, by: mage-library}
 - id: control_lock
   name: control lock

@@ -1,4 +1,4 @@
-schema_version: 1
+schema_version: 2
 id: washing_machine_00012
 category: washing_machine
 split: train
@@ -259,7 +259,7 @@ parts:
   layout: {face: front, x: 0.55, y: 0.14, w: 0.3, h: 0.1}
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 8}
-  shows: [program_dial, temperature, spin, delay, status]
+  shows: [program_dial, temperature, spin_speed, delay, status]
   lit:
     program_dial: {not: 'off'}
   states: {type: display}
@@ -320,42 +320,18 @@ parts:
 - id: spin
   name: spin speed button
   kind: button
-  pages: [6, 9, 11]
+  pages: [6, 9]
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 9}
   states:
-    type: discrete
-    initial: s1600
-    nodes:
-    - {id: no_spin, label: no spin}
-    - {id: s1200, label: 1200 rpm}
-    - {id: s1400, label: 1400 rpm}
-    - {id: s1600, label: 1600 rpm}
+    type: momentary
     edges:
-    - from: no_spin
-      to: s1200
-      action: press
+    - action: press
       requires:
         status: *id001
+      effects: {inc: spin_speed}
       message: settings can only be changed while the machine is stopped or paused
-    - from: s1200
-      to: s1400
-      action: press
-      requires:
-        status: *id001
-      message: settings can only be changed while the machine is stopped or paused
-    - from: s1400
-      to: s1600
-      action: press
-      requires:
-        status: *id001
-      message: settings can only be changed while the machine is stopped or paused
-    - from: s1600
-      to: no_spin
-      action: press
-      requires:
-        status: *id001
-      message: settings can only be changed while the machine is stopped or paused
+    max_presses: 2
   layout: {face: front, x: 0.62, y: 0.06, w: 0.07, h: 0.06}
 - id: delay
   name: delay end button
@@ -432,6 +408,16 @@ variables:
   type: enum
   values: [idle, running, paused, finished]
   initial: idle
+  provenance: {status: verified, by: mage-library}
+- id: spin_speed
+  name: spin speed
+  type: number
+  min: 1200
+  max: 1600
+  step: 200
+  unit: rpm
+  at_end: wrap
+  initial: 1600
   provenance: {status: verified, by: mage-library}
 logic:
   interlocks:

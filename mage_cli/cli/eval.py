@@ -36,13 +36,16 @@ def bench_build(out: Annotated[Path, typer.Option("--out", "-o", help="Folder to
 
 
 @bench_app.command("verify")
-def bench_verify(root: Annotated[Path, typer.Argument(help="A built mage-bench folder.")]) -> None:
-    """Compare a built benchmark with the committed checksums."""
+def bench_verify(root: Annotated[Path, typer.Argument(help="A built mage-bench folder.")],
+                 version: Annotated[Optional[str], typer.Option(
+                     "--version", help="Check as this mage-bench version (default: its manifest's, else the "
+                                       "current one).")] = None) -> None:
+    """Compare a built benchmark with the committed checksums of its version."""
     from mage_cli.eval.bench import verify
 
     check_input_dir(root, "mage-bench", "run `mage bench build --out DIR` first")
-    verify(root)
-    log(f"{root}: matches the committed checksums")
+    matched = verify(root, version)
+    log(f"{root}: matches the committed checksums of {matched}")
 
 
 def _progress() -> Callable[[str, int, int], None]:
@@ -69,7 +72,7 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
     --out. A run killed midway resumes when started again with the same options and --out."""
     if ctx.invoked_subcommand is not None:
         return
-    from mage_cli.eval.bench import BENCH_VERSION, load_bench
+    from mage_cli.eval.bench import load_bench, resolve_version
     from mage_cli.eval.images import Observations, rendering_available
     from mage_cli.eval.planners import get_planner
     from mage_cli.eval.report import markdown, paper_table, write_report
@@ -86,6 +89,7 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
     if model is not None:
         check_input_dir(model, "checkpoint", "pass a `mage train --out` folder (its last/ checkpoint) as --model")
     check_input_dir(bench, "mage-bench", "run `mage bench build --out DIR`, or pass --bench DIR")
+    version = resolve_version(bench, config.bench_version)  # an unknown --bench-version is refused before any work
     track = config.track
     if track != "all":
         tracks.get(track)  # unknown names raise with "did you mean"
@@ -104,10 +108,10 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
     folder = (config.images or (out or bench) / "observations") if render else None
     if out is not None:
         run = {"planner": planner, "options": {k: str(v) for k, v in options.items()}, "limit": config.limit,
-               "categories": list(cats), "images": render, "benchmark": BENCH_VERSION}
+               "categories": list(cats), "images": render, "benchmark": version}
         if open_run(out, run, fresh=config.fresh):
             log(f"{out}: resuming the earlier run (--fresh to start over)")
-    data = load_bench(bench)
+    data = load_bench(bench, version)
     results = {}
     with TrackRunner(data, chosen, jobs=config.jobs, observations=Observations(folder) if folder else None) as runner:
         for name in names:
@@ -127,7 +131,7 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
                                            "images": str(folder) if folder else None, "jobs": config.jobs,
                                            **({"model": str(model), "constrain": hf.constrain,
                                                "temperature": hf.temperature, "monitor": hf.monitor}
-                                              if planner == "hf" else {})}, results)
+                                              if planner == "hf" else {})}, results, benchmark=data.version)
         log(f"wrote {path}")
 
 

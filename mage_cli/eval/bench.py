@@ -2,6 +2,10 @@
 
 Rebuilt deterministically from (version, seed); `verify` compares the files with the committed
 lock (`mage_cli/eval/mage_bench.lock.json`) so results are comparable across machines and versions.
+Only the current version can be rebuilt (the library it comes from changed); a folder of an earlier
+version, built by an earlier mage, still verifies and loads against that version's lock, kept as
+`mage_bench-<N>.lock.json`: its manifest.json names its version, or pass `version=`
+(`mage eval --bench-version`, `mage bench verify --version`).
 """
 
 from __future__ import annotations
@@ -24,10 +28,14 @@ from mage_cli.synth.jsonl import read_record_file
 from mage_cli.synth.plans import SynthConfig, tasks_for_hag
 
 SECOND_DISTURBANCE_SHARE = 0.16  # RealAppliance-Bench has 941 disturbance steps for 979 tasks
-BENCH_VERSION = "mage-bench-2"  # 2: displays; a second disturbed step in 16% of tasks (943 steps)
+# 2: displays; a second disturbed step in 16% of tasks (943 steps)
+# 3: HAG v2 library (numeric keypads and steppers: microwave, oven, bread machine, kettle), reference plans
+#    without start/stop detours, keypad mis-touches (a neighbouring digit) among the disturbances
+BENCH_VERSION = "mage-bench-3"
 BENCH_SEED = 1000  # a seed no training set uses by default
 TASKS_PER_APPLIANCE = 10
-LOCK = Path(__file__).with_name("mage_bench.lock.json")
+LOCK = Path(__file__).with_name("mage_bench.lock.json")  # the current version's
+OLD_LOCKS = {"mage-bench-2": Path(__file__).with_name("mage_bench-2.lock.json")}  # earlier versions, still loadable
 # hags.sha256 lists the appliances' HAG files: they define the ground truth, so a changed HAG must fail verify
 FILES = ("tasks.jsonl", "closed_loop.jsonl", "grounding.jsonl", "appliances.txt", "manuals.sha256", "hags.sha256")
 LISTS = ("manuals.sha256", "hags.sha256")  # files of `sha256  relative/path` lines, each line checked
@@ -47,6 +55,7 @@ class Bench:
     tasks: list[dict[str, Any]]
     steps: list[dict[str, Any]]
     grounding: list[dict[str, Any]] = field(default_factory=list)
+    version: str = BENCH_VERSION
 
 
 def bench_instances() -> list[tuple[str, int]]:
@@ -100,32 +109,69 @@ def build_bench(out: Path) -> dict[str, str]:
     return sums
 
 
-def verify(root: Path) -> None:
-    """Raise BenchError unless the folder's files match the committed lock."""
-    lock = json.loads(LOCK.read_text(encoding="utf-8"))
+def bench_versions() -> tuple[str, ...]:
+    """The versions a folder may be verified and loaded as: the current one first, then the earlier ones."""
+    return (BENCH_VERSION, *sorted(OLD_LOCKS, reverse=True))
+
+
+def folder_version(root: Path) -> str | None:
+    """The version a built folder says it is (its manifest.json), or None when it says nothing readable."""
+    try:
+        manifest = json.loads((Path(root) / "manifest.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    version = manifest.get("version") if isinstance(manifest, dict) else None
+    return version if isinstance(version, str) else None
+
+
+def resolve_version(root: Path, version: str | None = None) -> str:
+    """The version to check `root` as: `version` when given, else the folder's own, else the current one."""
+    chosen = version or folder_version(root) or BENCH_VERSION
+    if chosen not in bench_versions():
+        raise BenchError(f"unknown mage-bench version {chosen!r}", where=str(root),
+                         fix=f"use one of: {', '.join(bench_versions())}")
+    return chosen
+
+
+def lock_for(version: str) -> dict[str, Any]:
+    """The committed lock of a version (read when asked, so a test may point LOCK elsewhere)."""
+    path = LOCK if version == BENCH_VERSION else OLD_LOCKS[version]
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def verify(root: Path, version: str | None = None) -> str:
+    """Raise BenchError unless the folder's files match the committed lock of its version (`version`, else
+    what its manifest says, else the current one); return the version it matched."""
+    version = resolve_version(root, version)
+    lock = lock_for(version)
     for name, expected in lock["files"].items():
         path = Path(root) / name
         if not path.exists():
             raise BenchError(f"{name} is missing", where=str(root), fix="run `mage bench build --out DIR`")
         if _digest(path) != expected:
-            raise BenchError(f"{name} differs from {lock['version']}", where=str(path),
-                             fix="rebuild with `mage bench build` from this version of mage")
+            raise BenchError(f"{name} differs from {lock['version']}", where=str(path), fix=_rebuild_fix(version))
     for listing in LISTS:
         what = "an appliance's HAG file" if listing == "hags.sha256" else "a manual file"
         for line in (Path(root) / listing).read_text(encoding="utf-8").splitlines():
             digest, rel = line.split("  ", 1)
             path = Path(root) / rel
             if not path.is_file() or _digest(path) != digest:
-                raise BenchError(f"{what} is missing or changed", where=str(path),
-                                 fix="rebuild with `mage bench build` from this version of mage")
+                raise BenchError(f"{what} is missing or changed", where=str(path), fix=_rebuild_fix(version))
+    return version
 
 
-def load_bench(root: Path) -> Bench:
-    """Load a built benchmark (checked against the lock)."""
+def _rebuild_fix(version: str) -> str:
+    if version == BENCH_VERSION:
+        return "rebuild with `mage bench build` from this version of mage"
+    return f"{version} is an earlier version: rebuild it with the mage release that made it, or use {BENCH_VERSION}"
+
+
+def load_bench(root: Path, version: str | None = None) -> Bench:
+    """Load a built benchmark, checked against the lock of its version (see `verify`)."""
     root = Path(root)
-    verify(root)
+    version = verify(root, version)
     ids = (root / "appliances.txt").read_text(encoding="utf-8").split()
     hags = {i: load_hag(root / "hags" / f"{i}.yaml") for i in ids}
     return Bench(root, hags, read_record_file(str(root / "tasks.jsonl"), "task"),
                  read_record_file(str(root / "closed_loop.jsonl"), "closed_loop"),
-                 read_record_file(str(root / "grounding.jsonl"), "grounding"))
+                 read_record_file(str(root / "grounding.jsonl"), "grounding"), version)

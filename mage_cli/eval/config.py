@@ -62,6 +62,8 @@ class EvalConfig:
     track: str = setting("all", help="grounding, open_loop, closed_loop, sequential, or all.")
     planner: str = setting("oracle", help="Planner name: random, oracle, or a plug-in.")
     bench: Path = setting(Path("build/mage-bench"), help="Built mage-bench folder (`mage bench build`).")
+    bench_version: str | None = setting(None, help="The mage-bench version to check --bench as (default: what its "
+                                                   "manifest.json says, else the current one), e.g. mage-bench-2.")
     out: Path | None = setting(None, help="Write records, summary.json and report.md here.")
     limit: int | None = setting(None, min=1, help="Only the first N queries per track.")
     categories: tuple[str, ...] = setting((), cli_type=Optional[str], cli_default=None, parse=_bench_categories,

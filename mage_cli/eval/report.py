@@ -173,13 +173,15 @@ def report_text(planner: str, results: dict[str, dict[str, dict[str, float]]]) -
     return "\n".join(parts)
 
 
-def write_report(out: Path, planner: str, config: dict[str, Any], results: dict[str, tuple[list, dict]]) -> Path:
-    """Write records.jsonl per track, summary.json, report.md and charts/ into `out`; return the summary path."""
+def write_report(out: Path, planner: str, config: dict[str, Any], results: dict[str, tuple[list, dict]],
+                 benchmark: str = BENCH_VERSION) -> Path:
+    """Write records.jsonl per track, summary.json, report.md and charts/ into `out`; return the summary path.
+    `benchmark` is the mage-bench version the run was scored on."""
     out = Path(out)
     for track, (records, _) in results.items():
         write_jsonl(out / f"{track}.records.jsonl", records)
     summaries = {track: summary for track, (_, summary) in results.items()}
-    summary = {"planner": planner, "config": config, "benchmark": BENCH_VERSION, "mage": __version__,
+    summary = {"planner": planner, "config": config, "benchmark": benchmark, "mage": __version__,
                "git": git_hash(), "git_dirty": git_dirty(), "python": platform.python_version(), "machine": platform.machine(),
                "figures": {track: s.get("total", {}) for track, s in summaries.items()}, "tracks": summaries}
     write_json(out / "summary.json", summary)

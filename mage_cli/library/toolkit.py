@@ -232,6 +232,50 @@ def digits_var(vid: str, name: str, max_length: int) -> dict[str, Any]:
             "provenance": prov()}
 
 
+def numeric_var(vid: str, name: str, kind: str, low: Any, high: Any, *, step: Any = None, initial: Any = None,
+                unit: str | None = None, wrap: bool = False, entry: str | None = None, max_digits: int | None = None,
+                fmt: str | None = None) -> dict[str, Any]:
+    """A HAG v2 numeric variable (number, duration or time): its range, step, end behaviour and keypad entry.
+
+    Literals follow docs/hag-format.md: durations as '10min', clock times as '8:00', numbers as numbers.
+    An instance with one of these is written as `schema_version: 2` (see variants.build_instance).
+    """
+    out: dict[str, Any] = {"id": vid, "name": name, "type": kind, "min": low, "max": high}
+    if step is not None:
+        out["step"] = step
+    if unit:
+        out["unit"] = unit
+    out["at_end"] = "wrap" if wrap else "clamp"
+    out["initial"] = low if initial is None else initial
+    if entry:
+        out["entry"] = entry
+        if max_digits is not None:
+            out["max_digits"] = max_digits
+    if fmt:
+        out["format"] = fmt
+    out["provenance"] = prov()
+    return out
+
+
+def stepper(pid: str, name: str, variable: str, steps: int, *, requires: dict | None = None,
+            message: str | None = None, max_presses: int | None = None, **extra: Any) -> dict[str, Any]:
+    """A +/- key: each press moves the numeric `variable` by `steps` steps (negative: down)."""
+    edge: dict[str, Any] = {"action": "press"}
+    if requires:
+        edge["requires"] = dict(requires)
+        if message:
+            edge["message"] = message
+    edge["effects"] = {"inc": {variable: steps}} if steps > 0 else {"dec": {variable: -steps}}
+    if abs(steps) == 1:
+        edge["effects"] = {"inc": variable} if steps > 0 else {"dec": variable}
+    return momentary(pid, name, [edge], max_presses=max_presses, **extra)
+
+
+def is_numeric_var(var: dict[str, Any]) -> bool:
+    """True for a HAG v2 number, duration or time variable."""
+    return var.get("type") in ("number", "duration", "time")
+
+
 def status_var(with_paused: bool = False) -> dict[str, Any]:
     """The program status variable: idle, running, (paused,) finished."""
     values = ["idle", "running"] + (["paused"] if with_paused else []) + ["finished"]

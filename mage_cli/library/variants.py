@@ -12,6 +12,7 @@ from typing import Any, Iterator
 
 from mage_cli import __version__
 from mage_cli.errors import ResolveError
+from mage_cli.library import toolkit as tk
 from mage_cli.library.registry import ALL_CATEGORIES, BENCHMARK_CATEGORIES, category_module
 
 GENERATOR = f"mage-library {__version__}"
@@ -60,8 +61,10 @@ def build_instance(category: str, index: int, seed: int = 0) -> dict[str, Any]:
     model = f"{brand[:2].upper()}-{rng.randint(100, 999)}{rng.choice('ABCDEFGHKLMNPRSTX')}"
     parts = copy.deepcopy(body["parts"])
     pages = plan_pages(parts, rng)
+    # v2 only where the appliance has a numeric field: every other instance stays the v1 file it was.
+    numeric = any(tk.is_numeric_var(v) for v in body.get("variables") or [])
     hag: dict[str, Any] = {
-        "schema_version": 1,
+        "schema_version": 2 if numeric else 1,
         "id": ident,
         "category": category,
         "split": split_of(category, index),

@@ -14,13 +14,16 @@ from __future__ import annotations
 from typing import Any
 
 from mage_cli.errors import MageError, SearchLimitError
-from mage_cli.hag.conditions import value_matches
+from mage_cli.hag.conditions import holds, value_matches
 from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import HELD, Simulator, State, StepResult
+from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.search import shortest_plan
+from mage_cli.synth.roles import round_values
 
 MAX_DEPTH = 4
-FALLBACK_EXPANSIONS = 300  # a subgoal the means-ends step misses is near; do not search far
+FALLBACK_EXPANSIONS = 300
+NUMERIC_EXPANSIONS = 2_000  # a numeric setting with its guards met on the way (press counts are computed)  # a subgoal the means-ends step misses is near; do not search far
 
 
 class CompileError(MageError):
@@ -74,6 +77,8 @@ class Compiler:
             return self._first_that_works(state, moves, comp, value, depth)
         if comp in sim.objects:
             return self._object(state, comp, value, depth)
+        if comp in sim.numerics:
+            return self._numeric(state, comp, value, depth)
         var = sim.variables[comp]
         if var.type == "digits":
             return self._digits(state, comp, value, depth)
@@ -81,8 +86,13 @@ class Compiler:
 
     def _first_that_works(self, state: State, candidates: list[tuple[Action, dict[str, Any]]], comp: str, value: Any,
                           depth: int) -> tuple[list[Action], State]:
-        """The first candidate that, after its selecting conditions are achieved, brings `comp` to `value`."""
-        for action, when in candidates:
+        """The first candidate that, after its selecting conditions are achieved, brings `comp` to `value`.
+
+        Candidates whose selecting conditions already hold go first: otherwise an edge listed earlier (Start
+        from paused) is reached by a detour through the state it needs (start, stop, start)."""
+        sim = self.sim
+        ready = [c for c in candidates if holds(c[1], lambda comp: state[sim.index[comp]])]
+        for action, when in ready + [c for c in candidates if c not in ready]:
             try:
                 prefix, here = self._meet(state, when, depth)
                 more, result = self._apply(here, action, depth)
@@ -136,6 +146,13 @@ class Compiler:
     def _value_for(self, state: State, comp: str, spec: Any) -> Any:
         """A value of `comp` meeting `spec`: the initial value when it does, else the first that does."""
         sim = self.sim
+        numeric = sim.numerics.get(comp)
+        if numeric is not None:  # v2: the initial value when it will do, else the lowest round value that does
+            initial = sim.initial_state()[sim.index[comp]]
+            found = next((v for v in (initial, *round_values(numeric), *numeric.grid()) if value_matches(v, spec)), None)
+            if found is None:
+                raise CompileError(f"no value of {comp} meets {spec!r}")
+            return found
         domain = sim.domain(comp)
         if domain is None:  # digits: only emptiness is tested in practice
             return "" if value_matches("", spec) else "1"
@@ -194,6 +211,81 @@ class Compiler:
             if digit not in keys:
                 raise CompileError(f"no key types {digit!r} into {var}")
             action = Action("press", (keys[digit].name, run))
+            prefix, result = self._apply(state, action, depth)
+            actions += prefix + [action]
+            state = result.state
+            k += run
+        return actions, state
+
+    def _numeric(self, state: State, var: str, value: Any, depth: int = 0) -> tuple[list[Action], State]:
+        """A v2 numeric variable: the fewest presses among a +/- key pressed N times (N from the numeric
+        distance, wrap or clamp) and the digits typed on its keypad; the press-counting search otherwise."""
+        found: list[tuple[int, int, list[Action], State]] = []
+        for order, attempt in enumerate((self._stepped, self._typed)):
+            try:
+                actions, end = attempt(state, var, value, depth)
+            except CompileError:
+                continue
+            if end[self.sim.index[var]] == value:
+                found.append((sum(presses(a) for a in actions), order, actions, end))
+        if found:
+            return min(found, key=lambda f: f[:2])[2:]
+        try:
+            actions = shortest_plan(self.sim, state, {var: value}, max_expansions=NUMERIC_EXPANSIONS)
+        except SearchLimitError as err:
+            raise CompileError(f"cannot bring {var} to {value!r}: {err.message}", where=self.sim.hag.id) from None
+        end, _, refusal = self.sim.run(state, actions)
+        if refusal is not None:
+            raise CompileError(refusal.message)
+        return actions, end
+
+    def _stepped(self, state: State, var: str, value: Any, depth: int) -> tuple[list[Action], State]:
+        """press(key, N) on the key whose steps reach `value` in the fewest presses."""
+        numeric = self.sim.numerics[var]
+        current = state[self.sim.index[var]]
+        limit = len(range(0, int(round((numeric.max - numeric.min) / numeric.step)) + 1)) + 1
+        options: list[tuple[int, Action, dict[str, Any]]] = []
+        for part in self.sim.hag.parts:
+            for edge in part.edges:
+                if edge.action != "press" or part.stateful or not (var in edge.effects.shift or var in edge.effects.add):
+                    continue
+                here = current
+                for count in range(1, limit + 1):
+                    here = numeric.shift(here, edge.effects.shift[var]) if var in edge.effects.shift else \
+                        numeric.add(here, edge.effects.add[var])
+                    if here == value:
+                        options.append((count, Action("press", (part.name, count)), dict(edge.when)))
+                        break
+        options.sort(key=lambda o: o[0])
+        if not options:
+            raise CompileError(f"no key steps {var} to {value!r}")
+        return self._first_that_works(state, [(a, w) for _, a, w in options], var, value, depth)
+
+    def _typed(self, state: State, var: str, value: Any, depth: int) -> tuple[list[Action], State]:
+        """The digits of `value` on the variable's keypad, after clearing what is typed unless it is a prefix."""
+        numeric = self.sim.numerics[var]
+        if numeric.entry is None:
+            raise CompileError(f"{var} has no keypad")
+        want = numeric.digits_of(value)
+        current = state[self.sim.index[var]]
+        actions: list[Action] = []
+        typed = numeric.digits_of(current)
+        if typed and not want.startswith(typed):
+            clear = [(Action("press", (p.name, 1)), dict(e.when)) for p in self.sim.hag.parts for e in p.edges
+                     if var in e.effects.clear and not p.stateful]
+            initial = self.sim.initial_state()[self.sim.index[var]]
+            actions, state = self._first_that_works(state, clear, var, initial, depth + 1)
+            typed = numeric.digits_of(state[self.sim.index[var]])
+        keys = {e.effects.append[var]: p for p in self.sim.hag.parts for e in p.edges if var in e.effects.append}
+        rest = want[len(typed):]
+        k = 0
+        while k < len(rest):
+            run = 1
+            while k + run < len(rest) and rest[k + run] == rest[k]:
+                run += 1
+            if rest[k] not in keys:
+                raise CompileError(f"no key types {rest[k]!r} into {var}")
+            action = Action("press", (keys[rest[k]].name, run))
             prefix, result = self._apply(state, action, depth)
             actions += prefix + [action]
             state = result.state

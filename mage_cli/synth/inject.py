@@ -1,7 +1,10 @@
 """Closed-loop interruption injection: disturb intermediate steps, compute the corrective next action.
 
 The paper's three disturbance kinds: a binary part flips unexpectedly, a button is pressed the wrong
-number of times, a knob lands at the wrong angle. The corrective action is the first action of a
+number of times, a knob lands at the wrong angle. On HAG v2 numeric fields a mis-touch is what a user
+gets wrong on a real panel: a +/- key pressed once too often or too few leaves the value one step off,
+and on a keypad a neighbouring digit is typed instead of the intended one (5 for 2 on a phone layout);
+the recovery then comes from the press-counting v2 planner (`shortest_plan` on a v2 HAG). The corrective action is the first action of a
 shortest plan (A*) from the disturbed state back to the state the reference plan expected, so that
 execution can continue with the plan. "none" records teach a model to keep going.
 """
@@ -20,6 +23,9 @@ from mage_cli.sim.symbolic.search import shortest_plan
 
 CLOSED_LOOP_VERSION = 1
 KINDS = ("binary_flip", "mis_touch", "rotation_deviation")
+# Keys next to each digit on a phone-layout keypad (1 2 3 / 4 5 6 / 7 8 9 / 0), the digits a finger slips to.
+KEYPAD_NEIGHBOURS = {"1": "24", "2": "135", "3": "26", "4": "157", "5": "2468", "6": "359", "7": "48",
+                     "8": "5790", "9": "68", "0": "8"}
 
 
 class Injector:
@@ -30,6 +36,15 @@ class Injector:
         self.sim = Simulator(hag)
         self.none_share = none_share
         self.second_share = second_share  # chance of a second disturbed step (another kind) in the same task
+        # v2 keypads: part name -> (numeric variable, digit), and (variable, digit) -> the key's name
+        self.digit_of: dict[str, tuple[str, str]] = {}
+        self.key_for: dict[tuple[str, str], str] = {}
+        for part in hag.parts:
+            for edge in part.edges:
+                for var, digit in edge.effects.append.items():
+                    if var in self.sim.numerics and not part.stateful:
+                        self.digit_of.setdefault(part.name, (var, str(digit)))
+                        self.key_for.setdefault((var, str(digit)), part.name)
 
     def _states(self, task: dict[str, Any]) -> tuple[list[Action], list[State]]:
         actions = [Action.from_json(a) for a in task["plan"]]
@@ -47,7 +62,20 @@ class Injector:
                 if wrong >= 1:
                     result = sim.apply(before, Action("press", (action.args[0], wrong)))
                     if result.ok and result.state != expected:
-                        yield "mis_touch", str(action.args[0]), f"pressed {wrong} times instead of {count}", result.state
+                        yield ("mis_touch", str(action.args[0]),
+                               f"pressed {wrong} times instead of {count}{self._off_by(expected, result.state)}",
+                               result.state)
+            typed = self.digit_of.get(str(action.args[0]))
+            if typed is not None:
+                var, digit = typed
+                for other in KEYPAD_NEIGHBOURS.get(digit, ""):
+                    key = self.key_for.get((var, other))
+                    if key is None:
+                        continue
+                    result = sim.apply(before, Action("press", (key, count)))
+                    if result.ok and result.state != expected:
+                        yield ("mis_touch", str(action.args[0]),
+                               f"typed {other} instead of {digit}{self._off_by(expected, result.state)}", result.state)
         if action.name == "rotate":
             part = sim.resolve_part(str(action.args[0]))
             rotation: Rotation = action.args[2]
@@ -68,6 +96,17 @@ class Injector:
                 if flipped != expected:
                     yield ("binary_flip", part.name,
                            f"{part.name} went from {part.node(current).label} to {part.node(other).label}", flipped)
+
+    def _off_by(self, expected: State, disturbed: State) -> str:
+        """': the delay shows 1:10 instead of 1:00' for the numeric fields a mis-touch left wrong (v2)."""
+        sim = self.sim
+        told = []
+        for var, numeric in sim.numerics.items():
+            have, want = disturbed[sim.index[var]], expected[sim.index[var]]
+            if have != want:
+                told.append(f"the {sim.variables[var].name} shows {numeric.display_text(have)} instead of "
+                            f"{numeric.display_text(want)}")
+        return (": " + " and ".join(told)) if told else ""
 
     def records(self, task: dict[str, Any], rng: random.Random) -> list[dict[str, Any]]:
         """Closed-loop records for one task: one disturbed step (a second of another kind with probability

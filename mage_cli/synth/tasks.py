@@ -11,12 +11,13 @@ from dataclasses import dataclass
 from typing import Any
 
 from mage_cli.hag.model import Hag
+from mage_cli.hag.numeric import Numeric
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import format_plan
 from mage_cli.plan.values import format_duration
 from mage_cli.sim.symbolic.engine import Simulator, State
 from mage_cli.synth.compile import CompileError, Compiler
-from mage_cli.synth.roles import DIGIT_TIMES, Roles, roles_of
+from mage_cli.synth.roles import DIGIT_TIMES, Roles, roles_of, round_values
 from mage_cli.synth.templates import Template, TemplateError, TemplateSet
 
 TASK_VERSION = 1
@@ -113,11 +114,33 @@ class TaskSynthesizer:
         if not self.sim.satisfies(draft.state, draft.conditions):
             raise NotApplicable("a later step undid an earlier one (the attributes conflict)")
 
-    def _label(self, part: str, node: str) -> str:
+    def _label(self, part: str, node: Any) -> str:
+        numeric = self.sim.numerics.get(part)
+        if numeric is not None:
+            return numeric_words(numeric, node)
         return self.sim.parts[part].node(node).label
 
     def _name(self, part: str) -> str:
+        if part in self.sim.numerics:
+            return self.sim.variables[part].name
         return self.sim.parts[part].name
+
+    def _options(self, comp: str, current: Any) -> list[Any]:
+        """Values a task may ask `comp` for, other than `current`: a part's states, or round values of a
+        numeric variable (v2)."""
+        numeric = self.sim.numerics.get(comp)
+        if numeric is not None:
+            return [v for v in round_values(numeric) if v != current]
+        return [n.id for n in self.sim.parts[comp].nodes if n.id != current]
+
+    def _positions(self, comp: str) -> list[Any]:
+        """The ordered positions `adjust` steps through: a part's states, or a stepped variable's grid."""
+        numeric = self.sim.numerics.get(comp)
+        if numeric is None:
+            return [n.id for n in self.sim.parts[comp].nodes]
+        if numeric.entry is not None:
+            raise NotApplicable("a keypad field is typed, not stepped")
+        return list(numeric.grid())
 
     # ----- ops
     def _outside(self, obj: str) -> list[str]:
@@ -157,8 +180,7 @@ class TaskSynthesizer:
         phrases = []
         for part in parts:
             current = draft.state[self.sim.index[part]]
-            options = [n.id for n in self.sim.parts[part].nodes if n.id != current]
-            target = rng.choice(options)
+            target = rng.choice(self._options(part, current))
             self._go(draft, part, target)
             phrases.append(f"the {self._name(part)} at {self._label(part, target)}")
         text = " and ".join(phrases)
@@ -175,6 +197,14 @@ class TaskSynthesizer:
             label = self._label(r.duration_part, target)
             timed = part.unit in ("s", "sec", "min", "h") or part.quantity == "time"
             draft.fill["duration"] = label if timed else f"the {label} programme"
+        elif r.duration_var in self.sim.numerics:
+            numeric = self.sim.numerics[r.duration_var]
+            current = draft.state[self.sim.index[r.duration_var]]
+            target = rng.choice([v for v in duration_values(numeric) if v != current] or [None])
+            if target is None:
+                raise NotApplicable("no cooking time to set")
+            self._go(draft, r.duration_var, target, keep=False)
+            draft.fill["duration"] = format_duration(int(target))
         else:
             var = self.sim.variables[r.duration_var]
             digits = rng.choice([d for d in DIGIT_TIMES if len(d) <= var.max_length])
@@ -192,7 +222,7 @@ class TaskSynthesizer:
     def _op_set_part(self, rng: random.Random, template: Template, draft: Draft, obj: str | None) -> None:
         part = rng.choice(self._candidate_parts(template))
         current = draft.state[self.sim.index[part]]
-        target = rng.choice([n.id for n in self.sim.parts[part].nodes if n.id != current])
+        target = rng.choice(self._options(part, current))
         self._go(draft, part, target)
         draft.fill.update(part=self._name(part), value=self._label(part, target))
 
@@ -205,7 +235,9 @@ class TaskSynthesizer:
 
     def _op_adjust(self, rng: random.Random, template: Template, draft: Draft, obj: str | None) -> None:
         part = rng.choice(self._candidate_parts(template))
-        nodes = [n.id for n in self.sim.parts[part].nodes]
+        nodes = self._positions(part)
+        if draft.state[self.sim.index[part]] not in nodes:
+            raise NotApplicable("the setting is between positions (a partial entry)")
         here = nodes.index(draft.state[self.sim.index[part]])
         low, high = template.adjust.get("steps", [1, 2])
         steps = rng.randint(low, high)
@@ -260,3 +292,22 @@ class TaskSynthesizer:
             "plan_text": format_plan(draft.actions),
             "steps": len(draft.actions),
         }
+
+
+def duration_values(numeric: Numeric) -> list[Any]:
+    """Program times a task may ask a duration variable for: the usual keypad times (30 s .. 10 min) where
+    the field takes m:ss digits, else its round values above the lowest."""
+    if numeric.entry == "mmss":
+        values = [numeric.from_digits(d) for d in DIGIT_TIMES if len(d) <= numeric.max_digits]
+        return [v for v in values if numeric.holds_value(v)]
+    return [v for v in round_values(numeric) if v > numeric.min]
+
+
+def numeric_words(numeric: Numeric, value: Any) -> str:
+    """A numeric value as a task text says it: '60%', '350°F', '1min30s', '8:00'."""
+    if isinstance(value, str):  # a partial keypad entry
+        return numeric.display_text(value)
+    if numeric.type == "number":
+        unit = numeric.unit or ""
+        return f"{numeric.text(value)}{unit}" if unit in ("%", "°C", "°F") or not unit else f"{numeric.text(value)} {unit}"
+    return numeric.text(value)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import random
+import re
 import statistics
 import subprocess
 import sys
@@ -14,6 +15,7 @@ import pytest
 
 from mage_cli.cli.app import main
 from mage_cli.hag.io import load_hag_dict
+from mage_cli.hag.model import Hag
 from mage_cli.fileio import dump_yaml
 from mage_cli.library.registry import ALL_CATEGORIES
 from mage_cli.library.variants import build_instance
@@ -124,7 +126,8 @@ def test_bad_inputs_give_one_line_and_write_nothing(tmp_path: Path, capsys: pyte
         (["synth-plans", str(tmp_path / "nothing-*.yaml"), "-o", str(out)], "no such file"),
     ]
     broken = tmp_path / "broken.yaml"
-    broken.write_text(Path(paths[0]).read_text().replace("schema_version: 1", "schema_version: 9"))
+    # microwave 3 is a keypad panel, a v2 file: any supported version becomes an unsupported one
+    broken.write_text(re.sub(r"^schema_version: \d+$", "schema_version: 9", Path(paths[0]).read_text(), flags=re.M))
     cases.append((["synth-plans", paths[1], str(broken), "-o", str(out)], "schema_version 9 is not supported"))
     unknown = tmp_path / "unknown.yaml"
     unknown.write_text(Path(paths[0]).read_text().replace("category: microwave", "category: juicer"))
@@ -139,3 +142,64 @@ def test_bad_inputs_give_one_line_and_write_nothing(tmp_path: Path, capsys: pyte
     assert empty.returncode == 1 and "no HAG files given" in empty.stderr
     garbage = _run("inject", "-", stdin="not json\n")
     assert garbage.returncode == 1 and "<stdin>:1: not JSON" in garbage.stderr
+
+
+# ----- HAG v2 numeric fields (issue 12): a mis-touch is one step off, or a neighbouring keypad digit
+
+
+def _first_v2(category: str, style: str) -> Hag:
+    for index in range(60):
+        data = build_instance(category, index)
+        if data["instance"]["style"] == style and data["schema_version"] == 2:
+            return load_hag_dict(data)
+    raise AssertionError(f"no v2 {category} {style} in the first 60 instances")
+
+
+@pytest.mark.parametrize("category, style", [("bread_machine", "lcd_keys"), ("microwave", "keypad"),
+                                             ("oven", "range_keypad"), ("kettle", "base_presets")])
+def test_v2_mis_touches_are_one_step_off_or_a_neighbouring_digit(category: str, style: str) -> None:
+    from mage_cli.synth.inject import KEYPAD_NEIGHBOURS
+
+    hag = _first_v2(category, style)
+    sim = Simulator(hag)
+    injector = Injector(hag)
+    seen = Counter()
+    for task in tasks_for_hag(hag, SynthConfig(tasks_per_appliance=26, seed=5)):
+        actions = [Action.from_json(a) for a in task["plan"]]
+        path = sim.trajectory(sim.from_dict(task["initial"]), actions)
+        for before, action, expected in zip(path.states, actions, path.states[1:]):
+            for kind, part, detail, disturbed in injector.disturbances(before, action, expected):
+                if kind != "mis_touch":
+                    continue
+                moved = [v for v in sim.numerics if disturbed[sim.index[v]] != expected[sim.index[v]]]
+                if detail.startswith("typed "):
+                    wrong, right = detail.split()[1], detail.split()[4].rstrip(":")
+                    assert wrong in KEYPAD_NEIGHBOURS[right], detail
+                    assert injector.digit_of[part][1] == right
+                    seen["digit"] += 1
+                elif moved and not isinstance(expected[sim.index[moved[0]]], str) \
+                        and injector.digit_of.get(part) is None:
+                    (var,) = moved
+                    numeric = sim.numerics[var]
+                    have, want = disturbed[sim.index[var]], expected[sim.index[var]]
+                    assert have in (numeric.shift(want, 1), numeric.shift(want, -1)), (detail, have, want)
+                    assert f"shows {numeric.display_text(have)} instead of {numeric.display_text(want)}" in detail
+                    seen["step"] += 1
+    assert seen["digit" if "keypad" in style else "step"] > 0, seen
+
+
+def test_v2_recovery_gets_back_onto_the_plan() -> None:
+    for category, style in (("microwave", "keypad"), ("bread_machine", "lcd_keys")):
+        hag = _first_v2(category, style)
+        sim = Simulator(hag)
+        injector = Injector(hag, none_share=0.0)
+        records = [r for t in tasks_for_hag(hag, SynthConfig(tasks_per_appliance=26, seed=6))
+                   for r in injector.records(t, random.Random(t["id"])) if r["disturbance"]["kind"] == "mis_touch"]
+        assert records, category
+        for record in records:
+            end, _, refusal = sim.run(sim.from_dict(record["state"]), parse_plan("\n".join(record["recovery"])))
+            assert refusal is None and sim.satisfies(end, record["expected_state"]), record["id"]
+            if category == "bread_machine" and record["disturbance"]["detail"].startswith("pressed") and \
+                    "timer delay" in record["disturbance"]["detail"]:
+                # one step too far on a +/- timer: the press-counting planner steps back once with the other key
+                assert len(record["recovery"]) == 1 and record["recovery"][0].endswith(", 1)"), record["recovery"]

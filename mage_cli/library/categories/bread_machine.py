@@ -167,15 +167,10 @@ def _lcd(rng: random.Random) -> dict[str, Any]:
     crust = tk.cyclic_button("crust", tk.pick_name(rng, CRUST_NAMES), CRUSTS, initial="medium", requires=idle)
     _crust_guard(crust, no_crust, options, "menu")
     size = tk.cyclic_button("loaf_size", tk.pick_name(rng, SIZE_NAMES), sizes, initial=sizes[-1][0], requires=idle)
-    step = rng.choice([1, 2])
-    count = rng.choice([3, 4, 5]) if step == 2 else rng.choice([4, 5, 6])
-    delays = ["none"] + [f"h{step * k}" for k in range(1, count + 1)]
-    up_edges, down_edges = [], []
-    for a, b in zip(delays, delays[1:]):
-        up_edges.append({"action": "press", "when": {"delay": a}, "requires": idle, "effects": {"set": {"delay": b}}})
-        down_edges.append({"action": "press", "when": {"delay": b}, "requires": idle, "effects": {"set": {"delay": a}}})
-    up = tk.momentary("timer_up", tk.pick_name(rng, UP_NAMES), up_edges, max_presses=len(delays) - 1)
-    down = tk.momentary("timer_down", tk.pick_name(rng, DOWN_NAMES), down_edges, max_presses=len(delays) - 1)
+    # The delay timer (HAG v2): a duration the -/+ keys move in 10 or 30 minute steps up to 12 or 13 hours.
+    step, top = rng.choice([("10min", "13h"), ("10min", "12h"), ("30min", "13h")])
+    up = tk.stepper("timer_up", tk.pick_name(rng, UP_NAMES), "delay", 1, requires=idle, max_presses=3)
+    down = tk.stepper("timer_down", tk.pick_name(rng, DOWN_NAMES), "delay", -1, requires=idle, max_presses=3)
     start = _start_stop(rng)
     panel = [menu, crust, size, down, up, start]
     for part in panel:
@@ -183,10 +178,10 @@ def _lcd(rng: random.Random) -> dict[str, Any]:
     _row(panel, 0.06, 0.94, 0.78)
     return {
         "parts": panel, "_max_loaf": sizes[-1][1],
-        "variables": [tk.status_var(), {**tk.enum_var("delay", "timer delay", delays, "none"),
-                                        "display": {d: f"+{d[1:]}H" for d in delays[1:]}}],
+        "variables": [tk.status_var(), tk.numeric_var("delay", "timer delay", "duration", "0s", top, step=step,
+                                                      fmt="hmm")],
         "logic": {"program": {**_program_logic(),
-                              "on_finish": {"set": {"status": "finished", "delay": "none"}}}},
+                              "on_finish": {"set": {"status": "finished", "delay": "0s"}}}},
     }
 
 

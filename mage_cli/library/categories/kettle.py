@@ -180,9 +180,14 @@ def _presets(rng: random.Random) -> dict[str, Any]:
                  "effects": {"set": {"target_temperature": f"t{t}"}}},
             ]))
     else:
-        keys.append(tk.explain(tk.cyclic_button("temperature", tk.pick_name(rng, TEMP_BUTTON_NAMES),
-                                              [(f"t{t}", f"{t}°C") for t in temps], initial=f"t{temps[-1]}",
-                                              requires=not_heating), "stop heating before changing the temperature"))
+        # Temperature -/+ keys (HAG v2): the target climbs or falls in 5 or 10 degree steps, stopping at the ends.
+        step = rng.choice([5, 10])
+        variables.append(tk.numeric_var("target_temperature", "target temperature", "number", temps[0], 100,
+                                        step=step, initial=100, unit="°C"))
+        for pid, name, sign in (("temp_down", rng.choice(["temp - key", "temperature - button", "minus key"]), -1),
+                                ("temp_up", rng.choice(["temp + key", "temperature + button", "plus key"]), 1)):
+            keys.append(tk.stepper(pid, name, "target_temperature", sign, requires=not_heating,
+                                   message="stop heating before changing the temperature", max_presses=2))
     if rng.random() < 0.6:
         keys.append(tk.binary("keep_warm", tk.pick_name(rng, WARM_NAMES), "button", states=("warm_off", "warm_on"),
                               actions=("press", "press"), labels=("keep warm off", "keep warm on")))

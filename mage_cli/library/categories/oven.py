@@ -259,7 +259,8 @@ def _range_keypad(rng: random.Random) -> dict[str, Any]:
                       layout={"face": "front", "x": 0.2, "y": 0.04, "w": 0.08, "h": 0.05})
     parts = [bake, broil, light, *keys, start, cancel]
     variables = [tk.status_var(), tk.enum_var("mode", "oven mode", ["off", "bake", "broil_hi", "broil_lo"]),
-                 tk.digits_var("oven_temp", "set temperature", 3)]
+                 tk.numeric_var("oven_temp", "set temperature", "number", 170, 550, step=5, initial=0, unit="°F",
+                                entry="number", max_digits=3)]
     logic: dict[str, Any] = {
         "program": {"status": "status", "duration": {"value": preheat}, "on_finish": {"set": {"status": "finished"}}},
     }

@@ -85,8 +85,8 @@ LEVEL_NAMES = ["water level button", "level button"]
 LAUNDRY_NAMES = ["laundry", "load of laundry", "clothes", "bundle of towels"]
 BASKET_NAMES = ["laundry basket", "laundry hamper", "clothes basket"]
 DISPLAY_NAMES = ["display", "digital display", "LED display", "programme display"]
-SHOWN = ("program_dial", "program", "temperature", "water_supply", "rinse", "water_level", "spin", "delay", "status",
-         "child_lock")
+SHOWN = ("program_dial", "program", "temperature", "water_supply", "rinse", "water_level", "spin_speed", "spin", "delay",
+         "status", "child_lock")
 
 # Front-loader programmes: (id, label synonyms, minutes at the default temperature).
 FRONT_PROGRAMS = [
@@ -210,7 +210,8 @@ def build(rng: random.Random) -> dict[str, Any]:
 
 def _add_display(rng: random.Random, body: dict[str, Any], top: bool) -> None:
     """The programme display next to the programme control: time left, options, status and lock."""
-    ids = [p["id"] for p in body["parts"]] + [v["id"] for v in body["variables"]]
+    # what a display can show: stateful parts (not a stepper key, whose value is a variable) and variables
+    ids = [p["id"] for p in body["parts"] if p["states"]["type"] != "momentary"] + [v["id"] for v in body["variables"]]
     for part in body["parts"]:
         if part["id"] == "delay":  # the delay shows as the hours still to wait
             for node in part["states"]["nodes"]:
@@ -242,10 +243,15 @@ def _front_common(rng: random.Random, dial_options: list[tuple[str, str]], dial_
     if rng.random() < 0.5:
         temps = [t for t in temps if t[0] != "t20"]
     spins = _spin_levels(rng)
+    # The spin key is a stepper (HAG v2): each press the next speed up, after the top one the lowest again.
+    speeds = [int(sid[1:]) for sid, _ in spins[1:]]
+    gap = speeds[1] - speeds[0] if len(speeds) > 1 else 200
+    spin_var = tk.numeric_var("spin_speed", "spin speed", "number", speeds[0], speeds[-1], step=gap,
+                              initial=speeds[-1], unit="rpm", wrap=True)
     options = [tk.cyclic_button("temperature", tk.pick_name(rng, TEMP_NAMES), temps, initial="t40",
                                 requires=not_running),
-               tk.cyclic_button("spin", tk.pick_name(rng, SPIN_NAMES), spins, initial=spins[-1][0],
-                                requires=not_running)]
+               tk.stepper("spin", tk.pick_name(rng, SPIN_NAMES), "spin_speed", 1, requires=not_running,
+                          max_presses=len(speeds) - 1)]
     if rng.random() < 0.6:
         hours = rng.choice([[3, 6, 9], [3, 6, 9, 12], [2, 4, 6, 8], [1, 3, 6, 9]])
         options.append(tk.cyclic_button("delay", tk.pick_name(rng, DELAY_NAMES),
@@ -260,7 +266,8 @@ def _front_common(rng: random.Random, dial_options: list[tuple[str, str]], dial_
         tk.explain(part, SETTING_LOCKED if part["id"] != "delay" else DELAY_LOCKED)
     parts += options
     rest = slots[len(options):]
-    return {"parts": parts, "has_lock": has_lock, "slots": rest, "spin_max": int(spins[-1][0][1:])}
+    return {"parts": parts, "has_lock": has_lock, "slots": rest, "spin_max": int(spins[-1][0][1:]),
+            "variables": [spin_var]}
 
 
 def _dial_off(rng: random.Random) -> dict[str, Any]:
@@ -277,7 +284,7 @@ def _dial_off(rng: random.Random) -> dict[str, Any]:
              tk.interlock("door_locked_while_running", {"status": "running"},
                           "the door is locked while a programme runs; press Start/Pause and wait for the lock to release",
                           parts=["door"])]
-    variables = [tk.status_var(with_paused=True)]
+    variables = [tk.status_var(with_paused=True), *common["variables"]]
     if common["has_lock"]:
         parts.append(_lock_button(rng, slots.pop(0)))
         variables.append(tk.enum_var("child_lock", "child lock", ["off", "on"]))
@@ -313,7 +320,8 @@ def _dial_power(rng: random.Random) -> dict[str, Any]:
     parts.append(_start_button(rng, "door", {}, slots.pop(0), "door"))
     return {
         "parts": parts, "_spin_max": common["spin_max"],
-        "variables": [tk.status_var(with_paused=True), tk.enum_var("child_lock", "child lock", ["off", "on"])],
+        "variables": [tk.status_var(with_paused=True), tk.enum_var("child_lock", "child lock", ["off", "on"]),
+                      *common["variables"]],
         "logic": {
             "interlocks": _only_existing([
                 tk.interlock("power_off_blocks_keys", {"power": "off"}, "the machine is off; press the power button first",

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from typing import Any, Iterable, Sequence
 
+from mage_cli.hag.numeric import Numeric, numeric_from_dict
 from mage_cli.library.manual.catalog import category_text
 from mage_cli.plan.values import format_degrees, parse_duration
 
@@ -77,6 +78,31 @@ def duration_words(text: str) -> str:
     return " ".join(out)
 
 
+def seconds_words(seconds: int) -> str:
+    """A length of time in words: 0 -> '0 seconds', 5400 -> '1 hour 30 minutes', 90 -> '1 minute 30 seconds'."""
+    hours, rest = divmod(int(seconds), 3600)
+    minutes, secs = divmod(rest, 60)
+    out = [f"{n} {unit}" + ("s" if n != 1 else "") for n, unit in ((hours, "hour"), (minutes, "minute"), (secs, "second"))
+           if n]
+    return " ".join(out) or "0 seconds"
+
+
+NUMERIC_WORDS = {"ge": ("at least", "less than"), "gt": ("more than", "at most"), "le": ("at most", "more than"),
+                 "lt": ("less than", "at least"), "eq": ("exactly", "not")}
+
+
+def _counts(named: Any) -> dict[str, int]:
+    """`inc: var` or `inc: {var: N}` as {var: N}."""
+    if named is None:
+        return {}
+    return {str(named): 1} if isinstance(named, str) else {str(k): int(v) for k, v in dict(named).items()}
+
+
+def _names(named: Any) -> set[str]:
+    return set(_counts(named)) if not isinstance(named, dict) or all(isinstance(v, int) for v in named.values()) \
+        else {str(k) for k in named}
+
+
 def degrees(value: float) -> str:
     """'30°'."""
     return f"{format_degrees(float(value))}°"
@@ -111,6 +137,7 @@ class Lexicon:
         instance = hag.get("instance", {}) or {}
         self.appliance = instance.get("display_name") or str(hag.get("category", "appliance")).replace("_", " ")
         self.callout = {p["id"]: k + 1 for k, p in enumerate(hag.get("parts", []))}
+        self._numerics: dict[str, Numeric] = {}
 
     # ----- names -----------------------------------------------------------------------------------
 
@@ -199,6 +226,79 @@ class Lexicon:
         split = self.allowed(cid, spec)
         return [str(v) for v in split[0]] if split is not None else []
 
+    def numeric(self, cid: str) -> Numeric | None:
+        """The declaration of a HAG v2 number, duration or time variable (None for anything else)."""
+        var = self.variables.get(cid)
+        if var is None or var.get("type") not in ("number", "duration", "time"):
+            return None
+        if cid not in self._numerics:
+            self._numerics[cid] = numeric_from_dict(var)
+        return self._numerics[cid]
+
+    def numeric_text(self, cid: str, raw: Any) -> str:
+        """A value of a numeric variable in words: '350°F', '8 hours 30 minutes', '8:00', '1 minute 30 seconds'.
+        `raw` is a literal as the HAG writes it ('30min', 100) or a value in memory (seconds)."""
+        numeric = self.numeric(cid)
+        assert numeric is not None
+        value = numeric.parse(raw) if isinstance(raw, str) or numeric.type == "number" else raw
+        if numeric.type == "number":
+            unit = numeric.unit or ""
+            tight = unit in ("%", "°C", "°F") or not unit
+            return f"{num(value)}{unit}" if tight else f"{num(value)} {unit}"
+        if numeric.type == "time":
+            return numeric.text(value)
+        return seconds_words(int(value))
+
+    def step_words(self, cid: str) -> str:
+        """The step of a numeric variable in words: '10 minutes', '5°C'."""
+        numeric = self.numeric(cid)
+        assert numeric is not None
+        if numeric.type == "number":
+            return self.numeric_text(cid, numeric.step)
+        return seconds_words(int(numeric.step))
+
+    def range_sentence(self, cid: str) -> str:
+        """'The timer delay can be set from 0 seconds to 13 hours in steps of 10 minutes.' (one sentence)"""
+        numeric = self.numeric(cid)
+        assert numeric is not None
+        text = (f"The {self.name(cid)} can be set from {self.numeric_text(cid, numeric.min)} to "
+                f"{self.numeric_text(cid, numeric.max)}")
+        if numeric.entry is None:
+            text += f" in steps of {self.step_words(cid)}"
+            if numeric.at_end == "wrap":
+                text += f"; after {self.numeric_text(cid, numeric.max)} it starts again at " \
+                        f"{self.numeric_text(cid, numeric.min)}"
+        return text + "."
+
+    def _numeric_atom(self, cid: str, spec: Any, negate: bool) -> str:
+        numeric = self.numeric(cid)
+        assert numeric is not None
+        name = self.name(cid)
+        if isinstance(spec, dict) and "not" in spec:
+            return self._numeric_atom(cid, spec["not"], not negate)
+        if isinstance(spec, dict):
+            bounds = {op: numeric.parse(v) for op, v in spec.items() if op in NUMERIC_WORDS}
+            if numeric.entry is not None and set(bounds) == {"ge"} and bounds["ge"] <= max(numeric.step, numeric.min):
+                return f"no {name} has been entered" if negate else f"a {name} has been entered"
+            words = join_words([f"{NUMERIC_WORDS[op][1 if negate else 0]} {self.numeric_text(cid, spec[op])}"
+                                for op in spec if op in NUMERIC_WORDS], "or" if negate else "and")
+            return f"the {name} is {words}"
+        values = spec if isinstance(spec, list) else [spec]
+        told = join_words([self.numeric_text(cid, v) for v in values], "or")
+        return f"the {name} is {'not ' if negate else ''}{told}"
+
+    def numeric_keys(self, cid: str) -> tuple[list[str], list[str]]:
+        """(keys that step or add to the variable, keys that type digits into it)."""
+        steppers, typers = [], []
+        for pid in self.parts:
+            for edge in self.edges(pid):
+                effects = edge.get("effects") or {}
+                if any(_names(effects.get(k)) & {cid} for k in ("inc", "dec", "add")) and pid not in steppers:
+                    steppers.append(pid)
+                if cid in (effects.get("append") or {}) and pid not in typers:
+                    typers.append(pid)
+        return steppers, typers
+
     def is_digits(self, cid: str) -> bool:
         """True for a digit-entry variable."""
         return self.variables.get(cid, {}).get("type") == "digits"
@@ -235,6 +335,8 @@ class Lexicon:
 
     def atom(self, cid: str, spec: Any, negate: bool = False) -> str:
         """One condition `component -> spec` (or its negation) as a clause."""
+        if self.numeric(cid) is not None:
+            return self._numeric_atom(cid, spec, negate)
         if negate:
             spec = {"not": spec}
         split = self.allowed(cid, spec)
@@ -328,13 +430,35 @@ class Lexicon:
                 out.append(f"the digit {digit} is added to the {self.name(cid)}")
             else:
                 out.append(f"{digit} is added to the {self.name(cid)}")
+        for key, verb in (("inc", "goes up"), ("dec", "goes down")):
+            for cid, steps in _counts(effects.get(key)).items():
+                if self.numeric(cid) is None:
+                    continue
+                by = "one step" if steps == 1 else f"{steps} steps"
+                out.append(f"the {self.name(cid)} {verb} by {by} ({self._step_amount(cid, steps)})")
+        for cid, amount in (effects.get("add") or {}).items():
+            numeric = self.numeric(cid)
+            if numeric is None:
+                continue
+            value = numeric.parse(amount, amount=True)
+            what = self.numeric_text(cid, abs(value)) if numeric.type == "number" else seconds_words(abs(int(value)))
+            out.append(f"{what} {'is added to' if value > 0 else 'is taken off'} the {self.name(cid)}")
         for cid in effects.get("clear") or []:
             out.append(f"the {self.name(cid)} is cleared")
         return out
 
+    def _step_amount(self, cid: str, steps: int) -> str:
+        numeric = self.numeric(cid)
+        assert numeric is not None
+        if numeric.type == "number":
+            return self.numeric_text(cid, numeric.step * steps)
+        return seconds_words(int(numeric.step * steps))
+
     def set_clause(self, cid: str, value: Any, when: dict[str, Any] | None = None) -> str:
         """The clause for `set: {cid: value}`."""
         act = self.activity
+        if self.numeric(cid) is not None:
+            return f"the {self.name(cid)} goes back to {self.numeric_text(cid, value)}"
         if cid == self.status_var:
             value = str(value)
             was = (when or {}).get(cid)
@@ -442,6 +566,13 @@ class Lexicon:
             if starts:
                 return f"start {self._bare_activity()} with {self.the(starts[0][0])}"
             return f"make sure {self.atom(cid, spec)}"
+        if self.numeric(cid) is not None:
+            steppers, typers = self.numeric_keys(cid)
+            if typers and len(typers) >= 4:
+                return f"enter the {self.name(cid)} with the {self.key_group(typers)}"
+            if typers or steppers:
+                return f"set the {self.name(cid)} with {self.names(typers or steppers, 'or')}"
+            return ""
         if self.is_digits(cid):
             if _matches("1", spec):
                 keys = [pid for pid in self.parts

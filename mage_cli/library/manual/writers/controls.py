@@ -166,7 +166,28 @@ def settings_sentences(ctx: ManualContext, pid: str, rng: random.Random) -> list
         out.append(rng.choice([f"It starts at {init}.", f"Its initial position is {init}.",
                                f"When delivered it is at {init}."]))
         return out
+    if gtype == "momentary":
+        return numeric_sentences(ctx, pid, rng)
     return []
+
+
+def numeric_sentences(ctx: ManualContext, pid: str, rng: random.Random) -> list[str]:
+    """The range and step of each numeric field (HAG v2) this key moves, told at the first key that moves it."""
+    lex = ctx.lex
+    out = []
+    for vid in lex.variables:
+        if lex.numeric(vid) is None:
+            continue
+        steppers, typers = lex.numeric_keys(vid)
+        if (steppers + typers)[:1] != [pid]:
+            continue
+        out.append(lex.range_sentence(vid))
+        initial = lex.variables[vid].get("initial")
+        if initial is not None and not typers:
+            out.append(rng.choice([f"It starts at {lex.numeric_text(vid, initial)}.",
+                                   f"When the appliance is switched on, the {lex.name(vid)} is "
+                                   f"{lex.numeric_text(vid, initial)}."]))
+    return out
 
 
 def guard_sentences(ctx: ManualContext, pid: str, rng: random.Random) -> list[str]:

@@ -93,8 +93,9 @@ def program_section(ctx: ManualContext, rng: random.Random) -> list[Block]:
     var = duration.get("variable")
     if var:
         name = lex.name(var)
-        max_len = lex.variables.get(var, {}).get("max_length")
-        if duration.get("format") == "mmss":
+        declared = lex.variables.get(var, {})
+        max_len = declared.get("max_length") or declared.get("max_digits")
+        if (duration.get("format") or declared.get("entry")) == "mmss":
             limit = f" (up to {max_len} digits)" if max_len else ""
             out.append(rng.choice([
                 f"Enter the {name} as minutes and seconds{limit}: the last two digits are seconds. For example, "
@@ -104,7 +105,8 @@ def program_section(ctx: ManualContext, rng: random.Random) -> list[Block]:
             ]))
         else:
             out.append(f"Enter the {name} with the keys" + (f" (up to {max_len} digits)." if max_len else "."))
-        fix = lex.fix(var, {"not": ""})
+        numeric = lex.numeric(var)
+        fix = lex.fix(var, {"ge": numeric.amount_text(numeric.step)} if numeric is not None else {"not": ""})
         if fix:
             out.append(sentence(f"{fix}, then start {lex._bare_activity()}"))
     elif duration.get("value"):
