@@ -20,7 +20,7 @@ from mage_cli.synth.plans import SynthConfig, tasks_for_hag
 
 # (category, style) -> the numeric variables that style declares
 NUMERIC_STYLES = {
-    ("microwave", "keypad"): {"cook_time", "power"},
+    ("microwave", "keypad"): {"cook_time"},
     ("oven", "range_keypad"): {"oven_temp"},
     ("bread_machine", "lcd_keys"): {"delay"},
     ("washing_machine", "dial_off"): {"spin_speed"},

@@ -92,7 +92,7 @@ def test_keypad_child_lock_and_hold() -> None:
     state = sim.initial_state()
     for text in ("press(number 1 key, 1)", "press(number 3 key, 1)", "press(number 0 key, 2)"):
         state = sim.apply(state, text).state
-    assert sim.to_dict(state)["cook_time"] == "1300"
+    assert sim.to_dict(state)["cook_time"] == 780  # 1 3 0 0 is 13:00: the library's keypad is a v2 m:ss field
     stop = next(p.name for p in sim.hag.parts if p.id == "stop_button")
     assert sim.apply(state, f"hold({stop}, 1s)").refusal.kind == "bad_parameter"  # held too briefly
     locked = sim.apply(sim.apply(state, f"press({stop}, 1)").state, f"hold({stop}, 3s)").state

@@ -135,19 +135,17 @@ def _mechanical(rng: random.Random) -> dict[str, Any]:
 
 
 def _start_stop(rng: random.Random, ready: dict[str, Any], layout_start: dict, layout_stop: dict,
-                clear: list[str], reset: dict[str, Any] | None = None) -> list[dict[str, Any]]:
-    """Start and Stop/Cancel; `reset` is also set by Start from idle and by Stop's cancel (the entry mode)."""
-    reset = reset or {}
+                clear: list[str]) -> list[dict[str, Any]]:
     start = tk.momentary("start_button", tk.pick_name(rng, START_NAMES), [
         {"action": "press", "when": {"status": "paused"}, "requires": {"door": "closed"},
          "message": "close the door first", "effects": {"set": {"status": "running"}}},
         {"action": "press", "when": {"status": ["idle", "finished"]}, "requires": {"door": "closed", **ready},
-         "message": "close the door and set a cooking time first", "effects": {"set": {"status": "running", **reset}}},
+         "message": "close the door and set a cooking time first", "effects": {"set": {"status": "running"}}},
     ], layout=layout_start)
     stop = tk.momentary("stop_button", tk.pick_name(rng, STOP_NAMES), [
         {"action": "press", "when": {"status": "running"}, "effects": {"set": {"status": "paused"}}},
         {"action": "press", "when": {"status": ["paused", "idle", "finished"]},
-         "effects": {"set": {"status": "idle", **reset}, **({"clear": clear} if clear else {})}},
+         "effects": {"set": {"status": "idle"}, **({"clear": clear} if clear else {})}},
         {"action": "hold", "duration": "3s", "when": {"child_lock": "off", "status": ["idle", "finished"]},
          "effects": {"set": {"child_lock": "on"}}},
         {"action": "hold", "duration": "3s", "when": {"child_lock": "on"}, "effects": {"set": {"child_lock": "off"}}},
@@ -193,42 +191,23 @@ def _dial(rng: random.Random) -> dict[str, Any]:
     }
 
 
-def _power_stepper(rng: random.Random, layout: dict) -> tuple[dict[str, Any], dict[str, Any]]:
-    """Power Level key of a keypad panel: each press steps the power down, below the lowest it wraps to 100%."""
-    step = rng.choice([10, 20])
-    var = tk.numeric_var("power", "power level", "number", step, 100, step=step, initial=100, unit="%", wrap=True)
-    key = tk.stepper("power_level", tk.pick_name(rng, POWER_NAMES), "power", -1,
-                     requires={"status": ["idle", "finished"]}, message="stop cooking before changing the power",
-                     max_presses=100 // step - 1, layout=layout)
-    return key, var
-
-
 def _keypad(rng: random.Random) -> dict[str, Any]:
-    """Number pad panel (HAG v2): the typed digits are the cooking time in m:ss, Power Level steps by 10 or 20%."""
-    power, power_var = _power_stepper(rng, {"face": "front", "x": 0.72, "y": 0.2, "w": 0.095, "h": 0.06})
-    # Time Cook opens the cooking time for the number pad (and clears it), as on real keypad panels.
-    time_cook = tk.momentary("time_cook", rng.choice(["time cook button", "cook time key", "time cook pad"]), [
-        {"action": "press", "requires": {"status": ["idle", "finished"]}, "message": "stop cooking first",
-         "effects": {"set": {"entry_field": "cook_time"}, "clear": ["cook_time"]}},
-    ], layout={"face": "front", "x": 0.825, "y": 0.2, "w": 0.095, "h": 0.06})
+    """Number pad panel (HAG v2): the typed digits are the cooking time, a numeric field read as m:ss."""
+    power = _power_button(rng, {"face": "front", "x": 0.72, "y": 0.2, "w": 0.2, "h": 0.06})
     digits = rng.choice([3, 4])
-    keys = tk.keypad("cook_time", max_length=digits,
-                     requires={"status": ["idle", "finished", "paused"], "entry_field": "cook_time"},
+    keys = tk.keypad("cook_time", max_length=digits, requires={"status": ["idle", "finished", "paused"]},
                      layout_origin=(0.72, 0.3), key_size=0.055)
-    for key in keys:
-        key["states"]["edges"][0]["message"] = "press Time Cook before entering a cooking time"
     buttons = _start_stop(rng, {"cook_time": {"ge": "1s"}},
                           {"face": "front", "x": 0.72, "y": 0.82, "w": 0.09, "h": 0.06},
-                          {"face": "front", "x": 0.83, "y": 0.82, "w": 0.09, "h": 0.06}, ["cook_time"],
-                          reset={"entry_field": "none"})
-    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["cook_time", "power", "status", "child_lock"],
+                          {"face": "front", "x": 0.83, "y": 0.82, "w": 0.09, "h": 0.06}, ["cook_time"])
+    display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["cook_time", "power_level", "status", "child_lock"],
                          layout={"face": "front", "x": 0.72, "y": 0.06, "w": 0.2, "h": 0.11})
     cook_time = tk.numeric_var("cook_time", "cooking time", "duration", "0s", "9min59s" if digits == 3 else "99min59s",
                                step="1s", entry="mmss", max_digits=digits, fmt="mmss")
     return {
-        "parts": [display, power, time_cook, *keys, *buttons],
+        "parts": [display, power, *keys, *buttons],
         "variables": [tk.status_var(with_paused=True), tk.enum_var("child_lock", "child lock", ["off", "on"]),
-                      tk.enum_var("entry_field", "entry field", ["none", "cook_time"]), power_var, cook_time],
+                      cook_time],
         "logic": {
             "interlocks": _child_lock_logic(rng),
             "rules": [tk.rule("door_pauses_cooking", {"door": "open", "status": "running"}, {"status": "paused"})],
