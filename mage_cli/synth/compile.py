@@ -243,7 +243,7 @@ class Compiler:
         """press(key, N) on the key whose steps reach `value` in the fewest presses."""
         numeric = self.sim.numerics[var]
         current = state[self.sim.index[var]]
-        limit = len(range(0, int(round((numeric.max - numeric.min) / numeric.step)) + 1)) + 1
+        limit = int(round((numeric.max - numeric.min) / numeric.step)) + 1  # once round the range, and no more
         options: list[tuple[int, Action, dict[str, Any]]] = []
         for part in self.sim.hag.parts:
             for edge in part.edges:

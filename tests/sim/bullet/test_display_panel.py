@@ -41,14 +41,14 @@ def test_rendered_image_changes_with_the_display_text_and_only_there(keypad):
     assert changed[mask].sum() > 10  # the digits changed on the panel ...
     assert not changed[~mask].any()  # ... and nothing else did
     assert np.array_equal(before.seg, after.seg)
-    scene.set_state({"cook_time": ""})
+    scene.set_state({"cook_time": 0})  # the empty field of the v2 keypad (0:00)
     assert np.array_equal(render(scene, "front", 224).rgb, before.rgb)  # back to the first text, same pixels
 
 
 def test_each_distinct_text_is_loaded_once(keypad):
     scene = keypad
     loaded = scene.textures.loaded
-    for digits in ("5", "130", "5", "130", ""):
+    for digits in ("5", "130", "5", "130", 0):  # typed digits, then the empty (v2) field
         scene.set_state({"cook_time": digits})
     assert scene.textures.loaded == loaded + 2  # '0:05' and '1:30'; '0:00' was the initial text
     scene.set_state({"door": "open"})  # not shown: no new texture
@@ -72,7 +72,7 @@ def test_shown_variables_are_part_of_the_drawn_state(tmp_path):
     hag = load_hag_dict(_instance("microwave", "keypad"))
     with RenderCache(tmp_path) as cache:
         assert "cook_time" in cache.scene(hag).initial_state()
-        idle = cache.image(hag, {"cook_time": ""})
+        idle = cache.image(hag, {"cook_time": 0})
         typed = cache.image(hag, {"cook_time": "130"})
         again = cache.image(hag, {"cook_time": "130", "not_shown": 1})
     assert idle != typed and typed == again and cache.renders == 2
