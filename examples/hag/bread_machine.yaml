@@ -1,21 +1,21 @@
-schema_version: 2
-id: bread_machine_00012
+schema_version: 1
+id: bread_machine_00013
 category: bread_machine
 split: train
 instance:
   seed: 0
-  index: 12
+  index: 13
   generator: mage-library 0.1.0
-  style: lcd_keys
+  style: compact
   display_name: bread machine
-  specs: {Rated power: 850 W, Rated voltage: 230 V ~ 50 Hz, Maximum loaf weight: 2.0 lb, Keep warm: 60 min after
-      baking, Number of programmes: '10'}
-document: {id: manual_bread_machine_00012, brand: Verano, model: VE-848P, language: en, source: 'mage-library 0.1.0
-    (seed 0, index 12)', file: manual.pdf, page_count: 16}
+  specs: {Rated power: 550 W, Rated voltage: 230 V ~ 50 Hz, Maximum loaf weight: 750 g, Keep warm: 60 min after
+      baking, Number of programmes: '6'}
+document: {id: manual_bread_machine_00013, brand: Ardent, model: AR-440T, language: en, source: 'mage-library 0.1.0
+    (seed 0, index 13)', file: manual.pdf, page_count: 12}
 pages:
 - number: 1
   type: cover
-  title: Instruction manual
+  title: Operating instructions
   file: pages/page-01.png
   text_file: pages/page-01.txt
   provenance: {page: 1, status: verified, by: mage-library}
@@ -26,97 +26,73 @@ pages:
   text_file: pages/page-02.txt
   provenance: {page: 2, status: verified, by: mage-library}
 - number: 3
-  type: safety
-  title: Important safety instructions
+  type: installation
+  title: Installation
   file: pages/page-03.png
   text_file: pages/page-03.txt
   provenance: {page: 3, status: verified, by: mage-library}
 - number: 4
-  type: safety
-  title: For your safety
+  type: product_overview
+  title: Product diagram
   file: pages/page-04.png
   text_file: pages/page-04.txt
   provenance: {page: 4, status: verified, by: mage-library}
 - number: 5
-  type: installation
-  title: Installation
+  type: operating_instructions
+  title: Using your appliance
   file: pages/page-05.png
   text_file: pages/page-05.txt
   provenance: {page: 5, status: verified, by: mage-library}
 - number: 6
-  type: product_overview
-  title: Parts and features
+  type: operating_instructions
+  title: How to use
   file: pages/page-06.png
   text_file: pages/page-06.txt
   provenance: {page: 6, status: verified, by: mage-library}
 - number: 7
-  type: operating_instructions
-  title: Operation
+  type: programs_settings
+  title: Settings table
   file: pages/page-07.png
   text_file: pages/page-07.txt
   provenance: {page: 7, status: verified, by: mage-library}
 - number: 8
-  type: operating_instructions
-  title: How to use
+  type: programs_settings
+  title: Cooking guide
   file: pages/page-08.png
   text_file: pages/page-08.txt
   provenance: {page: 8, status: verified, by: mage-library}
 - number: 9
-  type: operating_instructions
-  title: Using your appliance
+  type: cleaning_maintenance
+  title: Care and cleaning
   file: pages/page-09.png
   text_file: pages/page-09.txt
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
-  type: operating_instructions
-  title: How to use
+  type: troubleshooting
+  title: Troubleshooting
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
 - number: 11
-  type: programs_settings
-  title: Programs and settings
+  type: troubleshooting
+  title: Before calling for service
   file: pages/page-11.png
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
 - number: 12
-  type: cleaning_maintenance
-  title: Cleaning
+  type: specifications
+  title: Technical specifications
   file: pages/page-12.png
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
-- number: 13
-  type: cleaning_maintenance
-  title: Maintenance
-  file: pages/page-13.png
-  text_file: pages/page-13.txt
-  provenance: {page: 13, status: verified, by: mage-library}
-- number: 14
-  type: troubleshooting
-  title: Problems and solutions
-  file: pages/page-14.png
-  text_file: pages/page-14.txt
-  provenance: {page: 14, status: verified, by: mage-library}
-- number: 15
-  type: troubleshooting
-  title: Fault finding
-  file: pages/page-15.png
-  text_file: pages/page-15.txt
-  provenance: {page: 15, status: verified, by: mage-library}
-- number: 16
-  type: specifications
-  title: Technical specifications
-  file: pages/page-16.png
-  text_file: pages/page-16.txt
-  provenance: {page: 16, status: verified, by: mage-library}
 parts:
 - id: lid
-  name: viewing window lid
+  name: lid
   kind: lid
-  pages: [6, 7]
+  pages: [4, 5]
   layout: {face: top, x: 0.06, y: 0.04, w: 0.88, h: 0.6}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 5}
   states:
     type: binary
     initial: closed
@@ -127,37 +103,23 @@ parts:
     - {from: closed, to: open, action: open}
     - {from: open, to: closed, action: close}
 - id: menu
-  name: select button
+  name: menu button
   kind: button
-  pages: [6, 7, 11]
+  pages: [4, 5, 7]
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
+  provenance: {status: verified, by: mage-library, page: 5}
   states:
     type: discrete
     initial: basic
     nodes:
-    - {id: basic, label: Basic, value: 180.0}
-    - {id: french, label: French, value: 230.0}
-    - {id: wholewheat, label: Wholewheat, value: 220.0}
-    - {id: quick, label: Quick, value: 115.0}
-    - {id: sweet, label: Sweet, value: 175.0}
+    - {id: basic, label: Normal, value: 180.0}
+    - {id: quick, label: Rapid Bake, value: 115.0}
+    - {id: sweet, label: Brioche, value: 175.0}
     - {id: gluten_free, label: Gluten Free, value: 160.0}
-    - {id: cake, label: Cake, value: 90.0}
-    - {id: dough, label: Dough, value: 90.0}
     - {id: jam, label: Jam, value: 80.0}
-    - {id: bake, label: Bake Only, value: 60.0}
+    - {id: bake, label: Bake, value: 60.0}
     edges:
     - from: basic
-      to: french
-      action: press
-      requires: {status: idle}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - from: french
-      to: wholewheat
-      action: press
-      requires: {status: idle}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - from: wholewheat
       to: quick
       action: press
       requires: {status: idle}
@@ -173,16 +135,6 @@ parts:
       requires: {status: idle}
       message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
     - from: gluten_free
-      to: cake
-      action: press
-      requires: {status: idle}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - from: cake
-      to: dough
-      action: press
-      requires: {status: idle}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - from: dough
       to: jam
       action: press
       requires: {status: idle}
@@ -198,13 +150,13 @@ parts:
       requires: {status: idle}
       message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
     unit: min
-  layout: {face: top, x: 0.0833, y: 0.78, w: 0.1, h: 0.07}
+  layout: {face: top, x: 0.25, y: 0.78, w: 0.1, h: 0.07}
 - id: crust
-  name: crust colour button
+  name: color key
   kind: button
-  pages: [6, 8, 11]
+  pages: [4, 5, 7]
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
+  provenance: {status: verified, by: mage-library, page: 5}
   states:
     type: discrete
     initial: medium
@@ -219,8 +171,8 @@ parts:
       requires:
         status: idle
         menu:
-          not: &id001 [dough, jam]
-      message: the crust colour is set before the start and is not offered for Dough or Jam
+          not: &id001 [jam]
+      message: the crust colour is set before the start and is not offered for Jam
     - from: medium
       to: dark
       action: press
@@ -228,7 +180,7 @@ parts:
         status: idle
         menu:
           not: *id001
-      message: the crust colour is set before the start and is not offered for Dough or Jam
+      message: the crust colour is set before the start and is not offered for Jam
     - from: dark
       to: light
       action: press
@@ -236,68 +188,14 @@ parts:
         status: idle
         menu:
           not: *id001
-      message: the crust colour is set before the start and is not offered for Dough or Jam
-  layout: {face: top, x: 0.23, y: 0.78, w: 0.1, h: 0.07}
-- id: loaf_size
-  name: weight key
-  kind: button
-  pages: [6, 8, 11]
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
-  states:
-    type: discrete
-    initial: lb2
-    nodes:
-    - {id: lb1_5, label: 1.5 lb}
-    - {id: lb2, label: 2.0 lb}
-    edges:
-    - from: lb1_5
-      to: lb2
-      action: press
-      requires: {status: idle}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    - from: lb2
-      to: lb1_5
-      action: press
-      requires: {status: idle}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-  layout: {face: top, x: 0.3767, y: 0.78, w: 0.1, h: 0.07}
-- id: timer_down
-  name: timer down button
-  kind: button
-  pages: [6, 9]
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 9}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      requires: {status: idle}
-      effects: {dec: delay}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    max_presses: 3
-  layout: {face: top, x: 0.5233, y: 0.78, w: 0.1, h: 0.07}
-- id: timer_up
-  name: timer up button
-  kind: button
-  pages: [6, 9]
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 9}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      requires: {status: idle}
-      effects: {inc: delay}
-      message: settings cannot be changed while a programme runs; hold Start/Stop to cancel it first
-    max_presses: 3
-  layout: {face: top, x: 0.67, y: 0.78, w: 0.1, h: 0.07}
+      message: the crust colour is set before the start and is not offered for Jam
+  layout: {face: top, x: 0.45, y: 0.78, w: 0.1, h: 0.07}
 - id: start_stop
-  name: start/cancel button
+  name: start/stop button
   kind: button
-  pages: [6, 10]
+  pages: [4, 5]
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 10}
+  provenance: {status: verified, by: mage-library, page: 5}
   states:
     type: momentary
     edges:
@@ -313,15 +211,15 @@ parts:
         status: [running, finished]
       effects:
         set: {status: idle}
-  layout: {face: top, x: 0.8167, y: 0.78, w: 0.1, h: 0.07}
+  layout: {face: top, x: 0.65, y: 0.78, w: 0.1, h: 0.07}
 - id: display
   name: LCD panel
   kind: display
-  pages: [6, 10]
+  pages: [4, 6]
   layout: {face: top, x: 0.3, y: 0.655, w: 0.4, h: 0.09}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 10}
-  shows: [menu, crust, loaf_size, delay, status]
+  provenance: {status: verified, by: mage-library, page: 6}
+  shows: [menu, crust, status]
   states: {type: display}
 variables:
 - id: status
@@ -330,37 +228,27 @@ variables:
   values: [idle, running, finished]
   initial: idle
   provenance: {status: verified, by: mage-library}
-- id: delay
-  name: timer delay
-  type: duration
-  min: 0s
-  max: 13h
-  step: 10min
-  at_end: clamp
-  initial: 0s
-  format: hmm
-  provenance: {status: verified, by: mage-library}
 logic:
   program:
     status: status
     duration: {part: menu}
     on_finish:
-      set: {status: finished, delay: 0s}
+      set: {status: finished}
 objects:
 - id: bread_pan
-  name: baking pan
+  name: bread tin
   initial: counter
   locations: [counter, chamber]
 locations:
-- {id: counter, name: worktop}
+- {id: counter, name: counter}
 - id: chamber
-  name: baking chamber
+  name: pan holder
   access:
     lid: open
     status: [idle, finished]
   inside: true
 appearance:
   shape: box
-  size: [0.281, 0.379, 0.339]
-  color: '#ffffff'
+  size: [0.247, 0.398, 0.294]
+  color: '#d8d2c4'
   panel: top

@@ -1,57 +1,57 @@
-schema_version: 2
-id: oven_00012
+schema_version: 1
+id: oven_00013
 category: oven
 split: train
 instance:
   seed: 0
-  index: 12
+  index: 13
   generator: mage-library 0.1.0
-  style: range_keypad
+  style: mechanical
   display_name: electric oven
-  specs: {Rated power: 2500 W bake element, Supply voltage: '240/208 V, 60 Hz', Usable cavity volume: 6.3 cu. ft.,
-    Energy efficiency class: n/a, Number of shelf positions: '5'}
-document: {id: manual_oven_00012, brand: Brisa, model: BR-512A, language: en, source: 'mage-library 0.1.0 (seed
-    0, index 12)', file: manual.pdf, page_count: 16}
+  specs: {Rated power: 3.3 kW, Supply voltage: 220-240 V ~ 50 Hz, Usable cavity volume: 66 L, Energy efficiency class: A+,
+    Number of shelf positions: '5'}
+document: {id: manual_oven_00013, brand: Zentek, model: ZE-594P, language: en, source: 'mage-library 0.1.0 (seed
+    0, index 13)', file: manual.pdf, page_count: 13}
 pages:
 - number: 1
   type: cover
-  title: Owner's manual
+  title: User manual
   file: pages/page-01.png
   text_file: pages/page-01.txt
   provenance: {page: 1, status: verified, by: mage-library}
 - number: 2
   type: safety
-  title: For your safety
+  title: Safety warnings
   file: pages/page-02.png
   text_file: pages/page-02.txt
   provenance: {page: 2, status: verified, by: mage-library}
 - number: 3
-  type: installation
-  title: Before first use
+  type: safety
+  title: Safety information
   file: pages/page-03.png
   text_file: pages/page-03.txt
   provenance: {page: 3, status: verified, by: mage-library}
 - number: 4
-  type: installation
-  title: Installation guide
+  type: safety
+  title: Safety information
   file: pages/page-04.png
   text_file: pages/page-04.txt
   provenance: {page: 4, status: verified, by: mage-library}
 - number: 5
-  type: product_overview
-  title: Know your appliance
+  type: installation
+  title: Before first use
   file: pages/page-05.png
   text_file: pages/page-05.txt
   provenance: {page: 5, status: verified, by: mage-library}
 - number: 6
-  type: operating_instructions
-  title: Operating instructions
+  type: product_overview
+  title: Parts and features
   file: pages/page-06.png
   text_file: pages/page-06.txt
   provenance: {page: 6, status: verified, by: mage-library}
 - number: 7
   type: operating_instructions
-  title: Operating instructions
+  title: Using your appliance
   file: pages/page-07.png
   text_file: pages/page-07.txt
   provenance: {page: 7, status: verified, by: mage-library}
@@ -62,61 +62,43 @@ pages:
   text_file: pages/page-08.txt
   provenance: {page: 8, status: verified, by: mage-library}
 - number: 9
-  type: operating_instructions
-  title: Operation
+  type: programs_settings
+  title: Settings table
   file: pages/page-09.png
   text_file: pages/page-09.txt
   provenance: {page: 9, status: verified, by: mage-library}
 - number: 10
-  type: operating_instructions
-  title: Operation
+  type: programs_settings
+  title: Programs and settings
   file: pages/page-10.png
   text_file: pages/page-10.txt
   provenance: {page: 10, status: verified, by: mage-library}
 - number: 11
-  type: operating_instructions
-  title: Operation
+  type: cleaning_maintenance
+  title: Cleaning
   file: pages/page-11.png
   text_file: pages/page-11.txt
   provenance: {page: 11, status: verified, by: mage-library}
 - number: 12
-  type: programs_settings
-  title: Programs and settings
+  type: troubleshooting
+  title: Before calling for service
   file: pages/page-12.png
   text_file: pages/page-12.txt
   provenance: {page: 12, status: verified, by: mage-library}
 - number: 13
-  type: cleaning_maintenance
-  title: Care and cleaning
+  type: specifications
+  title: Technical specifications
   file: pages/page-13.png
   text_file: pages/page-13.txt
   provenance: {page: 13, status: verified, by: mage-library}
-- number: 14
-  type: cleaning_maintenance
-  title: Cleaning and care
-  file: pages/page-14.png
-  text_file: pages/page-14.txt
-  provenance: {page: 14, status: verified, by: mage-library}
-- number: 15
-  type: troubleshooting
-  title: Fault finding
-  file: pages/page-15.png
-  text_file: pages/page-15.txt
-  provenance: {page: 15, status: verified, by: mage-library}
-- number: 16
-  type: specifications
-  title: Specifications
-  file: pages/page-16.png
-  text_file: pages/page-16.txt
-  provenance: {page: 16, status: verified, by: mage-library}
 parts:
 - id: door
   name: main oven door
   kind: door
-  pages: [5, 6]
+  pages: [6, 7]
   layout: {face: front, x: 0.04, y: 0.22, w: 0.92, h: 0.74}
   boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
+  provenance: {status: verified, by: mage-library, page: 7}
   states:
     type: binary
     initial: closed
@@ -126,280 +108,141 @@ parts:
     edges:
     - {from: closed, to: open, action: open}
     - {from: open, to: closed, action: close}
-- id: bake
-  name: bake button
-  kind: button
-  pages: [5, 6]
-  layout: {face: front, x: 0.06, y: 0.04, w: 0.1, h: 0.06}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        set: {mode: bake, status: idle}
-        clear: [oven_temp]
-- id: broil
-  name: broil button
-  kind: button
-  pages: [5, 6]
-  layout: {face: front, x: 0.06, y: 0.12, w: 0.1, h: 0.06}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 6}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      when: {mode: broil_hi}
-      effects:
-        set: {mode: broil_lo, status: idle}
-    - action: press
-      effects:
-        set: {mode: broil_hi, status: idle}
-        clear: [oven_temp]
-    max_presses: 2
-- id: oven_light
-  name: oven light pad
-  kind: button
-  pages: [5, 7]
-  layout: {face: front, x: 0.2, y: 0.04, w: 0.08, h: 0.05}
+- id: function
+  name: mode selector
+  kind: dial
+  pages: [6, 7, 9]
+  layout: {face: front, x: 0.06, y: 0.04, w: 0.12, h: 0.13}
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 7}
   states:
-    type: binary
+    type: discrete
     initial: 'off'
     nodes:
-    - {id: 'off', label: light off}
-    - {id: 'on', label: light on}
+    - {id: 'off', label: 'off', angle: 0}
+    - {id: lamp, label: oven lamp, angle: 45}
+    - {id: conventional, label: top and bottom heat, angle: 90}
+    - {id: fan_grill, label: turbo grill, angle: 135}
+    - {id: grill, label: full grill, angle: 180}
+    - {id: half_grill, label: centre grill, angle: 225}
+    - {id: bottom, label: base heat, angle: 270}
+    - {id: eco, label: eco hot air, angle: 315}
+    - {id: defrost, label: defrost, angle: 360}
     edges:
-    - {from: 'off', to: 'on', action: press}
-    - {from: 'on', to: 'off', action: press}
-- id: display
-  name: display
-  kind: display
-  pages: [5, 7]
-  layout: {face: front, x: 0.42, y: 0.015, w: 0.22, h: 0.068}
+    - {from: 'off', to: lamp, action: rotate, direction: clockwise, angle: 45}
+    - {from: lamp, to: 'off', action: rotate, direction: counterclockwise, angle: 45}
+    - {from: lamp, to: conventional, action: rotate, direction: clockwise, angle: 45}
+    - {from: conventional, to: lamp, action: rotate, direction: counterclockwise, angle: 45}
+    - {from: conventional, to: fan_grill, action: rotate, direction: clockwise, angle: 45}
+    - {from: fan_grill, to: conventional, action: rotate, direction: counterclockwise, angle: 45}
+    - {from: fan_grill, to: grill, action: rotate, direction: clockwise, angle: 45}
+    - {from: grill, to: fan_grill, action: rotate, direction: counterclockwise, angle: 45}
+    - {from: grill, to: half_grill, action: rotate, direction: clockwise, angle: 45}
+    - {from: half_grill, to: grill, action: rotate, direction: counterclockwise, angle: 45}
+    - {from: half_grill, to: bottom, action: rotate, direction: clockwise, angle: 45}
+    - {from: bottom, to: half_grill, action: rotate, direction: counterclockwise, angle: 45}
+    - {from: bottom, to: eco, action: rotate, direction: clockwise, angle: 45}
+    - {from: eco, to: bottom, action: rotate, direction: counterclockwise, angle: 45}
+    - {from: eco, to: defrost, action: rotate, direction: clockwise, angle: 45}
+    - {from: defrost, to: eco, action: rotate, direction: counterclockwise, angle: 45}
+    - {from: defrost, to: 'off', action: rotate, direction: clockwise, angle: 45}
+    - {from: 'off', to: defrost, action: rotate, direction: counterclockwise, angle: 45}
+- id: timer
+  name: end of cooking timer
+  kind: knob
+  pages: [6, 7, 9]
+  layout: {face: front, x: 0.44, y: 0.04, w: 0.12, h: 0.13}
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 7}
-  shows: [oven_temp, mode, status, control_lock]
-  states: {type: display}
-- id: key_1
-  name: number 1 key
-  kind: key
-  pages: [5, 7]
-  layout: {face: front, x: 0.3, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 7}
   states:
-    type: momentary
+    type: continuous
+    quantity: time
+    unit: min
+    initial: time_0
+    nodes:
+    - {id: time_0, label: 0min, value: 0, angle: 0.0}
+    - {id: time_1, label: 10min, value: 10, angle: 25.0}
+    - {id: time_2, label: 20min, value: 20, angle: 50.0}
+    - {id: time_3, label: 30min, value: 30, angle: 75.0}
+    - {id: time_4, label: 40min, value: 40, angle: 100.0}
+    - {id: time_5, label: 50min, value: 50, angle: 125.0}
+    - {id: time_6, label: 60min, value: 60, angle: 150.0}
+    - {id: time_7, label: 70min, value: 70, angle: 175.0}
+    - {id: time_8, label: 80min, value: 80, angle: 200.0}
+    - {id: time_9, label: 90min, value: 90, angle: 225.0}
+    - {id: time_10, label: 100min, value: 100, angle: 250.0}
+    - {id: time_11, label: 110min, value: 110, angle: 275.0}
+    - {id: time_12, label: 120min, value: 120, angle: 300.0}
     edges:
-    - action: press
-      effects:
-        append: {oven_temp: '1'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_2
-  name: number 2 key
-  kind: key
-  pages: [5, 8]
-  layout: {face: front, x: 0.345, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        append: {oven_temp: '2'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_3
-  name: number 3 key
-  kind: key
-  pages: [5, 8]
-  layout: {face: front, x: 0.39, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 8}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        append: {oven_temp: '3'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_4
-  name: number 4 key
-  kind: key
-  pages: [5, 8]
-  layout: {face: front, x: 0.435, y: 0.09, w: 0.038, h: 0.05}
+    - {from: time_0, to: time_1, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_1, to: time_0, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_1, to: time_2, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_2, to: time_1, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_2, to: time_3, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_3, to: time_2, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_3, to: time_4, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_4, to: time_3, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_4, to: time_5, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_5, to: time_4, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_5, to: time_6, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_6, to: time_5, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_6, to: time_7, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_7, to: time_6, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_7, to: time_8, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_8, to: time_7, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_8, to: time_9, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_9, to: time_8, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_9, to: time_10, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_10, to: time_9, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_10, to: time_11, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_11, to: time_10, action: rotate, direction: counterclockwise, angle: 25.0}
+    - {from: time_11, to: time_12, action: rotate, direction: clockwise, angle: 25.0}
+    - {from: time_12, to: time_11, action: rotate, direction: counterclockwise, angle: 25.0}
+- id: temperature
+  name: thermostat knob
+  kind: knob
+  pages: [6, 8, 9]
+  layout: {face: front, x: 0.78, y: 0.04, w: 0.12, h: 0.13}
   boxes: {}
   provenance: {status: verified, by: mage-library, page: 8}
   states:
-    type: momentary
+    type: continuous
+    quantity: temperature
+    unit: °C
+    initial: temperature_0
+    nodes:
+    - {id: temperature_0, label: '0', value: 0.0, angle: 0}
+    - {id: temperature_1, label: 50°C, value: 50, angle: 15}
+    - {id: temperature_2, label: 70°C, value: 70, angle: 30}
+    - {id: temperature_3, label: 90°C, value: 90, angle: 45}
+    - {id: temperature_4, label: 110°C, value: 110, angle: 60}
+    - {id: temperature_5, label: 130°C, value: 130, angle: 75}
+    - {id: temperature_6, label: 150°C, value: 150, angle: 90}
+    - {id: temperature_7, label: 170°C, value: 170, angle: 105}
+    - {id: temperature_8, label: 190°C, value: 190, angle: 120}
+    - {id: temperature_9, label: 210°C, value: 210, angle: 135}
+    - {id: temperature_10, label: 230°C, value: 230, angle: 150}
     edges:
-    - action: press
-      effects:
-        append: {oven_temp: '4'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_5
-  name: number 5 key
-  kind: key
-  pages: [5, 9]
-  layout: {face: front, x: 0.48, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 9}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        append: {oven_temp: '5'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_6
-  name: number 6 key
-  kind: key
-  pages: [5, 9]
-  layout: {face: front, x: 0.525, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 9}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        append: {oven_temp: '6'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_7
-  name: number 7 key
-  kind: key
-  pages: [5, 9]
-  layout: {face: front, x: 0.57, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 9}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        append: {oven_temp: '7'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_8
-  name: number 8 key
-  kind: key
-  pages: [5, 10]
-  layout: {face: front, x: 0.615, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 10}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        append: {oven_temp: '8'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_9
-  name: number 9 key
-  kind: key
-  pages: [5, 10]
-  layout: {face: front, x: 0.66, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 10}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        append: {oven_temp: '9'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: key_0
-  name: number 0 key
-  kind: key
-  pages: [5, 10]
-  layout: {face: front, x: 0.705, y: 0.09, w: 0.038, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 10}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      effects:
-        append: {oven_temp: '0'}
-      requires: {mode: bake}
-      message: press Bake before entering a temperature
-    max_presses: 3
-- id: start
-  name: start pad
-  kind: button
-  pages: [5, 11]
-  layout: {face: front, x: 0.8, y: 0.04, w: 0.12, h: 0.06}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 11}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      when:
-        status: [idle, finished]
-      requires:
-        mode: {not: 'off'}
-      message: select Bake or Broil first
-      effects:
-        set: {status: running}
-- id: cancel
-  name: clear/off button
-  kind: button
-  pages: [5, 11]
-  layout: {face: front, x: 0.8, y: 0.12, w: 0.12, h: 0.06}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 11}
-  states:
-    type: momentary
-    edges:
-    - action: press
-      when:
-        mode: {not: 'off'}
-      effects:
-        set: {mode: 'off', status: idle}
-        clear: [oven_temp]
-- id: lock_controls
-  name: control lock key
-  kind: button
-  pages: [5, 11]
-  layout: {face: front, x: 0.2, y: 0.12, w: 0.08, h: 0.05}
-  boxes: {}
-  provenance: {status: verified, by: mage-library, page: 11}
-  states:
-    type: momentary
-    edges:
-    - action: hold
-      duration: 3s
-      when: {control_lock: 'off'}
-      requires: {mode: 'off'}
-      message: controls can only be locked while the oven is off
-      effects:
-        set: {control_lock: 'on'}
-    - action: hold
-      duration: 3s
-      when: {control_lock: 'on'}
-      effects:
-        set: {control_lock: 'off'}
+    - {from: temperature_0, to: temperature_1, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_1, to: temperature_0, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_1, to: temperature_2, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_2, to: temperature_1, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_2, to: temperature_3, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_3, to: temperature_2, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_3, to: temperature_4, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_4, to: temperature_3, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_4, to: temperature_5, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_5, to: temperature_4, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_5, to: temperature_6, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_6, to: temperature_5, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_6, to: temperature_7, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_7, to: temperature_6, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_7, to: temperature_8, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_8, to: temperature_7, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_8, to: temperature_9, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_9, to: temperature_8, action: rotate, direction: counterclockwise, angle: 15}
+    - {from: temperature_9, to: temperature_10, action: rotate, direction: clockwise, angle: 15}
+    - {from: temperature_10, to: temperature_9, action: rotate, direction: counterclockwise, angle: 15}
 variables:
 - id: status
   name: status
@@ -407,67 +250,64 @@ variables:
   values: [idle, running, finished]
   initial: idle
   provenance: {status: verified, by: mage-library}
-  display: {running: PRE, finished: READY}
-- id: mode
-  name: oven mode
-  type: enum
-  values: ['off', bake, broil_hi, broil_lo]
-  initial: 'off'
-  provenance: {status: verified, by: mage-library}
-  display: {'off': '', bake: BAKE, broil_hi: BROIL HI, broil_lo: BROIL LO}
-- id: oven_temp
-  name: set temperature
-  type: number
-  min: 170
-  max: 550
-  step: 5
-  unit: °F
-  at_end: clamp
-  initial: 0
-  entry: number
-  max_digits: 3
-  provenance: {status: verified, by: mage-library}
-- id: control_lock
-  name: control lock
-  type: enum
-  values: ['off', 'on']
-  initial: 'off'
-  provenance: {status: verified, by: mage-library}
 logic:
+  rules:
+  - id: timer_starts_cooking
+    when:
+      function: &id001 [conventional, fan_grill, grill, half_grill, bottom, eco]
+      timer: {not: time_0}
+      temperature: {not: temperature_0}
+      status: [idle, finished]
+    set: {status: running}
+    provenance: {status: verified, by: mage-library}
+  - id: defrost_runs_on_timer
+    when:
+      function: defrost
+      timer: {not: time_0}
+      status: [idle, finished]
+    set: {status: running}
+    provenance: {status: verified, by: mage-library}
+  - id: switching_off_stops
+    when:
+      function:
+        not: [conventional, fan_grill, grill, half_grill, bottom, eco, defrost]
+      status: running
+    set: {status: idle}
+    provenance: {status: verified, by: mage-library}
+  - id: timer_to_zero_stops
+    when: {timer: time_0, status: running}
+    set: {status: idle}
+    provenance: {status: verified, by: mage-library}
+  - id: thermostat_off_stops
+    when:
+      temperature: temperature_0
+      function: *id001
+      status: running
+    set: {status: idle}
+    provenance: {status: verified, by: mage-library}
   program:
     status: status
-    duration: {value: 15min}
+    duration: {part: timer}
     on_finish:
-      set: {status: finished}
-  interlocks:
-  - id: controls_locked
-    when: {control_lock: 'on'}
-    blocks:
-      all_except: [door, lock_controls]
-    message: the controls are locked; hold Lock Controls for 3 seconds
-    provenance: {status: verified, by: mage-library}
+      set: {status: finished, timer: time_0}
 objects:
 - id: casserole
   name: casserole dish
   initial: counter
-  locations: [counter, shelf_1, shelf_2, shelf_3]
+  locations: [counter, shelf_3, shelf_4]
 locations:
 - {id: counter, name: worktop}
-- id: shelf_1
-  name: shelf level 1
-  access: {door: open}
-  inside: true
-- id: shelf_2
-  name: shelf level 2
-  access: {door: open}
-  inside: true
 - id: shelf_3
-  name: shelf level 3
+  name: rack position 3
+  access: {door: open}
+  inside: true
+- id: shelf_4
+  name: rack position 4
   access: {door: open}
   inside: true
 appearance:
   shape: box
-  size: [0.76, 0.649, 0.91]
-  color: '#d7d2c8'
+  size: [0.595, 0.553, 0.595]
+  color: '#f2f2f2'
   panel: top
   window: true

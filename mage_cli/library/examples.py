@@ -13,8 +13,16 @@ EXAMPLE_SEED = 0
 
 
 def example_instance(category: str) -> dict:
-    """The HAG shipped as `examples/hag/<category>.yaml`."""
-    return build_instance(category, EXAMPLE_INDEX, EXAMPLE_SEED)
+    """The HAG shipped as `examples/hag/<category>.yaml`: the first instance from EXAMPLE_INDEX on that is a
+    `schema_version: 1` file. examples/hag is the v1 reference set every later mage reads unchanged; the
+    library's v2 panels (numeric keypads and steppers) are built by `mage library`, and hand-written v2
+    files live in examples/hag_v2/."""
+    index = EXAMPLE_INDEX
+    while True:
+        hag = build_instance(category, index, EXAMPLE_SEED)
+        if hag["schema_version"] == 1:
+            return hag
+        index += 1
 
 
 def write_examples(folder: Path) -> list[Path]:
