@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 from mage_cli.hag.numeric import Numeric
@@ -72,17 +73,18 @@ NUMBER_STRIDES = (1, 2, 5, 10, 25, 50, 100, 250, 500, 1000)
 TIME_STRIDES = (1, 5, 10, 15, 30, 60, 120, 300, 600, 900, 1800, 3600, 7200, 10800)
 
 
-def round_values(numeric: Numeric) -> list[Any]:
+@lru_cache(maxsize=256)  # asked for every task: a keypad field's grid has thousands of values
+def round_values(numeric: Numeric) -> tuple[Any, ...]:
     """The values of a numeric variable a person would ask for: the multiples of the finest round stride
     (a multiple of the step: 5 %, 25 °F, 30 min) that leaves at most ROUND_CHOICES values in range."""
-    grid = list(numeric.grid())
+    grid = tuple(numeric.grid())
     if len(grid) <= ROUND_CHOICES:
         return grid
     step = numeric.step
     for stride in NUMBER_STRIDES if numeric.type == "number" else TIME_STRIDES:
         if stride < step or (stride * 1000) % round(step * 1000):
             continue
-        picked = [v for v in grid if round(v * 1000) % round(stride * 1000) == 0]
+        picked = tuple(v for v in grid if round(v * 1000) % round(stride * 1000) == 0)
         if 1 < len(picked) <= ROUND_CHOICES:
             return picked
     return grid[::-(-len(grid) // ROUND_CHOICES)]
