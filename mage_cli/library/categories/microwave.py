@@ -192,22 +192,26 @@ def _dial(rng: random.Random) -> dict[str, Any]:
 
 
 def _keypad(rng: random.Random) -> dict[str, Any]:
+    """Number pad panel (HAG v2): the typed digits are the cooking time, a numeric field read as m:ss."""
     power = _power_button(rng, {"face": "front", "x": 0.72, "y": 0.2, "w": 0.2, "h": 0.06})
-    keys = tk.keypad("cook_time", max_length=rng.choice([3, 4]), requires={"status": ["idle", "finished", "paused"]},
+    digits = rng.choice([3, 4])
+    keys = tk.keypad("cook_time", max_length=digits, requires={"status": ["idle", "finished", "paused"]},
                      layout_origin=(0.72, 0.3), key_size=0.055)
-    buttons = _start_stop(rng, {"cook_time": {"not": ""}},
+    buttons = _start_stop(rng, {"cook_time": {"ge": "1s"}},
                           {"face": "front", "x": 0.72, "y": 0.82, "w": 0.09, "h": 0.06},
                           {"face": "front", "x": 0.83, "y": 0.82, "w": 0.09, "h": 0.06}, ["cook_time"])
     display = tk.display("display", tk.pick_name(rng, DISPLAY_NAMES), ["cook_time", "power_level", "status", "child_lock"],
                          layout={"face": "front", "x": 0.72, "y": 0.06, "w": 0.2, "h": 0.11})
+    cook_time = tk.numeric_var("cook_time", "cooking time", "duration", "0s", "9min59s" if digits == 3 else "99min59s",
+                               step="1s", entry="mmss", max_digits=digits, fmt="mmss")
     return {
         "parts": [display, power, *keys, *buttons],
         "variables": [tk.status_var(with_paused=True), tk.enum_var("child_lock", "child lock", ["off", "on"]),
-                      tk.digits_var("cook_time", "cooking time", keys[0]["states"]["max_presses"])],
+                      cook_time],
         "logic": {
             "interlocks": _child_lock_logic(rng),
             "rules": [tk.rule("door_pauses_cooking", {"door": "open", "status": "running"}, {"status": "paused"})],
-            "program": {"status": "status", "duration": {"variable": "cook_time", "format": "mmss"},
+            "program": {"status": "status", "duration": {"variable": "cook_time"},
                         "on_finish": {"clear": ["cook_time"]}},
         },
     }
