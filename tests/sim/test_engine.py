@@ -94,7 +94,8 @@ def test_keypad_child_lock_and_hold() -> None:
         state = sim.apply(state, text).state
     assert sim.to_dict(state)["cook_time"] == 780  # 1 3 0 0 is 13:00: the library's keypad is a v2 m:ss field
     stop = next(p.name for p in sim.hag.parts if p.id == "stop_button")
-    assert sim.apply(state, f"hold({stop}, 1s)").refusal.kind == "bad_parameter"  # held too briefly
+    short = sim.apply(state, f"hold({stop}, 1s)")  # v2: held too briefly for the lock, the touch is a press
+    assert short.ok and short.state == sim.apply(state, f"press({stop}, 1)").state
     locked = sim.apply(sim.apply(state, f"press({stop}, 1)").state, f"hold({stop}, 3s)").state
     assert sim.to_dict(locked)["child_lock"] == "on"
     refused = sim.apply(locked, "press(number 5 key, 1)")
