@@ -45,7 +45,30 @@ class ResolveError(MageError):
 
 
 class SearchLimitError(MageError):
-    """A plan search gave up before finding the goal."""
+    """A plan search gave up before finding the goal (the base of the two verdicts below)."""
+
+
+class GoalUnreachableError(SearchLimitError):
+    """Verdict `unreachable`: no plan exists from this start; `condition` names the goal clauses that cannot
+    hold (together), `why` says in words what blocks them."""
+
+    def __init__(self, message: str, *, condition: str, why: str, where: str | None = None,
+                 fix: str | None = None) -> None:
+        super().__init__(message, where=where, fix=fix)
+        self.condition = condition
+        self.why = why
+
+
+class PlanBudgetError(SearchLimitError):
+    """Verdict `unknown`: the search spent its budget (`budget`: "states" or "time") after `states` expanded
+    states and `seconds` seconds, with neither a plan nor a proof that none exists."""
+
+    def __init__(self, message: str, *, budget: str, states: int, seconds: float, where: str | None = None,
+                 fix: str | None = None) -> None:
+        super().__init__(message, where=where, fix=fix)
+        self.budget = budget
+        self.states = states
+        self.seconds = seconds
 
 
 class NotLandedError(MageError):

@@ -387,7 +387,7 @@ def numeric_planner(sim: Simulator) -> NumericPlanner:
 
 def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Spec], *, max_expansions: int,
                              lines_bound: Callable[[State, Mapping[str, Any]], int],
-                             abstract: Callable[[State], Hashable]) -> list[Action]:
+                             abstract: Callable[[State], Hashable], deadline: float | None = None) -> list[Action]:
     """A plan from `start` meeting `goal` with the fewest presses (then the fewest lines); deterministic."""
     if sim.satisfies(start, goal):
         return []
@@ -408,7 +408,7 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
         return PRESS * total_presses + total_lines
 
     steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), h, lambda state: _successors(sim, planner, state, relevant, goal),
-                       abstract, max_expansions)
+                       abstract, max_expansions, deadline=deadline)
     return _merge_presses(sim, start, [action for step in steps for action in step])
 
 

@@ -14,12 +14,13 @@ from __future__ import annotations
 
 import heapq
 import itertools
+import time
 from functools import lru_cache
 from typing import Any, Callable, Hashable, Iterator, Mapping
 
 import networkx as nx
 
-from mage_cli.errors import SearchLimitError
+from mage_cli.errors import GoalUnreachableError, PlanBudgetError, SearchLimitError
 from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import HELD, Simulator, State
 
@@ -123,25 +124,60 @@ def _key(goal: Mapping[str, Any]) -> tuple:
 
 
 def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
-                  max_expansions: int = DEFAULT_MAX_EXPANSIONS) -> list[Action]:
-    """A shortest action sequence from `start` to any state meeting `goal` (deterministic)."""
+                  max_expansions: int = DEFAULT_MAX_EXPANSIONS, time_limit: float | None = None) -> list[Action]:
+    """A shortest action sequence from `start` to any state meeting `goal` (deterministic).
+
+    The verdict is typed: a plan (the list), `GoalUnreachableError` (no plan exists: the blocking condition
+    and why), or `PlanBudgetError` (`max_expansions` states or `time_limit` seconds spent first); both are
+    `SearchLimitError`s. A schema_version 2 goal is first tried on the unreachability abstraction
+    (`reachability.prove_unreachable`), so an impossible request is answered without a search.
+    """
     for comp in goal:
         if comp not in sim.index:
             raise SearchLimitError(f"goal names unknown component {comp!r}", where=sim.hag.id,
                                    fix=f"use one of: {', '.join(sim.components)}")
+    deadline = None if time_limit is None else time.monotonic() + time_limit
     heuristic = _heuristic_for(sim)
-    if sim.hag.counts_presses:  # schema_version 2: fewest presses, numeric variables by arithmetic
-        from mage_cli.sim.symbolic.numeric_search import shortest_plan_in_presses
+    try:
+        if sim.hag.counts_presses:  # schema_version 2: fewest presses, numeric variables by arithmetic
+            from mage_cli.sim.symbolic.numeric_search import shortest_plan_in_presses
 
-        return shortest_plan_in_presses(sim, start, goal, max_expansions=max_expansions, lines_bound=heuristic,
-                                        abstract=_abstraction(sim, goal))
-    if sim.satisfies(start, goal):
-        return []
-    relevant = sim.relevance(goal)
-    steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), lambda state: heuristic(state, goal),
-                       lambda state: (((action,), nxt, 1) for action, nxt in sim.successors(state, relevant)),
-                       _abstraction(sim, goal), max_expansions)
+            if not sim.satisfies(start, goal):
+                _raise_if_blocked(sim, start, goal)
+            return shortest_plan_in_presses(sim, start, goal, max_expansions=max_expansions, lines_bound=heuristic,
+                                            abstract=_abstraction(sim, goal), deadline=deadline)
+        if sim.satisfies(start, goal):
+            return []
+        relevant = sim.relevance(goal)
+        steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), lambda state: heuristic(state, goal),
+                           lambda state: (((action,), nxt, 1) for action, nxt in sim.successors(state, relevant)),
+                           _abstraction(sim, goal), max_expansions, deadline=deadline)
+    except PlanBudgetError:
+        _raise_if_blocked(sim, start, goal)  # v1 goals meet the abstraction only when the search gave up
+        raise
+    except GoalUnreachableError as err:
+        _raise_if_blocked(sim, start, goal)  # the abstraction's words, where it finds them, say more
+        condition = " and ".join(_clause_text(sim, c, s) for c, s in goal.items())
+        raise GoalUnreachableError(f"no plan reaches {condition}: {err.why}", condition=condition, why=err.why,
+                                   where=sim.hag.id, fix=err.fix) from None
     return [action for step in steps for action in step]
+
+
+def _clause_text(sim: Simulator, comp: str, spec: Any) -> str:
+    from mage_cli.sim.symbolic.reachability import prover
+
+    return prover(sim).clause_text(comp, spec)
+
+
+def _raise_if_blocked(sim: Simulator, start: State, goal: Mapping[str, Any]) -> None:
+    """Raise GoalUnreachableError when the abstraction proves `goal` unreachable from `start`."""
+    from mage_cli.sim.symbolic.reachability import prove_unreachable
+
+    blocked = prove_unreachable(sim, start, goal)
+    if blocked is not None:
+        raise GoalUnreachableError(f"no plan reaches {blocked.condition}: {blocked.why}", condition=blocked.condition,
+                                   why=blocked.why, where=sim.hag.id,
+                                   fix="drop or change one of those goal clauses") from None
 
 
 Step = tuple[Action, ...]
@@ -149,15 +185,19 @@ Step = tuple[Action, ...]
 
 def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h: Callable[[State], float],
                successors: Callable[[State], Iterator[tuple[Step, State, int]]], abstract: Callable[[State], Hashable],
-               max_expansions: int) -> list[Step]:
+               max_expansions: int, *, deadline: float | None = None) -> list[Step]:
     """A* from `start` to a state where `is_goal` holds: the steps (each a tuple of actions) of a cheapest path.
 
     `successors(state)` gives (step, next state, cost); states equal under `abstract` are one search
     node. Ties go to the deeper node, then to the order pushed, so the result is deterministic; both
     planners (lines for v1, presses for v2) share this loop. Search states are opaque here: a caller may
     search a product of simulator states and its own bookkeeping (a goal monitor, say).
+
+    Raises PlanBudgetError after `max_expansions` expanded states or past `deadline` (a `time.monotonic()`
+    instant), and GoalUnreachableError when every state reachable through `successors` was expanded.
     """
     counter = itertools.count()
+    began = time.monotonic()
     best_g = {abstract(start): 0}
     parent: dict[State, tuple[State, Step]] = {}
     frontier = [(h(start), 0, next(counter), start)]
@@ -171,8 +211,14 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
             return _path(parent, state)
         expansions += 1
         if expansions > max_expansions:
-            raise SearchLimitError(f"no plan found within {max_expansions} expanded states", where=sim.hag.id,
-                                   fix="raise max_expansions, or check that the goal is reachable")
+            raise PlanBudgetError(f"no plan found within {max_expansions} expanded states (verdict unknown)",
+                                  budget="states", states=max_expansions, seconds=time.monotonic() - began,
+                                  where=sim.hag.id, fix="raise max_expansions, or check that the goal is reachable")
+        if deadline is not None and not expansions % 64 and time.monotonic() > deadline:
+            seconds = time.monotonic() - began
+            raise PlanBudgetError(f"no plan found within the time limit ({seconds:.2f} s, {expansions} expanded "
+                                  f"states; verdict unknown)", budget="time", states=expansions, seconds=seconds,
+                                  where=sim.hag.id, fix="raise the time limit, or check that the goal is reachable")
         for step, nxt, cost in successors(state):
             total = g + cost
             key = abstract(nxt)
@@ -180,8 +226,9 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
                 best_g[key] = total
                 parent[nxt] = (state, step)
                 heapq.heappush(frontier, (total + h(nxt), -total, next(counter), nxt))
-    raise SearchLimitError("the goal is unreachable from this state", where=sim.hag.id,
-                           fix="check irreversible edges and guards, or pick another goal")
+    why = f"all {expansions} states reachable from the start through the actions that matter were searched"
+    raise GoalUnreachableError(f"the goal is unreachable from this state: {why}", condition="the goal", why=why,
+                               where=sim.hag.id, fix="check irreversible edges and guards, or pick another goal")
 
 
 def _only_emptiness_tested(sim: Simulator, var: str) -> bool:

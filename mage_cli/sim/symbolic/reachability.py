@@ -1,0 +1,444 @@
+"""Proofs that a goal is unreachable, with the condition that blocks it, in words.
+
+A sound over-approximation of what an appliance can reach from a start state (it may call an unreachable
+goal "unknown", never a reachable one "unreachable"):
+
+1. **Relevance**: only the components the goal depends on are tracked: the goal's own, then those the
+   conditions (guards, edge selectors, interlocks) of the effects that change them read, and so on, the
+   same closure `Simulator.relevance` walks. Every other component is free: it may hold any value it can
+   ever be given.
+2. **Value sets** (no guards): a finite component (a stateful part, an enum variable) holds its start
+   value or a value some effect assigns it; a numeric variable holds a value of its range, or, where the
+   range is small, one of the values its effects (inc/dec with wrap or clamp, add, set, clear, keypad
+   digits) reach from its start value, applied with every guard ignored.
+3. **Joint values** (with guards and interlocks): the tracked finite components form an abstract state;
+   an action (an edge of a part), a rule or the program's end moves it when its conditions may hold (the
+   tracked components exactly, the free ones by their value sets) and no interlock surely blocks it. The
+   abstract states reachable from the start's projection contain the projection of every reachable state.
+
+A goal clause no reachable abstract state (or value set) meets is blocked; the smallest set of clauses
+that cannot hold together is reported, with the actions that would establish each clause and what stops
+them (a guard on another clause's component, an effect that undoes it, an interlock).
+
+The analysis models the constructs of the HAG model it knows (the `_KNOWN` field lists): a HAG that sets
+any other field gets no proof (None), so a construct added later can never make it unsound.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any, Iterable, Mapping, Sequence
+
+from mage_cli.hag.conditions import value_matches
+from mage_cli.hag.model import Edge, Effects, Hag, Interlock, Part, Program, Rule
+from mage_cli.hag.numeric import Numeric, NumericValueError
+from mage_cli.sim.symbolic.engine import Simulator, State
+
+MAX_ABSTRACT_STATES = 50_000  # joint values explored before the analysis gives up (no proof)
+MAX_PATTERN_PRODUCT = 200_000  # tracked components are added while the product of their domains stays below
+MAX_NUMERIC_CLOSURE = 5_000  # a numeric variable's reachable values are computed when its range is this small
+
+# The fields of the HAG model this analysis reads; a HAG using any other field is not analysed.
+_KNOWN: dict[type, frozenset[str]] = {
+    Hag: frozenset({"id", "category", "split", "document", "pages", "parts", "variables", "objects", "locations",
+                    "interlocks", "rules", "program", "instance", "appearance", "raw", "source", "schema_version"}),
+    Part: frozenset({"id", "name", "aliases", "kind", "type", "initial", "nodes", "edges", "unit", "quantity",
+                     "max_presses", "pages", "layout", "shows", "lit", "boxes"}),
+    Edge: frozenset({"action", "source", "target", "direction", "angle", "duration", "when", "requires",
+                     "message", "effects", "irreversible"}),
+    Effects: frozenset({"set", "append", "clear", "shift", "add"}),
+    Rule: frozenset({"id", "when", "effects"}),
+    Program: frozenset({"status", "duration", "on_finish"}),
+    Interlock: frozenset({"id", "when", "parts", "all_except", "message"}),
+}
+
+Clause = tuple[str, Any]  # (component, condition spec)
+
+
+@dataclass(frozen=True)
+class Blocked:
+    """Why a goal is unreachable: the goal components whose clauses cannot hold (together), the condition
+    as text ("child lock=on and status=running") and the reason in words."""
+
+    components: tuple[str, ...]
+    condition: str
+    why: str
+
+
+@dataclass(frozen=True)
+class _Source:
+    """One way the state changes: an edge of a part, a rule, or the program's end."""
+
+    label: str  # "hold(stop/clear)", "rule door_pauses", "the program's end"
+    part: str | None
+    guard: tuple[Clause, ...]  # every clause that must hold (node, when, requires)
+    assigns: tuple[tuple[str, Any], ...]  # finite components given a value (set, clear, the edge's target)
+    moves: tuple[tuple[str, str, Any], ...]  # numeric (variable, kind, argument): kind shift | add | digit | const
+    locks: tuple[Interlock, ...]
+
+
+def _clause_holds(value: Any, spec: Any) -> bool:
+    """One clause on one value, as `conditions.holds` reads it."""
+    if spec.__class__ is str:
+        return (value if value.__class__ is str else str(value)) == spec
+    return value_matches(value, spec)
+
+
+def _unmodelled(hag: Hag) -> str | None:
+    """The first model field this analysis does not know that the HAG sets (None: everything is modelled)."""
+    objects: list[Any] = [hag, *hag.parts, *hag.rules, *hag.interlocks]
+    for part in hag.parts:
+        objects += [*part.edges, *(edge.effects for edge in part.edges)]
+    objects += [rule.effects for rule in hag.rules]
+    if hag.program is not None:
+        objects += [hag.program, hag.program.on_finish]
+    for obj in objects:
+        known = _KNOWN.get(type(obj))
+        if known is None:
+            return type(obj).__name__
+        for f in dataclasses.fields(obj):
+            if f.name in known:
+                continue
+            value = getattr(obj, f.name)
+            if f.default is not dataclasses.MISSING:
+                default = f.default
+            elif f.default_factory is not dataclasses.MISSING:  # type: ignore[misc]
+                default = f.default_factory()  # type: ignore[misc]
+            else:
+                default = None
+            if value != default and value not in (None, (), {}, "", False):
+                return f"{type(obj).__name__}.{f.name}"
+    return None
+
+
+class Reachability:
+    """The unreachability prover of one simulator (tables built once, proofs cached per goal and start)."""
+
+    def __init__(self, sim: Simulator) -> None:
+        self.sim = sim
+        self.unmodelled = _unmodelled(sim.hag)
+        self.sources = self._sources()
+        self._closures: dict[tuple[str, Any], frozenset[Any] | None] = {}
+        self._proofs: dict[tuple, Blocked | None] = {}
+        self._in_range: dict[tuple[str, str], bool] = {}  # (variable, spec): some value of the whole range meets it
+
+    # ----- the model
+    def _sources(self) -> list[_Source]:
+        sim = self.sim
+        out: list[_Source] = []
+        for part in sim.hag.parts:
+            if part.is_display:
+                continue  # a display accepts no action
+            for edge in part.edges:
+                guard: list[Clause] = []
+                if part.stateful and edge.source is not None:
+                    guard.append((part.id, edge.source))
+                guard += list(edge.when.items()) + list(edge.requires.items())
+                target = (part.id, edge.target) if part.stateful and edge.target is not None else None
+                out.append(_Source(f"{edge.action}({part.name})", part.id, tuple(guard),
+                                   self._assigns(edge.effects, target), self._moves(edge.effects),
+                                   sim._locks[part.id]))
+        for rule in sim.hag.rules:
+            out.append(_Source(f"rule {rule.id}", None, tuple(rule.when.items()), self._assigns(rule.effects),
+                               self._moves(rule.effects), ()))
+        program = sim.hag.program
+        if program is not None:
+            finish = None if ("status" in program.on_finish.set or program.status in program.on_finish.set) \
+                else (program.status, "finished")  # the engine's default end state
+            out.append(_Source("the program's end", None, ((program.status, "running"),),
+                               self._assigns(program.on_finish, finish), self._moves(program.on_finish), ()))
+        return out
+
+    def _assigns(self, effects: Effects, last: tuple[str, Any] | None = None) -> tuple[tuple[str, Any], ...]:
+        """Finite components an effect gives a value, in the engine's order (set, then clear, then the target)."""
+        sim = self.sim
+        values: dict[str, Any] = {}
+        for comp, value in effects.set.items():
+            if comp not in sim.numerics:
+                values[comp] = value
+        for comp in effects.clear:
+            if comp not in sim.numerics:
+                values[comp] = sim.variables[comp].initial if comp in sim.variables else ""
+        if last is not None:
+            values[last[0]] = last[1]
+        return tuple(values.items())
+
+    def _moves(self, effects: Effects) -> tuple[tuple[str, str, Any], ...]:
+        sim = self.sim
+        moves: list[tuple[str, str, Any]] = [(c, "const", v) for c, v in effects.set.items() if c in sim.numerics]
+        moves += [(c, "shift", n) for c, n in effects.shift.items()]
+        moves += [(c, "add", a) for c, a in effects.add.items()]
+        moves += [(c, "digit", d) for c, d in effects.append.items() if c in sim.numerics]
+        moves += [(c, "const", sim.variables[c].initial) for c in effects.clear if c in sim.numerics]
+        return tuple(moves)
+
+    def _finite(self, comp: str) -> bool:
+        sim = self.sim
+        return comp in sim.parts or (comp in sim.variables and sim.variables[comp].type == "enum")
+
+    # ----- value sets (no guards)
+    def values(self, comp: str, start: State) -> frozenset[Any] | None:
+        """The values `comp` may hold from `start`, guards ignored (None: any value it can hold)."""
+        sim = self.sim
+        have = start[sim.index[comp]]
+        if self._finite(comp):
+            given = {value for src in self.sources for c, value in src.assigns if c == comp}
+            return frozenset({have} | given)
+        numeric = sim.numerics.get(comp)
+        if numeric is None:
+            return None  # digits variables, objects: any value
+        key = (comp, have)
+        if key not in self._closures:
+            self._closures[key] = self._closure(comp, numeric, have)
+        return self._closures[key]
+
+    def _closure(self, comp: str, numeric: Numeric, have: Any) -> frozenset[Any] | None:
+        """Every value the variable's own effects reach from `have` and from the constants effects set."""
+        size = int(round((numeric.max - numeric.min) / numeric.step)) + 1
+        if size > MAX_NUMERIC_CLOSURE:
+            return None
+        moves = [(kind, arg) for src in self.sources for c, kind, arg in src.moves if c == comp]
+        if any(kind == "digit" for kind, _ in moves):
+            return None  # a keypad reaches nearly every value of its range: not worth the walk
+        seen = {have} | {arg for kind, arg in moves if kind == "const"}
+        queue = list(seen)
+        for value in queue:
+            for kind, arg in moves:
+                try:
+                    if kind == "shift":
+                        new = numeric.shift(value, arg)
+                    elif kind == "add":
+                        new = numeric.add(value, arg)
+                    elif kind == "digit":
+                        new = numeric.type_digits(value, arg)
+                    else:
+                        continue
+                except NumericValueError:
+                    continue  # the keypad refuses the digit: no new value
+                if new not in seen:
+                    seen.add(new)
+                    queue.append(new)
+                    if len(seen) > 4 * MAX_NUMERIC_CLOSURE:
+                        return None
+        return frozenset(seen)
+
+    def may_hold(self, comp: str, spec: Any, values: frozenset[Any] | None) -> bool:
+        """Whether some value of the set meets the clause (None: any value the component can hold)."""
+        if values is not None:
+            return any(_clause_holds(v, spec) for v in values)
+        numeric = self.sim.numerics.get(comp)
+        if numeric is None:
+            return True
+        if numeric.entry is not None and (spec.__class__ is not dict or "not" in spec):
+            return True  # a partial keypad entry compares as text: do not try to rule it out
+        key = (comp, repr(spec))
+        if key not in self._in_range:
+            self._in_range[key] = any(_clause_holds(v, spec) for v in itertools.chain(numeric.grid(), (numeric.lowest,)))
+        return self._in_range[key]
+
+    def must_hold(self, spec: Any, values: frozenset[Any] | None) -> bool:
+        """Whether every value of the set meets the clause (never for an unknown set)."""
+        return values is not None and all(_clause_holds(v, spec) for v in values)
+
+    # ----- the proof
+    def prove(self, start: State, goal: Mapping[str, Any]) -> Blocked | None:
+        """Why `goal` cannot be reached from `start`, or None when the abstraction finds a way (the goal may
+        still be unreachable: only the search can tell then)."""
+        if self.unmodelled is not None or not goal:
+            return None
+        pattern = self._pattern(goal)
+        key = (tuple(sorted((c, repr(s)) for c, s in goal.items())),
+               tuple(start[self.sim.index[c]] for c in self._watched(goal, pattern)))
+        if key not in self._proofs:
+            if len(self._proofs) > 10_000:
+                self._proofs.clear()
+            self._proofs[key] = self._prove(start, goal, pattern)
+        return self._proofs[key]
+
+    def _watched(self, goal: Mapping[str, Any], pattern: Sequence[str]) -> list[str]:
+        """The components whose start value the proof depends on: tracked ones, and every numeric or finite
+        component read by a guard or the goal (their value sets start from it)."""
+        comps = set(pattern) | set(goal)
+        for src in self.sources:
+            comps |= {c for c, _ in src.guard} | {c for lock in src.locks for c in lock.when}
+        return sorted(c for c in comps if c in self.sim.index)
+
+    def _pattern(self, goal: Mapping[str, Any]) -> list[str]:
+        """The finite components tracked jointly: the goal's, then those read by the conditions of what
+        changes them, breadth first, while the product of their domains stays small."""
+        sim = self.sim
+        pattern: list[str] = []
+        size = 1
+        layer = [c for c in sim.components if c in goal and self._finite(c)]
+        while layer:
+            nxt: list[str] = []
+            for comp in layer:
+                if comp in pattern:
+                    continue
+                domain = len(sim.domain(comp) or ())
+                if size * domain > MAX_PATTERN_PRODUCT:
+                    continue
+                pattern.append(comp)
+                size *= domain
+                for src in self.sources:
+                    if any(c == comp for c, _ in src.assigns):
+                        reads = [c for c, _ in src.guard] + [c for lock in src.locks for c in lock.when]
+                        nxt += [c for c in sim.components if c in reads and self._finite(c) and c not in pattern]
+            layer = list(dict.fromkeys(nxt))
+        return pattern
+
+    def _prove(self, start: State, goal: Mapping[str, Any], pattern: list[str]) -> Blocked | None:
+        sim = self.sim
+        at = {c: i for i, c in enumerate(pattern)}
+        sets: dict[str, frozenset[Any] | None] = {}
+
+        def value_set(comp: str) -> frozenset[Any] | None:
+            if comp not in sets:
+                sets[comp] = self.values(comp, start) if comp in sim.index else None
+            return sets[comp]
+
+        # 1. a clause on a free component that no value of its set meets
+        for comp, spec in goal.items():
+            if comp not in at and not self.may_hold(comp, spec, value_set(comp)):
+                return Blocked((comp,), self.clause_text(comp, spec), self._set_words(comp, value_set(comp)))
+        # 2. the joint values of the tracked components
+        compiled = []
+        for src in self.sources:
+            if not all(self.may_hold(c, s, value_set(c)) for c, s in src.guard if c not in at):
+                continue
+            checks = tuple((at[c], s) for c, s in src.guard if c in at)
+            locks = tuple(tuple((at[c], s) for c, s in lock.when.items() if c in at) for lock in src.locks
+                          if all(c in at or self.must_hold(s, value_set(c)) for c, s in lock.when.items()))
+            writes = tuple((at[c], v) for c, v in src.assigns if c in at)
+            compiled.append((checks, locks, writes))
+        first = tuple(start[sim.index[c]] for c in pattern)
+        seen = {first}
+        queue = [first]
+        for state in queue:
+            for checks, locks, writes in compiled:
+                if not all(_clause_holds(state[i], s) for i, s in checks):
+                    continue
+                if any(all(_clause_holds(state[i], s) for i, s in lock) for lock in locks):
+                    continue  # an interlock surely blocks it
+                if not writes:
+                    continue
+                new = list(state)
+                for i, v in writes:
+                    new[i] = v
+                nxt = tuple(new)
+                if nxt not in seen:
+                    seen.add(nxt)
+                    queue.append(nxt)
+                    if len(seen) > MAX_ABSTRACT_STATES:
+                        return None
+        tracked = [(c, s) for c, s in goal.items() if c in at]
+        if any(all(_clause_holds(state[at[c]], s) for c, s in tracked) for state in queue):
+            return None
+        return self._explain(tracked, queue, at)
+
+    # ----- the words
+    def _explain(self, tracked: list[Clause], reached: list[tuple], at: Mapping[str, int]) -> Blocked:
+        """The smallest set of tracked clauses no reached joint value meets, and why."""
+        for size in range(1, len(tracked) + 1):
+            for core in itertools.combinations(tracked, size):
+                if not any(all(_clause_holds(state[at[c]], s) for c, s in core) for state in reached):
+                    return Blocked(tuple(c for c, _ in core), " and ".join(self.clause_text(c, s) for c, s in core),
+                                   self._core_words(list(core), reached, at))
+        raise AssertionError("a blocked goal has a blocked core")  # the whole goal is the last candidate
+
+    def _core_words(self, core: list[Clause], reached: list[tuple], at: Mapping[str, int]) -> str:
+        together = len(core) > 1
+        parts = []
+        for comp, spec in core:
+            others = [(c, s) for c, s in core if c != comp]
+            makers = [src for src in self.sources
+                      if any(c == comp and _clause_holds(v, spec) for c, v in src.assigns)]
+            text = self.clause_text(comp, spec)
+            if not makers:
+                parts.append(f"nothing makes {text}" + ("" if together else " from this start"))
+                continue
+            reasons = []
+            for src in makers:
+                reasons.append(f"{src.label} {self._stopper(src, others if together else [], reached, at)}")
+            parts.append(f"{text} comes only from " + "; ".join(dict.fromkeys(reasons)))
+        lead = "these never hold together: " if together else ""
+        return lead + "; ".join(parts)
+
+    def _stopper(self, src: _Source, others: list[Clause], reached: list[tuple], at: Mapping[str, int]) -> str:
+        """What keeps one source from producing the core: a guard against another clause, an effect that
+        undoes it, an interlock, or (alone) guards no reached state meets."""
+        for comp, spec in others:
+            for c, s in src.guard:
+                if c == comp and not self._compatible(comp, s, spec):
+                    return f"(which needs {self.clause_text(c, s)})"
+            for c, v in src.assigns:
+                if c == comp and not _clause_holds(v, spec):
+                    return f"(which also makes {self.clause_text(c, v)})"
+            for lock in src.locks:
+                if comp in lock.when and self._compatible(comp, lock.when[comp], spec):
+                    return f"(blocked while {self.clause_text(comp, lock.when[comp])}: {lock.message})"
+        failing = [(c, s) for c, s in src.guard if c in at
+                   and not any(_clause_holds(state[at[c]], s) for state in reached)]
+        if failing:
+            return "(which needs " + " and ".join(self.clause_text(c, s) for c, s in failing) + ", never reached)"
+        return "(its conditions never hold " + ("with the others" if others else "together") + ")"
+
+    def _compatible(self, comp: str, a: Any, b: Any) -> bool:
+        domain = self.sim.domain(comp)
+        if domain is None:
+            return True
+        return any(_clause_holds(v, a) and _clause_holds(v, b) for v in domain)
+
+    def clause_text(self, comp: str, spec: Any) -> str:
+        """A goal clause as `mage plan --goal` writes it: 'status=running', 'cook time at least 100min'."""
+        sim = self.sim
+        name = sim.parts[comp].name if comp in sim.parts else sim.variables[comp].name if comp in sim.variables \
+            else sim.objects[comp].name if comp in sim.objects else comp
+        numeric = sim.numerics.get(comp)
+        if numeric is not None and spec.__class__ is dict:
+            return f"{name} {sim._numeric_words(comp, spec)}"
+        if numeric is not None and not isinstance(spec, str):
+            return f"{name}={numeric.text(spec)}"
+        if spec.__class__ is dict and "not" in spec:
+            return f"{name} not {self._value_text(comp, spec['not'])}"
+        if isinstance(spec, list):
+            return f"{name} one of {', '.join(self._value_text(comp, v) for v in spec)}"
+        return f"{name}={self._value_text(comp, spec)}"
+
+    def _value_text(self, comp: str, value: Any) -> str:
+        if comp in self.sim.parts and isinstance(value, str):
+            try:
+                return self.sim.parts[comp].node(value).label
+            except KeyError:
+                return value
+        return str(value)
+
+    def _set_words(self, comp: str, values: Iterable[Any] | None) -> str:
+        sim = self.sim
+        numeric = sim.numerics.get(comp)
+        name = sim.variables[comp].name if comp in sim.variables else sim.parts[comp].name if comp in sim.parts else comp
+        if values is None and numeric is not None:
+            return (f"{name} holds values from {numeric.text(numeric.lowest)} to {numeric.text(numeric.max)} "
+                    f"in steps of {numeric.amount_text(numeric.step)}")
+        shown = sorted((v for v in values or () if not isinstance(v, str) or numeric is None), key=repr)
+        if numeric is not None:
+            numbers = sorted(v for v in values or () if not isinstance(v, str))
+            if len(numbers) > 8:
+                return (f"from this start {name} only reaches {len(numbers)} values from {numeric.text(numbers[0])} "
+                        f"to {numeric.text(numbers[-1])}")
+            return f"from this start {name} only reaches {', '.join(numeric.text(v) for v in numbers)}"
+        return f"{name} is only ever {', '.join(self._value_text(comp, v) for v in shown)}"
+
+
+@lru_cache(maxsize=64)
+def prover(sim: Simulator) -> Reachability:
+    """The (cached) prover of a simulator."""
+    return Reachability(sim)
+
+
+def prove_unreachable(sim: Simulator, start: State, goal: Mapping[str, Any]) -> Blocked | None:
+    """Why `goal` is unreachable from `start` (sound: never for a reachable goal), or None (no proof)."""
+    return prover(sim).prove(start, goal)

@@ -1,0 +1,224 @@
+"""Unreachability proofs: sound against exhaustive search on small random panels (enum variables, a door,
+guarded keys, interlocks, rules, a program, a small numeric variable), and the words on real panels."""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from mage_cli.errors import GoalUnreachableError
+from mage_cli.hag.io import load_hag, load_hag_dict
+from mage_cli.sim.symbolic import reachability
+from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.reachability import prove_unreachable
+from mage_cli.sim.symbolic.search import shortest_plan
+
+EXAMPLES = Path(__file__).parent.parent.parent / "examples" / "hag_v2"
+PROV = {"page": 1, "status": "verified", "by": "test"}
+ENUMS = {"a": ["a0", "a1", "a2"], "b": ["b0", "b1"], "status": ["idle", "running", "finished"]}
+
+
+def _button(pid: str, edges: list[dict[str, Any]]) -> dict[str, Any]:
+    return {"id": pid, "name": pid.replace("_", " "), "kind": "button", "provenance": PROV,
+            "states": {"type": "momentary", "edges": edges}}
+
+
+@st.composite
+def conditions(draw: st.DrawFn, comps: tuple[str, ...]) -> dict[str, Any]:
+    """A guard of zero to two clauses on the enum variables, the door and the numeric variable."""
+    out: dict[str, Any] = {}
+    for comp in draw(st.lists(st.sampled_from(comps), max_size=2, unique=True)):
+        if comp == "door":
+            out[comp] = draw(st.sampled_from(["open", "closed"]))
+        elif comp == "n":
+            out[comp] = {draw(st.sampled_from(["ge", "le"])): draw(st.integers(0, 6))}
+        else:
+            values = ENUMS[comp]
+            out[comp] = draw(st.one_of(st.sampled_from(values),
+                                       st.lists(st.sampled_from(values), min_size=1, max_size=2, unique=True),
+                                       st.sampled_from(values).map(lambda v: {"not": v})))
+    return out
+
+
+@st.composite
+def panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A random small panel and a goal on it."""
+    comps = ("a", "b", "status", "door", "n")
+    parts: list[dict[str, Any]] = [
+        {"id": "door", "name": "door", "kind": "door", "provenance": PROV,
+         "states": {"type": "binary", "initial": "closed", "nodes": [{"id": "closed", "label": "closed"},
+                                                                     {"id": "open", "label": "open"}],
+                    "edges": [{"from": "closed", "to": "open", "action": "open", **({"requires": draw(conditions(comps))})},
+                              {"from": "open", "to": "closed", "action": "close"}]}}]
+    for k in range(draw(st.integers(2, 5))):
+        edges = []
+        for _ in range(draw(st.integers(1, 2))):
+            effects: dict[str, Any] = {}
+            sets = {c: draw(st.sampled_from(ENUMS[c]))
+                    for c in draw(st.lists(st.sampled_from(["a", "b", "status"]), max_size=2, unique=True))}
+            if sets:
+                effects["set"] = sets
+            move = draw(st.sampled_from(["none", "inc", "dec", "set", "clear"]))
+            if move in ("inc", "dec"):
+                effects[move] = {"n": draw(st.integers(1, 2))}
+            elif move == "set":
+                effects.setdefault("set", {})["n"] = draw(st.integers(0, 6))
+            elif move == "clear":
+                effects["clear"] = ["n"]
+            if not effects:
+                effects = {"set": {"a": "a1"}}
+            edge: dict[str, Any] = {"action": draw(st.sampled_from(["press", "press", "hold"])), "effects": effects}
+            if edge["action"] == "hold":
+                edge["duration"] = "3s"
+            for key in ("when", "requires"):
+                cond = draw(conditions(comps))
+                if cond:
+                    edge[key] = cond
+            edges.append(edge)
+        parts.append(_button(f"key_{k}", edges))
+    logic: dict[str, Any] = {}
+    if draw(st.booleans()):
+        logic["interlocks"] = [{"id": "lock", "when": draw(conditions(("a", "b", "status", "door"))) or {"b": "b1"},
+                                "blocks": {"parts": [f"key_{draw(st.integers(0, len(parts) - 2))}"]},
+                                "message": "locked"}]
+    if draw(st.booleans()):
+        logic["rules"] = [{"id": "r", "when": draw(conditions(("a", "b", "door", "status"))) or {"door": "open"},
+                           "set": {draw(st.sampled_from(["a", "b"])): "a0"}}]
+        if "b" in logic["rules"][0]["set"]:
+            logic["rules"][0]["set"] = {"b": "b0"}
+    if draw(st.booleans()):
+        logic["program"] = {"status": "status", "duration": {"value": "1min"},
+                            "on_finish": {"set": {"a": draw(st.sampled_from(ENUMS["a"]))}}}
+    variables = [{"id": c, "name": c, "type": "enum", "values": v, "initial": v[0]} for c, v in ENUMS.items()]
+    variables.append({"id": "n", "name": "n", "type": "number", "min": 0, "max": 6,
+                      "at_end": draw(st.sampled_from(["clamp", "wrap"])), "initial": draw(st.integers(0, 6))})
+    hag: dict[str, Any] = {"schema_version": 2, "id": "random_panel", "category": "oven", "split": "train",
+                           "document": {"id": "m", "brand": "T", "model": "T", "language": "en", "source": "test",
+                                        "page_count": 1},
+                           "pages": [{"number": 1, "type": "cover"}], "parts": parts, "variables": variables}
+    if logic:
+        hag["logic"] = logic
+    goal: dict[str, Any] = {}
+    for comp in draw(st.lists(st.sampled_from(comps), min_size=1, max_size=3, unique=True)):
+        if comp == "door":
+            goal[comp] = draw(st.sampled_from(["open", "closed"]))
+        elif comp == "n":
+            goal[comp] = draw(st.one_of(st.integers(0, 6), st.integers(0, 6).map(lambda v: {"ge": v})))
+        else:
+            goal[comp] = draw(st.sampled_from(ENUMS[comp]))
+    return hag, goal
+
+
+def reachable(sim: Simulator, goal: dict[str, Any]) -> bool:
+    """Exhaustive breadth-first search over every action from the initial state."""
+    start = sim.initial_state()
+    seen, queue = {start}, deque([start])
+    while queue:
+        state = queue.popleft()
+        if sim.satisfies(state, goal):
+            return True
+        for _, nxt in sim.successors(state):
+            if nxt not in seen:
+                seen.add(nxt)
+                queue.append(nxt)
+    return False
+
+
+PROVED = {"unreachable": 0, "proved": 0}
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(panels())
+def test_proofs_are_sound(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
+    """Never a proof for a reachable goal; and the planner's verdict matches exhaustive search."""
+    data, goal = panel
+    sim = Simulator(load_hag_dict(data))
+    truth = reachable(sim, goal)
+    blocked = prove_unreachable(sim, sim.initial_state(), goal)
+    if truth:
+        assert blocked is None, (goal, blocked)
+        plan = shortest_plan(sim, sim.initial_state(), goal)
+        assert sim.satisfies(sim.trajectory(sim.initial_state(), plan).end, goal)
+    else:
+        PROVED["unreachable"] += 1
+        PROVED["proved"] += blocked is not None
+        with pytest.raises(GoalUnreachableError):
+            shortest_plan(sim, sim.initial_state(), goal)
+        if blocked is not None:
+            assert set(blocked.components) <= set(goal) and blocked.why
+
+
+def test_proofs_are_not_vacuous() -> None:
+    """The random panels above do produce proofs (the soundness test is not passing by proving nothing)."""
+    if PROVED["unreachable"] < 10:
+        pytest.skip("run with test_proofs_are_sound first")
+    assert PROVED["proved"] >= PROVED["unreachable"] // 3, PROVED
+
+
+def _microwave() -> Simulator:
+    return Simulator(load_hag(EXAMPLES / "keypad_microwave.yaml"))
+
+
+def _goal(sim: Simulator, *clauses: str) -> dict[str, Any]:
+    return dict(sim.resolve_condition(c) for c in clauses)
+
+
+def test_mode_and_cooking_never_together() -> None:
+    sim = _microwave()
+    goal = _goal(sim, "entry field=clock", "status=running")
+    tick = time.perf_counter()
+    with pytest.raises(GoalUnreachableError) as caught:
+        shortest_plan(sim, sim.initial_state(), goal)
+    assert time.perf_counter() - tick < 1.0
+    err = caught.value
+    assert err.condition == "entry field=clock and status=running"
+    assert "press(clock) (which needs status one of idle, finished)" in err.why
+    assert "status=running comes only from press(start/+30 sec)" in err.why
+
+
+def test_out_of_range_goal_names_the_range() -> None:
+    sim = _microwave()
+    blocked = prove_unreachable(sim, sim.initial_state(), _goal(sim, "cook time>=100min", "status=running"))
+    assert blocked is not None and blocked.components == ("cook_time",)
+    assert blocked.why == "cook time holds values from 0s to 99min59s in steps of 1s"
+
+
+def test_child_lock_while_cooking() -> None:
+    """The issue's example: the lock's hold needs status idle and the interlock blocks Start while the lock is
+    on, so "child lock on while cooking" is impossible; on the shipped panel (hold works while cooking) it is not."""
+    sim = _microwave()
+    goal = _goal(sim, "child lock=on", "status=running")
+    assert prove_unreachable(sim, sim.initial_state(), goal) is None
+    assert shortest_plan(sim, sim.initial_state(), goal)  # start, then hold stop/clear
+    data = yaml.safe_load((EXAMPLES / "keypad_microwave.yaml").read_text(encoding="utf-8"))
+    stop = next(p for p in data["parts"] if p["id"] == "stop_clear")
+    for edge in stop["states"]["edges"]:
+        if edge["action"] == "hold":
+            edge["requires"] = {"status": "idle"}
+    locked = Simulator(load_hag_dict(data))
+    tick = time.perf_counter()
+    blocked = prove_unreachable(locked, locked.initial_state(), goal)
+    assert time.perf_counter() - tick < 1.0
+    assert blocked is not None and blocked.condition == "child lock=on and status=running"
+    assert "child lock=on comes only from hold(stop/clear) (which needs status=idle)" in blocked.why
+    assert "(blocked while child lock=on" in blocked.why
+    with pytest.raises(GoalUnreachableError):
+        shortest_plan(locked, locked.initial_state(), goal)
+
+
+def test_unmodelled_construct_gets_no_proof(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A HAG using a model field the analysis does not know is never proved unreachable (soundness first)."""
+    sim = _microwave()
+    goal = _goal(sim, "entry field=clock", "status=running")
+    known = dict(reachability._KNOWN)
+    known[type(sim.hag)] = known[type(sim.hag)] - {"rules"}
+    monkeypatch.setattr(reachability, "_KNOWN", known)
+    fresh = Simulator(load_hag(EXAMPLES / "keypad_microwave.yaml"))
+    assert prove_unreachable(fresh, fresh.initial_state(), goal) is None
