@@ -213,12 +213,12 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
         if expansions > max_expansions:
             raise PlanBudgetError(f"no plan found within {max_expansions} expanded states (verdict unknown)",
                                   budget="states", states=max_expansions, seconds=time.monotonic() - began,
-                                  where=sim.hag.id, fix="raise max_expansions, or check that the goal is reachable")
+                                  where=sim.hag.id, fix="raise the states budget (--max-states, max_expansions), or check that the goal is reachable")
         if deadline is not None and not expansions % 64 and time.monotonic() > deadline:
             seconds = time.monotonic() - began
             raise PlanBudgetError(f"no plan found within the time limit ({seconds:.2f} s, {expansions} expanded "
                                   f"states; verdict unknown)", budget="time", states=expansions, seconds=seconds,
-                                  where=sim.hag.id, fix="raise the time limit, or check that the goal is reachable")
+                                  where=sim.hag.id, fix="raise the time limit (--time-limit, time_limit), or check that the goal is reachable")
         for step, nxt, cost in successors(state):
             total = g + cost
             key = abstract(nxt)
@@ -226,7 +226,7 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
                 best_g[key] = total
                 parent[nxt] = (state, step)
                 heapq.heappush(frontier, (total + h(nxt), -total, next(counter), nxt))
-    why = f"all {expansions} states reachable from the start through the actions that matter were searched"
+    why = f"all {expansions} states reachable from the start through the actions that matter were searched; none meets it"
     raise GoalUnreachableError(f"the goal is unreachable from this state: {why}", condition="the goal", why=why,
                                where=sim.hag.id, fix="check irreversible edges and guards, or pick another goal")
 
