@@ -145,3 +145,27 @@ def test_microwave_numeric_goals() -> None:
     goal = dict(sim.resolve_condition(g) for g in ("clock=8:00", "entry field=none"))
     plan = shortest_plan(sim, sim.initial_state(), goal)
     assert sum(presses(a) for a in plan) == 5  # clock, 8, 0, 0, clock
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(panels(), st.sampled_from(["reset_all", "both_up"]), st.integers(0, 3))
+def test_shared_keys_keep_plans_shortest(panel: tuple[dict[str, Any], dict[str, Any]], shared: str, target: int) -> None:
+    """A key that resets or moves two goal variables at once (Stop/Clear) merges their clauses; the merged
+    bound (each press charged to one clause) must stay a lower bound: plans stay shortest in presses."""
+    data, goal = panel
+    if not any(v["id"] == "y" for v in data["variables"]):
+        data["variables"].append({"id": "y", "name": "y", "type": "number", "min": 0, "max": 5, "initial": 2})
+        data["parts"].append(_key("y_up", {"inc": "y"}))
+    if not any(p["id"] == shared for p in data["parts"]):
+        effects = {"clear": ["x", "y"]} if shared == "reset_all" else {"inc": {"x": 1, "y": 1}}
+        data["parts"].append(_key(shared, effects))
+    goal = {**goal, "y": min(target, 5)}
+    sim = Simulator(load_hag_dict(data))
+    expected = brute_force_presses(sim, goal)
+    if expected is None:
+        with pytest.raises(SearchLimitError):
+            shortest_plan(sim, sim.initial_state(), goal)
+        return
+    plan = shortest_plan(sim, sim.initial_state(), goal)
+    assert sim.satisfies(sim.trajectory(sim.initial_state(), plan).end, goal)
+    assert sum(presses(a) for a in plan) == expected, plan

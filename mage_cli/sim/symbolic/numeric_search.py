@@ -102,6 +102,7 @@ class NumericPlanner:
                 if comp in self.thresholds:
                     self.thresholds[comp] += [spec, {"not": spec}]
         self._bounds: dict[tuple, int] = {}
+        self._tables: dict[tuple, dict[Any, int]] = {}
         self._suffixes: dict[tuple, str | None] = {}
         self.touch = _touch_sets(sim)
 
@@ -183,6 +184,8 @@ class NumericPlanner:
         numeric, ops = self.numerics[comp], self.ops[comp]
         if not ops:
             return 1  # nothing presses it: only rules move it, or the goal is unreachable (search says which)
+        if self._graph(comp) is not None:
+            return min(cap, self._table_bound(comp, value, spec, shut))
         start = (value, not shut)
         seen = {start}
         layer = [start]
@@ -209,6 +212,90 @@ class NumericPlanner:
                 return depth
             layer = nxt
         return depth  # unreachable in the relaxation: any bound is admissible; keep it finite
+
+    def _graph(self, comp: str) -> dict[Any, list[tuple[Any, int]]] | None:
+        """The value graph of a variable too big for a forward search per value (a keypad field), else None."""
+        numeric = self.numerics[comp]
+        if numeric.entry is None and (numeric.max - numeric.min) / numeric.step < BOUND_BUDGET:
+            return None
+        return _value_graph(numeric, self._pairs(comp))
+
+    @lru_cache(maxsize=256)
+    def _pairs(self, comp: str) -> tuple[tuple[str, Any], ...]:
+        return tuple(sorted({(op[0], op[1]) for op in self.ops[comp]}, key=repr))
+
+    def _table_bound(self, comp: str, value: Any, spec: Spec, shut: frozenset[int]) -> int:
+        """The relaxation's bound from distance tables (one backward search from the values meeting `spec`
+        answers every value). A path that never opens a shut gate uses only the operations open now (table
+        `now`); one that opens it by a press of something else costs that press more than the distance with
+        every gate open (table `all`); an open operation that also changes other components may open it
+        for free."""
+        pairs = self._pairs(comp)
+        everything = self._table(comp, spec, None).get(value, BIG)
+        if not shut:
+            return everything
+        open_ops = [op for op in self.ops[comp] if op[2] not in shut]
+        if any(op[3] for op in open_ops):
+            return everything
+        allowed = frozenset(pairs.index((op[0], op[1])) for op in open_ops)
+        return min(self._table(comp, spec, allowed).get(value, BIG), everything + 1)
+
+    def _table(self, comp: str, spec: Spec, allowed: frozenset[int] | None) -> dict[Any, int]:
+        key = ("table", comp, _spec_key(spec), allowed)
+        table = self._tables.get(key)
+        if table is None:
+            if len(self._tables) > 256:
+                self._tables.clear()
+            table = self._tables[key] = _distances_to(self._graph(comp), spec, allowed)
+        return table
+
+    # ----- the bound of a merged group: cost partitioning
+    def partitioned_bound(self, state: State, group: Mapping[str, Spec]) -> int:
+        """Presses the group's numeric clauses need, summed: a press of an edge that changes several of the
+        group's components is charged to one of them (its owner) and costs nothing to the others, so no
+        press is counted twice and the sum is a lower bound (guards ignored, every gate open)."""
+        total = 0
+        for comp, spec in group.items():
+            if comp not in self.numerics:
+                continue
+            value = state[self.sim.index[comp]]
+            if _matches(value, spec) or None in self.free[comp]:
+                continue
+            graph = _value_graph(self.numerics[comp], self._pairs(comp))
+            if graph is None:
+                continue
+            charged = self._charged(comp, tuple(group))
+            key = ("partitioned", comp, _spec_key(spec), charged)
+            table = self._tables.get(key)
+            if table is None:
+                if len(self._tables) > 256:
+                    self._tables.clear()
+                consts = [v for v in self.free[comp]]
+                table = self._tables[key] = _zero_one_distances(graph, spec, charged, consts)
+            total += table.get(value, 0)
+        return total
+
+    @lru_cache(maxsize=256)
+    def _charged(self, comp: str, group: tuple[str, ...]) -> frozenset[int]:
+        """The operations on `comp` that cost a press when `comp`'s clause is bounded inside `group`: those
+        every edge of which `comp` owns (an edge is owned by the first of the group's components it moves by
+        arithmetic, else by the first it changes)."""
+        pairs = self._pairs(comp)
+        free: set[int] = set()
+        charged: set[int] = set()
+        order = [c for c in self.sim.components if c in group]
+        for part in self.sim.hag.parts:
+            for edge in part.edges:
+                effects = edge.effects
+                ops = _ops_of(effects, comp, self.sim)
+                if not ops:
+                    continue
+                touched = (effects.touched() | ({part.id} if part.stateful else set())) & set(group)
+                moved = [c for c in order if c in effects.shift or c in effects.add]
+                owner = moved[0] if moved else next(c for c in order if c in touched)
+                for pair in ops:
+                    (charged if owner == comp else free).add(pairs.index(pair))
+        return frozenset(charged - free)
 
     # ----- the shortcuts
     def targets(self, comp: str, goal: Mapping[str, Spec]) -> list[Spec]:
@@ -333,6 +420,103 @@ def _shortest_suffix(numeric: Numeric, typed: str, spec: Any, digits: Sequence[s
     return None
 
 
+GRAPH_LIMIT = 40_000  # values (grid and partial entries) a variable's value graph may hold
+
+
+@lru_cache(maxsize=32)
+def _value_graph(numeric: Numeric, ops: tuple[tuple[str, Any], ...]) -> dict[Any, list[tuple[Any, int]]] | None:
+    """Every value of a numeric variable (its grid, the empty field, partial keypad entries reached) with
+    the values one operation leads from: value -> (predecessor, index of the operation in `ops`), the graph
+    reversed, for backward search.
+    A pure function of the declaration and the operations, so fresh simulators of one HAG share it."""
+    seeds = list(numeric.grid()) + [numeric.lowest] + [arg for kind, arg in ops if kind == "const"]
+    preds: dict[Any, list[tuple[Any, int]]] = {v: [] for v in seeds}
+    queue = list(preds)
+    for value in queue:
+        for index, (kind, arg) in enumerate(ops):
+            try:
+                if kind == "shift":
+                    new = numeric.shift(value, arg)
+                elif kind == "add":
+                    new = numeric.add(value, arg)
+                elif kind == "digit":
+                    new = numeric.type_digits(value, arg)
+                else:
+                    new = arg
+            except NumericValueError:
+                continue
+            if new == value:
+                continue
+            if new not in preds:
+                if len(preds) >= GRAPH_LIMIT:
+                    return None
+                preds[new] = []
+                queue.append(new)
+            preds[new].append((value, index))
+    return preds
+
+
+def _distances_to(preds: Mapping[Any, list[tuple[Any, int]]], spec: Spec, allowed: frozenset[int] | None) -> dict[Any, int]:
+    """Fewest operations (those `allowed`, or all) from each value to one meeting `spec` (values that cannot
+    are left out)."""
+    dist = {v: 0 for v in preds if _matches(v, spec)}
+    layer = list(dist)
+    depth = 0
+    while layer:
+        depth += 1
+        nxt = []
+        for value in layer:
+            for prev, op in preds[value]:
+                if prev not in dist and (allowed is None or op in allowed):
+                    dist[prev] = depth
+                    nxt.append(prev)
+        layer = nxt
+    return dist
+
+
+def _ops_of(effects: Any, comp: str, sim: Simulator) -> list[tuple[str, Any]]:
+    """The (kind, argument) operations one effect has on a numeric variable, as NumericPlanner lists them."""
+    ops: list[tuple[str, Any]] = []
+    if comp in effects.set:
+        ops.append(("const", effects.set[comp]))
+    if comp in effects.shift:
+        ops.append(("shift", effects.shift[comp]))
+    if comp in effects.add:
+        ops.append(("add", effects.add[comp]))
+    if comp in effects.append:
+        ops.append(("digit", effects.append[comp]))
+    if comp in effects.clear:
+        ops.append(("const", sim.variables[comp].initial))
+    return ops
+
+
+def _zero_one_distances(preds: Mapping[Any, list[tuple[Any, int]]], spec: Spec, charged: frozenset[int],
+                        free_values: Sequence[Any]) -> dict[Any, int]:
+    """Fewest charged operations from each value to one meeting `spec`, the others free (a 0-1 breadth-first
+    search backwards); a value some rule or the program's end sets for free is one step from anywhere at no
+    cost, so nothing is further than it."""
+    from collections import deque
+
+    dist = {v: 0 for v in preds if _matches(v, spec)}
+    queue = deque(dist)
+    while queue:
+        value = queue.popleft()
+        here = dist[value]
+        for prev, op in preds[value]:
+            cost = here + (op in charged)
+            if cost < dist.get(prev, BIG):
+                dist[prev] = cost
+                if op in charged:
+                    queue.append(prev)
+                else:
+                    queue.appendleft(prev)
+    cap = min((dist.get(v, BIG) for v in free_values), default=BIG)
+    if cap < BIG:
+        dist = {v: min(d, cap) for v, d in dist.items()}
+        dist.update({v: cap for v in preds if v not in dist})
+    return dist
+
+
 def _touch_sets(sim: Simulator) -> list[frozenset[str]]:
     """What one press (or one other action) can change at once: each edge's effects with its part's own
     state; a rotation walks several edges, so a part's rotate edges together; a rule changes what it sets
@@ -403,6 +587,8 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
             plain = {c: v for c, v in part.items() if c not in planner.numerics}
             lines = lines_bound(state, plain) if plain else 0
             need = planner.bound(state, part)
+            if len(part) > 1:  # a key that resets several clauses at once (Stop/Clear) merged them
+                need = max(need, planner.partitioned_bound(state, part))
             total_presses += max(lines, need)
             total_lines += max(lines, 1 if need else 0)
         return PRESS * total_presses + total_lines
