@@ -222,3 +222,13 @@ def test_unmodelled_construct_gets_no_proof(monkeypatch: pytest.MonkeyPatch) -> 
     monkeypatch.setattr(reachability, "_KNOWN", known)
     fresh = Simulator(load_hag(EXAMPLES / "keypad_microwave.yaml"))
     assert prove_unreachable(fresh, fresh.initial_state(), goal) is None
+
+
+def test_small_numeric_variable_is_tracked_jointly() -> None:
+    """The bread maker's delay (79 values) is tracked with the status: the program's end zeroes it and the
+    timer keys need the machine idle, so a delay while finished is proved impossible, without a search."""
+    sim = Simulator(load_hag(EXAMPLES / "bread_maker.yaml"))
+    blocked = prove_unreachable(sim, sim.initial_state(), _goal(sim, "delay=1h", "status=finished"))
+    assert blocked is not None and blocked.condition == "delay=1h and status=finished"
+    assert "status=finished comes only from the program's end (which also makes delay=0s)" in blocked.why
+    assert prove_unreachable(sim, sim.initial_state(), _goal(sim, "delay=1h", "status=running")) is None

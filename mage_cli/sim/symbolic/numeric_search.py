@@ -12,7 +12,13 @@ over the simulator's own successors, with three additions that keep it small wit
   computed (shortest digit string extending what is typed), and pressed as one successor.
 - **A numeric heuristic**: presses still needed for each numeric goal clause, as a breadth-first search
   over that one variable's values with every effect any control has on it and no guard (a relaxation, so
-  the bound is admissible), cut off at a budget of values (the depth reached is still a lower bound).
+  the bound is admissible), cut off at a budget of values (the depth reached is still a lower bound). A
+  keypad field (thousands of values) is answered by distance tables instead: one backward search over
+  its whole value graph from the values meeting the clause gives every value's distance at once.
+- **Merged clauses**: a key that changes several goal components at once (Stop/Clear resets the time,
+  the power and the status) puts their clauses in one group, where bounds only combine by max; the
+  group also gets a cost-partitioned sum (each edge's presses charged to one clause, free for the
+  others, so no press counts twice), and the larger of the two is the bound.
 
 Single presses stay among the successors, so every plan the appliance allows is still in the search
 space: jumps and typed entries are shortcuts with exactly the cost of their presses.

@@ -11,7 +11,9 @@ goal "unknown", never a reachable one "unreachable"):
    value or a value some effect assigns it; a numeric variable holds a value of its range, or, where the
    range is small, one of the values its effects (inc/dec with wrap or clamp, add, set, clear, keypad
    digits) reach from its start value, applied with every guard ignored.
-3. **Joint values** (with guards and interlocks): the tracked finite components form an abstract state;
+3. **Joint values** (with guards and interlocks): the tracked components (finite ones, and numeric
+   variables of a few hundred values moved by arithmetic only, their effects applied exactly) form an
+   abstract state;
    an action (an edge of a part), a rule or the program's end moves it when its conditions may hold (the
    tracked components exactly, the free ones by their value sets) and no interlock surely blocks it. The
    abstract states reachable from the start's projection contain the projection of every reachable state.
@@ -39,6 +41,7 @@ from mage_cli.sim.symbolic.engine import Simulator, State
 
 MAX_ABSTRACT_STATES = 50_000  # joint values explored before the analysis gives up (no proof)
 MAX_PATTERN_PRODUCT = 200_000  # tracked components are added while the product of their domains stays below
+MAX_TRACKED_RANGE = 400  # a numeric variable with at most this many values may be tracked jointly
 MAX_NUMERIC_CLOSURE = 5_000  # a numeric variable's reachable values are computed when its range is this small
 
 # The fields of the HAG model this analysis reads; a HAG using any other field is not analysed.
@@ -175,6 +178,21 @@ class Reachability:
         moves += [(c, "const", sim.variables[c].initial) for c in effects.clear if c in sim.numerics]
         return tuple(moves)
 
+    def _trackable(self, comp: str) -> bool:
+        """Whether a component can be tracked jointly: a finite one, or a numeric variable with a small range
+        moved by arithmetic only (a keypad's partial entries are not enumerated)."""
+        if self._finite(comp):
+            return True
+        numeric = self.sim.numerics.get(comp)
+        return numeric is not None and self._size(comp) <= MAX_TRACKED_RANGE and not any(
+            c == comp and kind == "digit" for src in self.sources for c, kind, _ in src.moves)
+
+    def _size(self, comp: str) -> int:
+        numeric = self.sim.numerics.get(comp)
+        if numeric is not None:
+            return int(round((numeric.max - numeric.min) / numeric.step)) + 2
+        return len(self.sim.domain(comp) or ())
+
     def _finite(self, comp: str) -> bool:
         sim = self.sim
         return comp in sim.parts or (comp in sim.variables and sim.variables[comp].type == "enum")
@@ -272,21 +290,21 @@ class Reachability:
         sim = self.sim
         pattern: list[str] = []
         size = 1
-        layer = [c for c in sim.components if c in goal and self._finite(c)]
+        layer = [c for c in sim.components if c in goal and self._trackable(c)]
         while layer:
             nxt: list[str] = []
             for comp in layer:
                 if comp in pattern:
                     continue
-                domain = len(sim.domain(comp) or ())
+                domain = self._size(comp)
                 if size * domain > MAX_PATTERN_PRODUCT:
                     continue
                 pattern.append(comp)
                 size *= domain
                 for src in self.sources:
-                    if any(c == comp for c, _ in src.assigns):
+                    if any(c == comp for c, _ in src.assigns) or any(c == comp for c, _, _ in src.moves):
                         reads = [c for c, _ in src.guard] + [c for lock in src.locks for c in lock.when]
-                        nxt += [c for c in sim.components if c in reads and self._finite(c) and c not in pattern]
+                        nxt += [c for c in sim.components if c in reads and self._trackable(c) and c not in pattern]
             layer = list(dict.fromkeys(nxt))
         return pattern
 
@@ -313,21 +331,25 @@ class Reachability:
             locks = tuple(tuple((at[c], s) for c, s in lock.when.items() if c in at) for lock in src.locks
                           if all(c in at or self.must_hold(s, value_set(c)) for c, s in lock.when.items()))
             writes = tuple((at[c], v) for c, v in src.assigns if c in at)
-            compiled.append((checks, locks, writes))
+            moves = tuple((at[c], kind, arg, sim.numerics[c]) for c, kind, arg in src.moves if c in at)
+            compiled.append((checks, locks, writes, moves))
         first = tuple(start[sim.index[c]] for c in pattern)
         seen = {first}
         queue = [first]
         for state in queue:
-            for checks, locks, writes in compiled:
+            for checks, locks, writes, moves in compiled:
                 if not all(_clause_holds(state[i], s) for i, s in checks):
                     continue
                 if any(all(_clause_holds(state[i], s) for i, s in lock) for lock in locks):
                     continue  # an interlock surely blocks it
-                if not writes:
+                if not writes and not moves:
                     continue
                 new = list(state)
                 for i, v in writes:
                     new[i] = v
+                for i, kind, arg, numeric in moves:  # the engine's order: set, inc/dec, add, clear
+                    new[i] = arg if kind == "const" else numeric.shift(new[i], arg) if kind == "shift" \
+                        else numeric.add(new[i], arg)
                 nxt = tuple(new)
                 if nxt not in seen:
                     seen.add(nxt)
@@ -355,7 +377,8 @@ class Reachability:
         for comp, spec in core:
             others = [(c, s) for c, s in core if c != comp]
             makers = [src for src in self.sources
-                      if any(c == comp and _clause_holds(v, spec) for c, v in src.assigns)]
+                      if any(c == comp and _clause_holds(v, spec) for c, v in src.assigns)
+                      or any(c == comp and (kind != "const" or _clause_holds(arg, spec)) for c, kind, arg in src.moves)]
             text = self.clause_text(comp, spec)
             if not makers:
                 parts.append(f"nothing makes {text}" + ("" if together else " from this start"))
@@ -374,7 +397,7 @@ class Reachability:
             for c, s in src.guard:
                 if c == comp and not self._compatible(comp, s, spec):
                     return f"(which needs {self.clause_text(c, s)})"
-            for c, v in src.assigns:
+            for c, v in list(src.assigns) + [(c, a) for c, kind, a in src.moves if kind == "const"]:
                 if c == comp and not _clause_holds(v, spec):
                     return f"(which also makes {self.clause_text(c, v)})"
             for lock in src.locks:
@@ -387,7 +410,8 @@ class Reachability:
         return "(its conditions never hold " + ("with the others" if others else "together") + ")"
 
     def _compatible(self, comp: str, a: Any, b: Any) -> bool:
-        domain = self.sim.domain(comp)
+        numeric = self.sim.numerics.get(comp)
+        domain = tuple(numeric.grid()) + (numeric.lowest,) if numeric is not None else self.sim.domain(comp)
         if domain is None:
             return True
         return any(_clause_holds(v, a) and _clause_holds(v, b) for v in domain)
