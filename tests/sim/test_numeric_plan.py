@@ -87,15 +87,17 @@ def panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
 
 
 def brute_force_presses(sim: Simulator, goal: dict[str, Any]) -> int | None:
-    """Fewest single presses from the initial state to the goal (None: unreachable)."""
-    singles = [Action("press", (p.name, 1)) for p in sim.hag.parts]
+    """Fewest single presses (or other one-step actions, such as closing a door) from the initial state to
+    the goal (None: unreachable)."""
     start = sim.initial_state()
     seen, queue = {start: 0}, deque([start])
     while queue:
         state = queue.popleft()
         if sim.satisfies(state, goal):
             return seen[state]
-        for action in singles:
+        for action in sim.candidate_actions(state):
+            if presses(action) != 1:
+                continue
             result = sim.apply(state, action)
             if result.ok and result.state not in seen:
                 seen[result.state] = seen[state] + 1
@@ -151,7 +153,8 @@ def test_microwave_numeric_goals() -> None:
 @given(panels(), st.sampled_from(["reset_all", "both_up"]), st.integers(0, 3))
 def test_shared_keys_keep_plans_shortest(panel: tuple[dict[str, Any], dict[str, Any]], shared: str, target: int) -> None:
     """A key that resets or moves two goal variables at once (Stop/Clear) merges their clauses; the merged
-    bound (each press charged to one clause) must stay a lower bound: plans stay shortest in presses."""
+    bound (each press charged to one clause, a door closed before Start to none) must stay a lower bound:
+    plans stay shortest in presses."""
     data, goal = panel
     if not any(v["id"] == "y" for v in data["variables"]):
         data["variables"].append({"id": "y", "name": "y", "type": "number", "min": 0, "max": 5, "initial": 2})
@@ -160,6 +163,14 @@ def test_shared_keys_keep_plans_shortest(panel: tuple[dict[str, Any], dict[str, 
         effects = {"clear": ["x", "y"]} if shared == "reset_all" else {"inc": {"x": 1, "y": 1}}
         data["parts"].append(_key(shared, effects))
     goal = {**goal, "y": min(target, 5)}
+    go = next((p for p in data["parts"] if p["id"] == "go"), None)
+    if go is not None and target % 2:  # Start also waits for a door (a guard outside the goal) to be closed
+        go["states"]["edges"][0].setdefault("requires", {})["door"] = "closed"
+        data["parts"].append({"id": "door", "name": "door", "kind": "door", "provenance": PROV,
+                              "states": {"type": "binary", "initial": "open",
+                                         "nodes": [{"id": "closed", "label": "closed"}, {"id": "open", "label": "open"}],
+                                         "edges": [{"from": "closed", "to": "open", "action": "open"},
+                                                   {"from": "open", "to": "closed", "action": "close"}]}})
     sim = Simulator(load_hag_dict(data))
     expected = brute_force_presses(sim, goal)
     if expected is None:

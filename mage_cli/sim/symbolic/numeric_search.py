@@ -256,13 +256,17 @@ class NumericPlanner:
         return table
 
     # ----- the bound of a merged group: cost partitioning
-    def partitioned_bound(self, state: State, group: Mapping[str, Spec]) -> int:
+    def partitioned_bound(self, state: State, group: Mapping[str, Spec], goal: Mapping[str, Spec]) -> int:
         """Presses the group's numeric clauses need, summed: a press of an edge that changes several of the
         group's components is charged to one of them (its owner) and costs nothing to the others, so no
         press is counted twice and the sum is a lower bound (guards ignored, every gate open)."""
         total = 0
         for comp, spec in group.items():
             if comp not in self.numerics:
+                # a plain clause not met needs one press of its own, when it owns every edge that changes it,
+                # and one more when each edge that would meet it waits for a guard no goal component shares
+                if not self.sim.satisfies(state, {comp: spec}) and self._owns_all(comp, tuple(group)):
+                    total += 1 + self._guard_press(state, comp, spec, tuple(goal))
                 continue
             value = state[self.sim.index[comp]]
             if _matches(value, spec) or None in self.free[comp]:
@@ -281,6 +285,98 @@ class NumericPlanner:
             total += table.get(value, 0)
         return total
 
+    def _owner(self, part: Any, edge: Any, group: tuple[str, ...]) -> str | None:
+        """The group component an edge's presses are charged to: the first it moves by arithmetic, else the
+        first it changes (None: it changes none)."""
+        effects = edge.effects
+        touched = (effects.touched() | ({part.id} if part.stateful else set())) & set(group)
+        order = [c for c in self.sim.components if c in group]
+        moved = [c for c in order if c in effects.shift or c in effects.add]
+        return moved[0] if moved else next((c for c in order if c in touched), None)
+
+    def _guard_press(self, state: State, comp: str, spec: Spec, goal: tuple[str, ...]) -> int:
+        """1 when every edge that would meet `comp`'s clause has a guard clause failing now on a component
+        outside the goal that only edges touching no goal component change (closing the lid before Start):
+        such a press is charged to no clause, so this one may count it. 0 otherwise."""
+        makers = self._makers(comp, _spec_key(spec), spec)
+        if not makers:
+            return 0
+        get = lambda c: state[self.sim.index[c]]  # noqa: E731
+        for guard in makers:
+            if not any(c not in goal and self._outside_only(c, goal) and not holds({c: s}, get)
+                       for c, s in guard):
+                return 0
+        return 1 if len(set(goal)) == len(goal) and self._single_plain(goal) else 0
+
+    def _single_plain(self, goal: tuple[str, ...]) -> bool:
+        # only one plain clause in the whole goal may count such a press (no two clauses count the same one)
+        return sum(c not in self.numerics for c in goal) == 1
+
+    @lru_cache(maxsize=256)
+    def _makers(self, comp: str, key: Hashable, spec: Spec) -> tuple[tuple[tuple[str, Any], ...], ...] | None:
+        """The guards (when and requires clauses) of every edge whose effect meets the clause; None when a
+        rule or the program's end may meet it too."""
+        hag = self.sim.hag
+        sets = [rule.effects for rule in hag.rules]
+        if any(comp in effects.touched() - set(effects.set) - set(effects.clear) for effects in sets):
+            return None  # arithmetic in a rule
+        free = [self._set_value(effects, comp) for effects in sets]
+        program = hag.program
+        if program is not None:
+            free.append(self._set_value(program.on_finish, comp))
+            if comp == program.status and comp not in program.on_finish.set:
+                free.append("finished")
+        if any(value is not None and _matches(value, spec) for value in free):
+            return None  # a rule or the program's end may meet it without a press of its own
+        out = []
+        for part in hag.parts:
+            for edge in part.edges:
+                value = edge.target if part.stateful and part.id == comp else edge.effects.set.get(comp)
+                if comp in edge.effects.clear:
+                    value = self.sim.variables[comp].initial if comp in self.sim.variables else ""
+                if value is not None and _matches(value, spec):
+                    out.append(tuple(edge.when.items()) + tuple(edge.requires.items()))
+        return tuple(out)
+
+    def _set_value(self, effects: Any, comp: str) -> Any:
+        if comp in effects.clear:
+            return self.sim.variables[comp].initial if comp in self.sim.variables else ""
+        return effects.set.get(comp)
+
+    @lru_cache(maxsize=256)
+    def _outside_only(self, comp: str, goal: tuple[str, ...]) -> bool:
+        """Whether every edge that changes `comp` changes no goal component (and no rule changes it)."""
+        hag = self.sim.hag
+        if any(comp in rule.effects.touched() for rule in hag.rules):
+            return False
+        if hag.program is not None and comp in hag.program.on_finish.touched() | {hag.program.status}:
+            return False
+        for part in hag.parts:
+            for edge in part.edges:
+                touched = edge.effects.touched() | ({part.id} if part.stateful else set())
+                if comp in touched and touched & set(goal):
+                    return False
+        return True
+
+    @lru_cache(maxsize=256)
+    def _owns_all(self, comp: str, group: tuple[str, ...]) -> bool:
+        """Whether every press that can change `comp` is charged to it (and no rule changes it for free)."""
+        hag = self.sim.hag
+        if any(comp in rule.effects.touched() for rule in hag.rules):
+            return False
+        program = hag.program
+        if program is not None and comp in program.on_finish.touched() | {program.status}:
+            # the program's end (one wait) is charged to its status clause when there is one (the numeric
+            # tables count it free for every variable it sets), else to nothing
+            if comp != program.status:
+                return False
+        for part in hag.parts:
+            for edge in part.edges:
+                changes = comp in edge.effects.touched() or (part.stateful and part.id == comp)
+                if changes and self._owner(part, edge, group) != comp:
+                    return False
+        return True
+
     @lru_cache(maxsize=256)
     def _charged(self, comp: str, group: tuple[str, ...]) -> frozenset[int]:
         """The operations on `comp` that cost a press when `comp`'s clause is bounded inside `group`: those
@@ -289,16 +385,13 @@ class NumericPlanner:
         pairs = self._pairs(comp)
         free: set[int] = set()
         charged: set[int] = set()
-        order = [c for c in self.sim.components if c in group]
         for part in self.sim.hag.parts:
             for edge in part.edges:
                 effects = edge.effects
                 ops = _ops_of(effects, comp, self.sim)
                 if not ops:
                     continue
-                touched = (effects.touched() | ({part.id} if part.stateful else set())) & set(group)
-                moved = [c for c in order if c in effects.shift or c in effects.add]
-                owner = moved[0] if moved else next(c for c in order if c in touched)
+                owner = self._owner(part, edge, group)
                 for pair in ops:
                     (charged if owner == comp else free).add(pairs.index(pair))
         return frozenset(charged - free)
@@ -594,7 +687,7 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
             lines = lines_bound(state, plain) if plain else 0
             need = planner.bound(state, part)
             if len(part) > 1:  # a key that resets several clauses at once (Stop/Clear) merged them
-                need = max(need, planner.partitioned_bound(state, part))
+                need = max(need, planner.partitioned_bound(state, part, goal))
             total_presses += max(lines, need)
             total_lines += max(lines, 1 if need else 0)
         return PRESS * total_presses + total_lines

@@ -41,6 +41,7 @@ from mage_cli.sim.symbolic.engine import Simulator, State
 
 MAX_ABSTRACT_STATES = 50_000  # joint values explored before the analysis gives up (no proof)
 MAX_PATTERN_PRODUCT = 200_000  # tracked components are added while the product of their domains stays below
+QUICK_PATTERN_PRODUCT = 1_000  # the same, for the proof tried before every search (it must cost ~1 ms)
 MAX_TRACKED_RANGE = 400  # a numeric variable with at most this many values may be tracked jointly
 MAX_NUMERIC_CLOSURE = 5_000  # a numeric variable's reachable values are computed when its range is this small
 
@@ -262,13 +263,14 @@ class Reachability:
         return values is not None and all(_clause_holds(v, spec) for v in values)
 
     # ----- the proof
-    def prove(self, start: State, goal: Mapping[str, Any]) -> Blocked | None:
+    def prove(self, start: State, goal: Mapping[str, Any], limit: int = MAX_PATTERN_PRODUCT) -> Blocked | None:
         """Why `goal` cannot be reached from `start`, or None when the abstraction finds a way (the goal may
-        still be unreachable: only the search can tell then)."""
+        still be unreachable: only the search can tell then). `limit` bounds the product of the tracked
+        components' domains: a smaller one is quicker and proves less."""
         if self.unmodelled is not None or not goal:
             return None
-        pattern = self._pattern(goal)
-        key = (tuple(sorted((c, repr(s)) for c, s in goal.items())),
+        pattern = self._pattern(goal, limit)
+        key = (limit, tuple(sorted((c, repr(s)) for c, s in goal.items())),
                tuple(start[self.sim.index[c]] for c in self._watched(goal, pattern)))
         if key not in self._proofs:
             if len(self._proofs) > 10_000:
@@ -284,7 +286,7 @@ class Reachability:
             comps |= {c for c, _ in src.guard} | {c for lock in src.locks for c in lock.when}
         return sorted(c for c in comps if c in self.sim.index)
 
-    def _pattern(self, goal: Mapping[str, Any]) -> list[str]:
+    def _pattern(self, goal: Mapping[str, Any], limit: int) -> list[str]:
         """The finite components tracked jointly: the goal's, then those read by the conditions of what
         changes them, breadth first, while the product of their domains stays small."""
         sim = self.sim
@@ -297,7 +299,7 @@ class Reachability:
                 if comp in pattern:
                     continue
                 domain = self._size(comp)
-                if size * domain > MAX_PATTERN_PRODUCT:
+                if size * domain > limit:
                     continue
                 pattern.append(comp)
                 size *= domain
@@ -463,6 +465,7 @@ def prover(sim: Simulator) -> Reachability:
     return Reachability(sim)
 
 
-def prove_unreachable(sim: Simulator, start: State, goal: Mapping[str, Any]) -> Blocked | None:
-    """Why `goal` is unreachable from `start` (sound: never for a reachable goal), or None (no proof)."""
-    return prover(sim).prove(start, goal)
+def prove_unreachable(sim: Simulator, start: State, goal: Mapping[str, Any], *, quick: bool = False) -> Blocked | None:
+    """Why `goal` is unreachable from `start` (sound: never for a reachable goal), or None (no proof).
+    `quick` tracks fewer components jointly (the check tried before every search)."""
+    return prover(sim).prove(start, goal, QUICK_PATTERN_PRODUCT if quick else MAX_PATTERN_PRODUCT)

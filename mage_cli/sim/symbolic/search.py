@@ -143,7 +143,7 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
             from mage_cli.sim.symbolic.numeric_search import shortest_plan_in_presses
 
             if not sim.satisfies(start, goal):
-                _raise_if_blocked(sim, start, goal)
+                _raise_if_blocked(sim, start, goal, quick=True)
             return shortest_plan_in_presses(sim, start, goal, max_expansions=max_expansions, lines_bound=heuristic,
                                             abstract=_abstraction(sim, goal), deadline=deadline)
         if sim.satisfies(start, goal):
@@ -169,11 +169,12 @@ def _clause_text(sim: Simulator, comp: str, spec: Any) -> str:
     return prover(sim).clause_text(comp, spec)
 
 
-def _raise_if_blocked(sim: Simulator, start: State, goal: Mapping[str, Any]) -> None:
-    """Raise GoalUnreachableError when the abstraction proves `goal` unreachable from `start`."""
+def _raise_if_blocked(sim: Simulator, start: State, goal: Mapping[str, Any], *, quick: bool = False) -> None:
+    """Raise GoalUnreachableError when the abstraction proves `goal` unreachable from `start` (`quick`: the
+    cheap proof tried before a search; the full one when the search gave up)."""
     from mage_cli.sim.symbolic.reachability import prove_unreachable
 
-    blocked = prove_unreachable(sim, start, goal)
+    blocked = prove_unreachable(sim, start, goal, quick=quick)
     if blocked is not None:
         raise GoalUnreachableError(f"no plan reaches {blocked.condition}: {blocked.why}", condition=blocked.condition,
                                    why=blocked.why, where=sim.hag.id,
