@@ -36,8 +36,8 @@ def test_states_budget_is_unknown() -> None:
 def test_time_budget_is_unknown() -> None:
     sim, goal = _setup(*HARD)
     with pytest.raises(PlanBudgetError) as caught:
-        shortest_plan(sim, sim.initial_state(), goal, time_limit=0.001)
-    assert caught.value.budget == "time" and caught.value.states >= 64
+        shortest_plan(sim, sim.initial_state(), goal, time_limit=1e-6)
+    assert caught.value.budget == "time" and caught.value.states >= 1 and caught.value.seconds > 0
 
 
 def test_generous_budget_finds_the_plan() -> None:

@@ -265,7 +265,7 @@ class NumericPlanner:
             if comp not in self.numerics:
                 # a plain clause not met needs one press of its own, when it owns every edge that changes it,
                 # and one more when each edge that would meet it waits for a guard no goal component shares
-                if not self.sim.satisfies(state, {comp: spec}) and self._owns_all(comp, tuple(group)):
+                if not self.sim.satisfies(state, {comp: spec}) and self._owns_all(comp, tuple(group), _spec_key(spec), spec):
                     total += 1 + self._guard_press(state, comp, spec, tuple(goal))
                 continue
             value = state[self.sim.index[comp]]
@@ -359,21 +359,29 @@ class NumericPlanner:
         return True
 
     @lru_cache(maxsize=256)
-    def _owns_all(self, comp: str, group: tuple[str, ...]) -> bool:
-        """Whether every press that can change `comp` is charged to it (and no rule changes it for free)."""
+    def _owns_all(self, comp: str, group: tuple[str, ...], key: Hashable, spec: Spec) -> bool:
+        """Whether every press that can meet `comp`'s clause (the last change before it holds) is charged to
+        `comp`, and no rule meets it for free (the program's end is charged to its status clause)."""
         hag = self.sim.hag
-        if any(comp in rule.effects.touched() for rule in hag.rules):
-            return False
+        for rule in hag.rules:
+            if comp in rule.effects.touched():
+                value = self._set_value(rule.effects, comp)
+                if value is None or _matches(value, spec):
+                    return False
         program = hag.program
-        if program is not None and comp in program.on_finish.touched() | {program.status}:
-            # the program's end (one wait) is charged to its status clause when there is one (the numeric
-            # tables count it free for every variable it sets), else to nothing
-            if comp != program.status:
+        if program is not None and comp != program.status and comp in program.on_finish.touched():
+            value = self._set_value(program.on_finish, comp)
+            if value is None or _matches(value, spec):
                 return False
         for part in hag.parts:
             for edge in part.edges:
-                changes = comp in edge.effects.touched() or (part.stateful and part.id == comp)
-                if changes and self._owner(part, edge, group) != comp:
+                if part.stateful and part.id == comp:
+                    value = edge.target
+                elif comp in edge.effects.touched():
+                    value = self._set_value(edge.effects, comp)
+                else:
+                    continue
+                if (value is None or _matches(value, spec)) and self._owner(part, edge, group) != comp:
                     return False
         return True
 

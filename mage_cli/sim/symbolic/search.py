@@ -215,7 +215,7 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
             raise PlanBudgetError(f"no plan found within {max_expansions} expanded states (verdict unknown)",
                                   budget="states", states=max_expansions, seconds=time.monotonic() - began,
                                   where=sim.hag.id, fix="raise the states budget (--max-states, max_expansions), or check that the goal is reachable")
-        if deadline is not None and not expansions % 64 and time.monotonic() > deadline:
+        if deadline is not None and expansions & 63 == 1 and time.monotonic() > deadline:  # every 64th, from the 1st
             seconds = time.monotonic() - began
             raise PlanBudgetError(f"no plan found within the time limit ({seconds:.2f} s, {expansions} expanded "
                                   f"states; verdict unknown)", budget="time", states=expansions, seconds=seconds,
