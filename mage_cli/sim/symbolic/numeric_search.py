@@ -306,7 +306,7 @@ class NumericPlanner:
             if not any(c not in goal and self._outside_only(c, goal) and not holds({c: s}, get)
                        for c, s in guard):
                 return 0
-        return 1 if len(set(goal)) == len(goal) and self._single_plain(goal) else 0
+        return 1 if self._single_plain(goal) else 0
 
     def _single_plain(self, goal: tuple[str, ...]) -> bool:
         # only one plain clause in the whole goal may count such a press (no two clauses count the same one)
