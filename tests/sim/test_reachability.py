@@ -17,6 +17,7 @@ from mage_cli.errors import GoalUnreachableError
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.sim.symbolic import reachability
 from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.reachability import prove_unreachable
 from mage_cli.sim.symbolic.search import shortest_plan
 
@@ -131,6 +132,22 @@ def reachable(sim: Simulator, goal: dict[str, Any]) -> bool:
     return False
 
 
+def fewest_presses(sim: Simulator, goal: dict[str, Any]) -> int:
+    """Fewest one-press actions (a press, a hold, a door, a wait) from the initial state to the goal."""
+    start = sim.initial_state()
+    seen, queue = {start: 0}, deque([start])
+    while queue:
+        state = queue.popleft()
+        if sim.satisfies(state, goal):
+            return seen[state]
+        for action in sim.candidate_actions(state):
+            result = sim.apply(state, action)
+            if presses(action) == 1 and result.ok and result.state not in seen:
+                seen[result.state] = seen[state] + 1
+                queue.append(result.state)
+    raise AssertionError("reachable goal not reached")
+
+
 PROVED = {"unreachable": 0, "proved": 0}
 
 
@@ -146,6 +163,7 @@ def test_proofs_are_sound(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
         assert blocked is None, (goal, blocked)
         plan = shortest_plan(sim, sim.initial_state(), goal)
         assert sim.satisfies(sim.trajectory(sim.initial_state(), plan).end, goal)
+        assert sum(presses(a) for a in plan) == fewest_presses(sim, goal), plan  # still shortest in presses
     else:
         PROVED["unreachable"] += 1
         PROVED["proved"] += blocked is not None

@@ -88,17 +88,19 @@ class NumericPlanner:
                         self.gates[comp].append(gate)
                     enables = part.stateful or bool(effects.touched() - {comp})
                     self.ops[comp].append((kind, arg, self.gates[comp].index(gate), enables))
-        # values a rule or the program's end gives a variable without a press of their own
+        # values a rule gives a variable without a press of its own (free), and those the program's end
+        # gives it (one wait: one action, so one press in the count)
         self.free: dict[str, set[Any]] = {v: set() for v in self.numerics}
-        others = [rule.effects for rule in sim.hag.rules]
+        self.ends: dict[str, set[Any]] = {v: set() for v in self.numerics}
+        others = [(rule.effects, self.free) for rule in sim.hag.rules]
         if sim.hag.program is not None:
-            others.append(sim.hag.program.on_finish)
-        for effects in others:
+            others.append((sim.hag.program.on_finish, self.ends))
+        for effects, table in others:
             for comp in effects.touched() & set(self.numerics):
                 if comp in effects.set:
-                    self.free[comp].add(effects.set[comp])
+                    table[comp].add(effects.set[comp])
                 elif comp in effects.clear:
-                    self.free[comp].add(sim.variables[comp].initial)
+                    table[comp].add(sim.variables[comp].initial)
                 else:
                     self.free[comp].add(None)  # arithmetic in a rule: no value to start from, bound 0
         self.ops = {comp: list(dict.fromkeys(ops)) for comp, ops in self.ops.items()}
@@ -172,7 +174,7 @@ class NumericPlanner:
         else:
             for value in free:
                 best = min(best, 0 if _matches(value, spec) else self._relaxed_distance(comp, value, spec, BIG, OPEN))
-            for value in consts:
+            for value in [*sorted(self.ends[comp], key=repr), *consts]:  # one action (a wait, a press) first
                 best = min(best, 1 + (0 if _matches(value, spec) else
                                       self._relaxed_distance(comp, value, spec, BIG, OPEN)))
         self._bounds[key] = best
@@ -280,7 +282,7 @@ class NumericPlanner:
             if table is None:
                 if len(self._tables) > 256:
                     self._tables.clear()
-                consts = [v for v in self.free[comp]]
+                consts = sorted(self.free[comp] | self.ends[comp], key=repr)
                 table = self._tables[key] = _zero_one_distances(graph, spec, charged, consts)
             total += table.get(value, 0)
         return total
