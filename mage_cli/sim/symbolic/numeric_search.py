@@ -111,6 +111,7 @@ class NumericPlanner:
                     self.thresholds[comp] += [spec, {"not": spec}]
         self._bounds: dict[tuple, int] = {}
         self._tables: dict[tuple, dict[Any, int]] = {}
+        self._group_specs: dict[tuple, dict[str, Spec]] = {}  # a merged group's key -> its clauses
         self._suffixes: dict[tuple, str | None] = {}
         self.touch = _touch_sets(sim)
 
@@ -263,11 +264,13 @@ class NumericPlanner:
         group's components is charged to one of them (its owner) and costs nothing to the others, so no
         press is counted twice and the sum is a lower bound (guards ignored, every gate open)."""
         total = 0
+        gkey = tuple((c, _spec_key(v)) for c, v in group.items())
+        self._group_specs.setdefault(gkey, dict(group))
         for comp, spec in group.items():
             if comp not in self.numerics:
                 # a plain clause not met needs one press of its own, when it owns every edge that changes it,
                 # and one more when each edge that would meet it waits for a guard no goal component shares
-                if not self.sim.satisfies(state, {comp: spec}) and self._owns_all(comp, tuple(group), _spec_key(spec), spec):
+                if not self.sim.satisfies(state, {comp: spec}) and self._owns_all(comp, gkey, _spec_key(spec), spec):
                     total += 1 + self._guard_press(state, comp, spec, tuple(goal))
                 continue
             value = state[self.sim.index[comp]]
@@ -276,7 +279,7 @@ class NumericPlanner:
             graph = _value_graph(self.numerics[comp], self._pairs(comp))
             if graph is None:
                 continue
-            charged = self._charged(comp, tuple(group))
+            charged = self._charged(comp, gkey)
             key = ("partitioned", comp, _spec_key(spec), charged)
             table = self._tables.get(key)
             if table is None:
@@ -287,14 +290,22 @@ class NumericPlanner:
             total += table.get(value, 0)
         return total
 
-    def _owner(self, part: Any, edge: Any, group: tuple[str, ...]) -> str | None:
-        """The group component an edge's presses are charged to: the first it moves by arithmetic, else the
-        first it changes (None: it changes none)."""
+    def _owner(self, part: Any, edge: Any, group: tuple[tuple[str, Hashable], ...]) -> str | None:
+        """The group component an edge's presses are charged to (None: it changes none): a plain clause it
+        meets (Start meets status=running), else the first numeric variable it moves by arithmetic, else the
+        first it sets or clears (Time Cook clears the time it enables), else the first component it changes."""
+        specs = self._group_specs[group]
         effects = edge.effects
-        touched = (effects.touched() | ({part.id} if part.stateful else set())) & set(group)
-        order = [c for c in self.sim.components if c in group]
+        order = [c for c in self.sim.components if c in specs]
+        touched = (effects.touched() | ({part.id} if part.stateful else set())) & set(specs)
+        for comp in order:
+            if comp in touched and comp not in self.numerics:
+                value = edge.target if part.stateful and part.id == comp else self._set_value(effects, comp)
+                if value is not None and _matches(value, specs[comp]):
+                    return comp
         moved = [c for c in order if c in effects.shift or c in effects.add]
-        return moved[0] if moved else next((c for c in order if c in touched), None)
+        numeric = [c for c in order if c in touched and c in self.numerics]
+        return (moved or numeric or [c for c in order if c in touched] or [None])[0]
 
     def _guard_press(self, state: State, comp: str, spec: Spec, goal: tuple[str, ...]) -> int:
         """1 when every edge that would meet `comp`'s clause has a guard clause failing now on a component
@@ -361,7 +372,7 @@ class NumericPlanner:
         return True
 
     @lru_cache(maxsize=256)
-    def _owns_all(self, comp: str, group: tuple[str, ...], key: Hashable, spec: Spec) -> bool:
+    def _owns_all(self, comp: str, group: tuple[tuple[str, Hashable], ...], key: Hashable, spec: Spec) -> bool:
         """Whether every press that can meet `comp`'s clause (the last change before it holds) is charged to
         `comp`, and no rule meets it for free (the program's end is charged to its status clause)."""
         hag = self.sim.hag
@@ -388,10 +399,9 @@ class NumericPlanner:
         return True
 
     @lru_cache(maxsize=256)
-    def _charged(self, comp: str, group: tuple[str, ...]) -> frozenset[int]:
+    def _charged(self, comp: str, group: tuple[tuple[str, Hashable], ...]) -> frozenset[int]:
         """The operations on `comp` that cost a press when `comp`'s clause is bounded inside `group`: those
-        every edge of which `comp` owns (an edge is owned by the first of the group's components it moves by
-        arithmetic, else by the first it changes)."""
+        every edge of which `comp` owns (see `_owner`)."""
         pairs = self._pairs(comp)
         free: set[int] = set()
         charged: set[int] = set()
