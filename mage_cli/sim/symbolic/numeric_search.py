@@ -112,6 +112,8 @@ class NumericPlanner:
         self._bounds: dict[tuple, int] = {}
         self._tables: dict[tuple, dict[Any, int]] = {}
         self._group_specs: dict[tuple, dict[str, Spec]] = {}  # a merged group's key -> its clauses
+        self._gate_reads: dict[str, tuple[int, ...]] = {}  # variable -> state indices its gates read
+        self._shut: dict[tuple, frozenset[int]] = {}
         self._suffixes: dict[tuple, str | None] = {}
         self.touch = _touch_sets(sim)
 
@@ -137,14 +139,27 @@ class NumericPlanner:
         return best
 
     def _shut_gates(self, state: State, comp: str) -> frozenset[int]:
-        """The gates of `comp`'s operations that are shut in `state` (a condition fails or an interlock blocks)."""
+        """The gates of `comp`'s operations that are shut in `state` (a condition fails or an interlock blocks),
+        memoised on the values of the components the gates read."""
         sim = self.sim
+        reads = self._gate_reads.get(comp)
+        if reads is None:
+            names = {c for part_id, conds in self.gates[comp] for cond in conds for c in cond}
+            names |= {c for part_id, _ in self.gates[comp] for lock in sim._locks[part_id] for c in lock.when}
+            reads = self._gate_reads[comp] = tuple(sim.index[c] for c in sim.components if c in names)
+        key = (comp, tuple(state[i] for i in reads))
+        shut_now = self._shut.get(key)
+        if shut_now is not None:
+            return shut_now
         get = lambda c: state[sim.index[c]]  # noqa: E731
         shut = set()
         for i, (part_id, conds) in enumerate(self.gates[comp]):
             if not all(holds(cond, get) for cond in conds) or any(holds(lock.when, get) for lock in sim._locks[part_id]):
                 shut.add(i)
-        return frozenset(shut)
+        if len(self._shut) > 100_000:
+            self._shut.clear()
+        shut_now = self._shut[key] = frozenset(shut)
+        return shut_now
 
     def _apply_op(self, numeric: Numeric, value: Any, op: tuple[str, Any, int, bool]) -> Any:
         kind, arg = op[0], op[1]

@@ -41,7 +41,7 @@ from mage_cli.sim.symbolic.engine import Simulator, State
 
 MAX_ABSTRACT_STATES = 50_000  # joint values explored before the analysis gives up (no proof)
 MAX_PATTERN_PRODUCT = 200_000  # tracked components are added while the product of their domains stays below
-QUICK_PATTERN_PRODUCT = 1_000  # the same, for the proof tried before every search (it must cost ~1 ms)
+QUICK_PATTERN_PRODUCT = 300  # the same, for the proof tried before every search (it must cost ~1 ms)
 MAX_TRACKED_RANGE = 400  # a numeric variable with at most this many values may be tracked jointly
 MAX_NUMERIC_CLOSURE = 5_000  # a numeric variable's reachable values are computed when its range is this small
 
@@ -89,6 +89,19 @@ def _clause_holds(value: Any, spec: Any) -> bool:
     if spec.__class__ is str:
         return (value if value.__class__ is str else str(value)) == spec
     return value_matches(value, spec)
+
+
+def _interval_meets(numeric: Numeric, spec: Mapping[str, Any]) -> bool:
+    """Whether some value of the variable's range (its grid, or the empty field) meets bounds `spec`,
+    by arithmetic on the grid rather than a walk over it (a keypad time field has thousands of values)."""
+    if _clause_holds(numeric.lowest, spec):
+        return True
+    low = max([numeric.min] + [v for k, v in spec.items() if k in ("ge", "gt")])
+    first = numeric.min + max(0, -(-(low - numeric.min) // numeric.step)) * numeric.step  # first grid value >= low
+    for value in (first, first + numeric.step):  # `gt` may exclude the first
+        if numeric.min <= value <= numeric.max and _clause_holds(value, spec):
+            return True
+    return False
 
 
 def _unmodelled(hag: Hag) -> str | None:
@@ -255,7 +268,9 @@ class Reachability:
             return True  # a partial keypad entry compares as text: do not try to rule it out
         key = (comp, repr(spec))
         if key not in self._in_range:
-            self._in_range[key] = any(_clause_holds(v, spec) for v in itertools.chain(numeric.grid(), (numeric.lowest,)))
+            self._in_range[key] = _interval_meets(numeric, spec) if spec.__class__ is dict and \
+                set(spec) <= {"ge", "gt", "le", "lt"} else \
+                any(_clause_holds(v, spec) for v in itertools.chain(numeric.grid(), (numeric.lowest,)))
         return self._in_range[key]
 
     def must_hold(self, spec: Any, values: frozenset[Any] | None) -> bool:
@@ -334,15 +349,25 @@ class Reachability:
                           if all(c in at or self.must_hold(s, value_set(c)) for c, s in lock.when.items()))
             writes = tuple((at[c], v) for c, v in src.assigns if c in at)
             moves = tuple((at[c], kind, arg, sim.numerics[c]) for c, kind, arg in src.moves if c in at)
-            compiled.append((checks, locks, writes, moves))
+            if writes or moves:  # a source that changes nothing tracked moves no abstract state
+                compiled.append((checks, locks, writes, moves))
         first = tuple(start[sim.index[c]] for c in pattern)
         seen = {first}
         queue = [first]
+        memo: dict[tuple[int, int, Any], bool] = {}
+
+        def test(i: int, spec: Any, value: Any) -> bool:  # a clause on one tracked value, memoised
+            key = (i, id(spec), value)  # the specs live in self.sources for the whole walk
+            hit = memo.get(key)
+            if hit is None:
+                hit = memo[key] = _clause_holds(value, spec)
+            return hit
+
         for state in queue:
             for checks, locks, writes, moves in compiled:
-                if not all(_clause_holds(state[i], s) for i, s in checks):
+                if not all(test(i, s, state[i]) for i, s in checks):
                     continue
-                if any(all(_clause_holds(state[i], s) for i, s in lock) for lock in locks):
+                if any(all(test(i, s, state[i]) for i, s in lock) for lock in locks):
                     continue  # an interlock surely blocks it
                 if not writes and not moves:
                     continue
