@@ -153,10 +153,12 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
                            lambda state: (((action,), nxt, 1) for action, nxt in sim.successors(state, relevant)),
                            _abstraction(sim, goal), max_expansions, deadline=deadline)
     except PlanBudgetError:
-        _raise_if_blocked(sim, start, goal)  # v1 goals meet the abstraction only when the search gave up
+        # v1 goals meet the abstraction only when the search gave up, and only its quick form: synthesis
+        # asks for many plans and must not pay for long proofs
+        _raise_if_blocked(sim, start, goal, quick=not sim.hag.counts_presses)
         raise
     except GoalUnreachableError as err:
-        _raise_if_blocked(sim, start, goal)  # the abstraction's words, where it finds them, say more
+        _raise_if_blocked(sim, start, goal, quick=not sim.hag.counts_presses)  # its words, where it finds them
         condition = " and ".join(_clause_text(sim, c, s) for c, s in goal.items())
         raise GoalUnreachableError(f"no plan reaches {condition}: {err.why}", condition=condition, why=err.why,
                                    where=sim.hag.id, fix=err.fix) from None
