@@ -135,6 +135,10 @@ def templates_for(category: str, folder: Path = TEMPLATE_DIR, *, generic: bool =
         if Path(folder) == TEMPLATE_DIR:
             require_shipped(TEMPLATE_DIR)  # a broken installation, not a missing category file
         if generic:
+            if Path(folder) != TEMPLATE_DIR and not any(Path(folder).glob("*.yaml")):
+                # an empty or wrong --templates folder is a mistake, not a request for the generic templates
+                raise TemplateError("no task templates in this folder", where=str(folder),
+                                    fix="point --templates at a folder of <category>.yaml files (see templates/)")
             return _generic_set(category, Path(folder))
         raise TemplateError(f"no templates for category {category!r}", where=str(folder),
                             fix=f"add {own.name} to the template folder (see templates/microwave.yaml); "

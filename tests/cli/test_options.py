@@ -228,6 +228,7 @@ BEFORE = {
     ],
     'eval': [
         "--bench PosixPath('build/mage-bench')",
+        '--bench-version None',  # added with mage-bench-3 (issue 12): score against an older version's lock
         '--categories None',
         "--constrain 'state'",
         '--endpoint None',

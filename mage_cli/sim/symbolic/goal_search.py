@@ -21,6 +21,8 @@ several actions reaching the same state are all kept when they reach it with dif
 
 from __future__ import annotations
 
+import time
+
 from typing import Any, Hashable, Iterator, Mapping
 
 from mage_cli.errors import SearchLimitError
@@ -36,12 +38,13 @@ Step = tuple[Action, ...]
 
 
 def plan_for_goal(sim: Simulator, start: State, goal: Goal | Mapping[str, Any], *,
-                  max_expansions: int = DEFAULT_MAX_EXPANSIONS) -> list[Action]:
-    """A shortest plan from `start` whose trajectory meets `goal` (a Goal or its JSON form); deterministic."""
+                  max_expansions: int = DEFAULT_MAX_EXPANSIONS, time_limit: float | None = None) -> list[Action]:
+    """A shortest plan from `start` whose trajectory meets `goal` (a Goal or its JSON form); deterministic.
+    The verdicts are `shortest_plan`'s: a plan, `GoalUnreachableError` or `PlanBudgetError`."""
     goal = Goal.from_json(goal, where=sim.hag.id)
     plain = goal.plain
     if plain is not None:
-        return shortest_plan(sim, start, plain, max_expansions=max_expansions)
+        return shortest_plan(sim, start, plain, max_expansions=max_expansions, time_limit=time_limit)
     try:
         monitor = Monitor(sim, goal)
     except GoalError as err:  # the planner's error for an unknown component, as shortest_plan raises it
@@ -53,8 +56,9 @@ def plan_for_goal(sim: Simulator, start: State, goal: Goal | Mapping[str, Any], 
         raise SearchLimitError("the goal's ordering is already broken in the start state", where=sim.hag.id,
                                fix="an 'A before B' whose B holds at the start needs A there too")
     search = _GoalSearch(sim, goal, monitor)
+    deadline = None if time_limit is None else time.monotonic() + time_limit
     steps = best_first(sim, (start, flags), search.is_goal, search.h, search.successors, search.abstract,
-                       max_expansions)
+                       max_expansions, deadline=deadline)
     actions = [action for step in steps for action in step]
     if sim.hag.counts_presses:  # one line per run of presses of one key: the same presses, so the same states
         return _merge_presses(sim, start, actions)

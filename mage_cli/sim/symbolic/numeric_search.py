@@ -12,7 +12,13 @@ over the simulator's own successors, with three additions that keep it small wit
   computed (shortest digit string extending what is typed), and pressed as one successor.
 - **A numeric heuristic**: presses still needed for each numeric goal clause, as a breadth-first search
   over that one variable's values with every effect any control has on it and no guard (a relaxation, so
-  the bound is admissible), cut off at a budget of values (the depth reached is still a lower bound).
+  the bound is admissible), cut off at a budget of values (the depth reached is still a lower bound). A
+  keypad field (thousands of values) is answered by distance tables instead: one backward search over
+  its whole value graph from the values meeting the clause gives every value's distance at once.
+- **Merged clauses**: a key that changes several goal components at once (Stop/Clear resets the time,
+  the power and the status) puts their clauses in one group, where bounds only combine by max; the
+  group also gets a cost-partitioned sum (each edge's presses charged to one clause, free for the
+  others, so no press counts twice), and the larger of the two is the bound.
 
 Single presses stay among the successors, so every plan the appliance allows is still in the search
 space: jumps and typed entries are shortcuts with exactly the cost of their presses.
@@ -93,15 +99,18 @@ class NumericPlanner:
                     if edge.repeat is not None:
                         kind, arg = "repeat", part.id
                     self.ops[comp].append((kind, arg, self.gates[comp].index(gate), enables))
-        # values a rule or the program's end gives a variable without a press of their own
+        # values a rule gives a variable without a press of its own (free), and those the program's end
+        # gives it (one wait: one action, so one press in the count)
         self.free: dict[str, set[Any]] = {v: set() for v in self.numerics}
-        others = [rule.effects for rule in sim.hag.rules] + list(sim.wait_effects())
-        for effects in others:
+        self.ends: dict[str, set[Any]] = {v: set() for v in self.numerics}
+        # what waiting applies (the program's end, keep-warm, timers: one wait action each) is an end value
+        others = [(rule.effects, self.free) for rule in sim.hag.rules] + [(e, self.ends) for e in sim.wait_effects()]
+        for effects, table in others:
             for comp in effects.touched() & set(self.numerics):
                 if comp in effects.set:
-                    self.free[comp].add(effects.set[comp])
+                    table[comp].add(effects.set[comp])
                 elif comp in effects.clear:
-                    self.free[comp].add(sim.variables[comp].initial)
+                    table[comp].add(sim.variables[comp].initial)
                 else:
                     self.free[comp].add(None)  # arithmetic in a rule: no value to start from, bound 0
         self.ops = {comp: list(dict.fromkeys(ops)) for comp, ops in self.ops.items()}
@@ -111,6 +120,10 @@ class NumericPlanner:
                 if comp in self.thresholds:
                     self.thresholds[comp] += [spec, {"not": spec}]
         self._bounds: dict[tuple, int] = {}
+        self._tables: dict[tuple, dict[Any, int]] = {}
+        self._group_specs: dict[tuple, dict[str, Spec]] = {}  # a merged group's key -> its clauses
+        self._gate_reads: dict[str, tuple[int, ...]] = {}  # variable -> state indices its gates read
+        self._shut: dict[tuple, frozenset[int]] = {}
         self._suffixes: dict[tuple, str | None] = {}
         self._reach: dict[tuple, tuple[Any, ...]] = {}
         self.touch = _touch_sets(sim)
@@ -137,14 +150,27 @@ class NumericPlanner:
         return best
 
     def _shut_gates(self, state: State, comp: str) -> frozenset[int]:
-        """The gates of `comp`'s operations that are shut in `state` (a condition fails or an interlock blocks)."""
+        """The gates of `comp`'s operations that are shut in `state` (a condition fails or an interlock blocks),
+        memoised on the values of the components the gates read."""
         sim = self.sim
+        reads = self._gate_reads.get(comp)
+        if reads is None:
+            names = {c for part_id, conds in self.gates[comp] for cond in conds for c in cond}
+            names |= {c for part_id, _ in self.gates[comp] for lock in sim._locks[part_id] for c in lock.when}
+            reads = self._gate_reads[comp] = tuple(sim.index[c] for c in sim.components if c in names)
+        key = (comp, tuple(state[i] for i in reads))
+        shut_now = self._shut.get(key)
+        if shut_now is not None:
+            return shut_now
         get = lambda c: state[sim.index[c]]  # noqa: E731
         shut = set()
         for i, (part_id, conds) in enumerate(self.gates[comp]):
             if not all(holds(cond, get) for cond in conds) or any(holds(lock.when, get) for lock in sim._locks[part_id]):
                 shut.add(i)
-        return frozenset(shut)
+        if len(self._shut) > 100_000:
+            self._shut.clear()
+        shut_now = self._shut[key] = frozenset(shut)
+        return shut_now
 
     def _apply_op(self, numeric: Numeric, value: Any, op: tuple[str, Any, int, bool]) -> Any:
         kind, arg = op[0], op[1]
@@ -196,7 +222,7 @@ class NumericPlanner:
         else:
             for value in free:
                 best = min(best, 0 if _matches(value, spec) else self._relaxed_distance(comp, value, spec, BIG, OPEN))
-            for value in consts:
+            for value in [*sorted(self.ends[comp], key=repr), *consts]:  # one action (a wait, a press) first
                 best = min(best, 1 + (0 if _matches(value, spec) else
                                       self._relaxed_distance(comp, value, spec, BIG, OPEN)))
         self._bounds[key] = best
@@ -214,6 +240,8 @@ class NumericPlanner:
         numeric, ops = self.numerics[comp], self.ops[comp]
         if not ops:
             return 1  # nothing presses it: only rules move it, or the goal is unreachable (search says which)
+        if self._graph(comp) is not None:
+            return min(cap, self._table_bound(comp, value, spec, shut))
         start = (value, not shut)
         seen = {start}
         layer = [start]
@@ -243,6 +271,200 @@ class NumericPlanner:
                 return depth
             layer = nxt
         return depth  # unreachable in the relaxation: any bound is admissible; keep it finite
+
+    def _graph(self, comp: str) -> dict[Any, list[tuple[Any, int]]] | None:
+        """The value graph of a variable too big for a forward search per value (a keypad field), else None."""
+        numeric = self.numerics[comp]
+        if numeric.entry is None and (numeric.max - numeric.min) / numeric.step < BOUND_BUDGET:
+            return None
+        return _value_graph(numeric, self._pairs(comp))
+
+    @lru_cache(maxsize=256)
+    def _pairs(self, comp: str) -> tuple[tuple[str, Any], ...]:
+        return tuple(sorted({(op[0], op[1]) for op in self.ops[comp]}, key=repr))
+
+    def _table_bound(self, comp: str, value: Any, spec: Spec, shut: frozenset[int]) -> int:
+        """The relaxation's bound from distance tables (one backward search from the values meeting `spec`
+        answers every value). A path that never opens a shut gate uses only the operations open now (table
+        `now`); one that opens it by a press of something else costs that press more than the distance with
+        every gate open (table `all`); an open operation that also changes other components may open it
+        for free."""
+        pairs = self._pairs(comp)
+        everything = self._table(comp, spec, None).get(value, BIG)
+        if not shut:
+            return everything
+        open_ops = [op for op in self.ops[comp] if op[2] not in shut]
+        if any(op[3] for op in open_ops):
+            return everything
+        allowed = frozenset(pairs.index((op[0], op[1])) for op in open_ops)
+        return min(self._table(comp, spec, allowed).get(value, BIG), everything + 1)
+
+    def _table(self, comp: str, spec: Spec, allowed: frozenset[int] | None) -> dict[Any, int]:
+        key = ("table", comp, _spec_key(spec), allowed)
+        table = self._tables.get(key)
+        if table is None:
+            if len(self._tables) > 256:
+                self._tables.clear()
+            table = self._tables[key] = _distances_to(self._graph(comp), spec, allowed)
+        return table
+
+    # ----- the bound of a merged group: cost partitioning
+    def partitioned_bound(self, state: State, group: Mapping[str, Spec], goal: Mapping[str, Spec]) -> int:
+        """Presses the group's numeric clauses need, summed: a press of an edge that changes several of the
+        group's components is charged to one of them (its owner) and costs nothing to the others, so no
+        press is counted twice and the sum is a lower bound (guards ignored, every gate open)."""
+        total = 0
+        gkey = tuple((c, _spec_key(v)) for c, v in group.items())
+        self._group_specs.setdefault(gkey, dict(group))
+        for comp, spec in group.items():
+            if comp not in self.numerics:
+                # a plain clause not met needs one press of its own, when it owns every edge that changes it,
+                # and one more when each edge that would meet it waits for a guard no goal component shares
+                if not self.sim.satisfies(state, {comp: spec}) and self._owns_all(comp, gkey, _spec_key(spec), spec):
+                    total += 1 + self._guard_press(state, comp, spec, tuple(goal))
+                continue
+            value = state[self.sim.index[comp]]
+            if _matches(value, spec) or None in self.free[comp]:
+                continue
+            graph = _value_graph(self.numerics[comp], self._pairs(comp))
+            if graph is None:
+                continue
+            charged = self._charged(comp, gkey)
+            key = ("partitioned", comp, _spec_key(spec), charged)
+            table = self._tables.get(key)
+            if table is None:
+                if len(self._tables) > 256:
+                    self._tables.clear()
+                consts = sorted(self.free[comp] | self.ends[comp], key=repr)
+                table = self._tables[key] = _zero_one_distances(graph, spec, charged, consts)
+            total += table.get(value, 0)
+        return total
+
+    def _owner(self, part: Any, edge: Any, group: tuple[tuple[str, Hashable], ...]) -> str | None:
+        """The group component an edge's presses are charged to (None: it changes none): a plain clause it
+        meets (Start meets status=running), else the first numeric variable it moves by arithmetic, else the
+        first it sets or clears (Time Cook clears the time it enables), else the first component it changes."""
+        specs = self._group_specs[group]
+        effects = edge.effects
+        order = [c for c in self.sim.components if c in specs]
+        touched = (effects.touched() | ({part.id} if part.stateful else set())) & set(specs)
+        for comp in order:
+            if comp in touched and comp not in self.numerics:
+                value = edge.target if part.stateful and part.id == comp else self._set_value(effects, comp)
+                if value is not None and _matches(value, specs[comp]):
+                    return comp
+        moved = [c for c in order if c in effects.shift or c in effects.add]
+        numeric = [c for c in order if c in touched and c in self.numerics]
+        return (moved or numeric or [c for c in order if c in touched] or [None])[0]
+
+    def _guard_press(self, state: State, comp: str, spec: Spec, goal: tuple[str, ...]) -> int:
+        """1 when every edge that would meet `comp`'s clause has a guard clause failing now on a component
+        outside the goal that only edges touching no goal component change (closing the lid before Start):
+        such a press is charged to no clause, so this one may count it. 0 otherwise."""
+        makers = self._makers(comp, _spec_key(spec), spec)
+        if not makers:
+            return 0
+        get = lambda c: state[self.sim.index[c]]  # noqa: E731
+        for guard in makers:
+            if not any(c not in goal and self._outside_only(c, goal) and not holds({c: s}, get)
+                       for c, s in guard):
+                return 0
+        return 1 if self._single_plain(goal) else 0
+
+    def _single_plain(self, goal: tuple[str, ...]) -> bool:
+        # only one plain clause in the whole goal may count such a press (no two clauses count the same one)
+        return sum(c not in self.numerics for c in goal) == 1
+
+    @lru_cache(maxsize=256)
+    def _makers(self, comp: str, key: Hashable, spec: Spec) -> tuple[tuple[tuple[str, Any], ...], ...] | None:
+        """The guards (when and requires clauses) of every edge whose effect meets the clause; None when a
+        rule or the program's end may meet it too."""
+        hag = self.sim.hag
+        sets = [rule.effects for rule in hag.rules]
+        if any(comp in effects.touched() - set(effects.set) - set(effects.clear) for effects in sets):
+            return None  # arithmetic in a rule
+        free = [self._set_value(effects, comp) for effects in sets]
+        program = hag.program
+        if program is not None:
+            free.append(self._set_value(program.on_finish, comp))
+            if comp == program.status and comp not in program.on_finish.set:
+                free.append("finished")
+        if any(value is not None and _matches(value, spec) for value in free):
+            return None  # a rule or the program's end may meet it without a press of its own
+        out = []
+        for part in hag.parts:
+            for edge in part.edges:
+                value = edge.target if part.stateful and part.id == comp else edge.effects.set.get(comp)
+                if comp in edge.effects.clear:
+                    value = self.sim.variables[comp].initial if comp in self.sim.variables else ""
+                if value is not None and _matches(value, spec):
+                    out.append(tuple(edge.when.items()) + tuple(edge.requires.items()))
+        return tuple(out)
+
+    def _set_value(self, effects: Any, comp: str) -> Any:
+        if comp in effects.clear:
+            return self.sim.variables[comp].initial if comp in self.sim.variables else ""
+        return effects.set.get(comp)
+
+    @lru_cache(maxsize=256)
+    def _outside_only(self, comp: str, goal: tuple[str, ...]) -> bool:
+        """Whether every edge that changes `comp` changes no goal component (and no rule changes it)."""
+        hag = self.sim.hag
+        if any(comp in rule.effects.touched() for rule in hag.rules):
+            return False
+        if hag.program is not None and comp in hag.program.on_finish.touched() | {hag.program.status}:
+            return False
+        for part in hag.parts:
+            for edge in part.edges:
+                touched = edge.effects.touched() | ({part.id} if part.stateful else set())
+                if comp in touched and touched & set(goal):
+                    return False
+        return True
+
+    @lru_cache(maxsize=256)
+    def _owns_all(self, comp: str, group: tuple[tuple[str, Hashable], ...], key: Hashable, spec: Spec) -> bool:
+        """Whether every press that can meet `comp`'s clause (the last change before it holds) is charged to
+        `comp`, and no rule meets it for free (the program's end is charged to its status clause)."""
+        hag = self.sim.hag
+        for rule in hag.rules:
+            if comp in rule.effects.touched():
+                value = self._set_value(rule.effects, comp)
+                if value is None or _matches(value, spec):
+                    return False
+        program = hag.program
+        if program is not None and comp != program.status and comp in program.on_finish.touched():
+            value = self._set_value(program.on_finish, comp)
+            if value is None or _matches(value, spec):
+                return False
+        for part in hag.parts:
+            for edge in part.edges:
+                if part.stateful and part.id == comp:
+                    value = edge.target
+                elif comp in edge.effects.touched():
+                    value = self._set_value(edge.effects, comp)
+                else:
+                    continue
+                if (value is None or _matches(value, spec)) and self._owner(part, edge, group) != comp:
+                    return False
+        return True
+
+    @lru_cache(maxsize=256)
+    def _charged(self, comp: str, group: tuple[tuple[str, Hashable], ...]) -> frozenset[int]:
+        """The operations on `comp` that cost a press when `comp`'s clause is bounded inside `group`: those
+        every edge of which `comp` owns (see `_owner`)."""
+        pairs = self._pairs(comp)
+        free: set[int] = set()
+        charged: set[int] = set()
+        for part in self.sim.hag.parts:
+            for edge in part.edges:
+                effects = edge.effects
+                ops = _ops_of(effects, comp, self.sim)
+                if not ops:
+                    continue
+                owner = self._owner(part, edge, group)
+                for pair in ops:
+                    (charged if owner == comp else free).add(pairs.index(pair))
+        return frozenset(charged - free)
 
     # ----- the shortcuts
     def targets(self, comp: str, goal: Mapping[str, Spec]) -> list[Spec]:
@@ -370,6 +592,105 @@ def _shortest_suffix(numeric: Numeric, typed: str, spec: Any, digits: Sequence[s
     return None
 
 
+GRAPH_LIMIT = 40_000  # values (grid and partial entries) a variable's value graph may hold
+
+
+@lru_cache(maxsize=32)
+def _value_graph(numeric: Numeric, ops: tuple[tuple[str, Any], ...]) -> dict[Any, list[tuple[Any, int]]] | None:
+    """Every value of a numeric variable (its grid, the empty field, partial keypad entries reached) with
+    the values one operation leads from: value -> (predecessor, index of the operation in `ops`), the graph
+    reversed, for backward search.
+    A pure function of the declaration and the operations, so fresh simulators of one HAG share it."""
+    if any(kind == "repeat" for kind, _ in ops):
+        return None  # a hold-to-repeat does many steps in one action: no one-step graph (callers bound it 0)
+    seeds = list(numeric.grid()) + [numeric.lowest] + [arg for kind, arg in ops if kind == "const"]
+    preds: dict[Any, list[tuple[Any, int]]] = {v: [] for v in seeds}
+    queue = list(preds)
+    for value in queue:
+        for index, (kind, arg) in enumerate(ops):
+            try:
+                if kind == "shift":
+                    new = numeric.shift(value, arg)
+                elif kind == "add":
+                    new = numeric.add(value, arg)
+                elif kind == "digit":
+                    new = numeric.type_digits(value, arg)
+                else:
+                    new = arg
+            except NumericValueError:
+                continue
+            if new == value:
+                continue
+            if new not in preds:
+                if len(preds) >= GRAPH_LIMIT:
+                    return None
+                preds[new] = []
+                queue.append(new)
+            preds[new].append((value, index))
+    return preds
+
+
+def _distances_to(preds: Mapping[Any, list[tuple[Any, int]]], spec: Spec, allowed: frozenset[int] | None) -> dict[Any, int]:
+    """Fewest operations (those `allowed`, or all) from each value to one meeting `spec` (values that cannot
+    are left out)."""
+    dist = {v: 0 for v in preds if _matches(v, spec)}
+    layer = list(dist)
+    depth = 0
+    while layer:
+        depth += 1
+        nxt = []
+        for value in layer:
+            for prev, op in preds[value]:
+                if prev not in dist and (allowed is None or op in allowed):
+                    dist[prev] = depth
+                    nxt.append(prev)
+        layer = nxt
+    return dist
+
+
+def _ops_of(effects: Any, comp: str, sim: Simulator) -> list[tuple[str, Any]]:
+    """The (kind, argument) operations one effect has on a numeric variable, as NumericPlanner lists them."""
+    ops: list[tuple[str, Any]] = []
+    if comp in effects.set:
+        ops.append(("const", effects.set[comp]))
+    if comp in effects.shift:
+        ops.append(("shift", effects.shift[comp]))
+    if comp in effects.add:
+        ops.append(("add", effects.add[comp]))
+    if comp in effects.append:
+        ops.append(("digit", effects.append[comp]))
+    if comp in effects.clear:
+        ops.append(("const", sim.variables[comp].initial))
+    return ops
+
+
+def _zero_one_distances(preds: Mapping[Any, list[tuple[Any, int]]], spec: Spec, charged: frozenset[int],
+                        free_values: Sequence[Any]) -> dict[Any, int]:
+    """Fewest charged operations from each value to one meeting `spec`, the others free (a 0-1 breadth-first
+    search backwards); a value some rule or the program's end sets for free is one step from anywhere at no
+    cost, so nothing is further than it."""
+    from collections import deque
+
+    dist = {v: 0 for v in preds if _matches(v, spec)}
+    queue = deque(dist)
+    while queue:
+        value = queue.popleft()
+        here = dist[value]
+        for prev, op in preds[value]:
+            cost = here + (op in charged)
+            if cost < dist.get(prev, BIG):
+                dist[prev] = cost
+                if op in charged:
+                    queue.append(prev)
+                else:
+                    queue.appendleft(prev)
+    cap = min((dist.get(v, BIG) for v in free_values), default=BIG)
+    if cap < BIG:
+        dist = {v: min(d, cap) for v, d in dist.items()}
+        dist.update({v: cap for v in preds if v not in dist})
+    return dist
+
+
 def _touch_sets(sim: Simulator) -> list[frozenset[str]]:
     """What one press (or one other action) can change at once: each edge's effects with its part's own
     state; a rotation walks several edges, so a part's rotate edges together; a rule changes what it sets
@@ -426,7 +747,7 @@ def numeric_planner(sim: Simulator) -> NumericPlanner:
 
 def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Spec], *, max_expansions: int,
                              lines_bound: Callable[[State, Mapping[str, Any]], int],
-                             abstract: Callable[[State], Hashable]) -> list[Action]:
+                             abstract: Callable[[State], Hashable], deadline: float | None = None) -> list[Action]:
     """A plan from `start` meeting `goal` with the fewest presses (then the fewest lines); deterministic."""
     if sim.satisfies(start, goal):
         return []
@@ -442,12 +763,14 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
             plain = {c: v for c, v in part.items() if c not in planner.numerics}
             lines = lines_bound(state, plain) if plain else 0
             need = planner.bound(state, part)
+            if len(part) > 1:  # a key that resets several clauses at once (Stop/Clear) merged them
+                need = max(need, planner.partitioned_bound(state, part, goal))
             total_presses += max(lines, need)
             total_lines += max(lines, 1 if need else 0)
         return PRESS * total_presses + total_lines
 
     steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), h, lambda state: _successors(sim, planner, state, relevant, goal),
-                       abstract, max_expansions)
+                       abstract, max_expansions, deadline=deadline)
     return _merge_presses(sim, start, [action for step in steps for action in step])
 
 
