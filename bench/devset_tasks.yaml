@@ -50,14 +50,14 @@
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: [error=CL, "child lock=off"], expect: unreachable, why: "the child lock cannot be released while CL is shown"}
 
 # --- rice cooker with Hr/Min keys (hand-written panel)
-- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=brown_rice, status=preset, "preset hours=7", "preset minutes=30"], expect: plan, why: "brown rice ready in 7:30: Menu, Timer, Hr x7, Min x3, Start"}
-- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=porridge, status=preset, "preset hours=6", "preset minutes=0"], expect: plan, why: "porridge preset 6 hours ahead"}
-- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=steam, "steam time=25min", status=running], expect: plan, why: "steam for 25 minutes with the Min key"}
-- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=slow_cook, "slow cook hours=8h", status=running], expect: plan, why: "slow cook 8 hours with the Hr key"}
-- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=quick, status=running], expect: plan, why: "quick rice"}
-- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [status=keep_warm], expect: plan, why: "keep warm on its own"}
-- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=white_rice, status=preset, "preset hours=23", "preset minutes=50"], expect: plan, why: "the longest preset, 23:50 (Hr wraps after 23, Min after 50)"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=brown_rice, status=preset, "preset hours=7h", "preset minutes=30min"], expect: plan, why: "brown rice ready in 7:30: Menu, Timer, Hr held to 7, Min x3, Start (the countdown starts)"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=white_rice, "preset hours=23h", "preset minutes=50min", status=preset], expect: plan, why: "the longest preset, 23:50 (Hr wraps after 23, Min after 50): holds, not 29 presses"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=porridge, "preset hours=6h", status=running], expect: plan, why: "porridge ready in 6 h: the preset counts down 6 h less the 1:30 cooking, then cooking starts by itself (one wait)"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: ["status=running before status=keep_warm", menu=steam, "steam time=25min", status=keep_warm], expect: plan, slow: "ordering goal: plan_for_goal runs > 25 s (the Keep warm key reaches keep_warm at once, so the search must find the run-then-wait plan under the ordering flags)", why: "steam for 25 minutes and wait: it keeps warm by itself when done"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=slow_cook, "slow cook hours=8h", status=running], expect: plan, why: "slow cook 8 hours: Hr edits the slow cook time once Slow cook is chosen"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: ["menu=quick; status=running || menu=steam; status=running; steam time=10min"], expect: plan, why: "alternatives: quick rice, or steam for 10 minutes, whichever is shorter"}
 - {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=quick, status=preset], expect: unreachable, why: "Quick and Steam take no preset"}
+- {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [status=preset, "preset hours=0h"], expect: unreachable, why: "a preset is at least one hour ahead"}
 
 # --- keypad microwave (hand-written panel)
 - {hag: examples/hag_v2/keypad_microwave.yaml, goal: [status=running, "cook time=1min30s", power=7], expect: plan, why: "1:30 at power 7"}

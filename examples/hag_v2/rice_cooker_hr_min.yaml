@@ -1,7 +1,9 @@
 # A rice cooker with Menu, Timer, Hr and Min keys, written by hand as a HAG v2 from a general reading of
 # how such panels work in public manuals (no one manual copied; brand and model made up). Hr and Min are
-# separate fields: Min steps 10 minutes round the hour without carrying into the hours, as on the
-# panels. The preset timer says when the rice is ready; Quick and Steam take no preset.
+# focused fields: Min steps 10 minutes round the hour without carrying into the hours, as on the
+# panels, and holding Hr or Min steps on by itself. The preset says when the rice is ready (the
+# countdown is the preset less the menu's cooking time); cooking then keeps warm for 12 h. Quick and
+# Steam take no preset.
 schema_version: 2
 id: rice_cooker_hr_min
 category: rice_cooker
@@ -20,12 +22,13 @@ pages:
 variables:
   - {id: status, name: status, type: enum, values: [idle, preset, running, finished, keep_warm], initial: idle}
   - {id: menu, name: menu, type: enum, values: [white_rice, brown_rice, quick, porridge, steam, slow_cook], initial: white_rice}
-  # what Hr and Min edit: nothing, the preset timer, or the cooking time of Steam / Slow cook
-  - {id: field, name: field, type: enum, values: [none, preset, cook_time], initial: none}
-  - {id: preset_h, name: preset hours, type: number, min: 0, max: 23, at_end: wrap, initial: 0, unit: h}
-  - {id: preset_min, name: preset minutes, type: number, min: 0, max: 50, step: 10, at_end: wrap, initial: 0, unit: min}
+  - {id: preset_h, name: preset hours, type: duration, min: 0h, max: 23h, step: 1h, at_end: wrap, initial: 0h, format: hmm}
+  - {id: preset_min, name: preset minutes, type: duration, min: 0min, max: 50min, step: 10min, at_end: wrap, initial: 0min, format: minutes}
   - {id: steam_time, name: steam time, type: duration, min: 5min, max: 60min, step: 5min, at_end: wrap, initial: 15min, format: minutes}
   - {id: slow_hours, name: slow cook hours, type: duration, min: 2h, max: 12h, step: 1h, at_end: wrap, initial: 4h, format: hmm}
+  # what Hr and Min edit now: the preset (after Timer) or the cooking time of Slow cook / Steam
+  - {id: hr_field, name: hr field, type: focus, fields: [preset_h, slow_hours], initial: none}
+  - {id: min_field, name: min field, type: focus, fields: [preset_min, steam_time], initial: none}
 parts:
   - id: lid
     name: lid
@@ -66,12 +69,12 @@ parts:
     states:
       type: momentary
       edges:
-        - {action: press, when: {menu: white_rice}, requires: {status: idle}, message: cancel first, effects: {set: {menu: brown_rice, field: none}, clear: [preset_h, preset_min]}}
-        - {action: press, when: {menu: brown_rice}, requires: {status: idle}, effects: {set: {menu: quick, field: none}, clear: [preset_h, preset_min]}}
-        - {action: press, when: {menu: quick}, requires: {status: idle}, effects: {set: {menu: porridge, field: none}, clear: [preset_h, preset_min]}}
-        - {action: press, when: {menu: porridge}, requires: {status: idle}, effects: {set: {menu: steam, field: cook_time}, clear: [preset_h, preset_min]}}
-        - {action: press, when: {menu: steam}, requires: {status: idle}, effects: {set: {menu: slow_cook, field: cook_time}, clear: [preset_h, preset_min]}}
-        - {action: press, requires: {status: idle}, message: cancel first, effects: {set: {menu: white_rice, field: none}, clear: [preset_h, preset_min]}}
+        - {action: press, when: {menu: white_rice}, requires: {status: idle}, message: cancel first, effects: {set: {menu: brown_rice, hr_field: none, min_field: none}, clear: [preset_h, preset_min]}}
+        - {action: press, when: {menu: brown_rice}, requires: {status: idle}, effects: {set: {menu: quick, hr_field: none, min_field: none}, clear: [preset_h, preset_min]}}
+        - {action: press, when: {menu: quick}, requires: {status: idle}, effects: {set: {menu: porridge, hr_field: none, min_field: none}, clear: [preset_h, preset_min]}}
+        - {action: press, when: {menu: porridge}, requires: {status: idle}, effects: {set: {menu: steam, hr_field: none, min_field: steam_time}, clear: [preset_h, preset_min]}}
+        - {action: press, when: {menu: steam}, requires: {status: idle}, effects: {set: {menu: slow_cook, hr_field: slow_hours, min_field: none}, clear: [preset_h, preset_min]}}
+        - {action: press, requires: {status: idle}, message: cancel first, effects: {set: {menu: white_rice, hr_field: none, min_field: none}, clear: [preset_h, preset_min]}}
   - id: timer_key
     name: timer key
     kind: button
@@ -83,7 +86,7 @@ parts:
         - action: press
           requires: {status: idle, menu: [white_rice, brown_rice, porridge, slow_cook]}
           message: Quick and Steam cannot be preset
-          effects: {set: {field: preset}}
+          effects: {set: {hr_field: preset_h, min_field: preset_min}}
   - id: hr_key
     name: hr key
     kind: button
@@ -92,8 +95,8 @@ parts:
     states:
       type: momentary
       edges:
-        - {action: press, when: {field: preset}, requires: {status: idle}, effects: {inc: preset_h}}
-        - {action: press, requires: {status: idle, menu: slow_cook}, message: press Timer first, effects: {set: {field: cook_time}, inc: slow_hours}}
+        - {action: press, requires: {status: idle, hr_field: [preset_h, slow_hours]}, message: press Timer first, effects: {inc: "@hr_field"}}
+        - {action: hold, duration: 1s, repeat: {every: 0.5s}, requires: {status: idle, hr_field: [preset_h, slow_hours]}, effects: {inc: "@hr_field"}}
   - id: min_key
     name: min key
     kind: button
@@ -102,8 +105,8 @@ parts:
     states:
       type: momentary
       edges:
-        - {action: press, when: {field: preset}, requires: {status: idle}, effects: {inc: preset_min}}
-        - {action: press, requires: {status: idle, menu: steam}, message: press Timer first, effects: {set: {field: cook_time}, inc: steam_time}}
+        - {action: press, requires: {status: idle, min_field: [preset_min, steam_time]}, message: press Timer first, effects: {inc: "@min_field"}}
+        - {action: hold, duration: 1s, repeat: {every: 0.5s}, requires: {status: idle, min_field: [preset_min, steam_time]}, effects: {inc: "@min_field"}}
   - id: start
     name: start key
     kind: button
@@ -113,11 +116,11 @@ parts:
       type: momentary
       edges:
         - action: press
-          when: {field: preset}
-          requires: {status: idle, lid: closed, pot: in_place, preset_h: {ge: 1}}
+          when: {hr_field: preset_h}
+          requires: {status: idle, lid: closed, pot: in_place, preset_h: {ge: 1h}}
           message: close the lid with the pot inside; a preset is at least one hour ahead
-          effects: {set: {status: preset}}
-        - {action: press, requires: {status: idle, lid: closed, pot: in_place}, message: close the lid with the pot inside, effects: {set: {status: running}}}
+          effects: {set: {status: running, hr_field: none, min_field: none}}
+        - {action: press, requires: {status: idle, lid: closed, pot: in_place}, message: close the lid with the pot inside, effects: {set: {status: running, hr_field: none, min_field: none}}}
   - id: warm_cancel
     name: keep warm/cancel key
     kind: button
@@ -126,11 +129,17 @@ parts:
     states:
       type: momentary
       edges:
-        - {action: press, when: {status: [preset, running, keep_warm]}, effects: {set: {status: idle, field: none}}}
-        - {action: press, requires: {pot: in_place}, message: put the pot in first, effects: {set: {status: keep_warm, field: none}}}
+        - {action: press, when: {status: [preset, running, keep_warm]}, effects: {set: {status: idle, hr_field: none, min_field: none}, clear: [preset_h, preset_min]}}
+        - {action: press, requires: {pot: in_place}, message: put the pot in first, effects: {set: {status: keep_warm, hr_field: none, min_field: none}}}
 logic:
   program:
     status: status
-    duration: {value: 45min}
-    # after cooking the cooker keeps the rice warm by itself
-    on_finish: {set: {status: keep_warm, field: none}}
+    duration:
+      table:
+        by: menu
+        values: {white_rice: 50min, brown_rice: 1h20min, quick: 30min, porridge: 1h30min,
+                 steam: {variable: steam_time}, slow_cook: {variable: slow_hours}}
+    # the preset is the time until the rice is ready: the countdown is the preset less the cooking
+    delay: {duration: {sum: [{variable: preset_h}, {variable: preset_min}]}, until: end, status: preset}
+    on_finish: {clear: [preset_h, preset_min]}
+    keep_warm: {for: 12h}     # after cooking, by itself; Keep warm/Cancel ends it
