@@ -75,15 +75,11 @@
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [status=running, menu=3, "crust key=light"], expect: plan, why: "menu 3 with a light crust"}
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [status=finished, "delay>=10min"], expect: unreachable, why: "the delay is set only before the start and is cleared when the bread is done"}
 
-# --- dehumidifier with hold gestures, a two-button chord and a bucket precondition (hand-written panel)
-- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "target humidity=45", "fan speed=high"], expect: plan, why: "the bucket light is on at the start: empty the bucket, switch on, 45 % with the high fan"}
-- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, mode=continuous, timer=8h], expect: plan, why: "continuous drying that switches off after 8 h"}
-- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "child lock=on"], expect: plan, why: "child lock: Fan and Timer held together for 3 s"}
-- {hag: examples/hag_v2/dehumidifier.yaml, goal: ["filter reminder=off"], expect: plan, why: "filter reminder reset by holding Mode 3 s"}
-- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=off, timer=3h, "water bucket=in_place"], expect: plan, why: "switch on by itself in 3 h"}
-- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, mode=dry, "target humidity=35", "fan speed=high"], expect: plan, why: "Dry mode at the lowest target, 35 %"}
-- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "water bucket=removed"], expect: unreachable, why: "pulling the bucket out stops the unit and it does not start without the bucket"}
-- {hag: examples/hag_v2/dehumidifier.yaml, goal: [status=running, "bucket water=full"], expect: unreachable, why: "the unit does not run while the bucket is full"}
+# --- dehumidifier (hand-written panel; the docs' worked example: focus, hold, hold-to-repeat, chord, event)
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["filter reminder=off"], expect: plan, why: "filter reminder reset: hold Mode 3 s (works with the unit off)"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: [mode=dry, "fan speed=high", "target humidity=35"], expect: plan, why: "Dry mode, high fan, 35 %"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["child lock=on", mode=continuous], expect: plan, why: "continuous drying, then the Timer + Power chord held 3 s"}
+- {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["power=on; target humidity=80 || power=on; target humidity=30"], expect: plan, why: "alternatives: either end of the humidity range, by hold-to-repeat"}
 - {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["power=on", "target humidity=65"], expect: plan, why: "switch on and raise the target to 65 %"}
 - {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["timer hours=8", "timer minutes=30"], expect: plan, why: "off-timer 8 h 30 min: Timer, hours, Timer again, minutes"}
 - {hag: examples/hag_v2/dehumidifier_actions.yaml, goal: ["child lock=on"], expect: plan, why: "child lock: Timer and Power held together for 3 s"}

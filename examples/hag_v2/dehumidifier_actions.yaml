@@ -1,7 +1,7 @@
 # A dehumidifier panel written by hand as a HAG v2 to show the v2 action constructs: a focus (the timer's
 # hours and minutes edited in turn by +/-), keys whose meaning depends on the mode (`when` selectors),
 # press vs hold on one key, hold-to-repeat, a two-button chord (child lock) and an exogenous event (the
-# bucket fills). Not copied from any one manual: the model and brand are made up.
+# bucket fills), plus a Mode key (held 3 s: filter reminder reset) and a Fan key. Not copied from any one manual: the model and brand are made up.
 schema_version: 2
 id: dehumidifier_actions
 category: dehumidifier
@@ -23,6 +23,9 @@ variables:
   - {id: humidity, name: target humidity, type: number, min: 30, max: 80, step: 5, unit: "%", initial: 50}
   - {id: timer_hours, name: timer hours, type: number, min: 0, max: 24, step: 1, at_end: wrap, initial: 0}
   - {id: timer_minutes, name: timer minutes, type: number, min: 0, max: 50, step: 10, at_end: wrap, initial: 0}
+  - {id: mode, name: mode, type: enum, values: [auto, continuous, dry], initial: auto}
+  - {id: fan, name: fan speed, type: enum, values: [low, high], initial: low}
+  - {id: filter_alert, name: filter reminder, type: enum, values: ["off", "on"], initial: "on"}
   # which timer field +/- edit now; none: +/- set the target humidity
   - {id: timer_field, name: timer field, type: focus, fields: [timer_hours, timer_minutes], initial: none}
 parts:
@@ -79,6 +82,27 @@ parts:
       edges:
         - {action: press, when: {timer_field: none}, requires: {power: "on"}, effects: {dec: humidity}}
         - {action: press, effects: {dec: "@timer_field"}}
+  - id: mode_key
+    name: mode
+    kind: button
+    provenance: {page: 2, status: verified, by: hand}
+    states:
+      type: momentary
+      edges:
+        - {action: press, when: {mode: auto}, requires: {power: "on"}, effects: {set: {mode: continuous}}}
+        - {action: press, when: {mode: continuous}, requires: {power: "on"}, effects: {set: {mode: dry}}}
+        - {action: press, requires: {power: "on"}, message: switch the unit on first, effects: {set: {mode: auto}}}
+        # held 3 s, after cleaning the filter: the reminder goes out
+        - {action: hold, duration: 3s, effects: {set: {filter_alert: "off"}}}
+  - id: fan_button
+    name: fan
+    kind: button
+    provenance: {page: 2, status: verified, by: hand}
+    states:
+      type: momentary
+      edges:
+        - {action: press, when: {fan: low}, requires: {power: "on"}, effects: {set: {fan: high}}}
+        - {action: press, requires: {power: "on"}, effects: {set: {fan: low}}}
   - id: bucket
     name: bucket
     kind: drawer
@@ -94,7 +118,7 @@ logic:
   interlocks:
     - id: child_lock_blocks_keys
       when: {child_lock: "on"}
-      blocks: {parts: [power_key, timer_key, plus, minus]}
+      blocks: {parts: [power_key, timer_key, plus, minus, mode_key, fan_button]}
       message: the child lock is on; hold Timer and Power together for 3 seconds
   chords:
     - id: lock_chord
