@@ -17,14 +17,15 @@
 
 # --- Zanussi ZDLN5521 dishwasher
 - {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=eco, "extra power=on", status=running], expect: plan, why: "ECO with Extra Power, started by closing the door"}
-- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=eco, delay=3h, status=delayed], expect: plan, why: "delay start 3 h on ECO: select, Delay start, close the door to start the countdown"}
-- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=pre_rinse, status=running], expect: plan, why: "Pre-rinse: hold 30 min for 3 s, close the door"}
-- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=machine_care, status=running], expect: plan, why: "Machine Care: hold Extra Power and AUTO together for 3 s, close the door"}
-- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: ["water hardness=8", mode=programmes], expect: plan, why: "water softener level 8 in setting mode (30 min + ECO for 3 s, OK, Next, OK, leave)"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: ["delay=3h before status=running", programme=eco, status=running], expect: plan, why: "delay start 3 h on ECO: the countdown runs out and the programme starts by itself (wait 3 h)"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=eco, status=finished], expect: plan, why: "ECO run to its end: one wait of the programme's own length (3 h 47 min)"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=machine_care, status=running], expect: plan, why: "Machine Care: the Extra Power + AUTO chord held 3 s, close the door"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: ["programme=pre_rinse; status=running || programme=min30; status=running"], expect: plan, why: "alternatives: Pre-rinse (30 min held 3 s) or the 30 min programme, whichever is shorter"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: ["water hardness=8", mode=programmes], expect: plan, why: "water softener level 8 in setting mode (the 30 min + ECO chord for 3 s, OK, Next, OK, leave)"}
 - {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: ["auto door open=off", mode=programmes], expect: plan, why: "AirDry (auto door open) switched off in setting mode (setting 4)"}
-- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=min30, status=running], expect: plan, why: "the 30 min programme"}
-- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=auto, "extra power=on"], expect: unreachable, why: "Extra Power does not apply to AUTO"}
 - {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=eco, delay=3h, status=delayed, "extra power=on", "end sound=on"], expect: plan, why: "end sound on in setting mode, then ECO + Extra Power with the 3 h delay"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [programme=auto, "extra power=on"], expect: unreachable, why: "Extra Power does not apply to AUTO"}
+- {hag: examples/hag_v2/zanussi_zdln5521.yaml, goal: [mode=settings, status=running], expect: unreachable, why: "setting mode is entered only with no programme running, and a programme starts only from programme selection"}
 
 # --- DW 395 HCG microwave with grill
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, "cook time=2min", power=100], expect: plan, why: "express cooking: each Start/Quick Start press adds 30 s at full power"}

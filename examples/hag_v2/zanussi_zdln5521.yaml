@@ -1,7 +1,7 @@
 # Zanussi ZDLN5521 built-in dishwasher, written by hand as a HAG v2 from a reading of its user manual
 # (dev set of issue #12). Facts only (buttons, programmes, the 3 h delay, setting mode, interlocks), in
-# our own words. A programme starts when the door is closed. Two-button chords are modelled as one
-# pseudo-part each (see examples/hag_v2/NEEDS.md).
+# our own words. A programme starts when the door is closed (after the 3 h countdown when Delay start
+# is on); each programme has its own length; the two-button holds are chords; Auto Off after 5 min.
 schema_version: 2
 id: zanussi_zdln5521
 category: dishwasher
@@ -38,7 +38,7 @@ pages: [
   {number: 43, type: troubleshooting}, {number: 44, type: specifications}, {number: 45, type: specifications},
   {number: 46, type: specifications}, {number: 47, type: specifications}, {number: 48, type: specifications}]
 variables:
-  # delayed: the 3 h countdown runs (it ends in the programme; see NEEDS.md); paused: door opened mid-run
+  # delayed: the 3 h countdown runs, then the programme starts by itself; paused: door opened mid-run
   - {id: status, name: status, type: enum, values: ["off", idle, delayed, running, paused, finished], initial: "off"}
   - id: programme
     name: programme
@@ -70,8 +70,7 @@ parts:
       edges:
         - {from: closed, to: open, action: open}
         # closing the door starts the selected programme, or its 3 h countdown, or resumes it
-        - {from: open, to: closed, action: close, when: {status: idle, mode: programmes, programme: {not: none}, delay: 0s}, effects: {set: {status: running}}}
-        - {from: open, to: closed, action: close, when: {status: idle, mode: programmes, programme: {not: none}, delay: 3h}, effects: {set: {status: delayed}}}
+        - {from: open, to: closed, action: close, when: {status: idle, mode: programmes, programme: {not: none}}, effects: {set: {status: running}}}
         - {from: open, to: closed, action: close, when: {status: paused}, effects: {set: {status: running}}}
         - {from: open, to: closed, action: close}
   - id: on_off
@@ -169,29 +168,22 @@ parts:
       type: momentary
       edges:
         - {action: press, requires: {status: idle, mode: programmes, programme: {not: none}}, message: select a programme first, effects: {inc: delay}}
-  - id: chord_settings
-    name: 30 min and ECO together
-    kind: other
-    pages: [11]
-    provenance: {page: 11, status: verified, by: hand}
-    description: both buttons held together for about 3 s enter or leave setting mode
-    states:
-      type: momentary
-      edges:
+logic:
+  chords:
+    - id: chord_settings
+      name: 30 min + ECO
+      keys: [key_30min, key_eco]
+      edges:   # held together about 3 s: enter or leave setting mode
         - {action: hold, duration: 3s, when: {mode: settings}, effects: {set: {mode: programmes}}}
         - {action: hold, duration: 3s, when: {mode: editing}, requires: {mode: settings}, message: confirm the value with OK (90 min) first}
         - {action: hold, duration: 3s, requires: {status: [idle, finished]}, message: setting mode is not available during a programme, effects: {set: {mode: settings, setting_no: 1, programme: none, extra_power: "off", delay: 0s}}}
-  - id: chord_care
-    name: Extra Power and AUTO together
-    kind: other
-    pages: [15]
-    provenance: {page: 15, status: verified, by: hand}
-    description: both buttons held together for about 3 s select Machine Care
-    states:
-      type: momentary
-      edges:
-        - {action: hold, duration: 3s, requires: {status: [idle, finished], mode: programmes}, effects: {set: {programme: machine_care, extra_power: "off", status: idle}}}
-logic:
+    - id: chord_care     # held together about 3 s: Machine Care
+      name: Extra Power + AUTO
+      keys: [extra_power_key, key_auto]
+      action: hold
+      duration: 3s
+      requires: {status: [idle, finished], mode: programmes}
+      effects: {set: {programme: machine_care, extra_power: "off", status: idle}}
   interlocks:
     - id: off_blocks_keys
       when: {status: "off"}
@@ -201,5 +193,17 @@ logic:
     - {id: door_open_stops, when: {door: open, status: running}, set: {status: paused}}
   program:
     status: status
-    duration: {value: 30min}
-    on_finish: {set: {status: finished, extra_power: "off", delay: 0s}}
+    # AUTO senses the load (2 h to 2 h 50 min): its midpoint; Extra Power's extra time is not stated
+    duration:
+      table:
+        by: programme
+        values: {min30: 30min, pre_rinse: 15min, min90: 1h30min, eco: 3h47min, auto: 2h25min, machine_care: 1h}
+        default: 30min
+    delay: {duration: {variable: delay}}
+    on_finish: {set: {extra_power: "off", delay: 0s}}
+  timers:
+    # Auto Off: 5 min after a programme ends, or with no programme started, the appliance switches off
+    - id: auto_off
+      when: {status: [idle, finished], mode: programmes}
+      after: 5min
+      effects: {set: {status: "off", programme: none, extra_power: "off", delay: 0s}}
