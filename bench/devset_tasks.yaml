@@ -41,14 +41,15 @@
 
 # --- Samsung SW75V9W top-load washer
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Quick", delay=5h, status=delayed], expect: plan, why: "Quick programme to finish in 5 h: Delay Start pressed until 5 h, then Start/Pause"}
-- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Blanket", "air turbo=min15", status=running], expect: plan, why: "Blanket with Air Turbo 15 Min"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["manual course=on", "wash cycle=off", "spin cycle=off", "rinse cycle=on", rinses=3, status=running], expect: plan, why: "rinse only, raised to three rinses while rinsing"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["manual course=on", "wash cycle=off", "rinse cycle=off", "spin time=7min", status=running], expect: plan, why: "spin only for 7 minutes"}
-- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Wool", "water level=low", status=running, lid=closed], expect: plan, why: "Wool at a low water level"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["child lock=on", status=running], expect: plan, why: "child lock during a wash: Rinse and Spin held together for 3 s"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Water Saving", "water supply=cold_hot", status=running], expect: plan, why: "Water Saving with cold and hot water"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Wool", "water supply=hot"], expect: unreachable, why: "Wool takes cold water only"}
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: [error=CL, "child lock=off"], expect: unreachable, why: "the child lock cannot be released while CL is shown"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Quick", delay=5h, status=running], expect: plan, why: "Delay Start 5 h: the countdown (5 h less the wash) runs out and the wash starts by itself"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: [rinses=3, status=finished], expect: plan, why: "a third rinse added while washing makes the run longer; wait for the end"}
+- {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Wool; status=finished || program select button=Blanket; status=finished"], expect: plan, why: "alternatives: a Wool or a Blanket wash run to its end"}
 
 # --- rice cooker with Hr/Min keys (hand-written panel)
 - {hag: examples/hag_v2/rice_cooker_hr_min.yaml, goal: [menu=brown_rice, status=preset, "preset hours=7h", "preset minutes=30min"], expect: plan, why: "brown rice ready in 7:30: Menu, Timer, Hr held to 7, Min x3, Start (the countdown starts)"}

@@ -95,7 +95,6 @@ parts:
       edges:
         - {action: press, when: {status: running}, effects: {set: {status: paused}}}
         - {action: press, when: {status: paused}, effects: {set: {status: running}}}
-        - {action: press, when: {status: [idle, finished], delay: {ge: 3h}}, effects: {set: {status: delayed}}}
         - {action: press, requires: {status: [idle, finished], error: none}, message: switch the washer on first, effects: {set: {status: running}}}
   - id: programs
     name: program select button
@@ -211,18 +210,14 @@ parts:
       edges:
         - {action: press, when: {mist_shower: "on"}, effects: {set: {mist_shower: "off"}}}
         - {action: press, effects: {set: {mist_shower: "on"}}}
-  - id: chord_lock
-    name: rinse and spin together
-    kind: other
-    pages: [11, 14]
-    provenance: {page: 14, status: verified, by: hand}
-    description: the Rinse and Spin buttons held together for 3 s switch the child lock on or off
-    states:
-      type: momentary
+logic:
+  chords:
+    - id: chord_lock      # held together 3 s: the child lock on or off
+      name: rinse + spin
+      keys: [rinse_key, spin_key]
       edges:
         - {action: hold, duration: 3s, when: {child_lock: "on"}, requires: {error: none}, message: the child lock cannot be released while CL is shown, effects: {set: {child_lock: "off"}}}
-        - {action: hold, duration: 3s, effects: {set: {child_lock: "on"}}}
-logic:
+        - {action: hold, duration: 3s, requires: {status: {not: "off"}}, message: press Power first, effects: {set: {child_lock: "on"}}}
   interlocks:
     - id: off_blocks_keys
       when: {status: "off"}
@@ -230,9 +225,11 @@ logic:
       message: press Power first
     - id: cl_blocks_keys
       when: {error: CL}
-      blocks: {all_except: [power, lid, chord_lock]}
+      blocks: {all_except: [power, lid]}
       message: CL is shown; close the lid and switch the washer off and on
   program:
     status: status
-    duration: {value: 50min}
-    on_finish: {set: {status: finished, manual: "off", wash: "on", rinse: "on", spin: "on", delay: 0s}}
+    # wash + rinses + spin as set now (a rinse taken as 8 min; the cycles switched off still count)
+    duration: {sum: [{variable: wash_time}, {per: {variable: rinses, each: 1, takes: 8min}}, {variable: spin_time}]}
+    delay: {duration: {variable: delay}, until: end}      # Delay Start: the hours until the wash ends
+    on_finish: {set: {manual: "off", wash: "on", rinse: "on", spin: "on", delay: 0s}}
