@@ -70,7 +70,10 @@
 - {hag: examples/hag_v2/keypad_microwave.yaml, goal: [status=running, door=open], expect: unreachable, why: "opening the door pauses cooking"}
 
 # --- bread maker with a +/- delay timer (hand-written panel)
-- {hag: examples/hag_v2/bread_maker.yaml, goal: [menu=5, delay=8h30min, status=running], expect: plan, why: "menu 5 ready after an 8:30 delay"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [menu=5, delay=8h30min, status=delayed], expect: plan, why: "menu 5 ready in 8:30: the countdown is running"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [menu=5, delay=8h30min, status=running], expect: plan, why: "menu 5 ready in 8:30: the countdown (8:30 less the 3:20 bake) runs out and baking starts by itself"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: [menu=2, "loaf size key=small", status=finished], expect: plan, why: "menu 2, small loaf, baked to the end: the table by menu and loaf size gives 3:30"}
+- {hag: examples/hag_v2/bread_maker.yaml, goal: ["crust key=dark before status=running", status=finished, menu=8], expect: plan, why: "ordering: the crust is chosen before baking starts, then the bake runs to its end"}
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [menu=12, "crust key=dark", "loaf size key=small"], expect: plan, why: "menu 12, dark crust, 1.5 lb loaf"}
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [delay=13h, status=running], expect: plan, why: "the longest delay, 13 h"}
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [status=running, lid=open, delay=0s, menu=1], expect: plan, why: "the lid may be lifted once baking has started"}

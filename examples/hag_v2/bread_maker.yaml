@@ -18,14 +18,9 @@ pages:
   - {number: 2, type: product_overview, title: Control panel}
   - {number: 3, type: programs_settings, title: Menus and the delay timer}
 variables:
-  - {id: status, name: status, type: enum, values: [idle, running, finished], initial: idle}
-  - id: menu
-    name: menu
-    type: number
-    min: 1
-    max: 12
-    at_end: wrap               # after menu 12 comes menu 1
-    initial: 1
+  - {id: status, name: status, type: enum, values: [idle, delayed, running, finished], initial: idle}
+  # an enum (not a number) so that the baking time can be a table by menu and loaf size
+  - {id: menu, name: menu, type: enum, values: ["1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "12"], initial: "1"}
   - id: delay
     name: delay
     type: duration
@@ -66,7 +61,18 @@ parts:
     states:
       type: momentary
       edges:
-        - {action: press, requires: {status: idle}, message: stop the program first, effects: {inc: menu}}
+        - {action: press, when: {menu: "1"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "2"}}}
+        - {action: press, when: {menu: "2"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "3"}}}
+        - {action: press, when: {menu: "3"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "4"}}}
+        - {action: press, when: {menu: "4"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "5"}}}
+        - {action: press, when: {menu: "5"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "6"}}}
+        - {action: press, when: {menu: "6"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "7"}}}
+        - {action: press, when: {menu: "7"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "8"}}}
+        - {action: press, when: {menu: "8"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "9"}}}
+        - {action: press, when: {menu: "9"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "10"}}}
+        - {action: press, when: {menu: "10"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "11"}}}
+        - {action: press, when: {menu: "11"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "12"}}}
+        - {action: press, when: {menu: "12"}, requires: {status: idle}, message: stop the program first, effects: {set: {menu: "1"}}}
   - id: loaf_size
     name: loaf size key
     kind: button
@@ -128,9 +134,23 @@ parts:
           requires: {lid: closed}
           message: close the lid first
           effects: {set: {status: running}}
-        - {action: hold, duration: 3s, when: {status: running}, effects: {set: {status: idle, delay: 0s}}}
+        - {action: hold, duration: 3s, when: {status: [delayed, running]}, effects: {set: {status: idle, delay: 0s}}}
 logic:
   program:
     status: status
-    duration: {value: 3h}
-    on_finish: {set: {status: finished, delay: 0s}}
+    # baking time by menu and loaf size (own figures for a typical machine; menus not listed: 3 h / 3 h 10 min)
+    duration:
+      table:
+        by: [menu, loaf_size]
+        values:
+          "1": {large: 3h, small: 2h50min}
+          "2": {large: 3h40min, small: 3h30min}
+          "3": {large: 2h50min, small: 2h40min}
+          "4": {large: 1h58min, small: 1h55min}
+          "5": {large: 3h20min, small: 3h10min}
+          "8": {large: 1h, small: 1h}
+          "12": {large: 1h20min, small: 1h20min}
+        default: 3h10min
+    # the delay is the time until the bread is ready: the countdown is the delay less the baking
+    delay: {duration: {variable: delay}, until: end}
+    on_finish: {set: {delay: 0s}}
