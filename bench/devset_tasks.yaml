@@ -68,6 +68,8 @@
 - {hag: examples/hag_v2/keypad_microwave.yaml, goal: [soup=turntable, status=running, "cook time=2min"], expect: plan, why: "soup inside, two minutes"}
 - {hag: examples/hag_v2/keypad_microwave.yaml, goal: ["child lock=on", status=idle], expect: plan, why: "child lock on while idle"}
 - {hag: examples/hag_v2/keypad_microwave.yaml, goal: [status=running, door=open], expect: unreachable, why: "opening the door pauses cooking"}
+- {hag: examples/hag_v2/keypad_microwave.yaml, goal: [status=finished, power=7], expect: plan, why: "30 s at power 7 cooked to the end (wait)"}
+- {hag: examples/hag_v2/keypad_microwave.yaml, goal: ["cook time=2min before status=running", status=finished], expect: plan, why: "ordering: two minutes typed before the start (not +30 s presses after it), then cooked to the end"}
 
 # --- bread maker with a +/- delay timer (hand-written panel)
 - {hag: examples/hag_v2/bread_maker.yaml, goal: [menu=5, delay=8h30min, status=delayed], expect: plan, why: "menu 5 ready in 8:30: the countdown is running"}

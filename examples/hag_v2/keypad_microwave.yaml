@@ -271,6 +271,10 @@ logic:
     status: status
     duration: {variable: cook_time}
     on_finish: {set: {status: finished}, clear: [cook_time]}
+  timers:
+    # an entry left a minute without a key is dropped: a cook time is cleared; the clock keeps what is typed
+    - {id: entry_times_out, when: {entry_field: cook_time, status: idle}, after: 1min, effects: {set: {entry_field: none}, clear: [cook_time]}}
+    - {id: clock_entry_ends, when: {entry_field: clock}, after: 1min, effects: {set: {entry_field: none}}}
 objects:
   - {id: soup, name: bowl of soup, initial: counter, locations: [counter, turntable]}
 locations:
