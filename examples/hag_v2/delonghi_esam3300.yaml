@@ -1,6 +1,6 @@
 # De'Longhi ESAM3300 bean-to-cup espresso machine, written by hand as a HAG v2 from a reading of its
 # owner's manual (dev set of issue #12). Facts only (button names, ranges, steps, interlocks), in our
-# own words. Simplifications are listed in examples/hag_v2/NEEDS.md.
+# own words. Approximations are listed in examples/hag_v2/README.md.
 schema_version: 2
 id: delonghi_esam3300
 category: coffee_machine
@@ -26,7 +26,8 @@ pages: [
   {number: 19, type: troubleshooting}, {number: 20, type: troubleshooting},
   {number: 21, type: troubleshooting}, {number: 22, type: specifications}]
 variables:
-  - {id: status, name: status, type: enum, values: ["off", idle, running, finished], initial: "off"}
+  # heating: switched on, preheating and rinsing until the lights stop flashing (then idle: ready)
+  - {id: status, name: status, type: enum, values: ["off", heating, idle, running, finished], initial: "off"}
   # what the running program delivers: coffee from a cup key, a rinse, or the descaling program
   - {id: delivery, name: delivery, type: enum, values: [none, coffee, rinse, descale], initial: none}
   - {id: cups, name: cups, type: number, min: 1, max: 2, initial: 1, unit: cup}
@@ -52,8 +53,8 @@ parts:
           when: {status: "off"}
           requires: {setting: none, service_door: closed}
           message: save the water hardness with the rinse button, and close the service door, first
-          effects: {set: {status: idle}}
-        - {action: press, requires: {status: [idle, finished]}, message: wait for the delivery to end, effects: {set: {status: "off", delivery: none}}}
+          effects: {set: {status: heating}}
+        - {action: press, requires: {status: [heating, idle, finished]}, message: wait for the delivery to end, effects: {set: {status: "off", delivery: none}}}
   - id: one_cup
     name: one cup button
     kind: button
@@ -256,5 +257,14 @@ logic:
     - {id: descale_runs, when: {delivery: descale, steam_knob: open, status: [idle, finished]}, set: {status: running}}
   program:
     status: status
-    duration: {value: 1min}
-    on_finish: {set: {status: finished, delivery: none}}
+    # descaling takes about 30 min (stated); a coffee and a rinse take our own figures
+    duration: {table: {by: delivery, values: {coffee: 1min, rinse: 30s, descale: 30min}, default: 1min}}
+    on_finish: {set: {delivery: none}}
+  timers:
+    # preheating: the time is not stated (1 min assumed)
+    - {id: warm_up, when: {status: heating}, after: 1min, restart: none, effects: {set: {status: idle}}}
+    # 3 h without use: the machine switches itself off (the rinse it does first is not modelled)
+    - {id: auto_off, when: {status: [idle, finished]}, after: 3h, effects: {set: {status: "off", delivery: none}}}
+  events:
+    # the tank runs dry while coffee is made: its light then blocks coffee until it is refilled
+    - {id: tank_runs_dry, name: water tank runs dry, when: {status: running, delivery: coffee, water: full}, effects: {set: {water: empty}}}
