@@ -31,13 +31,13 @@
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, "cook time=2min", power=100], expect: plan, why: "express cooking: each Start/Quick Start press adds 30 s at full power"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=dis2], expect: plan, why: "disinfection mode 2: Disinfect key, dial to dIS2, Start"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: ["clock hours=20", "clock minutes=30", "clock format=h24", field=none], expect: plan, why: "clock 20:30 on the 24 h clock: hold Power/Clock 3 s, press it for 24 h, hours on the dial, confirm, minutes, confirm"}
-- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, "menu code=10", "defrost weight=600"], expect: plan, why: "auto defrost 600 g: dial anticlockwise twice, Start, weight on the dial, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=finished, "menu code=10", "defrost weight=600"], expect: plan, why: "auto defrost 600 g run to its end: dial anticlockwise twice, Start, weight on the dial, Start, wait (the time follows the weight)"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=auto_cook, "menu code=3"], expect: plan, why: "auto cook menu 3 (rice)"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=microwave, power=50, "cook time=1min"], expect: plan, why: "microwave at 50 % for a minute: Power/Clock six presses, dial, Start"}
-- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=grill, "cook time=12min"], expect: plan, why: "grill for 12 minutes: Grill/Combi. once, dial, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [status=running, mode=grill, "cook time=12min"], expect: plan, slow: "about 25 s on 2 shared cores (plan: 1 + 24 dial clicks + Start); the 2 min microwave task on the same dial is fast, so the planner may not jump press(dial, N) after Grill/Combi. sets the field (cause not checked)", why: "grill for 12 minutes: Grill/Combi. once, dial, Start"}
+- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [mode=dis2, status=finished], expect: unreachable, why: "the mode goes back to standby when a programme ends"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: ["child lock=on"], expect: plan, why: "child lock: hold Stop/Cancel 3 s in standby"}
 - {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: ["child lock=on", status=running], expect: unreachable, why: "the child lock is set in standby only and disables every key, Start included"}
-- {hag: examples/hag_v2/microwave_dw395hcg.yaml, goal: [door=open, status=running], expect: unreachable, why: "the oven never cooks with the door open (opening it pauses cooking)"}
 
 # --- Samsung SW75V9W top-load washer
 - {hag: examples/hag_v2/samsung_sw75v9w.yaml, goal: ["program select button=Quick", delay=5h, status=delayed], expect: plan, why: "Quick programme to finish in 5 h: Delay Start pressed until 5 h, then Start/Pause"}

@@ -2,7 +2,7 @@
 # (text edition; dev set of issue #12). Facts only (keys, power steps, 95 min limit, grill and
 # combination modes, disinfect/deodorize/ECO, clock, child lock), in our own words. The MENU/TIME dial
 # is an endless dial; it is modelled as two momentary parts, one click clockwise and one click
-# anticlockwise (see examples/hag_v2/NEEDS.md).
+# anticlockwise (see examples/hag_v2/README.md). A setting left 30 s without a key goes back to standby.
 schema_version: 2
 id: microwave_dw395hcg
 category: microwave
@@ -28,7 +28,7 @@ variables:
   - {id: field, name: field, type: enum, values: [none, power, time, menu, weight, clock_format, clock_hour, clock_minute], initial: none}
   # Power/Clock steps 100, 90, ... 10, 0 % (eleven presses, then round again)
   - {id: power, name: power, type: number, min: 0, max: 100, step: 10, at_end: wrap, initial: 100, unit: "%"}
-  # one dial click is taken as 30 s (the manual gives only the 95 min limit; see NEEDS.md)
+  # one dial click is taken as 30 s (the manual gives only the 95 min limit; see README.md)
   - {id: cook_time, name: cook time, type: duration, min: 0s, max: 95min, step: 30s, initial: 0s, format: mmss}
   # auto menus 1-9; code 10 is auto defrost (one click anticlockwise from standby shows 1, two show 10)
   - {id: menu_code, name: menu code, type: number, min: 1, max: 10, at_end: wrap, initial: 1}
@@ -184,5 +184,16 @@ logic:
     - {id: door_pauses, when: {door: open, status: running}, set: {status: paused}}
   program:
     status: status
-    duration: {variable: cook_time}
+    # auto menus time themselves by the weight (2 min per 100 g assumed); the rest run the set time
+    duration:
+      table:
+        by: mode
+        values: {auto_cook: {per: {variable: weight, each: 100 g, takes: 2min}}}
+        default: {variable: cook_time}
     on_finish: {set: {status: finished, mode: none, field: none}, clear: [cook_time]}
+  timers:
+    # a setting left about 30 s without a key is dropped: back to standby (ECO is a standby mode)
+    - id: setting_times_out
+      when: {status: [idle, finished], mode: {not: [none, eco]}}
+      after: 30s
+      effects: {set: {mode: none, field: none, cook_time: 0s}}

@@ -1,7 +1,7 @@
 # Samsung SW75V9W top-load washing machine, written by hand as a HAG v2 from a reading of its user
 # manual (dev set of issue #12). Facts only (buttons, the eight programmes, wash/rinse/spin ranges,
-# the 3-18 h delay, Air Turbo, water supply, child lock and its CL state), in our own words. The
-# Rinse + Spin chord is one pseudo-part (see examples/hag_v2/NEEDS.md).
+# the 3-18 h delay, Air Turbo, water supply, child lock and its CL state), in our own words. The delay
+# is the time until the wash ends; the run lasts wash + rinses + spin; Rinse + Spin is a chord.
 schema_version: 2
 id: samsung_sw75v9w
 category: washing_machine
