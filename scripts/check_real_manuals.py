@@ -26,7 +26,8 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
-# part kinds that are controls or openings a manual names; displays and chord pseudo-parts are not
+# part kinds that are controls or openings a manual names (displays and `other` parts are not; chords
+# are made of parts, so their keys are checked as parts)
 CONTROL_KINDS = {"door", "lid", "button", "knob", "dial", "switch", "lever", "slider", "drawer", "handle", "key",
                  "tray"}
 GENERIC = re.compile(r"\b(button|key|dial|anticlockwise|clockwise)\b")
