@@ -145,7 +145,7 @@ class Injector:
             "appliance": task["appliance"], "category": task["category"], "split": task["split"],
             "instruction": task["instruction"], "reference_plan": task["plan_text"], "step": t,
             "history": [str(a) for a in actions[:t]], "disturbance": disturbance,
-            "state": self.sim.to_dict(disturbed), "expected_state": self.sim.to_dict(states[t]),
+            "state": self.sim.to_record(disturbed), "expected_state": self.sim.to_record(states[t]),
             "corrective_action": recovery[0].to_json(), "corrective_text": str(recovery[0]),
             "recovery": [str(a) for a in recovery], "image": None,
         }

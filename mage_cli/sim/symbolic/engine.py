@@ -127,6 +127,7 @@ class Simulator:
         self.index = {c: i for i, c in enumerate(self.components)}
         self.numerics = hag.numerics  # numeric variable id -> declaration (schema_version 2)
         self._clock = Clock(self, _Refused) if clock_components(hag) else None  # None: v1 semantics, no overhead
+        self._clock_components = clock_components(hag)
         self._part_names = self._name_index([(p.id, p.name, p.aliases) for p in hag.parts])
         self._object_names = self._name_index([(o.id, o.name, o.aliases) for o in hag.objects])
         self._location_names = self._name_index([(l.id, l.name, ()) for l in hag.locations])
@@ -196,6 +197,16 @@ class Simulator:
     def to_dict(self, state: State) -> dict[str, Any]:
         """State as a mapping component -> value."""
         return dict(zip(self.components, state))
+
+    def to_record(self, state: State) -> dict[str, Any]:
+        """State as datasets store it: `to_dict` without the v2 clock's own components while they hold
+        their power-up value (`from_dict` gives them that value back), so a record names only what the
+        HAG declares unless time is actually counting."""
+        values = self.to_dict(state)
+        for comp in self._clock_components:
+            if values[comp] == self._initial[self.index[comp]]:
+                del values[comp]
+        return values
 
     def from_dict(self, values: Mapping[str, Any], base: State | None = None) -> State:
         """A state from a (possibly partial) mapping; missing components come from `base` or the initial state."""
