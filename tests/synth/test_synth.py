@@ -52,7 +52,7 @@ def test_every_plan_reaches_its_goal(library_records: list) -> None:
             assert format_plan(actions) == task["plan_text"] and parse_plan(task["plan_text"]) == actions
             end, done, refusal = sim.run(sim.from_dict(task["initial"]), actions)
             assert refusal is None, (task["id"], refusal)
-            assert sim.to_dict(end) == task["goal"]
+            assert sim.to_record(end) == task["goal"]
             assert sim.satisfies(end, task["goal_conditions"])
 
 
@@ -79,7 +79,7 @@ def test_corrections_return_to_the_plan(library_records: list) -> None:
             # the correction is on a shortest way back to the state the plan expected
             assert distance(sim, fixed.state, expected) == len(record["recovery"]) - 1
             end, _, refusal = sim.run(state, parse_plan("\n".join(record["recovery"])))
-            assert refusal is None and sim.to_dict(end) == expected
+            assert refusal is None and sim.to_record(end) == expected
     assert set(kinds) == {"none", "binary_flip", "mis_touch", "rotation_deviation"}, kinds
 
 

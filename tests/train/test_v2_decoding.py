@@ -43,7 +43,8 @@ def test_digest_states_numeric_settings_in_one_line_each() -> None:
 
 
 def test_v1_digest_and_state_text_are_unchanged() -> None:
-    hag = load_hag_dict(build_instance("microwave", 3))
+    data = next(d for d in (build_instance("microwave", i) for i in range(40)) if d["schema_version"] == 1)
+    hag = load_hag_dict(data)  # a v1 library microwave (the keypad ones are v2 files now)
     digest = manual_digest(hag)
     assert "Settings:" not in digest and digest.startswith("Appliance: ")
     sim = Simulator(hag)
