@@ -250,3 +250,148 @@ def test_small_numeric_variable_is_tracked_jointly() -> None:
     assert blocked is not None and blocked.condition == "delay=1h and status=finished"
     assert "status=finished comes only from the program's end (which also makes delay=0s)" in blocked.why
     assert prove_unreachable(sim, sim.initial_state(), _goal(sim, "delay=1h", "status=running")) is None
+
+
+# ----- v2 constructs: timers, chords, focus fields, hold-to-repeat, program stages, delay and keep-warm
+V2_ENUMS = {"a": ["a0", "a1", "a2"], "b": ["b0", "b1"],
+            "status": ["idle", "running", "finished", "delayed", "keep_warm", "paused"], "stage": ["none", "s1", "s2"]}
+
+
+@st.composite
+def v2_conditions(draw: st.DrawFn) -> dict[str, Any]:
+    """A guard of zero to two clauses on the enum variables, the focus and the two numeric fields."""
+    out: dict[str, Any] = {}
+    for comp in draw(st.lists(st.sampled_from(["a", "b", "status", "f", "x", "y"]), max_size=2, unique=True)):
+        if comp in ("x", "y"):
+            out[comp] = {draw(st.sampled_from(["ge", "le"])): draw(st.integers(0, 3))}
+        elif comp == "f":
+            out[comp] = draw(st.sampled_from(["x", "y", "none"]))
+        else:
+            out[comp] = draw(st.one_of(st.sampled_from(V2_ENUMS[comp][:4]),
+                                       st.sampled_from(V2_ENUMS[comp][:4]).map(lambda v: {"not": v})))
+    return out
+
+
+@st.composite
+def v2_effects(draw: st.DrawFn) -> dict[str, Any]:
+    """Effects on the enum variables, the numeric fields directly or through the focus, and the focus."""
+    effects: dict[str, Any] = {}
+    sets = {c: draw(st.sampled_from(V2_ENUMS[c][:3])) for c in
+            draw(st.lists(st.sampled_from(["a", "b", "status"]), max_size=2, unique=True))}
+    move = draw(st.sampled_from(["none", "inc", "dec", "clear", "next", "setf"]))
+    target = draw(st.sampled_from(["@f", "@f", "x"]))
+    if move in ("inc", "dec"):
+        effects[move] = {target: draw(st.integers(1, 2))}
+    elif move == "clear":
+        effects["clear"] = [target]
+    elif move == "next":
+        effects["next"] = "f"
+    elif move == "setf":
+        sets["f"] = draw(st.sampled_from(["x", "y", "none"]))
+    if sets:
+        effects["set"] = sets
+    return effects or {"set": {"a": "a1"}}
+
+
+@st.composite
+def v2_panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A random small v2 panel (keys with focus effects and hold-to-repeat, a chord, a timer, a program with
+    stages, a delayed start and keep-warm, an interlock, a rule) and a goal on it."""
+    parts: list[dict[str, Any]] = []
+    for k in range(draw(st.integers(2, 4))):
+        edges = []
+        for _ in range(draw(st.integers(1, 2))):
+            edge: dict[str, Any] = {"action": draw(st.sampled_from(["press", "press", "hold"])),
+                                    "effects": draw(v2_effects())}
+            if edge["action"] == "hold":
+                edge["duration"] = "2s"
+                if draw(st.booleans()):  # a repeating key steps a number, maybe through the focus
+                    edge["repeat"] = {"every": "1s"}
+                    edge["effects"] = {draw(st.sampled_from(["inc", "dec"])): {draw(st.sampled_from(["@f", "x"])): 1},
+                                       **({"set": {"a": "a2"}} if draw(st.booleans()) else {})}
+            for key in ("when", "requires"):
+                cond = draw(v2_conditions())
+                if cond:
+                    edge[key] = cond
+            edges.append(edge)
+        parts.append(_button(f"key_{k}", edges))
+    variables: list[dict[str, Any]] = [{"id": c, "name": c, "type": "enum", "values": v, "initial": v[0]}
+                                       for c, v in V2_ENUMS.items()]
+    variables += [{"id": "x", "name": "x", "type": "number", "min": 0, "max": 3,
+                   "at_end": draw(st.sampled_from(["clamp", "wrap"])), "initial": draw(st.integers(0, 3))},
+                  {"id": "y", "name": "y", "type": "number", "min": 0, "max": 2, "at_end": "clamp", "initial": 0},
+                  {"id": "f", "name": "field", "type": "focus", "fields": ["x", "y"],
+                   "initial": draw(st.sampled_from(["x", "y", "none"]))}]
+    logic: dict[str, Any] = {}
+    if draw(st.booleans()):
+        chord: dict[str, Any] = {"action": "hold", "duration": "2s", "effects": draw(v2_effects())}
+        cond = draw(v2_conditions())
+        if cond:
+            chord["requires"] = cond
+        logic["chords"] = [{"id": "both", "name": "both", "keys": ["key_0", "key_1"], **chord}]
+    if draw(st.booleans()):
+        logic["timers"] = [{"id": "t", "when": draw(v2_conditions()) or {"a": "a1"}, "after": "5s",
+                            "effects": draw(v2_effects())}]
+    if draw(st.booleans()):
+        logic["interlocks"] = [{"id": "lock", "when": draw(v2_conditions()) or {"b": "b1"},
+                                "blocks": {"parts": [f"key_{draw(st.integers(0, len(parts) - 1))}"]},
+                                "message": "locked"}]
+    if draw(st.booleans()):
+        logic["rules"] = [{"id": "r", "when": draw(v2_conditions()) or {"a": "a2"}, "set": {"b": "b0"}}]
+    if draw(st.booleans()):
+        program: dict[str, Any] = {"status": "status", "on_finish": {"set": {"a": draw(st.sampled_from(["a0", "a2"]))}}}
+        if draw(st.booleans()):
+            program["stages"] = [{"id": "s1", "duration": {"value": "1min"}}, {"id": "s2", "duration": {"value": "1min"}}]
+            program["stage"] = "stage"
+        else:
+            program["duration"] = {"value": "1min"}
+        if draw(st.booleans()):
+            program["delay"] = {"duration": {"value": "1min"}}
+        if draw(st.booleans()):
+            program["keep_warm"] = {"for": "2min"}
+        logic["program"] = program
+    hag = _panel_doc(parts, variables)
+    if logic:
+        hag["logic"] = logic
+    goal: dict[str, Any] = {}
+    for comp in draw(st.lists(st.sampled_from(["a", "b", "status", "stage", "x", "y", "f"]), min_size=1, max_size=3,
+                              unique=True)):
+        if comp in ("x", "y"):
+            goal[comp] = draw(st.one_of(st.integers(0, 4), st.integers(0, 4).map(lambda v: {"ge": v})))
+        elif comp == "f":
+            goal[comp] = draw(st.sampled_from(["x", "y", "none"]))
+        else:
+            goal[comp] = draw(st.sampled_from(V2_ENUMS[comp]))
+    return hag, goal
+
+
+def _panel_doc(parts: list[dict[str, Any]], variables: list[dict[str, Any]]) -> dict[str, Any]:
+    return {"schema_version": 2, "id": "random_panel", "category": "oven", "split": "train",
+            "document": {"id": "m", "brand": "T", "model": "T", "language": "en", "source": "test", "page_count": 1},
+            "pages": [{"number": 1, "type": "cover"}], "parts": parts, "variables": variables}
+
+
+V2_PROVED = {"unreachable": 0, "proved": 0}
+
+
+@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(v2_panels())
+def test_v2_proofs_are_sound(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
+    """Never a proof for a goal exhaustive search reaches, on panels with the v2 constructs."""
+    data, goal = panel
+    sim = Simulator(load_hag_dict(data))
+    assert reachability.prover(sim).unmodelled is None  # every construct here is modelled
+    blocked = prove_unreachable(sim, sim.initial_state(), goal)
+    truth = reachable(sim, goal)
+    if truth:
+        assert blocked is None, (goal, blocked)
+    else:
+        V2_PROVED["unreachable"] += 1
+        V2_PROVED["proved"] += blocked is not None
+
+
+def test_v2_proofs_are_not_vacuous() -> None:
+    """The v2 random panels do produce proofs."""
+    if V2_PROVED["unreachable"] < 10:
+        pytest.skip("run with test_v2_proofs_are_sound first")
+    assert V2_PROVED["proved"] >= V2_PROVED["unreachable"] // 4, V2_PROVED

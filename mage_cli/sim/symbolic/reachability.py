@@ -35,7 +35,8 @@ from functools import lru_cache
 from typing import Any, Iterable, Mapping, Sequence
 
 from mage_cli.hag.conditions import value_matches
-from mage_cli.hag.model import Edge, Effects, Hag, Interlock, Part, Program, Rule
+from mage_cli.hag.model import NO_FOCUS, Chord, Edge, Effects, Event, Hag, Interlock, Part, Program, Repeat, Rule
+from mage_cli.hag.program import Delay, KeepWarm, Stage, Timer
 from mage_cli.hag.numeric import Numeric, NumericValueError
 from mage_cli.sim.symbolic.engine import Simulator, State
 
@@ -46,19 +47,30 @@ MAX_TRACKED_RANGE = 400  # a numeric variable with at most this many values may 
 MAX_NUMERIC_CLOSURE = 5_000  # a numeric variable's reachable values are computed when its range is this small
 
 # The fields of the HAG model this analysis reads; a HAG using any other field is not analysed.
+# `Hag.events` is read and deliberately ignored: an exogenous event is the environment's, and a plan never
+# contains one, so a goal only an event reaches is unreachable *for a plan* (the verdict planners need).
 _KNOWN: dict[type, frozenset[str]] = {
     Hag: frozenset({"id", "category", "split", "document", "pages", "parts", "variables", "objects", "locations",
-                    "interlocks", "rules", "program", "instance", "appearance", "raw", "source", "schema_version"}),
+                    "interlocks", "rules", "program", "instance", "appearance", "raw", "source", "schema_version",
+                    "timers", "chords", "events"}),
     Part: frozenset({"id", "name", "aliases", "kind", "type", "initial", "nodes", "edges", "unit", "quantity",
                      "max_presses", "pages", "layout", "shows", "lit", "boxes"}),
     Edge: frozenset({"action", "source", "target", "direction", "angle", "duration", "when", "requires",
-                     "message", "effects", "irreversible"}),
-    Effects: frozenset({"set", "append", "clear", "shift", "add"}),
+                     "message", "effects", "irreversible", "repeat"}),
+    Effects: frozenset({"set", "append", "clear", "shift", "add", "focus_shift", "focus_append", "focus_clear",
+                        "next", "focus_fields", "focus"}),
     Rule: frozenset({"id", "when", "effects"}),
-    # `expr` is a v2 program's parsed duration: with no stages, delay, keep-warm or `remaining`, waiting
-    # still only takes `running` to the end (the clock's elapsed time adds no value a goal clause reads)
-    Program: frozenset({"status", "duration", "on_finish", "expr"}),
+    # durations (`expr`, stages', delay's, keep-warm's, timers' `after`) are ignored: time is abstracted away
+    Program: frozenset({"status", "duration", "on_finish", "expr", "stages", "stage", "remaining", "delay",
+                        "keep_warm"}),
     Interlock: frozenset({"id", "when", "parts", "all_except", "message"}),
+    Timer: frozenset({"id", "when", "after", "effects", "restart", "restart_parts"}),
+    Chord: frozenset({"id", "name", "keys", "part"}),
+    Event: frozenset({"id", "name", "when", "effects"}),
+    Stage: frozenset({"id", "duration"}),
+    Delay: frozenset({"duration", "status", "until"}),
+    KeepWarm: frozenset({"duration", "status", "on_end"}),
+    Repeat: frozenset({"every_ms"}),
 }
 
 Clause = tuple[str, Any]  # (component, condition spec)
@@ -108,12 +120,17 @@ def _interval_meets(numeric: Numeric, spec: Mapping[str, Any]) -> bool:
 
 def _unmodelled(hag: Hag) -> str | None:
     """The first model field this analysis does not know that the HAG sets (None: everything is modelled)."""
-    objects: list[Any] = [hag, *hag.parts, *hag.rules, *hag.interlocks]
-    for part in hag.parts:
-        objects += [*part.edges, *(edge.effects for edge in part.edges)]
-    objects += [rule.effects for rule in hag.rules]
-    if hag.program is not None:
-        objects += [hag.program, hag.program.on_finish]
+    parts = [*hag.parts, *(chord.part for chord in hag.chords)]
+    objects: list[Any] = [hag, *parts, *hag.rules, *hag.interlocks, *hag.timers, *hag.chords, *hag.events]
+    for part in parts:
+        objects += [*part.edges, *(edge.effects for edge in part.edges), *(e.repeat for e in part.edges if e.repeat)]
+    objects += [rule.effects for rule in hag.rules] + [timer.effects for timer in hag.timers]
+    program = hag.program
+    if program is not None:
+        objects += [program, program.on_finish, *program.stages]
+        objects += [x for x in (program.delay, program.keep_warm) if x is not None]
+        if program.keep_warm is not None and program.keep_warm.on_end is not None:
+            objects.append(program.keep_warm.on_end)
     for obj in objects:
         known = _KNOWN.get(type(obj))
         if known is None:
@@ -139,6 +156,9 @@ class Reachability:
     def __init__(self, sim: Simulator) -> None:
         self.sim = sim
         self.unmodelled = _unmodelled(sim.hag)
+        program = sim.hag.program
+        # the program's `remaining` takes any value of its range while the clock counts: it is never tracked
+        self._countdown = frozenset({program.remaining} if program is not None and program.remaining else ())
         self.sources = self._sources()
         self._closures: dict[tuple[str, Any], frozenset[Any] | None] = {}
         self._proofs: dict[tuple, Blocked | None] = {}
@@ -148,28 +168,134 @@ class Reachability:
     def _sources(self) -> list[_Source]:
         sim = self.sim
         out: list[_Source] = []
-        for part in sim.hag.parts:
+        for part in [*sim.hag.parts, *(chord.part for chord in sim.hag.chords)]:
             if part.is_display:
                 continue  # a display accepts no action
+            stateful = sim._stateful[part.id]
             for edge in part.edges:
                 guard: list[Clause] = []
-                if part.stateful and edge.source is not None:
+                if stateful and edge.source is not None:
                     guard.append((part.id, edge.source))
                 guard += list(edge.when.items()) + list(edge.requires.items())
-                target = (part.id, edge.target) if part.stateful and edge.target is not None else None
-                out.append(_Source(f"{edge.action}({part.name})", part.id, tuple(guard),
-                                   self._assigns(edge.effects, target), self._moves(edge.effects),
-                                   sim._locks[part.id]))
+                target = (part.id, edge.target) if stateful and edge.target is not None else None
+                # a chord's pseudo-part has no interlocks (they block parts, not chords: `Simulator._locks`)
+                locks = self._repeat_locks(part, edge) if edge.repeat is not None else sim._locks[part.id]
+                out += self._expand(f"{edge.action}({part.name})", part.id, guard, edge.effects, target, locks)
         for rule in sim.hag.rules:
-            out.append(_Source(f"rule {rule.id}", None, tuple(rule.when.items()), self._assigns(rule.effects),
-                               self._moves(rule.effects), ()))
-        program = sim.hag.program
-        if program is not None:
-            finish = None if ("status" in program.on_finish.set or program.status in program.on_finish.set) \
-                else (program.status, "finished")  # the engine's default end state
-            out.append(_Source("the program's end", None, ((program.status, "running"),),
-                               self._assigns(program.on_finish, finish), self._moves(program.on_finish), ()))
+            out += self._expand(f"rule {rule.id}", None, list(rule.when.items()), rule.effects)
+        for timer in sim.hag.timers:  # it fires only while its condition holds; when is ignored
+            out += self._expand(f"the {timer.id} timer", None, list(timer.when.items()), timer.effects)
+        if sim.hag.program is not None:
+            out += self._program_sources(sim.hag.program)
         return out
+
+    def _repeat_locks(self, part: Part, edge: Edge) -> tuple[Interlock, ...]:
+        """The interlocks that surely block every firing of a hold-to-repeat edge. The engine checks them once,
+        before the touch; the touch (a press) and each firing (with the rules after it) may then change what
+        they read, so only those reading nothing the touch, the edge or a rule writes still block a firing."""
+        written: set[str] = set(edge.effects.touched()) | {part.id}
+        for other in part.edges:
+            if other.action == "press":
+                written |= other.effects.touched()
+        for rule in self.sim.hag.rules:
+            written |= rule.effects.touched()
+        return tuple(lock for lock in self.sim._locks[part.id] if not written & set(lock.when))
+
+    def _program_sources(self, program: Program) -> list[_Source]:
+        """Waiting, as sources guarded by the counting statuses, with every write the clock can make
+        (`clock.Clock._fire` and `_status_changed`): the program's end (then keep-warm), the next stage, the
+        delay's end, the keep-warm's end, and the switch to the delay status right after a start."""
+        sim = self.sim
+        status = program.status
+        v2 = sim._clock is not None
+        delay = program.delay.status if v2 and program.delay is not None else None
+        warm = program.keep_warm.status if v2 and program.keep_warm is not None else None
+        running = ((status, "running"),)
+        written = program.on_finish.set.get(status)
+        if written is None and not v2 and "status" in program.on_finish.set:
+            finish = None  # the v1 engine writes no end status then
+        else:
+            final = "finished" if written is None else written
+            if warm is not None and final == "finished":
+                final = warm  # the end goes straight on into keep-warm
+            finish = None if final == written else (status, final)
+        out = self._expand("the program's end", None, list(running), program.on_finish, finish)
+        if not v2:
+            return out
+        stage = program.stage if program.stage is not None else None  # `program:stage` is never read by a goal
+        if stage is not None:
+            ids = [st.id for st in program.stages]
+            out += [_Source("the next stage", None, running + ((stage, here),), ((stage, nxt),), (), ())
+                    for here, nxt in zip(ids, ids[1:])]
+            others = [v for v in (sim.domain(stage) or ()) if v not in ids]
+            if len(ids) > 1 and others:  # the clock reads a stage it does not know as the first one
+                out.append(_Source("the next stage", None, running + ((stage, others),), ((stage, ids[1]),), (), ()))
+            counting = ["running"] + ([delay] if delay else [])
+            out.append(_Source("a start", None, ((status, counting),), ((stage, ids[0]),), (), ()))
+            domain = sim.domain(status)
+            idle = [v for v in domain if v not in counting + ["paused"]] if domain is not None else None
+            out.append(_Source("the program's stop", None, ((status, idle),) if idle else (),
+                               ((stage, sim.variables[stage].initial),), (), ()))
+        if delay is not None:
+            out.append(_Source("a delayed start", None, running, ((status, delay),), (), ()))
+            out.append(_Source("the delay's end", None, ((status, delay),), ((status, "running"),), (), ()))
+        if warm is not None:
+            on_end = program.keep_warm.on_end or Effects()
+            last = None if status in on_end.set and on_end.set[status] != warm else (status, "idle")
+            out += self._expand("the keep-warm's end", None, [(status, warm)], on_end, last)
+        return out
+
+    def _expand(self, label: str, part: str | None, guard: list[Clause], effects: Effects,
+                target: tuple[str, Any] | None = None, locks: tuple[Interlock, ...] = ()) -> list[_Source]:
+        """The sources of one effect: one, or with `@focus` effects one per value of the focus variables,
+        guarded by it, the effects written on the field it names (as `Simulator.resolved_effects` does)."""
+        if not effects.focus:
+            return [_Source(label, part, tuple(guard), self._assigns(effects, target), self._moves(effects), locks)]
+        sim = self.sim
+        foci = sorted(set(effects.focus_shift) | set(effects.focus_append) | set(effects.focus_clear)
+                      | set(effects.next))
+        out = []
+        for values in itertools.product(*(self._focus_values(f, effects) for f in foci)):
+            now = dict(zip(foci, values))
+            extra = [(f, v) for f, v in now.items() if f not in effects.set and f not in effects.clear]
+            fields = {f: v for f, v in now.items() if v in sim.variables[f].fields}
+            moves = list(self._moves(effects))  # the engine's order: the plain effects, then the focused ones
+            for f, steps in effects.focus_shift.items():
+                if f in fields:
+                    moves.append((fields[f], "shift", steps))
+            for f, digits in effects.focus_append.items():
+                if f in fields:
+                    moves.append((fields[f], "digit", digits))
+            for f in effects.focus_clear:
+                if f in fields:
+                    moves.append((fields[f], "const", sim.variables[fields[f]].initial))
+            moves = [m for m in moves if m[0] in sim.numerics] + \
+                [m for m in moves if m[0] not in sim.numerics]
+            assigns = dict(self._assigns(effects))
+            for f, kind, arg in [m for m in moves if m[0] not in sim.numerics]:
+                assigns[f] = arg if kind == "const" else None  # typed digits: an open variable, never tracked
+            moves = [m for m in moves if m[0] in sim.numerics]
+            for f in effects.next:
+                order = sim.variables[f].fields
+                v = now[f]
+                assigns[f] = order[(order.index(v) + 1) % len(order)] if v in order else order[0]
+            if target is not None:
+                assigns[target[0]] = target[1]
+            text = ", ".join(f"{f}={v}" for f, v in now.items())
+            out.append(_Source(f"{label} [{text}]", part, tuple(guard) + tuple(extra),
+                               tuple((c, v) for c, v in assigns.items() if v is not None), tuple(moves), locks))
+        return out
+
+    def _focus_values(self, focus: str, effects: Effects) -> tuple[Any, ...]:
+        """The values a focus variable may have when the effects on its field apply: the one the same effects
+        set or clear it to (they apply first), else any of its domain (its fields and `none`)."""
+        sim = self.sim
+        if focus in effects.set:
+            return (effects.set[focus],)
+        if focus in effects.clear:
+            return (sim.variables[focus].initial,)
+        domain = sim.domain(focus)
+        return tuple(domain) if domain is not None else tuple(sim.variables[focus].fields) + (NO_FOCUS,)
 
     def _assigns(self, effects: Effects, last: tuple[str, Any] | None = None) -> tuple[tuple[str, Any], ...]:
         """Finite components an effect gives a value, in the engine's order (set, then clear, then the target)."""
@@ -199,6 +325,8 @@ class Reachability:
         moved by arithmetic only (a keypad's partial entries are not enumerated)."""
         if self._finite(comp):
             return True
+        if comp in self._countdown:
+            return False
         numeric = self.sim.numerics.get(comp)
         return numeric is not None and self._size(comp) <= MAX_TRACKED_RANGE and not any(
             c == comp and kind == "digit" for src in self.sources for c, kind, _ in src.moves)
@@ -222,8 +350,8 @@ class Reachability:
             given = {value for src in self.sources for c, value in src.assigns if c == comp}
             return frozenset({have} | given)
         numeric = sim.numerics.get(comp)
-        if numeric is None:
-            return None  # digits variables, objects: any value
+        if numeric is None or comp in self._countdown:
+            return None  # digits variables, objects, the program's countdown (the clock writes it): any value
         key = (comp, have)
         if key not in self._closures:
             self._closures[key] = self._closure(comp, numeric, have)
