@@ -43,6 +43,8 @@ from mage_cli.sim.symbolic.engine import Simulator, State
 MAX_ABSTRACT_STATES = 50_000  # joint values explored before the analysis gives up (no proof)
 MAX_PATTERN_PRODUCT = 200_000  # tracked components are added while the product of their domains stays below
 QUICK_PATTERN_PRODUCT = 300  # the same, for the proof tried before every search (it must cost ~1 ms)
+QUICK_ABSTRACT_STATES = 600  # the quick proof's second try: a larger pattern while its joint values stay this few
+QUICK_RETRY_PRODUCT = 2_000  # and the product of its domains this small
 MAX_TRACKED_RANGE = 400  # a numeric variable with at most this many values may be tracked jointly
 MAX_NUMERIC_CLOSURE = 5_000  # a numeric variable's reachable values are computed when its range is this small
 
@@ -408,19 +410,20 @@ class Reachability:
         return values is not None and all(_clause_holds(v, spec) for v in values)
 
     # ----- the proof
-    def prove(self, start: State, goal: Mapping[str, Any], limit: int = MAX_PATTERN_PRODUCT) -> Blocked | None:
+    def prove(self, start: State, goal: Mapping[str, Any], limit: int = MAX_PATTERN_PRODUCT,
+              states: int = MAX_ABSTRACT_STATES) -> Blocked | None:
         """Why `goal` cannot be reached from `start`, or None when the abstraction finds a way (the goal may
         still be unreachable: only the search can tell then). `limit` bounds the product of the tracked
-        components' domains: a smaller one is quicker and proves less."""
+        components' domains, `states` the joint values explored: smaller ones are quicker and prove less."""
         if self.unmodelled is not None or not goal:
             return None
         pattern = self._pattern(goal, limit)
-        key = (limit, tuple(sorted((c, repr(s)) for c, s in goal.items())),
+        key = (limit, states, tuple(sorted((c, repr(s)) for c, s in goal.items())),
                tuple(start[self.sim.index[c]] for c in self._watched(goal, pattern)))
         if key not in self._proofs:
             if len(self._proofs) > 10_000:
                 self._proofs.clear()
-            self._proofs[key] = self._prove(start, goal, pattern)
+            self._proofs[key] = self._prove(start, goal, pattern, states)
         return self._proofs[key]
 
     def _watched(self, goal: Mapping[str, Any], pattern: Sequence[str]) -> list[str]:
@@ -455,7 +458,7 @@ class Reachability:
             layer = list(dict.fromkeys(nxt))
         return pattern
 
-    def _prove(self, start: State, goal: Mapping[str, Any], pattern: list[str]) -> Blocked | None:
+    def _prove(self, start: State, goal: Mapping[str, Any], pattern: list[str], states: int) -> Blocked | None:
         sim = self.sim
         at = {c: i for i, c in enumerate(pattern)}
         sets: dict[str, frozenset[Any] | None] = {}
@@ -511,7 +514,7 @@ class Reachability:
                 if nxt not in seen:
                     seen.add(nxt)
                     queue.append(nxt)
-                    if len(seen) > MAX_ABSTRACT_STATES:
+                    if len(seen) > states:
                         return None
         tracked = [(c, s) for c, s in goal.items() if c in at]
         if any(all(_clause_holds(state[at[c]], s) for c, s in tracked) for state in queue):
@@ -622,5 +625,10 @@ def prover(sim: Simulator) -> Reachability:
 
 def prove_unreachable(sim: Simulator, start: State, goal: Mapping[str, Any], *, quick: bool = False) -> Blocked | None:
     """Why `goal` is unreachable from `start` (sound: never for a reachable goal), or None (no proof).
-    `quick` tracks fewer components jointly (the check tried before every search)."""
-    return prover(sim).prove(start, goal, QUICK_PATTERN_PRODUCT if quick else MAX_PATTERN_PRODUCT)
+    `quick` tracks fewer components jointly, or more while their joint values stay few (the check tried
+    before every search: a few ms at most)."""
+    proofs = prover(sim)
+    if not quick:
+        return proofs.prove(start, goal)
+    return proofs.prove(start, goal, QUICK_PATTERN_PRODUCT) or \
+        proofs.prove(start, goal, QUICK_RETRY_PRODUCT, QUICK_ABSTRACT_STATES)
