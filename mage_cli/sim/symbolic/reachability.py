@@ -36,7 +36,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 from mage_cli.hag.conditions import value_matches
 from mage_cli.hag.model import NO_FOCUS, Chord, Edge, Effects, Event, Hag, Interlock, Part, Program, Repeat, Rule
-from mage_cli.hag.program import Delay, KeepWarm, Stage, Timer
+from mage_cli.hag.program import Const, Delay, KeepWarm, Read, Stage, Sum, Timer
 from mage_cli.hag.numeric import Numeric, NumericValueError
 from mage_cli.sim.symbolic.engine import Simulator, State
 
@@ -229,23 +229,44 @@ class Reachability:
             ids = [st.id for st in program.stages]
             out += [_Source("the next stage", None, running + ((stage, here),), ((stage, nxt),), (), ())
                     for here, nxt in zip(ids, ids[1:])]
-            others = [v for v in (sim.domain(stage) or ()) if v not in ids]
+            others = [v for v in (self._domain(stage) or ()) if v not in ids]
             if len(ids) > 1 and others:  # the clock reads a stage it does not know as the first one
                 out.append(_Source("the next stage", None, running + ((stage, others),), ((stage, ids[1]),), (), ()))
             counting = ["running"] + ([delay] if delay else [])
             out.append(_Source("a start", None, ((status, counting),), ((stage, ids[0]),), (), ()))
-            domain = sim.domain(status)
+            domain = self._domain(status)
             idle = [v for v in domain if v not in counting + ["paused"]] if domain is not None else None
             out.append(_Source("the program's stop", None, ((status, idle),) if idle else (),
                                ((stage, sim.variables[stage].initial),), (), ()))
         if delay is not None:
-            out.append(_Source("a delayed start", None, running, ((status, delay),), (), ()))
+            # the clock delays a start only while the delay lasts more than 0 s (`Clock._status_changed`)
+            out += [_Source("a delayed start", None, running + clauses, ((status, delay),), (), ())
+                    for clauses in self._positive(program.delay.duration)]
             out.append(_Source("the delay's end", None, ((status, delay),), ((status, "running"),), (), ()))
         if warm is not None:
             on_end = program.keep_warm.on_end or Effects()
             last = None if status in on_end.set and on_end.set[status] != warm else (status, "idle")
             out += self._expand("the keep-warm's end", None, [(status, warm)], on_end, last)
         return out
+
+    def _positive(self, expr: Any) -> list[tuple[Clause, ...]]:
+        """Guards one of which holds whenever duration `expr` lasts more than 0 s ([()]: no constraint known):
+        a sum of durations lasts while one of its terms does; a numeric variable (no keypad) while above 0."""
+        if isinstance(expr, Const):
+            return [()] if expr.seconds > 0 else []
+        if isinstance(expr, Sum):
+            out: list[tuple[Clause, ...]] = []
+            for term in expr.terms:
+                if isinstance(term, Read) and term.comp in self.sim.numerics \
+                        and self.sim.numerics[term.comp].min < 0:
+                    return [()]  # a negative term: the sum's sign says nothing of the others
+                out += [g for g in self._positive(term) if g not in out]
+            return out
+        if isinstance(expr, Read) and expr.comp in self.sim.numerics:
+            numeric = self.sim.numerics[expr.comp]
+            if numeric.entry is None and numeric.min >= 0:
+                return [((expr.comp, {"gt": 0}),)]
+        return [()]
 
     def _expand(self, label: str, part: str | None, guard: list[Clause], effects: Effects,
                 target: tuple[str, Any] | None = None, locks: tuple[Interlock, ...] = ()) -> list[_Source]:
@@ -296,8 +317,7 @@ class Reachability:
             return (effects.set[focus],)
         if focus in effects.clear:
             return (sim.variables[focus].initial,)
-        domain = sim.domain(focus)
-        return tuple(domain) if domain is not None else tuple(sim.variables[focus].fields) + (NO_FOCUS,)
+        return self._domain(focus) or ()
 
     def _assigns(self, effects: Effects, last: tuple[str, Any] | None = None) -> tuple[tuple[str, Any], ...]:
         """Finite components an effect gives a value, in the engine's order (set, then clear, then the target)."""
@@ -337,11 +357,18 @@ class Reachability:
         numeric = self.sim.numerics.get(comp)
         if numeric is not None:
             return int(round((numeric.max - numeric.min) / numeric.step)) + 2
-        return len(self.sim.domain(comp) or ())
+        return len(self._domain(comp) or ())
 
     def _finite(self, comp: str) -> bool:
         sim = self.sim
-        return comp in sim.parts or (comp in sim.variables and sim.variables[comp].type == "enum")
+        return comp in sim.parts or (comp in sim.variables and sim.variables[comp].type in ("enum", "focus"))
+
+    def _domain(self, comp: str) -> tuple[Any, ...] | None:
+        """The simulator's domain, and a focus variable's: its fields and `none`."""
+        var = self.sim.variables.get(comp)
+        if var is not None and var.type == "focus":
+            return tuple(var.fields) + (NO_FOCUS,)
+        return self.sim.domain(comp)
 
     # ----- value sets (no guards)
     def values(self, comp: str, start: State) -> frozenset[Any] | None:
@@ -571,7 +598,7 @@ class Reachability:
 
     def _compatible(self, comp: str, a: Any, b: Any) -> bool:
         numeric = self.sim.numerics.get(comp)
-        domain = tuple(numeric.grid()) + (numeric.lowest,) if numeric is not None else self.sim.domain(comp)
+        domain = tuple(numeric.grid()) + (numeric.lowest,) if numeric is not None else self._domain(comp)
         if domain is None:
             return True
         return any(_clause_holds(v, a) and _clause_holds(v, b) for v in domain)
