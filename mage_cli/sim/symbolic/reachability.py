@@ -164,6 +164,7 @@ class Reachability:
         self.sources = self._sources()
         self._closures: dict[tuple[str, Any], frozenset[Any] | None] = {}
         self._proofs: dict[tuple, Blocked | None] = {}
+        self._settle: bool | None = None
         self._in_range: dict[tuple[str, str], bool] = {}  # (variable, spec): some value of the whole range meets it
 
     # ----- the model
@@ -544,9 +545,71 @@ class Reachability:
                     if len(seen) > states:
                         return None
         tracked = [(c, s) for c, s in goal.items() if c in at]
-        if any(all(_clause_holds(state[at[c]], s) for c, s in tracked) for state in queue):
+        settled = self._settled(queue, at, value_set)
+        if any(all(_clause_holds(state[at[c]], s) for c, s in tracked) for state in settled):
             return None
-        return self._explain(tracked, queue, at)
+        return self._explain(tracked, settled, at)
+
+    def _settled(self, reached: list[tuple], at: Mapping[str, int], value_set: Any) -> list[tuple]:
+        """The reached joint values an action or a wait can end in: the start, and those in which no rule
+        surely applies and changes a tracked component (after every step the engine applies the rules until
+        nothing changes). Only where the rules surely settle so (`_rules_settle`)."""
+        if not self._rules_settle():
+            return reached
+        checks = []
+        for rule in self.sim.hag.rules:
+            if not all(c in at or self.must_hold(s, value_set(c)) for c, s in rule.when.items()):
+                continue
+            writes = tuple((at[c], v) for c, v in self._assigns(rule.effects) + tuple(
+                (c, a) for c, _, a in self._moves(rule.effects)) if c in at)
+            if writes:
+                checks.append((tuple((at[c], s) for c, s in rule.when.items() if c in at), writes))
+        if not checks:
+            return reached
+
+        def unsettled(state: tuple) -> bool:
+            return any(all(_clause_holds(state[i], s) for i, s in when) and any(state[i] != v for i, v in writes)
+                       for when, writes in checks)
+
+        return reached[:1] + [state for state in reached[1:] if not unsettled(state)]
+
+    def _rules_settle(self) -> bool:
+        """Whether the engine's rule loop (8 rounds at most) always ends with no rule changing anything: every
+        rule only sets or clears (applying it twice changes nothing more), no rule writes what a rule reads or
+        writes through a cycle, there are at most 6 rules, and none reads what the clock writes after the rules
+        (the stage, the time left)."""
+        if self._settle is None:
+            self._settle = self._compute_rules_settle()
+        return self._settle
+
+    def _compute_rules_settle(self) -> bool:
+        rules = self.sim.hag.rules
+        if not rules or len(rules) > 6:
+            return False
+        program = self.sim.hag.program
+        late = {c for c in (program.stage, program.remaining) if c} if program is not None else set()
+        writes, reads = [], []
+        for rule in rules:
+            e = rule.effects
+            if e.shift or e.add or e.append or e.focus:
+                return False
+            writes.append(set(e.set) | set(e.clear))
+            reads.append(set(rule.when))
+            if reads[-1] & late:
+                return False
+        edges = {i: [j for j in range(len(rules)) if j != i and writes[i] & (reads[j] | writes[j])]
+                 for i in range(len(rules))}
+        state: dict[int, int] = {}  # 1: on the path, 2: done
+
+        def cyclic(i: int) -> bool:
+            state[i] = 1
+            for j in edges[i]:
+                if state.get(j) == 1 or (j not in state and cyclic(j)):
+                    return True
+            state[i] = 2
+            return False
+
+        return not any(i not in state and cyclic(i) for i in range(len(rules)))
 
     # ----- the words
     def _explain(self, tracked: list[Clause], reached: list[tuple], at: Mapping[str, int]) -> Blocked:
