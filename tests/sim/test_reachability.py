@@ -3,6 +3,8 @@ guarded keys, interlocks, rules, a program, a small numeric variable), and the w
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import time
 from collections import deque
 from pathlib import Path
@@ -250,6 +252,74 @@ def test_small_numeric_variable_is_tracked_jointly() -> None:
     assert blocked is not None and blocked.condition == "delay=1h and status=finished"
     assert "status=finished comes only from the program's end (which also makes delay=0s)" in blocked.why
     assert prove_unreachable(sim, sim.initial_state(), _goal(sim, "delay=1h", "status=running")) is None
+
+
+# ----- the dev set: every `expect: unreachable` task gets its verdict from the abstraction, in under 1 s
+DEVSET = Path(__file__).parent.parent.parent / "bench" / "devset_tasks.yaml"
+# what the abstraction cannot prove (the search still answers, slowly): the rice cooker's preset is at least
+# 1 h ahead only through the first Start edge shadowing the second (edge order is not modelled) and the
+# arithmetic of `delay: until: end` (the delay less the cooking time), which the abstraction ignores
+UNPROVED = {("rice_cooker_hr_min.yaml", ("status=preset", "preset hours=0h"))}
+
+
+def _unreachable_tasks() -> list[tuple[str, tuple[str, ...]]]:
+    tasks = yaml.safe_load(DEVSET.read_text(encoding="utf-8"))
+    return [(Path(t["hag"]).name, tuple(t["goal"])) for t in tasks if t.get("expect") == "unreachable"]
+
+
+# proved, but only by the full proof (thousands of joint values), which the planner tries once its search
+# gave up: the quick one before the search is too small for it
+AFTER_SEARCH = {("rice_cooker_hr_min.yaml", ("menu=quick", "status=preset"))}
+
+
+@pytest.mark.parametrize("hag, goal", [t for t in _unreachable_tasks() if t not in UNPROVED])
+def test_devset_unreachable_tasks_are_proved(hag: str, goal: tuple[str, ...]) -> None:
+    sim = Simulator(load_hag(EXAMPLES / hag))
+    wanted = _goal(sim, *goal)
+    tick = time.perf_counter()
+    assert prove_unreachable(sim, sim.initial_state(), wanted) is not None
+    assert time.perf_counter() - tick < 1.0, goal
+    if (hag, goal) in AFTER_SEARCH:
+        return
+    tick = time.perf_counter()
+    with pytest.raises(GoalUnreachableError) as caught:
+        shortest_plan(sim, sim.initial_state(), wanted, time_limit=5.0)
+    assert time.perf_counter() - tick < 1.0, goal  # the quick proof, not a search to exhaustion
+    assert caught.value.why
+
+
+def test_timers_on_the_keypad_microwave_keep_its_proofs() -> None:
+    """The keypad microwave's idle timer no longer makes it unmodelled: the CLI answers 'unreachable' (exit
+    3) at once, where the search used to run to its budget."""
+    for goal in (["cook time>=100min"], ["entry field=clock", "status=running"]):
+        tick = time.perf_counter()
+        done = subprocess.run([sys.executable, "-m", "mage_cli", "plan", str(EXAMPLES / "keypad_microwave.yaml"),
+                               *[x for g in goal for x in ("--goal", g)]], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 3, done.stderr
+        assert "unreachable" in done.stdout + done.stderr
+        assert time.perf_counter() - tick < 10.0  # the interpreter's start included
+
+
+def test_a_goal_only_an_event_reaches_is_unreachable_for_a_plan() -> None:
+    """Exogenous events are the environment's: plans never contain one, so the bucket filling (an event) is
+    no way to a goal, and the dehumidifier's full bucket with the power on is proved unreachable."""
+    sim = Simulator(load_hag(EXAMPLES / "dehumidifier_actions.yaml"))
+    assert sim.hag.events
+    blocked = prove_unreachable(sim, sim.initial_state(), _goal(sim, "power=on", "water level=full"))
+    assert blocked is not None and blocked.why == "nothing makes water level=full from this start"
+
+
+def test_rules_that_always_apply_rule_out_unsettled_values() -> None:
+    """Opening the keypad microwave's door pauses cooking (a rule), so no step ends running with the door open;
+    without that rule the same goal is reachable and gets no proof."""
+    sim = _microwave()
+    goal = _goal(sim, "status=running", "door=open")
+    assert prove_unreachable(sim, sim.initial_state(), goal) is not None
+    data = yaml.safe_load((EXAMPLES / "keypad_microwave.yaml").read_text(encoding="utf-8"))
+    data["logic"]["rules"] = [r for r in data["logic"]["rules"] if r["id"] != "door_pauses"]
+    loose = Simulator(load_hag_dict(data))
+    assert prove_unreachable(loose, loose.initial_state(), goal) is None
+    assert shortest_plan(loose, loose.initial_state(), goal)
 
 
 # ----- v2 constructs: timers, chords, focus fields, hold-to-repeat, program stages, delay and keep-warm

@@ -137,12 +137,12 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
                                    fix=f"use one of: {', '.join(sim.components)}")
     deadline = None if time_limit is None else time.monotonic() + time_limit
     heuristic = _heuristic_for(sim)
+    if sim.hag.counts_presses and not sim.satisfies(start, goal):
+        _raise_if_blocked(sim, start, goal, quick=True)  # outside the try: its verdict needs no second proof
     try:
         if sim.hag.counts_presses:  # schema_version 2: fewest presses, numeric variables by arithmetic
             from mage_cli.sim.symbolic.numeric_search import shortest_plan_in_presses
 
-            if not sim.satisfies(start, goal):
-                _raise_if_blocked(sim, start, goal, quick=True)
             return shortest_plan_in_presses(sim, start, goal, max_expansions=max_expansions, lines_bound=heuristic,
                                             abstract=_abstraction(sim, goal), deadline=deadline)
         if sim.satisfies(start, goal):
