@@ -18,9 +18,27 @@ goal "unknown", never a reachable one "unreachable"):
    tracked components exactly, the free ones by their value sets) and no interlock surely blocks it. The
    abstract states reachable from the start's projection contain the projection of every reachable state.
 
+The ways the state changes (sources) are every edge of a part and of a chord (a chord's pseudo-part: no
+interlock blocks it, its `requires` guard it), every rule, every timer (guarded by its `when`, its effects;
+when it fires is ignored) and the program's clock: its end (then keep-warm), the next stage, the delay's end
+(`delayed` -> `running`), the keep-warm's end, the switch to the delay status right after a start (only
+while some term of the delay's duration is above 0), and the stage's writes when the status starts or stops.
+Time is abstracted away: waiting may apply any of these while its status counts. An effect on `@focus` is
+one source per value of the focus variable (guarded by it), written on the field it names (`none`: no
+field), and `next` gives the next field (cyclic; from `none`, the first). A hold-to-repeat key is its press
+(the touch) and its hold edge applied any number of times; the interlocks checked before the touch block
+the repetitions only when neither the touch, the edge nor a rule changes what they read. The program's
+`remaining` (the time left, written by the clock) is never tracked: it may hold any value of its range.
+
+Exogenous events (`Hag.events`) are deliberately ignored: a plan never contains one, so a goal only an event
+reaches is unreachable for a plan (the verdict the planners need), though the appliance may get there.
+
 A goal clause no reachable abstract state (or value set) meets is blocked; the smallest set of clauses
 that cannot hold together is reported, with the actions that would establish each clause and what stops
-them (a guard on another clause's component, an effect that undoes it, an interlock).
+them (a guard on another clause's component, an effect that undoes it, an interlock). Only *settled*
+abstract states meet the goal: after every action or wait the engine applies the rules until nothing
+changes, so a state in which a rule surely applies and changes a tracked value is passed through, never
+ended in (used only where the rules provably settle: set/clear rules without a cycle; see `_rules_settle`).
 
 The analysis models the constructs of the HAG model it knows (the `_KNOWN` field lists): a HAG that sets
 any other field gets no proof (None), so a construct added later can never make it unsound.
