@@ -28,7 +28,9 @@ import yaml
 from mage_cli.errors import GoalUnreachableError, PlanBudgetError, SearchLimitError
 from mage_cli.hag.io import load_hag
 from mage_cli.hag.model import Hag
+from mage_cli.plan.goal import parse_goal
 from mage_cli.sim.symbolic.engine import Simulator
+from mage_cli.sim.symbolic.goal_search import plan_for_goal
 from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.search import shortest_plan
 
@@ -63,9 +65,9 @@ def _verdict(hag: Hag, goal_text: list[str], max_states: int, time_limit: float)
     """Plan one task on a fresh simulator: (verdict, seconds, detail)."""
     tick = time.perf_counter()
     sim = Simulator(hag)
-    goal = dict(sim.resolve_condition(clause) for clause in goal_text)
+    goal = parse_goal(sim, goal_text)  # as `mage plan --goal` reads it: orderings and alternatives too
     try:
-        plan = shortest_plan(sim, sim.initial_state(), goal, max_expansions=max_states, time_limit=time_limit)
+        plan = plan_for_goal(sim, sim.initial_state(), goal, max_expansions=max_states, time_limit=time_limit)
     except GoalUnreachableError as err:
         return "unreachable", time.perf_counter() - tick, f"{err.condition}: {err.why}"
     except PlanBudgetError as err:

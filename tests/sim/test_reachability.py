@@ -1,5 +1,6 @@
 """Unreachability proofs: sound against exhaustive search on small random panels (enum variables, a door,
-guarded keys, interlocks, rules, a program, a small numeric variable), and the words on real panels."""
+guarded keys, interlocks, rules, a program, a small numeric variable; and v2 panels with timers, chords,
+focus fields, hold-to-repeat, stages, delayed start and keep-warm), the dev set's unreachable tasks, and the words."""
 
 from __future__ import annotations
 
