@@ -275,17 +275,19 @@ AFTER_SEARCH = {("rice_cooker_hr_min.yaml", ("menu=quick", "status=preset"))}
 
 @pytest.mark.parametrize("hag, goal", [t for t in _unreachable_tasks() if t not in UNPROVED])
 def test_devset_unreachable_tasks_are_proved(hag: str, goal: tuple[str, ...]) -> None:
+    """The proof, and the planner's verdict, each in under 1 s of CPU (not wall time: the shared machine's load
+    must not fail it)."""
     sim = Simulator(load_hag(EXAMPLES / hag))
     wanted = _goal(sim, *goal)
-    tick = time.perf_counter()
+    tick = time.process_time()
     assert prove_unreachable(sim, sim.initial_state(), wanted) is not None
-    assert time.perf_counter() - tick < 1.0, goal
+    assert time.process_time() - tick < 1.0, goal
     if (hag, goal) in AFTER_SEARCH:
         return
-    tick = time.perf_counter()
+    tick = time.process_time()
     with pytest.raises(GoalUnreachableError) as caught:
         shortest_plan(sim, sim.initial_state(), wanted, time_limit=5.0)
-    assert time.perf_counter() - tick < 1.0, goal  # the quick proof, not a search to exhaustion
+    assert time.process_time() - tick < 1.0, goal  # the quick proof, not a search to exhaustion
     assert caught.value.why
 
 

@@ -63,6 +63,7 @@ MAX_PATTERN_PRODUCT = 200_000  # tracked components are added while the product 
 QUICK_PATTERN_PRODUCT = 300  # the same, for the proof tried before every search (it must cost ~1 ms)
 QUICK_ABSTRACT_STATES = 600  # the quick proof's second try: a larger pattern while its joint values stay this few
 QUICK_RETRY_PRODUCT = 2_000  # and the product of its domains this small
+QUICK_WORK = 6_000  # and the joint values times the sources moving them this few (a few ms)
 MAX_TRACKED_RANGE = 400  # a numeric variable with at most this many values may be tracked jointly
 MAX_NUMERIC_CLOSURE = 5_000  # a numeric variable's reachable values are computed when its range is this small
 
@@ -472,6 +473,11 @@ class Reachability:
             self._proofs[key] = self._prove(start, goal, pattern, states)
         return self._proofs[key]
 
+    def leaves_out(self, goal: Mapping[str, Any], limit: int) -> bool:
+        """Whether the pattern for `limit` leaves out a goal component that could be tracked."""
+        pattern = self._pattern(goal, limit)
+        return any(c in self.sim.index and c not in pattern and self._trackable(c) for c in goal)
+
     def _watched(self, goal: Mapping[str, Any], pattern: Sequence[str]) -> list[str]:
         """The components whose start value the proof depends on: tracked ones, and every numeric or finite
         component read by a guard or the goal (their value sets start from it)."""
@@ -530,6 +536,8 @@ class Reachability:
             moves = tuple((at[c], kind, arg, sim.numerics[c]) for c, kind, arg in src.moves if c in at)
             if writes or moves:  # a source that changes nothing tracked moves no abstract state
                 compiled.append((checks, locks, writes, moves))
+        if states < MAX_ABSTRACT_STATES:  # a quick try: bound its work (joint values times sources), not its states
+            states = min(states, QUICK_WORK // max(1, len(compiled)))
         first = tuple(start[sim.index[c]] for c in pattern)
         seen = {first}
         queue = [first]
@@ -738,5 +746,7 @@ def prove_unreachable(sim: Simulator, start: State, goal: Mapping[str, Any], *, 
     proofs = prover(sim)
     if not quick:
         return proofs.prove(start, goal)
-    return proofs.prove(start, goal, QUICK_PATTERN_PRODUCT) or \
-        proofs.prove(start, goal, QUICK_RETRY_PRODUCT, QUICK_ABSTRACT_STATES)
+    blocked = proofs.prove(start, goal, QUICK_PATTERN_PRODUCT)
+    if blocked is None and proofs.leaves_out(goal, QUICK_PATTERN_PRODUCT):  # a goal clause was not tracked
+        blocked = proofs.prove(start, goal, QUICK_RETRY_PRODUCT, QUICK_ABSTRACT_STATES)
+    return blocked
