@@ -1,8 +1,11 @@
 """Unreachability proofs: sound against exhaustive search on small random panels (enum variables, a door,
-guarded keys, interlocks, rules, a program, a small numeric variable), and the words on real panels."""
+guarded keys, interlocks, rules, a program, a small numeric variable; and v2 panels with timers, chords,
+focus fields, hold-to-repeat, stages, delayed start and keep-warm), the dev set's unreachable tasks, and the words."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import time
 from collections import deque
 from pathlib import Path
@@ -250,3 +253,218 @@ def test_small_numeric_variable_is_tracked_jointly() -> None:
     assert blocked is not None and blocked.condition == "delay=1h and status=finished"
     assert "status=finished comes only from the program's end (which also makes delay=0s)" in blocked.why
     assert prove_unreachable(sim, sim.initial_state(), _goal(sim, "delay=1h", "status=running")) is None
+
+
+# ----- the dev set: every `expect: unreachable` task gets its verdict from the abstraction, in under 1 s
+DEVSET = Path(__file__).parent.parent.parent / "bench" / "devset_tasks.yaml"
+# what the abstraction cannot prove (the search still answers, slowly): the rice cooker's preset is at least
+# 1 h ahead only through the first Start edge shadowing the second (edge order is not modelled) and the
+# arithmetic of `delay: until: end` (the delay less the cooking time), which the abstraction ignores
+UNPROVED = {("rice_cooker_hr_min.yaml", ("status=preset", "preset hours=0h"))}
+
+
+def _unreachable_tasks() -> list[tuple[str, tuple[str, ...]]]:
+    tasks = yaml.safe_load(DEVSET.read_text(encoding="utf-8"))
+    return [(Path(t["hag"]).name, tuple(t["goal"])) for t in tasks if t.get("expect") == "unreachable"]
+
+
+# proved, but only by the full proof (thousands of joint values), which the planner tries once its search
+# gave up: the quick one before the search is too small for it
+AFTER_SEARCH = {("rice_cooker_hr_min.yaml", ("menu=quick", "status=preset"))}
+
+
+@pytest.mark.parametrize("hag, goal", [t for t in _unreachable_tasks() if t not in UNPROVED])
+def test_devset_unreachable_tasks_are_proved(hag: str, goal: tuple[str, ...]) -> None:
+    """The proof, and the planner's verdict, each in under 1 s of CPU (not wall time: the shared machine's load
+    must not fail it)."""
+    sim = Simulator(load_hag(EXAMPLES / hag))
+    wanted = _goal(sim, *goal)
+    tick = time.process_time()
+    assert prove_unreachable(sim, sim.initial_state(), wanted) is not None
+    assert time.process_time() - tick < 1.0, goal
+    if (hag, goal) in AFTER_SEARCH:
+        return
+    tick = time.process_time()
+    with pytest.raises(GoalUnreachableError) as caught:
+        shortest_plan(sim, sim.initial_state(), wanted, time_limit=5.0)
+    assert time.process_time() - tick < 1.0, goal  # the quick proof, not a search to exhaustion
+    assert caught.value.why
+
+
+def test_timers_on_the_keypad_microwave_keep_its_proofs() -> None:
+    """The keypad microwave's idle timer no longer makes it unmodelled: the CLI answers 'unreachable' (exit
+    3) at once, where the search used to run to its budget."""
+    for goal in (["cook time>=100min"], ["entry field=clock", "status=running"]):
+        tick = time.perf_counter()
+        done = subprocess.run([sys.executable, "-m", "mage_cli", "plan", str(EXAMPLES / "keypad_microwave.yaml"),
+                               *[x for g in goal for x in ("--goal", g)]], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 3, done.stderr
+        assert "unreachable" in done.stdout + done.stderr
+        assert time.perf_counter() - tick < 10.0  # the interpreter's start included
+
+
+def test_a_goal_only_an_event_reaches_is_unreachable_for_a_plan() -> None:
+    """Exogenous events are the environment's: plans never contain one, so the bucket filling (an event) is
+    no way to a goal, and the dehumidifier's full bucket with the power on is proved unreachable."""
+    sim = Simulator(load_hag(EXAMPLES / "dehumidifier_actions.yaml"))
+    assert sim.hag.events
+    blocked = prove_unreachable(sim, sim.initial_state(), _goal(sim, "power=on", "water level=full"))
+    assert blocked is not None and blocked.why == "nothing makes water level=full from this start"
+
+
+def test_rules_that_always_apply_rule_out_unsettled_values() -> None:
+    """Opening the keypad microwave's door pauses cooking (a rule), so no step ends running with the door open;
+    without that rule the same goal is reachable and gets no proof."""
+    sim = _microwave()
+    goal = _goal(sim, "status=running", "door=open")
+    assert prove_unreachable(sim, sim.initial_state(), goal) is not None
+    data = yaml.safe_load((EXAMPLES / "keypad_microwave.yaml").read_text(encoding="utf-8"))
+    data["logic"]["rules"] = [r for r in data["logic"]["rules"] if r["id"] != "door_pauses"]
+    loose = Simulator(load_hag_dict(data))
+    assert prove_unreachable(loose, loose.initial_state(), goal) is None
+    assert shortest_plan(loose, loose.initial_state(), goal)
+
+
+# ----- v2 constructs: timers, chords, focus fields, hold-to-repeat, program stages, delay and keep-warm
+V2_ENUMS = {"a": ["a0", "a1", "a2"], "b": ["b0", "b1"],
+            "status": ["idle", "running", "finished", "delayed", "keep_warm", "paused"], "stage": ["none", "s1", "s2"]}
+
+
+@st.composite
+def v2_conditions(draw: st.DrawFn) -> dict[str, Any]:
+    """A guard of zero to two clauses on the enum variables, the focus and the two numeric fields."""
+    out: dict[str, Any] = {}
+    for comp in draw(st.lists(st.sampled_from(["a", "b", "status", "f", "x", "y"]), max_size=2, unique=True)):
+        if comp in ("x", "y"):
+            out[comp] = {draw(st.sampled_from(["ge", "le"])): draw(st.integers(0, 3))}
+        elif comp == "f":
+            out[comp] = draw(st.sampled_from(["x", "y", "none"]))
+        else:
+            out[comp] = draw(st.one_of(st.sampled_from(V2_ENUMS[comp][:4]),
+                                       st.sampled_from(V2_ENUMS[comp][:4]).map(lambda v: {"not": v})))
+    return out
+
+
+@st.composite
+def v2_effects(draw: st.DrawFn) -> dict[str, Any]:
+    """Effects on the enum variables, the numeric fields directly or through the focus, and the focus."""
+    effects: dict[str, Any] = {}
+    sets = {c: draw(st.sampled_from(V2_ENUMS[c][:3])) for c in
+            draw(st.lists(st.sampled_from(["a", "b", "status"]), max_size=2, unique=True))}
+    move = draw(st.sampled_from(["none", "inc", "dec", "clear", "next", "setf"]))
+    target = draw(st.sampled_from(["@f", "@f", "x"]))
+    if move in ("inc", "dec"):
+        effects[move] = {target: draw(st.integers(1, 2))}
+    elif move == "clear":
+        effects["clear"] = [target]
+    elif move == "next":
+        effects["next"] = "f"
+    elif move == "setf":
+        sets["f"] = draw(st.sampled_from(["x", "y", "none"]))
+    if sets:
+        effects["set"] = sets
+    return effects or {"set": {"a": "a1"}}
+
+
+@st.composite
+def v2_panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A random small v2 panel (keys with focus effects and hold-to-repeat, a chord, a timer, a program with
+    stages, a delayed start and keep-warm, an interlock, a rule) and a goal on it."""
+    parts: list[dict[str, Any]] = []
+    for k in range(draw(st.integers(2, 4))):
+        edges = []
+        for _ in range(draw(st.integers(1, 2))):
+            edge: dict[str, Any] = {"action": draw(st.sampled_from(["press", "press", "hold"])),
+                                    "effects": draw(v2_effects())}
+            if edge["action"] == "hold":
+                edge["duration"] = "2s"
+                if draw(st.booleans()):  # a repeating key steps a number, maybe through the focus
+                    edge["repeat"] = {"every": "1s"}
+                    edge["effects"] = {draw(st.sampled_from(["inc", "dec"])): {draw(st.sampled_from(["@f", "x"])): 1},
+                                       **({"set": {"a": "a2"}} if draw(st.booleans()) else {})}
+            for key in ("when", "requires"):
+                cond = draw(v2_conditions())
+                if cond:
+                    edge[key] = cond
+            edges.append(edge)
+        parts.append(_button(f"key_{k}", edges))
+    variables: list[dict[str, Any]] = [{"id": c, "name": c, "type": "enum", "values": v, "initial": v[0]}
+                                       for c, v in V2_ENUMS.items()]
+    variables += [{"id": "x", "name": "x", "type": "number", "min": 0, "max": 3,
+                   "at_end": draw(st.sampled_from(["clamp", "wrap"])), "initial": draw(st.integers(0, 3))},
+                  {"id": "y", "name": "y", "type": "number", "min": 0, "max": 2, "at_end": "clamp", "initial": 0},
+                  {"id": "f", "name": "field", "type": "focus", "fields": ["x", "y"],
+                   "initial": draw(st.sampled_from(["x", "y", "none"]))}]
+    logic: dict[str, Any] = {}
+    if draw(st.booleans()):
+        chord: dict[str, Any] = {"action": "hold", "duration": "2s", "effects": draw(v2_effects())}
+        cond = draw(v2_conditions())
+        if cond:
+            chord["requires"] = cond
+        logic["chords"] = [{"id": "both", "name": "both", "keys": ["key_0", "key_1"], **chord}]
+    if draw(st.booleans()):
+        logic["timers"] = [{"id": "t", "when": draw(v2_conditions()) or {"a": "a1"}, "after": "5s",
+                            "effects": draw(v2_effects())}]
+    if draw(st.booleans()):
+        logic["interlocks"] = [{"id": "lock", "when": draw(v2_conditions()) or {"b": "b1"},
+                                "blocks": {"parts": [f"key_{draw(st.integers(0, len(parts) - 1))}"]},
+                                "message": "locked"}]
+    if draw(st.booleans()):
+        logic["rules"] = [{"id": "r", "when": draw(v2_conditions()) or {"a": "a2"}, "set": {"b": "b0"}}]
+    if draw(st.booleans()):
+        program: dict[str, Any] = {"status": "status", "on_finish": {"set": {"a": draw(st.sampled_from(["a0", "a2"]))}}}
+        if draw(st.booleans()):
+            program["stages"] = [{"id": "s1", "duration": {"value": "1min"}}, {"id": "s2", "duration": {"value": "1min"}}]
+            program["stage"] = "stage"
+        else:
+            program["duration"] = {"value": "1min"}
+        if draw(st.booleans()):
+            program["delay"] = {"duration": {"value": "1min"}}
+        if draw(st.booleans()):
+            program["keep_warm"] = {"for": "2min"}
+        logic["program"] = program
+    hag = _panel_doc(parts, variables)
+    if logic:
+        hag["logic"] = logic
+    goal: dict[str, Any] = {}
+    for comp in draw(st.lists(st.sampled_from(["a", "b", "status", "stage", "x", "y", "f"]), min_size=1, max_size=3,
+                              unique=True)):
+        if comp in ("x", "y"):
+            goal[comp] = draw(st.one_of(st.integers(0, 4), st.integers(0, 4).map(lambda v: {"ge": v})))
+        elif comp == "f":
+            goal[comp] = draw(st.sampled_from(["x", "y", "none"]))
+        else:
+            goal[comp] = draw(st.sampled_from(V2_ENUMS[comp]))
+    return hag, goal
+
+
+def _panel_doc(parts: list[dict[str, Any]], variables: list[dict[str, Any]]) -> dict[str, Any]:
+    return {"schema_version": 2, "id": "random_panel", "category": "oven", "split": "train",
+            "document": {"id": "m", "brand": "T", "model": "T", "language": "en", "source": "test", "page_count": 1},
+            "pages": [{"number": 1, "type": "cover"}], "parts": parts, "variables": variables}
+
+
+V2_PROVED = {"unreachable": 0, "proved": 0}
+
+
+@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(v2_panels())
+def test_v2_proofs_are_sound(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
+    """Never a proof for a goal exhaustive search reaches, on panels with the v2 constructs."""
+    data, goal = panel
+    sim = Simulator(load_hag_dict(data))
+    assert reachability.prover(sim).unmodelled is None  # every construct here is modelled
+    blocked = prove_unreachable(sim, sim.initial_state(), goal)
+    truth = reachable(sim, goal)
+    if truth:
+        assert blocked is None, (goal, blocked)
+    else:
+        V2_PROVED["unreachable"] += 1
+        V2_PROVED["proved"] += blocked is not None
+
+
+def test_v2_proofs_are_not_vacuous() -> None:
+    """The v2 random panels do produce proofs."""
+    if V2_PROVED["unreachable"] < 10:
+        pytest.skip("run with test_v2_proofs_are_sound first")
+    assert V2_PROVED["proved"] >= V2_PROVED["unreachable"] // 4, V2_PROVED

@@ -18,9 +18,27 @@ goal "unknown", never a reachable one "unreachable"):
    tracked components exactly, the free ones by their value sets) and no interlock surely blocks it. The
    abstract states reachable from the start's projection contain the projection of every reachable state.
 
+The ways the state changes (sources) are every edge of a part and of a chord (a chord's pseudo-part: no
+interlock blocks it, its `requires` guard it), every rule, every timer (guarded by its `when`, its effects;
+when it fires is ignored) and the program's clock: its end (then keep-warm), the next stage, the delay's end
+(`delayed` -> `running`), the keep-warm's end, the switch to the delay status right after a start (only
+while some term of the delay's duration is above 0), and the stage's writes when the status starts or stops.
+Time is abstracted away: waiting may apply any of these while its status counts. An effect on `@focus` is
+one source per value of the focus variable (guarded by it), written on the field it names (`none`: no
+field), and `next` gives the next field (cyclic; from `none`, the first). A hold-to-repeat key is its press
+(the touch) and its hold edge applied any number of times; the interlocks checked before the touch block
+the repetitions only when neither the touch, the edge nor a rule changes what they read. The program's
+`remaining` (the time left, written by the clock) is never tracked: it may hold any value of its range.
+
+Exogenous events (`Hag.events`) are deliberately ignored: a plan never contains one, so a goal only an event
+reaches is unreachable for a plan (the verdict the planners need), though the appliance may get there.
+
 A goal clause no reachable abstract state (or value set) meets is blocked; the smallest set of clauses
 that cannot hold together is reported, with the actions that would establish each clause and what stops
-them (a guard on another clause's component, an effect that undoes it, an interlock).
+them (a guard on another clause's component, an effect that undoes it, an interlock). Only *settled*
+abstract states meet the goal: after every action or wait the engine applies the rules until nothing
+changes, so a state in which a rule surely applies and changes a tracked value is passed through, never
+ended in (used only where the rules provably settle: set/clear rules without a cycle; see `_rules_settle`).
 
 The analysis models the constructs of the HAG model it knows (the `_KNOWN` field lists): a HAG that sets
 any other field gets no proof (None), so a construct added later can never make it unsound.
@@ -35,30 +53,45 @@ from functools import lru_cache
 from typing import Any, Iterable, Mapping, Sequence
 
 from mage_cli.hag.conditions import value_matches
-from mage_cli.hag.model import Edge, Effects, Hag, Interlock, Part, Program, Rule
+from mage_cli.hag.model import NO_FOCUS, Chord, Edge, Effects, Event, Hag, Interlock, Part, Program, Repeat, Rule
+from mage_cli.hag.program import Const, Delay, KeepWarm, Read, Stage, Sum, Timer
 from mage_cli.hag.numeric import Numeric, NumericValueError
 from mage_cli.sim.symbolic.engine import Simulator, State
 
 MAX_ABSTRACT_STATES = 50_000  # joint values explored before the analysis gives up (no proof)
 MAX_PATTERN_PRODUCT = 200_000  # tracked components are added while the product of their domains stays below
 QUICK_PATTERN_PRODUCT = 300  # the same, for the proof tried before every search (it must cost ~1 ms)
+QUICK_ABSTRACT_STATES = 600  # the quick proof's second try: a larger pattern while its joint values stay this few
+QUICK_RETRY_PRODUCT = 2_000  # and the product of its domains this small
+QUICK_WORK = 6_000  # and the joint values times the sources moving them this few (a few ms)
 MAX_TRACKED_RANGE = 400  # a numeric variable with at most this many values may be tracked jointly
 MAX_NUMERIC_CLOSURE = 5_000  # a numeric variable's reachable values are computed when its range is this small
 
 # The fields of the HAG model this analysis reads; a HAG using any other field is not analysed.
+# `Hag.events` is read and deliberately ignored: an exogenous event is the environment's, and a plan never
+# contains one, so a goal only an event reaches is unreachable *for a plan* (the verdict planners need).
 _KNOWN: dict[type, frozenset[str]] = {
     Hag: frozenset({"id", "category", "split", "document", "pages", "parts", "variables", "objects", "locations",
-                    "interlocks", "rules", "program", "instance", "appearance", "raw", "source", "schema_version"}),
+                    "interlocks", "rules", "program", "instance", "appearance", "raw", "source", "schema_version",
+                    "timers", "chords", "events"}),
     Part: frozenset({"id", "name", "aliases", "kind", "type", "initial", "nodes", "edges", "unit", "quantity",
                      "max_presses", "pages", "layout", "shows", "lit", "boxes"}),
     Edge: frozenset({"action", "source", "target", "direction", "angle", "duration", "when", "requires",
-                     "message", "effects", "irreversible"}),
-    Effects: frozenset({"set", "append", "clear", "shift", "add"}),
+                     "message", "effects", "irreversible", "repeat"}),
+    Effects: frozenset({"set", "append", "clear", "shift", "add", "focus_shift", "focus_append", "focus_clear",
+                        "next", "focus_fields", "focus"}),
     Rule: frozenset({"id", "when", "effects"}),
-    # `expr` is a v2 program's parsed duration: with no stages, delay, keep-warm or `remaining`, waiting
-    # still only takes `running` to the end (the clock's elapsed time adds no value a goal clause reads)
-    Program: frozenset({"status", "duration", "on_finish", "expr"}),
+    # durations (`expr`, stages', delay's, keep-warm's, timers' `after`) are ignored: time is abstracted away
+    Program: frozenset({"status", "duration", "on_finish", "expr", "stages", "stage", "remaining", "delay",
+                        "keep_warm"}),
     Interlock: frozenset({"id", "when", "parts", "all_except", "message"}),
+    Timer: frozenset({"id", "when", "after", "effects", "restart", "restart_parts"}),
+    Chord: frozenset({"id", "name", "keys", "part"}),
+    Event: frozenset({"id", "name", "when", "effects"}),
+    Stage: frozenset({"id", "duration"}),
+    Delay: frozenset({"duration", "status", "until"}),
+    KeepWarm: frozenset({"duration", "status", "on_end"}),
+    Repeat: frozenset({"every_ms"}),
 }
 
 Clause = tuple[str, Any]  # (component, condition spec)
@@ -108,12 +141,17 @@ def _interval_meets(numeric: Numeric, spec: Mapping[str, Any]) -> bool:
 
 def _unmodelled(hag: Hag) -> str | None:
     """The first model field this analysis does not know that the HAG sets (None: everything is modelled)."""
-    objects: list[Any] = [hag, *hag.parts, *hag.rules, *hag.interlocks]
-    for part in hag.parts:
-        objects += [*part.edges, *(edge.effects for edge in part.edges)]
-    objects += [rule.effects for rule in hag.rules]
-    if hag.program is not None:
-        objects += [hag.program, hag.program.on_finish]
+    parts = [*hag.parts, *(chord.part for chord in hag.chords)]
+    objects: list[Any] = [hag, *parts, *hag.rules, *hag.interlocks, *hag.timers, *hag.chords, *hag.events]
+    for part in parts:
+        objects += [*part.edges, *(edge.effects for edge in part.edges), *(e.repeat for e in part.edges if e.repeat)]
+    objects += [rule.effects for rule in hag.rules] + [timer.effects for timer in hag.timers]
+    program = hag.program
+    if program is not None:
+        objects += [program, program.on_finish, *program.stages]
+        objects += [x for x in (program.delay, program.keep_warm) if x is not None]
+        if program.keep_warm is not None and program.keep_warm.on_end is not None:
+            objects.append(program.keep_warm.on_end)
     for obj in objects:
         known = _KNOWN.get(type(obj))
         if known is None:
@@ -139,37 +177,167 @@ class Reachability:
     def __init__(self, sim: Simulator) -> None:
         self.sim = sim
         self.unmodelled = _unmodelled(sim.hag)
+        program = sim.hag.program
+        # the program's `remaining` takes any value of its range while the clock counts: it is never tracked
+        self._countdown = frozenset({program.remaining} if program is not None and program.remaining else ())
         self.sources = self._sources()
         self._closures: dict[tuple[str, Any], frozenset[Any] | None] = {}
         self._proofs: dict[tuple, Blocked | None] = {}
+        self._settle: bool | None = None
         self._in_range: dict[tuple[str, str], bool] = {}  # (variable, spec): some value of the whole range meets it
 
     # ----- the model
     def _sources(self) -> list[_Source]:
         sim = self.sim
         out: list[_Source] = []
-        for part in sim.hag.parts:
+        for part in [*sim.hag.parts, *(chord.part for chord in sim.hag.chords)]:
             if part.is_display:
                 continue  # a display accepts no action
+            stateful = sim._stateful[part.id]
             for edge in part.edges:
                 guard: list[Clause] = []
-                if part.stateful and edge.source is not None:
+                if stateful and edge.source is not None:
                     guard.append((part.id, edge.source))
                 guard += list(edge.when.items()) + list(edge.requires.items())
-                target = (part.id, edge.target) if part.stateful and edge.target is not None else None
-                out.append(_Source(f"{edge.action}({part.name})", part.id, tuple(guard),
-                                   self._assigns(edge.effects, target), self._moves(edge.effects),
-                                   sim._locks[part.id]))
+                target = (part.id, edge.target) if stateful and edge.target is not None else None
+                # a chord's pseudo-part has no interlocks (they block parts, not chords: `Simulator._locks`)
+                locks = self._repeat_locks(part, edge) if edge.repeat is not None else sim._locks[part.id]
+                out += self._expand(f"{edge.action}({part.name})", part.id, guard, edge.effects, target, locks)
         for rule in sim.hag.rules:
-            out.append(_Source(f"rule {rule.id}", None, tuple(rule.when.items()), self._assigns(rule.effects),
-                               self._moves(rule.effects), ()))
-        program = sim.hag.program
-        if program is not None:
-            finish = None if ("status" in program.on_finish.set or program.status in program.on_finish.set) \
-                else (program.status, "finished")  # the engine's default end state
-            out.append(_Source("the program's end", None, ((program.status, "running"),),
-                               self._assigns(program.on_finish, finish), self._moves(program.on_finish), ()))
+            out += self._expand(f"rule {rule.id}", None, list(rule.when.items()), rule.effects)
+        for timer in sim.hag.timers:  # it fires only while its condition holds; when is ignored
+            out += self._expand(f"the {timer.id} timer", None, list(timer.when.items()), timer.effects)
+        if sim.hag.program is not None:
+            out += self._program_sources(sim.hag.program)
         return out
+
+    def _repeat_locks(self, part: Part, edge: Edge) -> tuple[Interlock, ...]:
+        """The interlocks that surely block every firing of a hold-to-repeat edge. The engine checks them once,
+        before the touch; the touch (a press) and each firing (with the rules after it) may then change what
+        they read, so only those reading nothing the touch, the edge or a rule writes still block a firing."""
+        written: set[str] = set(edge.effects.touched()) | {part.id}
+        for other in part.edges:
+            if other.action == "press":
+                written |= other.effects.touched()
+        for rule in self.sim.hag.rules:
+            written |= rule.effects.touched()
+        return tuple(lock for lock in self.sim._locks[part.id] if not written & set(lock.when))
+
+    def _program_sources(self, program: Program) -> list[_Source]:
+        """Waiting, as sources guarded by the counting statuses, with every write the clock can make
+        (`clock.Clock._fire` and `_status_changed`): the program's end (then keep-warm), the next stage, the
+        delay's end, the keep-warm's end, and the switch to the delay status right after a start."""
+        sim = self.sim
+        status = program.status
+        v2 = sim._clock is not None
+        delay = program.delay.status if v2 and program.delay is not None else None
+        warm = program.keep_warm.status if v2 and program.keep_warm is not None else None
+        running = ((status, "running"),)
+        written = program.on_finish.set.get(status)
+        if written is None and not v2 and "status" in program.on_finish.set:
+            finish = None  # the v1 engine writes no end status then
+        else:
+            final = "finished" if written is None else written
+            if warm is not None and final == "finished":
+                final = warm  # the end goes straight on into keep-warm
+            finish = None if final == written else (status, final)
+        out = self._expand("the program's end", None, list(running), program.on_finish, finish)
+        if not v2:
+            return out
+        stage = program.stage if program.stage is not None else None  # `program:stage` is never read by a goal
+        if stage is not None:
+            ids = [st.id for st in program.stages]
+            out += [_Source("the next stage", None, running + ((stage, here),), ((stage, nxt),), (), ())
+                    for here, nxt in zip(ids, ids[1:])]
+            others = [v for v in (self._domain(stage) or ()) if v not in ids]
+            if len(ids) > 1 and others:  # the clock reads a stage it does not know as the first one
+                out.append(_Source("the next stage", None, running + ((stage, others),), ((stage, ids[1]),), (), ()))
+            counting = ["running"] + ([delay] if delay else [])
+            out.append(_Source("a start", None, ((status, counting),), ((stage, ids[0]),), (), ()))
+            domain = self._domain(status)
+            idle = [v for v in domain if v not in counting + ["paused"]] if domain is not None else None
+            out.append(_Source("the program's stop", None, ((status, idle),) if idle else (),
+                               ((stage, sim.variables[stage].initial),), (), ()))
+        if delay is not None:
+            # the clock delays a start only while the delay lasts more than 0 s (`Clock._status_changed`)
+            out += [_Source("a delayed start", None, running + clauses, ((status, delay),), (), ())
+                    for clauses in self._positive(program.delay.duration)]
+            out.append(_Source("the delay's end", None, ((status, delay),), ((status, "running"),), (), ()))
+        if warm is not None:
+            on_end = program.keep_warm.on_end or Effects()
+            last = None if status in on_end.set and on_end.set[status] != warm else (status, "idle")
+            out += self._expand("the keep-warm's end", None, [(status, warm)], on_end, last)
+        return out
+
+    def _positive(self, expr: Any) -> list[tuple[Clause, ...]]:
+        """Guards one of which holds whenever duration `expr` lasts more than 0 s ([()]: no constraint known):
+        a sum of durations lasts while one of its terms does; a numeric variable (no keypad) while above 0."""
+        if isinstance(expr, Const):
+            return [()] if expr.seconds > 0 else []
+        if isinstance(expr, Sum):
+            out: list[tuple[Clause, ...]] = []
+            for term in expr.terms:
+                if isinstance(term, Read) and term.comp in self.sim.numerics \
+                        and self.sim.numerics[term.comp].min < 0:
+                    return [()]  # a negative term: the sum's sign says nothing of the others
+                out += [g for g in self._positive(term) if g not in out]
+            return out
+        if isinstance(expr, Read) and expr.comp in self.sim.numerics:
+            numeric = self.sim.numerics[expr.comp]
+            if numeric.entry is None and numeric.min >= 0:
+                return [((expr.comp, {"gt": 0}),)]
+        return [()]
+
+    def _expand(self, label: str, part: str | None, guard: list[Clause], effects: Effects,
+                target: tuple[str, Any] | None = None, locks: tuple[Interlock, ...] = ()) -> list[_Source]:
+        """The sources of one effect: one, or with `@focus` effects one per value of the focus variables,
+        guarded by it, the effects written on the field it names (as `Simulator.resolved_effects` does)."""
+        if not effects.focus:
+            return [_Source(label, part, tuple(guard), self._assigns(effects, target), self._moves(effects), locks)]
+        sim = self.sim
+        foci = sorted(set(effects.focus_shift) | set(effects.focus_append) | set(effects.focus_clear)
+                      | set(effects.next))
+        out = []
+        for values in itertools.product(*(self._focus_values(f, effects) for f in foci)):
+            now = dict(zip(foci, values))
+            extra = [(f, v) for f, v in now.items() if f not in effects.set and f not in effects.clear]
+            fields = {f: v for f, v in now.items() if v in sim.variables[f].fields}
+            moves = list(self._moves(effects))  # the engine's order: the plain effects, then the focused ones
+            for f, steps in effects.focus_shift.items():
+                if f in fields:
+                    moves.append((fields[f], "shift", steps))
+            for f, digits in effects.focus_append.items():
+                if f in fields:
+                    moves.append((fields[f], "digit", digits))
+            for f in effects.focus_clear:
+                if f in fields:
+                    moves.append((fields[f], "const", sim.variables[fields[f]].initial))
+            moves = [m for m in moves if m[0] in sim.numerics] + \
+                [m for m in moves if m[0] not in sim.numerics]
+            assigns = dict(self._assigns(effects))
+            for f, kind, arg in [m for m in moves if m[0] not in sim.numerics]:
+                assigns[f] = arg if kind == "const" else None  # typed digits: an open variable, never tracked
+            moves = [m for m in moves if m[0] in sim.numerics]
+            for f in effects.next:
+                order = sim.variables[f].fields
+                v = now[f]
+                assigns[f] = order[(order.index(v) + 1) % len(order)] if v in order else order[0]
+            if target is not None:
+                assigns[target[0]] = target[1]
+            text = ", ".join(f"{f}={v}" for f, v in now.items())
+            out.append(_Source(f"{label} [{text}]", part, tuple(guard) + tuple(extra),
+                               tuple((c, v) for c, v in assigns.items() if v is not None), tuple(moves), locks))
+        return out
+
+    def _focus_values(self, focus: str, effects: Effects) -> tuple[Any, ...]:
+        """The values a focus variable may have when the effects on its field apply: the one the same effects
+        set or clear it to (they apply first), else any of its domain (its fields and `none`)."""
+        sim = self.sim
+        if focus in effects.set:
+            return (effects.set[focus],)
+        if focus in effects.clear:
+            return (sim.variables[focus].initial,)
+        return self._domain(focus) or ()
 
     def _assigns(self, effects: Effects, last: tuple[str, Any] | None = None) -> tuple[tuple[str, Any], ...]:
         """Finite components an effect gives a value, in the engine's order (set, then clear, then the target)."""
@@ -199,6 +367,8 @@ class Reachability:
         moved by arithmetic only (a keypad's partial entries are not enumerated)."""
         if self._finite(comp):
             return True
+        if comp in self._countdown:
+            return False
         numeric = self.sim.numerics.get(comp)
         return numeric is not None and self._size(comp) <= MAX_TRACKED_RANGE and not any(
             c == comp and kind == "digit" for src in self.sources for c, kind, _ in src.moves)
@@ -207,11 +377,18 @@ class Reachability:
         numeric = self.sim.numerics.get(comp)
         if numeric is not None:
             return int(round((numeric.max - numeric.min) / numeric.step)) + 2
-        return len(self.sim.domain(comp) or ())
+        return len(self._domain(comp) or ())
 
     def _finite(self, comp: str) -> bool:
         sim = self.sim
-        return comp in sim.parts or (comp in sim.variables and sim.variables[comp].type == "enum")
+        return comp in sim.parts or (comp in sim.variables and sim.variables[comp].type in ("enum", "focus"))
+
+    def _domain(self, comp: str) -> tuple[Any, ...] | None:
+        """The simulator's domain, and a focus variable's: its fields and `none`."""
+        var = self.sim.variables.get(comp)
+        if var is not None and var.type == "focus":
+            return tuple(var.fields) + (NO_FOCUS,)
+        return self.sim.domain(comp)
 
     # ----- value sets (no guards)
     def values(self, comp: str, start: State) -> frozenset[Any] | None:
@@ -222,8 +399,8 @@ class Reachability:
             given = {value for src in self.sources for c, value in src.assigns if c == comp}
             return frozenset({have} | given)
         numeric = sim.numerics.get(comp)
-        if numeric is None:
-            return None  # digits variables, objects: any value
+        if numeric is None or comp in self._countdown:
+            return None  # digits variables, objects, the program's countdown (the clock writes it): any value
         key = (comp, have)
         if key not in self._closures:
             self._closures[key] = self._closure(comp, numeric, have)
@@ -280,20 +457,26 @@ class Reachability:
         return values is not None and all(_clause_holds(v, spec) for v in values)
 
     # ----- the proof
-    def prove(self, start: State, goal: Mapping[str, Any], limit: int = MAX_PATTERN_PRODUCT) -> Blocked | None:
+    def prove(self, start: State, goal: Mapping[str, Any], limit: int = MAX_PATTERN_PRODUCT,
+              states: int = MAX_ABSTRACT_STATES) -> Blocked | None:
         """Why `goal` cannot be reached from `start`, or None when the abstraction finds a way (the goal may
         still be unreachable: only the search can tell then). `limit` bounds the product of the tracked
-        components' domains: a smaller one is quicker and proves less."""
+        components' domains, `states` the joint values explored: smaller ones are quicker and prove less."""
         if self.unmodelled is not None or not goal:
             return None
         pattern = self._pattern(goal, limit)
-        key = (limit, tuple(sorted((c, repr(s)) for c, s in goal.items())),
+        key = (limit, states, tuple(sorted((c, repr(s)) for c, s in goal.items())),
                tuple(start[self.sim.index[c]] for c in self._watched(goal, pattern)))
         if key not in self._proofs:
             if len(self._proofs) > 10_000:
                 self._proofs.clear()
-            self._proofs[key] = self._prove(start, goal, pattern)
+            self._proofs[key] = self._prove(start, goal, pattern, states)
         return self._proofs[key]
+
+    def leaves_out(self, goal: Mapping[str, Any], limit: int) -> bool:
+        """Whether the pattern for `limit` leaves out a goal component that could be tracked."""
+        pattern = self._pattern(goal, limit)
+        return any(c in self.sim.index and c not in pattern and self._trackable(c) for c in goal)
 
     def _watched(self, goal: Mapping[str, Any], pattern: Sequence[str]) -> list[str]:
         """The components whose start value the proof depends on: tracked ones, and every numeric or finite
@@ -327,7 +510,7 @@ class Reachability:
             layer = list(dict.fromkeys(nxt))
         return pattern
 
-    def _prove(self, start: State, goal: Mapping[str, Any], pattern: list[str]) -> Blocked | None:
+    def _prove(self, start: State, goal: Mapping[str, Any], pattern: list[str], states: int) -> Blocked | None:
         sim = self.sim
         at = {c: i for i, c in enumerate(pattern)}
         sets: dict[str, frozenset[Any] | None] = {}
@@ -353,6 +536,8 @@ class Reachability:
             moves = tuple((at[c], kind, arg, sim.numerics[c]) for c, kind, arg in src.moves if c in at)
             if writes or moves:  # a source that changes nothing tracked moves no abstract state
                 compiled.append((checks, locks, writes, moves))
+        if states < MAX_ABSTRACT_STATES:  # a quick try: bound its work (joint values times sources), not its states
+            states = min(states, QUICK_WORK // max(1, len(compiled)))
         first = tuple(start[sim.index[c]] for c in pattern)
         seen = {first}
         queue = [first]
@@ -383,12 +568,74 @@ class Reachability:
                 if nxt not in seen:
                     seen.add(nxt)
                     queue.append(nxt)
-                    if len(seen) > MAX_ABSTRACT_STATES:
+                    if len(seen) > states:
                         return None
         tracked = [(c, s) for c, s in goal.items() if c in at]
-        if any(all(_clause_holds(state[at[c]], s) for c, s in tracked) for state in queue):
+        settled = self._settled(queue, at, value_set)
+        if any(all(_clause_holds(state[at[c]], s) for c, s in tracked) for state in settled):
             return None
-        return self._explain(tracked, queue, at)
+        return self._explain(tracked, settled, at)
+
+    def _settled(self, reached: list[tuple], at: Mapping[str, int], value_set: Any) -> list[tuple]:
+        """The reached joint values an action or a wait can end in: the start, and those in which no rule
+        surely applies and changes a tracked component (after every step the engine applies the rules until
+        nothing changes). Only where the rules surely settle so (`_rules_settle`)."""
+        if not self._rules_settle():
+            return reached
+        checks = []
+        for rule in self.sim.hag.rules:
+            if not all(c in at or self.must_hold(s, value_set(c)) for c, s in rule.when.items()):
+                continue
+            writes = tuple((at[c], v) for c, v in self._assigns(rule.effects) + tuple(
+                (c, a) for c, _, a in self._moves(rule.effects)) if c in at)
+            if writes:
+                checks.append((tuple((at[c], s) for c, s in rule.when.items() if c in at), writes))
+        if not checks:
+            return reached
+
+        def unsettled(state: tuple) -> bool:
+            return any(all(_clause_holds(state[i], s) for i, s in when) and any(state[i] != v for i, v in writes)
+                       for when, writes in checks)
+
+        return reached[:1] + [state for state in reached[1:] if not unsettled(state)]
+
+    def _rules_settle(self) -> bool:
+        """Whether the engine's rule loop (8 rounds at most) always ends with no rule changing anything: every
+        rule only sets or clears (applying it twice changes nothing more), no rule writes what a rule reads or
+        writes through a cycle, there are at most 6 rules, and none reads what the clock writes after the rules
+        (the stage, the time left)."""
+        if self._settle is None:
+            self._settle = self._compute_rules_settle()
+        return self._settle
+
+    def _compute_rules_settle(self) -> bool:
+        rules = self.sim.hag.rules
+        if not rules or len(rules) > 6:
+            return False
+        program = self.sim.hag.program
+        late = {c for c in (program.stage, program.remaining) if c} if program is not None else set()
+        writes, reads = [], []
+        for rule in rules:
+            e = rule.effects
+            if e.shift or e.add or e.append or e.focus:
+                return False
+            writes.append(set(e.set) | set(e.clear))
+            reads.append(set(rule.when))
+            if reads[-1] & late:
+                return False
+        edges = {i: [j for j in range(len(rules)) if j != i and writes[i] & (reads[j] | writes[j])]
+                 for i in range(len(rules))}
+        state: dict[int, int] = {}  # 1: on the path, 2: done
+
+        def cyclic(i: int) -> bool:
+            state[i] = 1
+            for j in edges[i]:
+                if state.get(j) == 1 or (j not in state and cyclic(j)):
+                    return True
+            state[i] = 2
+            return False
+
+        return not any(i not in state and cyclic(i) for i in range(len(rules)))
 
     # ----- the words
     def _explain(self, tracked: list[Clause], reached: list[tuple], at: Mapping[str, int]) -> Blocked:
@@ -440,7 +687,7 @@ class Reachability:
 
     def _compatible(self, comp: str, a: Any, b: Any) -> bool:
         numeric = self.sim.numerics.get(comp)
-        domain = tuple(numeric.grid()) + (numeric.lowest,) if numeric is not None else self.sim.domain(comp)
+        domain = tuple(numeric.grid()) + (numeric.lowest,) if numeric is not None else self._domain(comp)
         if domain is None:
             return True
         return any(_clause_holds(v, a) and _clause_holds(v, b) for v in domain)
@@ -494,5 +741,12 @@ def prover(sim: Simulator) -> Reachability:
 
 def prove_unreachable(sim: Simulator, start: State, goal: Mapping[str, Any], *, quick: bool = False) -> Blocked | None:
     """Why `goal` is unreachable from `start` (sound: never for a reachable goal), or None (no proof).
-    `quick` tracks fewer components jointly (the check tried before every search)."""
-    return prover(sim).prove(start, goal, QUICK_PATTERN_PRODUCT if quick else MAX_PATTERN_PRODUCT)
+    `quick` tracks fewer components jointly, or more while their joint values stay few (the check tried
+    before every search: a few ms at most)."""
+    proofs = prover(sim)
+    if not quick:
+        return proofs.prove(start, goal)
+    blocked = proofs.prove(start, goal, QUICK_PATTERN_PRODUCT)
+    if blocked is None and proofs.leaves_out(goal, QUICK_PATTERN_PRODUCT):  # a goal clause was not tracked
+        blocked = proofs.prove(start, goal, QUICK_RETRY_PRODUCT, QUICK_ABSTRACT_STATES)
+    return blocked
