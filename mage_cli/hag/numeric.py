@@ -211,6 +211,17 @@ class Numeric:
         """`steps` steps up (or down, when negative)."""
         return self.add(value, self._value(self._ticks(self.step) * steps) if self.decimals else self.step * steps)
 
+    def move(self, value: Any, kind: str, arg: Any) -> Any:
+        """One arithmetic move as the planners and the prover abstract effects: `shift` (steps), `add` (an
+        amount), `digit` (a typed digit; raises NumericValueError when refused) or `const` (the value `arg`)."""
+        if kind == "shift":
+            return self.shift(value, arg)
+        if kind == "add":
+            return self.add(value, arg)
+        if kind == "digit":
+            return self.type_digits(value, arg)
+        return arg
+
     # ----- keypad entry
     def digits_of(self, value: int | float | str) -> str:
         """The digits a keypad shows for `value` ('' for the empty field): a partial entry is its own digits."""

@@ -4,7 +4,6 @@ and a second variable with keys that move or reset both at once)."""
 
 from __future__ import annotations
 
-from collections import deque
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +14,7 @@ from hypothesis import strategies as st
 from mage_cli.errors import SearchLimitError
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.plan.action import Action
+from brute_force import fewest_actions
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.search import shortest_plan
@@ -89,20 +89,7 @@ def panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
 def brute_force_presses(sim: Simulator, goal: dict[str, Any]) -> int | None:
     """Fewest single presses (or other one-step actions, such as closing a door) from the initial state to
     the goal (None: unreachable)."""
-    start = sim.initial_state()
-    seen, queue = {start: 0}, deque([start])
-    while queue:
-        state = queue.popleft()
-        if sim.satisfies(state, goal):
-            return seen[state]
-        for action in sim.candidate_actions(state):
-            if presses(action) != 1:
-                continue
-            result = sim.apply(state, action)
-            if result.ok and result.state not in seen:
-                seen[result.state] = seen[state] + 1
-                queue.append(result.state)
-    return None
+    return fewest_actions(sim, goal, lambda state: (a for a in sim.candidate_actions(state) if presses(a) == 1))
 
 
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])

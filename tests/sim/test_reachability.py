@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 from mage_cli.errors import GoalUnreachableError
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.sim.symbolic import reachability
+from brute_force import fewest_actions
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.reachability import prove_unreachable
@@ -137,18 +138,10 @@ def reachable(sim: Simulator, goal: dict[str, Any]) -> bool:
 
 def fewest_presses(sim: Simulator, goal: dict[str, Any]) -> int:
     """Fewest one-press actions (a press, a hold, a door, a wait) from the initial state to the goal."""
-    start = sim.initial_state()
-    seen, queue = {start: 0}, deque([start])
-    while queue:
-        state = queue.popleft()
-        if sim.satisfies(state, goal):
-            return seen[state]
-        for action in sim.candidate_actions(state):
-            result = sim.apply(state, action)
-            if presses(action) == 1 and result.ok and result.state not in seen:
-                seen[result.state] = seen[state] + 1
-                queue.append(result.state)
-    raise AssertionError("reachable goal not reached")
+    found = fewest_actions(sim, goal, lambda state: (a for a in sim.candidate_actions(state) if presses(a) == 1))
+    if found is None:
+        raise AssertionError("reachable goal not reached")
+    return found
 
 
 PROVED = {"unreachable": 0, "proved": 0}

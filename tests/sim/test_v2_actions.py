@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import subprocess
 import sys
-from collections import deque
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +16,7 @@ from mage_cli.errors import ResolveError, SearchLimitError
 from mage_cli.hag.display import display_lines, flashing
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.plan.action import Action
+from brute_force import fewest_actions
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.search import shortest_plan
@@ -269,18 +269,7 @@ def brute_force(sim: Simulator, goal: dict[str, Any], longest_hold: int) -> int 
     actions = [Action("press", (p.name, 1)) for p in sim.hag.parts]
     actions += [Action("hold", (p.name, d)) for p in sim.hag.parts if "hold" in p.actions()
                 for d in range(0, longest_hold + 1)]
-    start = sim.initial_state()
-    seen, queue = {start: 0}, deque([start])
-    while queue:
-        state = queue.popleft()
-        if sim.satisfies(state, goal):
-            return seen[state]
-        for action in actions:
-            result = sim.apply(state, action)
-            if result.ok and result.state not in seen:
-                seen[result.state] = seen[state] + 1
-                queue.append(result.state)
-    return None
+    return fewest_actions(sim, goal, lambda state: actions)
 
 
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])

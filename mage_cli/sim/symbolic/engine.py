@@ -290,17 +290,7 @@ class Simulator:
         if not sep:
             raise ResolveError(f"not an assignment: {text!r}", fix="write component=value, e.g. door=open")
         name, value = name.strip(), value.strip()
-        key = _key(name)
-        comp = next((c for c in self.components if c == name or _key(c.replace("_", " ")) == key), None)
-        if comp is None and key in self._part_names:
-            comp = self._part_names[key]
-        if comp is None:
-            for table in (self.variables, self.objects):
-                comp = next((c for c, item in table.items() if _key(item.name) == key), comp)
-        if comp is None or comp not in self.index:
-            close = difflib.get_close_matches(key, [_key(c) for c in self.components], n=1)
-            raise ResolveError(f"no stateful part, variable or object called {name!r}", where=self.hag.id,
-                               fix=f"did you mean {close[0]!r}?" if close else f"use one of: {', '.join(self.components)}")
+        comp = self.resolve_component(name)
         if comp in self.parts:
             node = self._labels[comp].get(_squash(value))
             if node is None:

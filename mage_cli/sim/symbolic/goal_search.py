@@ -174,14 +174,9 @@ class _GoalSearch:
                     if result.ok:
                         yield (action,), result.state
             for actions in self.planner.entries(state, self.relevant.parts, goal):
-                current = state
-                for action in actions:
-                    result = sim.apply(current, action)
-                    if not result.ok:
-                        break
-                    current = result.state
-                else:
-                    yield actions, current
+                path = sim.trajectory(state, actions)
+                if path.ok:
+                    yield actions, path.end
 
     def _advance(self, flags: tuple[int, ...], state: State, actions: Step, end: State) -> tuple[int, ...]:
         """The flags after a step, following every state it passes through."""

@@ -173,17 +173,10 @@ class NumericPlanner:
         return shut_now
 
     def _apply_op(self, numeric: Numeric, value: Any, op: tuple[str, Any, int, bool]) -> Any:
-        kind, arg = op[0], op[1]
-        if kind == "shift":
-            return numeric.shift(value, arg)
-        if kind == "add":
-            return numeric.add(value, arg)
-        if kind == "digit":
-            try:
-                return numeric.type_digits(value, arg)
-            except NumericValueError:
-                return value
-        return arg
+        try:
+            return numeric.move(value, op[0], op[1])
+        except NumericValueError:  # a refused digit leaves the field as it was
+            return value
 
     def _repeat_reach(self, comp: str, part_id: str, value: Any) -> tuple[Any, ...]:
         """Values one hold of a hold-to-repeat key may leave `comp` at (relaxed: any number of its part's
@@ -609,14 +602,7 @@ def _value_graph(numeric: Numeric, ops: tuple[tuple[str, Any], ...]) -> dict[Any
     for value in queue:
         for index, (kind, arg) in enumerate(ops):
             try:
-                if kind == "shift":
-                    new = numeric.shift(value, arg)
-                elif kind == "add":
-                    new = numeric.add(value, arg)
-                elif kind == "digit":
-                    new = numeric.type_digits(value, arg)
-                else:
-                    new = arg
+                new = numeric.move(value, kind, arg)
             except NumericValueError:
                 continue
             if new == value:
@@ -799,14 +785,9 @@ def _successors(sim: Simulator, planner: NumericPlanner, state: State, relevant:
             if result.ok:
                 offer((action,), result.state)
     for actions in planner.entries(state, relevant.parts, goal):
-        current = state
-        for action in actions:
-            result = sim.apply(current, action)
-            if not result.ok:
-                break
-            current = result.state
-        else:
-            offer(actions, current)
+        path = sim.trajectory(state, actions)
+        if path.ok:
+            offer(actions, path.end)
     for nxt, (cost, actions) in best.items():
         yield actions, nxt, cost
 

@@ -418,15 +418,10 @@ class Reachability:
         queue = list(seen)
         for value in queue:
             for kind, arg in moves:
+                if kind == "const":
+                    continue  # constants are seeds already
                 try:
-                    if kind == "shift":
-                        new = numeric.shift(value, arg)
-                    elif kind == "add":
-                        new = numeric.add(value, arg)
-                    elif kind == "digit":
-                        new = numeric.type_digits(value, arg)
-                    else:
-                        continue
+                    new = numeric.move(value, kind, arg)
                 except NumericValueError:
                     continue  # the keypad refuses the digit: no new value
                 if new not in seen:
