@@ -20,11 +20,11 @@ from mage_cli.sim.symbolic.engine import Simulator, State
 from mage_cli.sim.symbolic.goal_search import plan_for_goal
 from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.search import shortest_plan
+from sim_testkit import press_key
 
 ROOT = Path(__file__).parent.parent.parent
 MICROWAVE_V1 = ROOT / "examples" / "hag" / "microwave.yaml"
 MICROWAVE_V2 = ROOT / "examples" / "hag_v2" / "keypad_microwave.yaml"
-PROV = {"page": 1, "status": "verified", "by": "test"}
 
 
 # ----- an independent reading of the semantics, for the brute force
@@ -125,12 +125,7 @@ def test_v1_plans_are_shortest_against_brute_force(goal: Goal) -> None:
 
 
 # ----- v2: presses, on small random panels
-def _key(pid: str, effects: dict[str, Any], requires: dict[str, Any] | None = None) -> dict[str, Any]:
-    edge: dict[str, Any] = {"action": "press", "effects": effects}
-    if requires:
-        edge["requires"] = requires
-    return {"id": pid, "name": pid.replace("_", " "), "kind": "button", "provenance": PROV,
-            "states": {"type": "momentary", "edges": [edge]}}
+_key = press_key
 
 
 @st.composite

@@ -7,28 +7,20 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from mage_cli.errors import SearchLimitError
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.plan.action import Action
-from brute_force import fewest_actions
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.search import shortest_plan
+from sim_testkit import PROV, assert_shortest_in_presses, fewest_actions, press_key
 
 MICROWAVE = Path(__file__).parent.parent.parent / "examples" / "hag_v2" / "keypad_microwave.yaml"
-PROV = {"page": 1, "status": "verified", "by": "test"}
 
 
-def _key(pid: str, effects: dict[str, Any], requires: dict[str, Any] | None = None) -> dict[str, Any]:
-    edge: dict[str, Any] = {"action": "press", "effects": effects}
-    if requires:
-        edge["requires"] = requires
-    return {"id": pid, "name": pid.replace("_", " "), "kind": "button", "provenance": PROV,
-            "states": {"type": "momentary", "edges": [edge]}}
+_key = press_key
 
 
 @st.composite
@@ -98,14 +90,7 @@ def test_plan_is_shortest_in_presses(panel: tuple[dict[str, Any], dict[str, Any]
     data, goal = panel
     sim = Simulator(load_hag_dict(data))
     expected = brute_force_presses(sim, goal)
-    if expected is None:
-        with pytest.raises(SearchLimitError):
-            shortest_plan(sim, sim.initial_state(), goal)
-        return
-    plan = shortest_plan(sim, sim.initial_state(), goal)
-    path = sim.trajectory(sim.initial_state(), plan)
-    assert path.ok and sim.satisfies(path.end, goal)
-    assert sum(presses(a) for a in plan) == expected, plan
+    assert_shortest_in_presses(sim, goal, expected)
 
 
 def test_press_n_is_one_line() -> None:
@@ -160,10 +145,4 @@ def test_shared_keys_keep_plans_shortest(panel: tuple[dict[str, Any], dict[str, 
                                                    {"from": "open", "to": "closed", "action": "close"}]}})
     sim = Simulator(load_hag_dict(data))
     expected = brute_force_presses(sim, goal)
-    if expected is None:
-        with pytest.raises(SearchLimitError):
-            shortest_plan(sim, sim.initial_state(), goal)
-        return
-    plan = shortest_plan(sim, sim.initial_state(), goal)
-    assert sim.satisfies(sim.trajectory(sim.initial_state(), plan).end, goal)
-    assert sum(presses(a) for a in plan) == expected, plan
+    assert_shortest_in_presses(sim, goal, expected)

@@ -19,14 +19,13 @@ from hypothesis import strategies as st
 from mage_cli.errors import GoalUnreachableError
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.sim.symbolic import reachability
-from brute_force import fewest_actions
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.reachability import prove_unreachable
 from mage_cli.sim.symbolic.search import shortest_plan
+from sim_testkit import PROV, fewest_actions
 
 EXAMPLES = Path(__file__).parent.parent.parent / "examples" / "hag_v2"
-PROV = {"page": 1, "status": "verified", "by": "test"}
 ENUMS = {"a": ["a0", "a1", "a2"], "b": ["b0", "b1"], "status": ["idle", "running", "finished"]}
 
 

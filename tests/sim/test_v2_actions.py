@@ -12,18 +12,16 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from mage_cli.errors import ResolveError, SearchLimitError
+from mage_cli.errors import ResolveError
 from mage_cli.hag.display import display_lines, flashing
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.plan.action import Action
-from brute_force import fewest_actions
 from mage_cli.sim.symbolic.engine import Simulator
-from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.search import shortest_plan
+from sim_testkit import PROV, assert_shortest_in_presses, fewest_actions
 
 ROOT = Path(__file__).parent.parent.parent
 EXAMPLE = ROOT / "examples" / "hag_v2" / "dehumidifier_actions.yaml"
-PROV = {"page": 1, "status": "verified", "by": "test"}
 
 
 @pytest.fixture(scope="module")
@@ -279,14 +277,7 @@ def test_plans_with_hold_to_repeat_are_shortest(panel: tuple[dict[str, Any], dic
     sim = Simulator(load_hag_dict(data))
     ring = max(v["max"] // v["step"] + 1 for v in data["variables"] if v["type"] == "number")
     expected = brute_force(sim, goal, longest_hold=3 + 2 * (ring + 1))  # round every ring at the slowest repeat
-    if expected is None:
-        with pytest.raises(SearchLimitError):
-            shortest_plan(sim, sim.initial_state(), goal)
-        return
-    plan = shortest_plan(sim, sim.initial_state(), goal)
-    path = sim.trajectory(sim.initial_state(), plan)
-    assert path.ok and sim.satisfies(path.end, goal)
-    assert sum(presses(a) for a in plan) == expected, plan
+    assert_shortest_in_presses(sim, goal, expected)
 
 
 def test_inline_chord_with_a_requirement() -> None:
