@@ -17,7 +17,7 @@ from mage_cli.hag.program import components as program_components
 from mage_cli.plan.action import Action
 from mage_cli.plan.text import parse_action
 from mage_cli.plan.values import Rotation, parse_duration
-from mage_cli.sim.symbolic.clock import Clock, EventLoopError, clock_components
+from mage_cli.sim.symbolic.clock import ELAPSED, Clock, EventLoopError, clock_components
 
 State = tuple  # one value per component, in Simulator.components order
 HELD = "held:"
@@ -120,14 +120,14 @@ class Simulator:
         self.variables = {v.id: v for v in hag.variables}
         self.objects = {o.id: o for o in hag.objects}
         self.locations = {loc.id: loc for loc in hag.locations}
+        self._clock_components = clock_components(hag)  # v2: the program's clock and the timers (none in v1)
         self.components: tuple[str, ...] = (
             tuple(p.id for p in hag.parts if p.stateful) + tuple(self.variables) + tuple(self.objects)
-            + clock_components(hag)  # v2: the program's clock and the timers (none in v1)
+            + self._clock_components
         )
         self.index = {c: i for i, c in enumerate(self.components)}
         self.numerics = hag.numerics  # numeric variable id -> declaration (schema_version 2)
-        self._clock = Clock(self, _Refused) if clock_components(hag) else None  # None: v1 semantics, no overhead
-        self._clock_components = clock_components(hag)
+        self._clock = Clock(self, _Refused) if self._clock_components else None  # None: v1 semantics, no overhead
         self._part_names = self._name_index([(p.id, p.name, p.aliases) for p in hag.parts])
         self._object_names = self._name_index([(o.id, o.name, o.aliases) for o in hag.objects])
         self._location_names = self._name_index([(l.id, l.name, ()) for l in hag.locations])
@@ -187,7 +187,7 @@ class Simulator:
             return self.variables[comp].initial
         if comp in self.objects:
             return self.objects[comp].initial
-        return 0 if comp == "program:elapsed" else None  # v2 clock components: nothing counted yet
+        return 0 if comp == ELAPSED else None  # v2 clock components: nothing counted yet
 
     # ----- states
     def initial_state(self) -> State:

@@ -30,7 +30,7 @@ from mage_cli.plan.action import Action
 from mage_cli.plan.goal import BROKEN, PENDING, Goal, GoalError, Monitor, merge_conditions, step_states
 from mage_cli.sim.symbolic.engine import Simulator, State
 from mage_cli.sim.symbolic.numeric_search import (PRESS, NumericPlanner, _merge_presses, independent_groups,
-                                                  numeric_planner, presses)
+                                                  numeric_moves, numeric_planner, press_bound, presses)
 from mage_cli.sim.symbolic.search import DEFAULT_MAX_EXPANSIONS, _abstraction, _heuristic_for, best_first, shortest_plan
 
 Node = tuple[State, tuple[int, ...]]  # (simulator state, monitor flags)
@@ -133,14 +133,7 @@ class _GoalSearch:
             return 0
         if self.planner is None:
             return self.lines(state, conds)
-        numerics = self.planner.numerics
-        total = 0
-        for group in independent_groups(self.planner.touch, conds):
-            plain = {c: v for c, v in group.items() if c not in numerics}
-            lines = self.lines(state, plain) if plain else 0
-            need = self.planner.bound(state, group)
-            total += PRESS * max(lines, need) + max(lines, 1 if need else 0)
-        return total
+        return press_bound(self.planner, self.lines, state, independent_groups(self.planner.touch, conds), conds)
 
     def successors(self, node: Node) -> Iterator[tuple[Step, Node, int]]:
         """(actions, next product state, cost): the cheapest way found to each next product state."""
@@ -165,18 +158,7 @@ class _GoalSearch:
         if self.planner is None:
             return
         for goal in self.shortcut_goals:
-            for part_id in sorted(self.relevant.parts):
-                if sim.parts[part_id].stateful:
-                    continue
-                for count in self.planner.jumps(state, part_id, goal):
-                    action = Action("press", (sim.parts[part_id].name, count))
-                    result = sim.apply(state, action)
-                    if result.ok:
-                        yield (action,), result.state
-            for actions in self.planner.entries(state, self.relevant.parts, goal):
-                path = sim.trajectory(state, actions)
-                if path.ok:
-                    yield actions, path.end
+            yield from numeric_moves(sim, self.planner, state, self.relevant, goal)
 
     def _advance(self, flags: tuple[int, ...], state: State, actions: Step, end: State) -> tuple[int, ...]:
         """The flags after a step, following every state it passes through."""

@@ -742,22 +742,46 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
     groups = independent_groups(planner.touch, goal)
 
     def h(state: State) -> int:
-        # No action changes components of two groups, so the groups' bounds add up; within a group one
-        # action may serve several clauses, so the max.
-        total_presses = total_lines = 0
-        for part in groups:
-            plain = {c: v for c, v in part.items() if c not in planner.numerics}
-            lines = lines_bound(state, plain) if plain else 0
-            need = planner.bound(state, part)
-            if len(part) > 1:  # a key that resets several clauses at once (Stop/Clear) merged them
-                need = max(need, planner.partitioned_bound(state, part, goal))
-            total_presses += max(lines, need)
-            total_lines += max(lines, 1 if need else 0)
-        return PRESS * total_presses + total_lines
+        return press_bound(planner, lines_bound, state, groups, goal)
 
     steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), h, lambda state: _successors(sim, planner, state, relevant, goal),
                        abstract, max_expansions, deadline=deadline)
     return _merge_presses(sim, start, [action for step in steps for action in step])
+
+
+def press_bound(planner: NumericPlanner, lines_bound: Callable[[State, Mapping[str, Any]], int], state: State,
+                groups: Sequence[Mapping[str, Spec]], goal: Mapping[str, Spec]) -> int:
+    """Admissible bound on the cost (PRESS per press, plus one per line) still needed to meet the goal's
+    `groups` (`independent_groups`) from `state`. No action changes components of two groups, so the
+    groups' bounds add up; within a group one action may serve several clauses, so the max."""
+    total_presses = total_lines = 0
+    for part in groups:
+        plain = {c: v for c, v in part.items() if c not in planner.numerics}
+        lines = lines_bound(state, plain) if plain else 0
+        need = planner.bound(state, part)
+        if len(part) > 1:  # a key that resets several clauses at once (Stop/Clear) merged them
+            need = max(need, planner.partitioned_bound(state, part, goal))
+        total_presses += max(lines, need)
+        total_lines += max(lines, 1 if need else 0)
+    return PRESS * total_presses + total_lines
+
+
+def numeric_moves(sim: Simulator, planner: NumericPlanner, state: State, relevant: Relevance,
+                  goal: Mapping[str, Spec]) -> Iterator[tuple[tuple[Action, ...], State]]:
+    """The v2 shortcuts from `state` toward `goal`, applied: `press(key, N)` jumps and typed keypad entries
+    (actions, next state), besides the single candidate actions every search tries."""
+    for part_id in sorted(relevant.parts):
+        if sim.parts[part_id].stateful:
+            continue
+        for count in planner.jumps(state, part_id, goal):
+            action = Action("press", (sim.parts[part_id].name, count))
+            result = sim.apply(state, action)
+            if result.ok:
+                yield (action,), result.state
+    for actions in planner.entries(state, relevant.parts, goal):
+        path = sim.trajectory(state, actions)
+        if path.ok:
+            yield actions, path.end
 
 
 def _successors(sim: Simulator, planner: NumericPlanner, state: State, relevant: Relevance,
@@ -775,19 +799,8 @@ def _successors(sim: Simulator, planner: NumericPlanner, state: State, relevant:
         result = sim.apply(state, action)
         if result.ok:
             offer((action,), result.state)
-    for part_id in relevant.parts:
-        part = sim.parts[part_id]
-        if part.stateful:
-            continue
-        for count in planner.jumps(state, part_id, goal):
-            action = Action("press", (part.name, count))
-            result = sim.apply(state, action)
-            if result.ok:
-                offer((action,), result.state)
-    for actions in planner.entries(state, relevant.parts, goal):
-        path = sim.trajectory(state, actions)
-        if path.ok:
-            offer(actions, path.end)
+    for actions, nxt in numeric_moves(sim, planner, state, relevant, goal):
+        offer(actions, nxt)
     for nxt, (cost, actions) in best.items():
         yield actions, nxt, cost
 
