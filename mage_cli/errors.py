@@ -50,13 +50,15 @@ class SearchLimitError(MageError):
 
 class GoalUnreachableError(SearchLimitError):
     """Verdict `unreachable`: no plan exists from this start; `condition` names the goal clauses that cannot
-    hold (together), `why` says in words what blocks them."""
+    hold (together), `why` says in words what blocks them; `proved`: the unreachability abstraction's
+    verdict (not an exhausted search)."""
 
     def __init__(self, message: str, *, condition: str, why: str, where: str | None = None,
-                 fix: str | None = None) -> None:
+                 fix: str | None = None, proved: bool = False) -> None:
         super().__init__(message, where=where, fix=fix)
         self.condition = condition
         self.why = why
+        self.proved = proved
 
 
 class PlanBudgetError(SearchLimitError):

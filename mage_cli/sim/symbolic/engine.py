@@ -47,11 +47,13 @@ class Refusal:
 
 @dataclass(frozen=True)
 class Relevance:
-    """What can influence a goal: part ids, whether object actions and waiting matter."""
+    """What can influence a goal: part ids, whether object actions and waiting matter, and the components
+    whose values decide anything a plan for the goal needs (`reads`, the goal's own among them)."""
 
     parts: frozenset[str]
     objects: bool
     wait: bool
+    reads: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -1031,8 +1033,9 @@ class Simulator:
                             needed |= set(lock.when)
                     changed = True
             for rule in self.hag.rules:
-                if rule.effects.touched() & needed and not set(rule.when) <= needed:
-                    needed |= set(rule.when)
+                rule_reads = set(rule.when) | rule.effects.reads()
+                if rule.effects.touched() & needed and not rule_reads <= needed:
+                    needed |= rule_reads
                     changed = True
             program = self.hag.program
             if self._clock is not None:
@@ -1049,9 +1052,26 @@ class Simulator:
                 for loc in self.locations.values():
                     needed |= set(loc.access)
                 changed = True
-        result = Relevance(frozenset(parts), objects, wait)
+        result = Relevance(frozenset(parts), objects, wait, frozenset(needed | self._refusal_reads(parts, objects, wait)))
         self._relevance[key] = result
         return result
+
+    def _refusal_reads(self, parts: set[str], objects: bool, wait: bool) -> set[str]:
+        """Components that decide whether a relevant action is refused, beyond its guards: a keypad field
+        that refuses a digit (the whole press is refused, its other effects with it), every object while
+        objects matter (the gripper holds one), and the clock while waiting matters."""
+        reads = set(self._clock_components) if wait else set()
+        if objects:
+            reads |= set(self.objects)
+        for part in self._operables:
+            if part.id not in parts:
+                continue
+            for edge in part.edges:
+                typed = set(edge.effects.append)
+                for focus in edge.effects.focus_append:
+                    typed |= set(self.variables[focus].fields or ()) | {focus}
+                reads |= {comp for comp in typed if comp in self.numerics}
+        return reads
 
     def _wait_matters(self, needed: set[str]) -> bool:
         """v2: whether waiting can change a needed component (the program's status or clock, what its end,

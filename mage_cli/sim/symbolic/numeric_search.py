@@ -26,14 +26,16 @@ space: jumps and typed entries are shortcuts with exactly the cost of their pres
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 from typing import Any, Callable, Hashable, Iterator, Mapping, Sequence
 
 from mage_cli.hag.conditions import holds, value_matches
 from mage_cli.hag.numeric import Numeric, NumericValueError
 from mage_cli.plan.action import Action
-from mage_cli.sim.symbolic.engine import Relevance, Simulator, State
-from mage_cli.sim.symbolic.search import best_first
+from mage_cli.sim.symbolic.engine import REPEAT_LIMIT, Relevance, Simulator, State
+from mage_cli.sim.symbolic.landmarks import landmarks_for
+from mage_cli.sim.symbolic.search import _Heuristic, best_first
 
 PRESS = 1024  # the cost of one press; each plan line adds 1, so fewer lines break ties between equal presses
 BOUND_BUDGET = 600  # values one heuristic search may visit before it settles for the depth reached
@@ -75,6 +77,9 @@ class NumericPlanner:
         # a hold-to-repeat key (v2) does many of its part's steps in one action: its op is "repeat", and
         # part_ops[(variable, part)] are that part's single steps, whose closure one hold may reach
         self.part_ops: dict[tuple[str, str], list[tuple[str, Any]]] = {}
+        # (variable, part) -> how many single steps one hold may make: each whole-second hold's firings, and
+        # one more for the touch (a press, when the part's press edge fires)
+        self.repeat_counts: dict[tuple[str, str], set[int]] = {}
         for part in sim.parts.values():  # with v2 chords (pseudo-parts)
             for edge in part.edges:
                 effects = edge.effects
@@ -98,6 +103,11 @@ class NumericPlanner:
                     self.part_ops.setdefault((comp, part.id), []).append((kind, arg))
                     if edge.repeat is not None:
                         kind, arg = "repeat", part.id
+                        counts = self.repeat_counts.setdefault((comp, part.id), set())
+                        start, touch = edge.duration or 0, _touch_steps(part, edge)
+                        for held in range(start, start + REPEAT_LIMIT):
+                            fired = edge.repeat.firings(start, held)
+                            counts.update(fired + t for t in touch)
                     self.ops[comp].append((kind, arg, self.gates[comp].index(gate), enables))
         # values a rule gives a variable without a press of its own (free), and those the program's end
         # gives it (one wait: one action, so one press in the count)
@@ -126,6 +136,7 @@ class NumericPlanner:
         self._shut: dict[tuple, frozenset[int]] = {}
         self._suffixes: dict[tuple, str | None] = {}
         self._reach: dict[tuple, tuple[Any, ...]] = {}
+        self._jumps: dict[tuple, tuple[int, ...]] = {}  # (variable, value, step, amount, goal spec) -> counts
         self.touch = _touch_sets(sim)
 
     # ----- the heuristic
@@ -148,6 +159,20 @@ class NumericPlanner:
                 self._bounds[key] = need
             best = max(best, need)
         return best
+
+    def achiever_presses(self, comp: str, value: Any, spec: Spec) -> int:
+        """The fewest operations on `comp` that take it from `value` (or from a constant some effect, rule or
+        wait sets) to one meeting `spec`, every gate open: a plan has at least this many presses of the
+        keys that may meet the clause (the landmark bound's weight; at least one)."""
+        key = ("achievers", comp, value, _spec_key(spec))
+        cached = self._bounds.get(key)
+        if cached is None:
+            # a press that sets a constant the clause does not accept is no achiever: walks from there count
+            consts = {op[1] for op in self.ops[comp] if op[0] == "const"}
+            starts = [value, *sorted((v for v in self.free[comp] | self.ends[comp] | consts if v is not None), key=repr)]
+            best = min(0 if _matches(v, spec) else self._relaxed_distance(comp, v, spec, BIG, OPEN) for v in starts)
+            cached = self._bounds[key] = max(1, best if best < BIG else 1)
+        return cached
 
     def _shut_gates(self, state: State, comp: str) -> frozenset[int]:
         """The gates of `comp`'s operations that are shut in `state` (a condition fails or an interlock blocks),
@@ -179,25 +204,54 @@ class NumericPlanner:
             return value
 
     def _repeat_reach(self, comp: str, part_id: str, value: Any) -> tuple[Any, ...]:
-        """Values one hold of a hold-to-repeat key may leave `comp` at (relaxed: any number of its part's
-        single steps, guards ignored), in a fixed order; a superset of what the hold reaches."""
+        """Values one hold of a hold-to-repeat key may leave `comp` at (relaxed: any of its part's single
+        steps at each firing, guards ignored, as many steps as some whole-second hold makes), in a fixed
+        order; a superset of what the hold reaches."""
         key = (comp, part_id, value)
         cached = self._reach.get(key)
         if cached is None:
-            numeric = self.numerics[comp]
-            steps = sorted(set(self.part_ops.get((comp, part_id), ())), key=repr)
-            seen, todo = {value}, [value]
-            while todo and len(seen) <= BOUND_BUDGET:
-                current = todo.pop()
-                for kind, arg in steps:
-                    nxt = self._apply_op(numeric, current, (kind, arg, 0, False))
-                    if nxt not in seen:
-                        seen.add(nxt)
-                        todo.append(nxt)
+            cached = self._reach[key] = tuple(sorted((v for v in self._hold_landings(comp, part_id, value) if v != value),
+                                                     key=repr))
             if len(self._reach) > 200_000:
                 self._reach.clear()
-            cached = self._reach[key] = tuple(sorted((v for v in seen if v != value), key=repr))
         return cached
+
+    def _hold_landings(self, comp: str, part_id: str, value: Any) -> set[Any]:
+        numeric = self.numerics[comp]
+        steps = sorted(set(self.part_ops.get((comp, part_id), ())), key=repr)
+        counts = self.repeat_counts.get((comp, part_id), set())
+        layers: list[frozenset[Any]] = [frozenset({value})]  # layers[i]: the values after exactly i steps
+        first: dict[frozenset[Any], int] = {layers[0]: 0}
+        cycle = None
+        top = max(counts, default=0)
+        while len(layers) <= top:
+            nxt = frozenset(self._apply_op(numeric, v, (kind, arg, 0, False)) for v in layers[-1] for kind, arg in steps)
+            if nxt in first or len(nxt) > BOUND_BUDGET or len(layers) > 4 * BOUND_BUDGET:
+                cycle = (first.get(nxt), len(layers))
+                break
+            first[nxt] = len(layers)
+            layers.append(nxt)
+        if cycle is not None and cycle[0] is None:  # too many values to walk: any number of steps
+            return self._closure(numeric, steps, value)
+        out: set[Any] = set()
+        for count in counts:
+            if count < len(layers):
+                out |= layers[count]
+            elif cycle is not None:
+                begin, length = cycle[0], cycle[1] - cycle[0]
+                out |= layers[begin + (count - begin) % length]
+        return out
+
+    def _closure(self, numeric: Numeric, steps: Sequence[tuple[str, Any]], value: Any) -> set[Any]:
+        seen, todo = {value}, [value]
+        while todo and len(seen) <= BOUND_BUDGET:
+            current = todo.pop()
+            for kind, arg in steps:
+                nxt = self._apply_op(numeric, current, (kind, arg, 0, False))
+                if nxt not in seen:
+                    seen.add(nxt)
+                    todo.append(nxt)
+        return seen
 
     def _restart(self, comp: str, spec: Spec) -> int:
         """The fewest presses to meet `spec` after some effect set the variable to a constant (a clear, a
@@ -477,31 +531,41 @@ class NumericPlanner:
         if not (effects.shift or effects.add):
             return
         counts: set[int] = set()
-        for comp in {*effects.shift, *effects.add}:
-            numeric = self.numerics[comp]
+        for comp in sorted({*effects.shift, *effects.add}):
             specs = self.targets(comp, goal)
-            if not specs:
-                continue
-            start = state[sim.index[comp]]
-            cycle = int(round((numeric.max - numeric.min) / numeric.step)) + 2
-            value, found = start, [False] * len(specs)
-            for n in range(1, cycle + 1):
-                new = value
-                if comp in effects.shift:
-                    new = numeric.shift(new, effects.shift[comp])
-                if comp in effects.add:
-                    new = numeric.add(new, effects.add[comp])
-                if new == value or (n > 1 and new == start):
-                    break  # clamped at an end, or round the ring
-                value = new
-                for i, spec in enumerate(specs):
-                    if not found[i] and _matches(value, spec):
-                        found[i] = True
-                        if n >= 2:
-                            counts.add(n)
-                if all(found):
-                    break
+            if specs:
+                key = (comp, state[sim.index[comp]], effects.shift.get(comp), effects.add.get(comp),
+                       _spec_key(goal.get(comp)))
+                found = self._jumps.get(key)
+                if found is None:
+                    if len(self._jumps) > 200_000:
+                        self._jumps.clear()
+                    found = self._jumps[key] = self._landings(comp, key[1], key[2], key[3], specs)
+                counts.update(found)
         yield from sorted(counts)
+
+    def _landings(self, comp: str, start: Any, shift: int | None, add: Any, specs: Sequence[Spec]) -> tuple[int, ...]:
+        """Press counts N >= 2 after which `shift`/`add` per press first land `comp` on a value of each spec."""
+        numeric = self.numerics[comp]
+        cycle = int(round((numeric.max - numeric.min) / numeric.step)) + 2
+        value, found, counts = start, [False] * len(specs), set()
+        for n in range(1, cycle + 1):
+            new = value
+            if shift is not None:
+                new = numeric.shift(new, shift)
+            if add is not None:
+                new = numeric.add(new, add)
+            if new == value or (n > 1 and new == start):
+                break  # clamped at an end, or round the ring
+            value = new
+            for i, spec in enumerate(specs):
+                if not found[i] and _matches(value, spec):
+                    found[i] = True
+                    if n >= 2:
+                        counts.add(n)
+            if all(found):
+                break
+        return tuple(sorted(counts))
 
     def entries(self, state: State, relevant_parts: frozenset[str], goal: Mapping[str, Spec]) -> Iterator[tuple[Action, ...]]:
         """Digit sequences (two or more presses) that turn a keypad field into a value meeting a target spec."""
@@ -534,6 +598,18 @@ class NumericPlanner:
                 if edge.action == "press" and digits is not None and len(digits) == 1:
                     keys.setdefault(digits, part.id)
         return keys
+
+
+def _touch_steps(part: Any, edge: Any) -> tuple[int, ...]:
+    """The steps the touch that begins a hold-to-repeat adds (the part's press edge fires first): none
+    without a press edge, one when every press edge has the repeat's effects and one of them always
+    fires (no `when`), else either."""
+    presses_ = [e for e in part.edges if e.action == "press"]
+    if not presses_:
+        return (0,)
+    if all(e.effects == edge.effects for e in presses_) and any(not e.when for e in presses_):
+        return (1,)
+    return (0, 1)
 
 
 def _shortest_suffix(numeric: Numeric, typed: str, spec: Any, digits: Sequence[str]) -> str | None:
@@ -732,9 +808,11 @@ def numeric_planner(sim: Simulator) -> NumericPlanner:
 
 
 def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Spec], *, max_expansions: int,
-                             lines_bound: Callable[[State, Mapping[str, Any]], int],
-                             abstract: Callable[[State], Hashable], deadline: float | None = None) -> list[Action]:
-    """A plan from `start` meeting `goal` with the fewest presses (then the fewest lines); deterministic."""
+                             lines_bound: _Heuristic,
+                             abstract: Callable[[State], Hashable], deadline: float | None = None,
+                             checkpoint: tuple[float, Callable[[], None]] | None = None) -> list[Action]:
+    """A plan from `start` meeting `goal` with the fewest presses (then the fewest lines); deterministic.
+    `deadline` and `checkpoint` are `best_first`'s."""
     if sim.satisfies(start, goal):
         return []
     planner = numeric_planner(sim)
@@ -745,25 +823,27 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
         return press_bound(planner, lines_bound, state, groups, goal)
 
     steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), h, lambda state: _successors(sim, planner, state, relevant, goal),
-                       abstract, max_expansions, deadline=deadline)
+                       abstract, max_expansions, deadline=deadline, checkpoint=checkpoint)
     return _merge_presses(sim, start, [action for step in steps for action in step])
 
 
-def press_bound(planner: NumericPlanner, lines_bound: Callable[[State, Mapping[str, Any]], int], state: State,
+def press_bound(planner: NumericPlanner, lines_bound: _Heuristic, state: State,
                 groups: Sequence[Mapping[str, Spec]], goal: Mapping[str, Spec]) -> int:
     """Admissible bound on the cost (PRESS per press, plus one per line) still needed to meet the goal's
     `groups` (`independent_groups`) from `state`. No action changes components of two groups, so the
     groups' bounds add up; within a group one action may serve several clauses, so the max."""
     total_presses = total_lines = 0
+    landmark = landmarks_for(planner.sim).count(state, goal, planner.achiever_presses)
     for part in groups:
         plain = {c: v for c, v in part.items() if c not in planner.numerics}
         lines = lines_bound(state, plain) if plain else 0
-        need = planner.bound(state, part)
+        need = max(planner.bound(state, part), lines_bound.presses(state, plain) if plain else 0)
         if len(part) > 1:  # a key that resets several clauses at once (Stop/Clear) merged them
             need = max(need, planner.partitioned_bound(state, part, goal))
         total_presses += max(lines, need)
         total_lines += max(lines, 1 if need else 0)
-    return PRESS * total_presses + total_lines
+    total_presses = max(total_presses, math.ceil(landmark - 1e-9))
+    return PRESS * total_presses + max(total_lines, 1 if total_presses else 0)
 
 
 def numeric_moves(sim: Simulator, planner: NumericPlanner, state: State, relevant: Relevance,

@@ -25,6 +25,7 @@ from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import HELD, Simulator, State
 
 DEFAULT_MAX_EXPANSIONS = 200_000
+FIRST_TRY_S = 0.5  # v2: seconds of search before the full unreachability proof is tried
 
 
 class _Heuristic:
@@ -35,6 +36,7 @@ class _Heuristic:
         touched = self._touched_by_effects(sim)
         self.additive = [c for c in sim.components if (c in sim.parts or c in sim.objects) and c not in touched]
         self.distances = {c: self._distances(c) for c in self.additive}
+        self._press_tables: dict[str, dict[Any, dict[Any, int]]] | None = None  # v2, built on first use
 
     @staticmethod
     def _touched_by_effects(sim: Simulator) -> set[str]:
@@ -104,6 +106,47 @@ class _Heuristic:
                 other = max(other, self._bound_other(comp, have, want))
         return max(additive, other)
 
+    def presses(self, state: State, goal: Mapping[str, Any]) -> int:
+        """schema_version 2: admissible bound on the presses (each other action one) from `state` to `goal`'s
+        clauses on parts, objects and non-numeric variables, from each component's own transition graph
+        (`_press_distances`); parts no effect touches add up, the others take the max."""
+        tables = self._press_tables
+        if tables is None:
+            tables = self._press_tables = self._press_distances()
+        index = self.sim.index
+        additive = other = 0
+        for comp, want in goal.items():
+            have = state[index[comp]]
+            if have == want:
+                continue
+            table = tables.get(comp)
+            if table is not None:
+                need = table.get(have, {}).get(want, 1)
+            elif comp in self.distances:
+                need = self.distances[comp].get(have, {}).get(want, 1)
+            else:
+                need = self._bound_other(comp, have, want)
+            if comp in self.distances:
+                additive += need
+            else:
+                other = max(other, need)
+        return max(additive, other)
+
+    def _press_distances(self) -> dict[str, dict[Any, dict[Any, int]]]:
+        """Per stateful part and non-numeric variable: value -> value -> fewest presses over the moves of
+        `Landmarks.moves` (every other component's conditions ignored)."""
+        from mage_cli.sim.symbolic.landmarks import landmarks_for
+
+        out: dict[str, dict[Any, dict[Any, int]]] = {}
+        for comp, moves in landmarks_for(self.sim).moves().items():
+            graph = nx.DiGraph()
+            graph.add_nodes_from(landmarks_for(self.sim).domains[comp])
+            for src, dst, _, cost in moves:
+                if not graph.has_edge(src, dst) or graph[src][dst]["weight"] > cost:
+                    graph.add_edge(src, dst, weight=cost)
+            out[comp] = {k: dict(v) for k, v in nx.all_pairs_dijkstra_path_length(graph)}
+        return out
+
     def _bound_other(self, comp: str, have: Any, want: Any) -> int:
         var = self.sim.variables.get(comp)
         if var is not None and var.type == "digits":
@@ -141,10 +184,7 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
         _raise_if_blocked(sim, start, goal, quick=True)  # outside the try: its verdict needs no second proof
     try:
         if sim.hag.counts_presses:  # schema_version 2: fewest presses, numeric variables by arithmetic
-            from mage_cli.sim.symbolic.numeric_search import shortest_plan_in_presses
-
-            return shortest_plan_in_presses(sim, start, goal, max_expansions=max_expansions, lines_bound=heuristic,
-                                            abstract=_abstraction(sim, goal), deadline=deadline)
+            return _plan_in_presses(sim, start, goal, max_expansions, heuristic, deadline)
         if sim.satisfies(start, goal):
             return []
         relevant = sim.relevance(goal)
@@ -157,11 +197,25 @@ def shortest_plan(sim: Simulator, start: State, goal: Mapping[str, Any], *,
         _raise_if_blocked(sim, start, goal, quick=not sim.hag.counts_presses)
         raise
     except GoalUnreachableError as err:
+        if err.proved:  # the abstraction's verdict, from the search's checkpoint: said once is enough
+            raise
         _raise_if_blocked(sim, start, goal, quick=not sim.hag.counts_presses)  # its words, where it finds them
         condition = " and ".join(_clause_text(sim, c, s) for c, s in goal.items())
         raise GoalUnreachableError(f"no plan reaches {condition}: {err.why}", condition=condition, why=err.why,
                                    where=sim.hag.id, fix=err.fix) from None
     return [action for step in steps for action in step]
+
+
+def _plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Any], max_expansions: int,
+                     heuristic: _Heuristic, deadline: float | None) -> list[Action]:
+    """The v2 search, with the full unreachability proof run once the search has taken `FIRST_TRY_S`: an
+    impossible request is answered in the proof's time, not the budget's, and a plan found sooner pays
+    nothing for it. The proof ends the search or changes nothing in it, so the plan is deterministic."""
+    from mage_cli.sim.symbolic.numeric_search import shortest_plan_in_presses
+
+    return shortest_plan_in_presses(sim, start, goal, max_expansions=max_expansions, lines_bound=heuristic,
+                                    abstract=_abstraction(sim, goal), deadline=deadline,
+                                    checkpoint=(time.monotonic() + FIRST_TRY_S, lambda: _raise_if_blocked(sim, start, goal)))
 
 
 def _clause_text(sim: Simulator, comp: str, spec: Any) -> str:
@@ -179,7 +233,7 @@ def _raise_if_blocked(sim: Simulator, start: State, goal: Mapping[str, Any], *, 
     if blocked is not None:
         raise GoalUnreachableError(f"no plan reaches {blocked.condition}: {blocked.why}", condition=blocked.condition,
                                    why=blocked.why, where=sim.hag.id,
-                                   fix="drop or change one of those goal clauses") from None
+                                   fix="drop or change one of those goal clauses", proved=True) from None
 
 
 Step = tuple[Action, ...]
@@ -187,7 +241,8 @@ Step = tuple[Action, ...]
 
 def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h: Callable[[State], float],
                successors: Callable[[State], Iterator[tuple[Step, State, int]]], abstract: Callable[[State], Hashable],
-               max_expansions: int, *, deadline: float | None = None) -> list[Step]:
+               max_expansions: int, *, deadline: float | None = None,
+               checkpoint: tuple[float, Callable[[], None]] | None = None) -> list[Step]:
     """A* from `start` to a state where `is_goal` holds: the steps (each a tuple of actions) of a cheapest path.
 
     `successors(state)` gives (step, next state, cost); states equal under `abstract` are one search
@@ -197,6 +252,8 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
 
     Raises PlanBudgetError after `max_expansions` expanded states or past `deadline` (a `time.monotonic()`
     instant), and GoalUnreachableError when every state reachable through `successors` was expanded.
+    `checkpoint` (instant, call): once past the instant, the call runs once, between two expansions (it may
+    raise to end the search with its verdict).
     """
     counter = itertools.count()
     began = time.monotonic()
@@ -216,6 +273,9 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
             raise PlanBudgetError(f"no plan found within {max_expansions} expanded states (verdict unknown)",
                                   budget="states", states=max_expansions, seconds=time.monotonic() - began,
                                   where=sim.hag.id, fix="raise the states budget (--max-states, max_expansions), or check that the goal is reachable")
+        if checkpoint is not None and expansions & 63 == 1 and time.monotonic() > checkpoint[0]:
+            call, checkpoint = checkpoint[1], None
+            call()
         if deadline is not None and expansions & 63 == 1 and time.monotonic() > deadline:  # every 64th, from the 1st
             seconds = time.monotonic() - began
             raise PlanBudgetError(f"no plan found within the time limit ({seconds:.2f} s, {expansions} expanded "
@@ -242,18 +302,23 @@ def _only_emptiness_tested(sim: Simulator, var: str) -> bool:
 
 
 def _abstraction(sim: Simulator, goal: Mapping[str, Any]) -> Callable[[State], Hashable]:
-    """A bisimulation key for search: digits typed on a keypad that the goal does not name and that the
-    appliance only tests for emptiness differ only by their length (any digits start the program)."""
-    indices = [sim.index[v.id] for v in sim.hag.variables
-               if v.type == "digits" and v.id not in goal and _only_emptiness_tested(sim, v.id)]
-    if not indices:
+    """A bisimulation key for search (states with one key have the same plans, at the same costs):
+    - components nothing relevant to the goal reads (`Relevance.reads`: no guard, selector, interlock, rule,
+      duration or refusal of an action that matters) are dropped: the clock's hours while the goal is a
+      cooking time, say, whatever the same key sets them to;
+    - digits typed on a keypad that the goal does not name and that the appliance only tests for emptiness
+      differ only by their length (any digits start the program)."""
+    reads = sim.relevance(goal).reads
+    kept = [i for i, comp in enumerate(sim.components) if comp in reads or comp in goal]
+    lengths = {sim.index[v.id] for v in sim.hag.variables
+               if v.type == "digits" and v.id not in goal and _only_emptiness_tested(sim, v.id)}
+    if len(kept) == len(sim.components) and not lengths:
         return lambda state: state
+    if not lengths:
+        return lambda state: tuple([state[i] for i in kept])
 
     def key(state: State) -> Hashable:
-        values = list(state)
-        for i in indices:
-            values[i] = len(values[i])
-        return tuple(values)
+        return tuple([len(state[i]) if i in lengths else state[i] for i in kept])
 
     return key
 
