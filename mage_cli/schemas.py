@@ -105,8 +105,63 @@ def check_version(kind: str, data: Any, where: str) -> None:
         )
 
 
+# keywords of JSON Schema 2019-09/2020-12 with no draft-07 form: a schema using one gets no fast check
+_NEWER_KEYWORDS = frozenset({"prefixItems", "unevaluatedProperties", "unevaluatedItems", "dependentRequired",
+                             "$dynamicRef", "$dynamicAnchor", "$recursiveRef", "$recursiveAnchor", "$anchor",
+                             "minContains", "maxContains"})
+
+
+def _as_draft7(node: Any) -> Any:
+    """A schema in draft-07 terms (`dependentSchemas` is draft-07's `dependencies`), or None when it uses a
+    keyword draft-07 cannot say or a reference outside itself."""
+    if isinstance(node, dict):
+        out: dict[str, Any] = {}
+        for key, value in node.items():
+            if key in _NEWER_KEYWORDS or (key == "$ref" and not str(value).startswith("#")):
+                return None
+            if key == "$schema":
+                out[key] = "http://json-schema.org/draft-07/schema#"
+                continue
+            converted = _as_draft7(value) if key not in ("const", "enum", "default", "examples") else value
+            if converted is None and value is not None:
+                return None
+            out["dependencies" if key == "dependentSchemas" else key] = converted
+        return out
+    if isinstance(node, list):
+        items = [_as_draft7(v) for v in node]
+        return None if any(i is None and v is not None for i, v in zip(items, node)) else items
+    return node
+
+
+@lru_cache(maxsize=None)
+def _fast_check(name: str) -> Any:
+    """A compiled check of schema `name` (fastjsonschema: the HAG schema in about a tenth of jsonschema's
+    time), or None when the schema or the package does not allow one. It only ever says "valid": any
+    failure goes to jsonschema, whose messages mage reports."""
+    try:
+        import fastjsonschema
+    except ImportError:
+        return None
+    schema = _as_draft7(load_schema(name))
+    if schema is None:
+        return None
+    check = fastjsonschema.compile(schema)
+
+    def valid(data: Any) -> bool:
+        try:
+            check(data)
+        except fastjsonschema.JsonSchemaException:
+            return False
+        return True
+
+    return valid
+
+
 def iter_errors(name: str, data: Any) -> Iterator[tuple[tuple, str]]:
     """Schema errors as (json path, message), in a stable order."""
+    fast = _fast_check(name)
+    if fast is not None and fast(data):
+        return
     errors = sorted(validator(name).iter_errors(data), key=lambda e: (list(map(str, e.absolute_path)), e.message))
     for error in errors:
         yield tuple(error.absolute_path), _describe(error)

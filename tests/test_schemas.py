@@ -1,0 +1,70 @@
+"""The compiled schema check (mage_cli/schemas.py): it only ever answers "valid" where jsonschema would, so the
+messages users see stay jsonschema's; checked on the shipped HAGs and random mutations of them."""
+
+from __future__ import annotations
+
+import copy
+import random
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from mage_cli.schemas import _as_draft7, _fast_check, iter_errors, validator
+
+ROOT = Path(__file__).parent.parent
+VALUES: list[Any] = [1, "x", None, [], {}, True, -3.5, "Bad Id!", 0, "1", "a,b", {"a": 1}, [1], "", "press", "1s",
+                     {"inc": "x"}]
+
+
+def _docs() -> list[dict[str, Any]]:
+    paths = sorted((ROOT / "examples").rglob("*.yaml")) + sorted((ROOT / "tests" / "fixtures").rglob("*.yaml"))
+    docs = [yaml.safe_load(p.read_text(encoding="utf-8")) for p in paths]
+    return [d for d in docs if isinstance(d, dict) and "parts" in d]
+
+
+def _mutate(doc: dict[str, Any], rng: random.Random) -> dict[str, Any]:
+    doc = copy.deepcopy(doc)
+    for _ in range(rng.randint(1, 3)):
+        node: Any = doc
+        for _ in range(rng.randint(0, 6)):
+            if isinstance(node, dict) and node:
+                node = node[rng.choice(sorted(node))]
+            elif isinstance(node, list) and node:
+                node = rng.choice(node)
+        if isinstance(node, dict) and node:
+            key, roll = rng.choice(sorted(node)), rng.random()
+            if roll < 0.3:
+                del node[key]
+            elif roll < 0.7:
+                node[key] = copy.deepcopy(rng.choice(VALUES))
+            else:
+                node[rng.choice(["extra", "repeat", "timers", "chords", "events", "delay", "when"])] = copy.deepcopy(rng.choice(VALUES))
+        elif isinstance(node, list):
+            node.append(copy.deepcopy(rng.choice(VALUES)))
+    return doc
+
+
+def test_the_fast_check_never_passes_what_jsonschema_refuses() -> None:
+    fast = _fast_check("hag")
+    assert fast is not None  # fastjsonschema is a base dependency
+    rng = random.Random(0)
+    docs = _docs()
+    assert len(docs) >= 20
+    refused = 0
+    for doc in docs:
+        for candidate in [doc] + [_mutate(doc, rng) for _ in range(25)]:
+            slow = validator("hag").is_valid(candidate)
+            refused += not slow
+            assert fast(candidate) == slow
+            assert (list(iter_errors("hag", candidate)) == []) == slow
+    assert refused > 100  # the mutations do break documents
+
+
+def test_schemas_draft07_cannot_say_get_no_fast_check() -> None:
+    assert _as_draft7({"type": "array", "prefixItems": [{"type": "string"}]}) is None
+    assert _as_draft7({"properties": {"a": {"$ref": "other.schema.json#/x"}}}) is None
+    converted = _as_draft7({"$schema": "https://json-schema.org/draft/2020-12/schema",
+                            "dependentSchemas": {"a": {"required": ["b"]}}, "enum": [{"prefixItems": 1}]})
+    assert converted == {"$schema": "http://json-schema.org/draft-07/schema#",
+                         "dependencies": {"a": {"required": ["b"]}}, "enum": [{"prefixItems": 1}]}
