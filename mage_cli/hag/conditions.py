@@ -3,7 +3,7 @@ condition that the HAG layer (displays), the simulator and plan compilation shar
 
 from __future__ import annotations
 
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Hashable, Mapping
 
 from mage_cli.hag.numeric import compare
 
@@ -43,3 +43,12 @@ def first_failing(condition: Mapping[str, Any], get: Callable[[str], Any]) -> tu
         elif not value_matches(actual, spec):
             return comp, spec
     return None
+
+
+def spec_key(spec: Any) -> Hashable:
+    """A hashable form of a condition spec (mappings and lists made tuples), for memo keys."""
+    if isinstance(spec, dict):
+        return tuple(sorted((k, spec_key(v)) for k, v in spec.items()))
+    if isinstance(spec, (list, tuple)):
+        return tuple(spec_key(v) for v in spec)
+    return spec

@@ -43,6 +43,12 @@ def fewest_actions(sim: Simulator, goal: dict[str, Any], actions: Callable[[Stat
     return None
 
 
+def fewest_single_presses(sim: Simulator, goal: dict[str, Any]) -> int | None:
+    """Fewest single presses (or other one-step actions, such as closing a door) from the initial state to
+    the goal (None: unreachable)."""
+    return fewest_actions(sim, goal, lambda state: (a for a in sim.candidate_actions(state) if presses(a) == 1))
+
+
 def assert_shortest_in_presses(sim: Simulator, goal: dict[str, Any], expected: int | None) -> None:
     """The planner's plan reaches `goal` with `expected` presses (the brute-force count), or, when brute
     force finds none, the planner says there is none."""

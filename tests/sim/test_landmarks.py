@@ -17,7 +17,7 @@ from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.landmarks import landmarks_for
 from mage_cli.sim.symbolic.numeric_search import PRESS, independent_groups, numeric_planner, press_bound, presses
 from mage_cli.sim.symbolic.search import _abstraction, _heuristic_for, shortest_plan
-from sim_testkit import PROV, assert_shortest_in_presses, fewest_actions, press_key
+from sim_testkit import PROV, assert_shortest_in_presses, fewest_single_presses, press_key
 
 EXAMPLES = Path(__file__).parent.parent.parent / "examples" / "hag_v2"
 
@@ -77,16 +77,12 @@ def panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
     return hag, goal
 
 
-def _brute(sim: Simulator, goal: dict[str, Any]) -> int | None:
-    return fewest_actions(sim, goal, lambda state: (a for a in sim.candidate_actions(state) if presses(a) == 1))
-
-
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(panels())
 def test_bounds_are_admissible_and_plans_shortest(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
     data, goal = panel
     sim = Simulator(load_hag_dict(data))
-    expected = _brute(sim, goal)
+    expected = fewest_single_presses(sim, goal)
     start = sim.initial_state()
     planner = numeric_planner(sim)
     if expected is not None:

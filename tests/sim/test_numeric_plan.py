@@ -15,7 +15,7 @@ from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.numeric_search import presses
 from mage_cli.sim.symbolic.search import shortest_plan
-from sim_testkit import PROV, assert_shortest_in_presses, fewest_actions, press_key
+from sim_testkit import PROV, assert_shortest_in_presses, fewest_single_presses, press_key
 
 MICROWAVE = Path(__file__).parent.parent.parent / "examples" / "hag_v2" / "keypad_microwave.yaml"
 
@@ -78,18 +78,12 @@ def panels(draw: st.DrawFn) -> tuple[dict[str, Any], dict[str, Any]]:
     return hag, goal
 
 
-def brute_force_presses(sim: Simulator, goal: dict[str, Any]) -> int | None:
-    """Fewest single presses (or other one-step actions, such as closing a door) from the initial state to
-    the goal (None: unreachable)."""
-    return fewest_actions(sim, goal, lambda state: (a for a in sim.candidate_actions(state) if presses(a) == 1))
-
-
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(panels())
 def test_plan_is_shortest_in_presses(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
     data, goal = panel
     sim = Simulator(load_hag_dict(data))
-    expected = brute_force_presses(sim, goal)
+    expected = fewest_single_presses(sim, goal)
     assert_shortest_in_presses(sim, goal, expected)
 
 
@@ -144,5 +138,5 @@ def test_shared_keys_keep_plans_shortest(panel: tuple[dict[str, Any], dict[str, 
                                          "edges": [{"from": "closed", "to": "open", "action": "open"},
                                                    {"from": "open", "to": "closed", "action": "close"}]}})
     sim = Simulator(load_hag_dict(data))
-    expected = brute_force_presses(sim, goal)
+    expected = fewest_single_presses(sim, goal)
     assert_shortest_in_presses(sim, goal, expected)

@@ -16,7 +16,7 @@ from collections import Counter
 from functools import lru_cache
 from typing import Any, Callable, Hashable, Mapping, Sequence
 
-from mage_cli.hag.conditions import holds
+from mage_cli.hag.conditions import holds, spec_key
 from mage_cli.hag.model import Edge, Effects
 from mage_cli.sim.symbolic.engine import Simulator, State
 
@@ -24,14 +24,6 @@ WAIT = ("wait",)  # the achiever id of waiting (the program's end, keep-warm, ti
 Achievers = frozenset[Hashable]
 Fact = tuple[str, tuple[Any, ...]]  # a finite-domain component and the values that make the fact true
 Move = tuple[Any, Any, Hashable, int]  # (from value, to value, achiever id or None for a rule, presses)
-
-
-def _key(spec: Any) -> Hashable:
-    if isinstance(spec, dict):
-        return tuple(sorted((k, _key(v)) for k, v in spec.items()))
-    if isinstance(spec, (list, tuple)):
-        return tuple(_key(v) for v in spec)
-    return spec
 
 
 class Landmarks:
@@ -91,7 +83,7 @@ class Landmarks:
     def _weight(self, comp: str, value: Any, spec: Any, achievers: Achievers) -> int:
         """Presses of `achievers` any walk of `comp` from `value` to a value meeting `spec` makes (the other
         moves free): a menu key pressed three times round to Porridge is three presses of it."""
-        key = (comp, value, _key(spec))
+        key = (comp, value, spec_key(spec))
         cached = self._weights.get(key)
         if cached is None:
             from collections import deque
@@ -167,7 +159,7 @@ class Landmarks:
 
     # ----- achievers
     def _clause(self, comp: str, spec: Any) -> tuple[Achievers, tuple[tuple[Fact, Achievers], ...]] | None:
-        key = (comp, _key(spec))
+        key = (comp, spec_key(spec))
         if key not in self._clauses:
             self._clauses[key] = self._compute_clause(comp, spec)
         return self._clauses[key]

@@ -30,7 +30,7 @@ import math
 from functools import lru_cache
 from typing import Any, Callable, Hashable, Iterator, Mapping, Sequence
 
-from mage_cli.hag.conditions import holds, value_matches
+from mage_cli.hag.conditions import holds, spec_key, value_matches
 from mage_cli.hag.numeric import Numeric, NumericValueError
 from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import REPEAT_LIMIT, Relevance, Simulator, State
@@ -52,14 +52,6 @@ def presses(action: Action) -> int:
 
 def _matches(value: Any, spec: Spec) -> bool:
     return value_matches(value, spec) if spec.__class__ is dict else value == spec
-
-
-def _spec_key(spec: Spec) -> Hashable:
-    if isinstance(spec, dict):
-        return tuple(sorted((k, _spec_key(v)) for k, v in spec.items()))
-    if isinstance(spec, (list, tuple)):
-        return tuple(_spec_key(v) for v in spec)
-    return spec
 
 
 class NumericPlanner:
@@ -150,7 +142,7 @@ class NumericPlanner:
             if _matches(value, spec):
                 continue
             shut = self._shut_gates(state, comp)
-            key = (comp, value, _spec_key(spec), shut)
+            key = (comp, value, spec_key(spec), shut)
             need = self._bounds.get(key)
             if need is None:
                 need = self._relaxed_distance(comp, value, spec, self._restart(comp, spec), shut)
@@ -164,7 +156,7 @@ class NumericPlanner:
         """The fewest operations on `comp` that take it from `value` (or from a constant some effect, rule or
         wait sets) to one meeting `spec`, every gate open: a plan has at least this many presses of the
         keys that may meet the clause (the landmark bound's weight; at least one)."""
-        key = ("achievers", comp, value, _spec_key(spec))
+        key = ("achievers", comp, value, spec_key(spec))
         cached = self._bounds.get(key)
         if cached is None:
             # a press that sets a constant the clause does not accept is no achiever: walks from there count
@@ -257,7 +249,7 @@ class NumericPlanner:
         """The fewest presses to meet `spec` after some effect set the variable to a constant (a clear, a
         set, a rule, the program's end): no plan needs more than one more press than this from any value,
         and none through a free value (a rule's) needs fewer than this."""
-        key = ("restart", comp, _spec_key(spec))
+        key = ("restart", comp, spec_key(spec))
         cached = self._bounds.get(key)
         if cached is not None:
             return cached
@@ -347,7 +339,7 @@ class NumericPlanner:
         return min(self._table(comp, spec, allowed).get(value, BIG), everything + 1)
 
     def _table(self, comp: str, spec: Spec, allowed: frozenset[int] | None) -> dict[Any, int]:
-        key = ("table", comp, _spec_key(spec), allowed)
+        key = ("table", comp, spec_key(spec), allowed)
         table = self._tables.get(key)
         if table is None:
             if len(self._tables) > 256:
@@ -361,13 +353,13 @@ class NumericPlanner:
         group's components is charged to one of them (its owner) and costs nothing to the others, so no
         press is counted twice and the sum is a lower bound (guards ignored, every gate open)."""
         total = 0
-        gkey = tuple((c, _spec_key(v)) for c, v in group.items())
+        gkey = tuple((c, spec_key(v)) for c, v in group.items())
         self._group_specs.setdefault(gkey, dict(group))
         for comp, spec in group.items():
             if comp not in self.numerics:
                 # a plain clause not met needs one press of its own, when it owns every edge that changes it,
                 # and one more when each edge that would meet it waits for a guard no goal component shares
-                if not self.sim.satisfies(state, {comp: spec}) and self._owns_all(comp, gkey, _spec_key(spec), spec):
+                if not self.sim.satisfies(state, {comp: spec}) and self._owns_all(comp, gkey, spec_key(spec), spec):
                     total += 1 + self._guard_press(state, comp, spec, tuple(goal))
                 continue
             value = state[self.sim.index[comp]]
@@ -377,7 +369,7 @@ class NumericPlanner:
             if graph is None:
                 continue
             charged = self._charged(comp, gkey)
-            key = ("partitioned", comp, _spec_key(spec), charged)
+            key = ("partitioned", comp, spec_key(spec), charged)
             table = self._tables.get(key)
             if table is None:
                 if len(self._tables) > 256:
@@ -408,7 +400,7 @@ class NumericPlanner:
         """1 when every edge that would meet `comp`'s clause has a guard clause failing now on a component
         outside the goal that only edges touching no goal component change (closing the lid before Start):
         such a press is charged to no clause, so this one may count it. 0 otherwise."""
-        makers = self._makers(comp, _spec_key(spec), spec)
+        makers = self._makers(comp, spec_key(spec), spec)
         if not makers:
             return 0
         get = lambda c: state[self.sim.index[c]]  # noqa: E731
@@ -535,7 +527,7 @@ class NumericPlanner:
             specs = self.targets(comp, goal)
             if specs:
                 key = (comp, state[sim.index[comp]], effects.shift.get(comp), effects.add.get(comp),
-                       _spec_key(goal.get(comp)))
+                       spec_key(goal.get(comp)))
                 found = self._jumps.get(key)
                 if found is None:
                     if len(self._jumps) > 200_000:
@@ -580,7 +572,7 @@ class NumericPlanner:
             # only the goal's value: a condition's bound is met by a shorter entry or single presses,
             # which stay in the search anyway (these sequences are shortcuts, not the only way)
             for spec in ([goal[comp]] if comp in goal else []):
-                memo = (comp, typed, _spec_key(spec), tuple(sorted(keys)))
+                memo = (comp, typed, spec_key(spec), tuple(sorted(keys)))
                 if memo not in self._suffixes:
                     self._suffixes[memo] = _shortest_suffix(numeric, typed, spec, sorted(keys))
                 suffix = self._suffixes[memo]
