@@ -312,11 +312,9 @@ class NumericPlanner:
         return depth  # unreachable in the relaxation: any bound is admissible; keep it finite
 
     def _graph(self, comp: str) -> dict[Any, list[tuple[Any, int]]] | None:
-        """The value graph of a variable too big for a forward search per value (a keypad field), else None."""
-        numeric = self.numerics[comp]
-        if numeric.entry is None and (numeric.max - numeric.min) / numeric.step < BOUND_BUDGET:
-            return None
-        return _value_graph(numeric, self._pairs(comp))
+        """The value graph of a variable, whose distance tables answer every value at once (None: a
+        hold-to-repeat moves it, searched forward per value)."""
+        return _value_graph(self.numerics[comp], self._pairs(comp))
 
     @lru_cache(maxsize=256)
     def _pairs(self, comp: str) -> tuple[tuple[str, Any], ...]:
