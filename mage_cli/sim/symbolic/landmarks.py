@@ -33,7 +33,10 @@ class Landmarks:
         self.sim = sim
         program = sim.hag.program
         self.status = program.status if program is not None else None
-        self.remaining = getattr(program, "remaining", None) if program is not None else None
+        # what the clock writes on a press (a start sets the first stage, the time left follows the status):
+        # no effect names it, so no achievers can be named for it
+        self.clock_written = {c for c in (getattr(program, "remaining", None), getattr(program, "stage", None))
+                              if c is not None} if program is not None else set()
         delay = getattr(program, "delay", None) if program is not None else None
         self.delay_status = delay.status if delay is not None else None
         self.edges: list[tuple[Hashable, Edge, bool]] = []  # (achiever id, edge, whether its part is stateful)
@@ -44,7 +47,7 @@ class Landmarks:
         self.domains: dict[str, tuple[Any, ...]] = {p.id: tuple(n.id for n in p.nodes) for p in sim.parts.values()
                                                     if p.stateful}
         self.domains.update({v.id: tuple(v.values) for v in sim.hag.variables
-                             if v.numeric is None and v.type != "digits"})
+                             if v.numeric is None and v.type != "digits" and v.id not in self.clock_written})
         self._moves: dict[str, list[Move]] | None = None
         self._weights: dict[tuple, int] = {}
         self._clauses: dict[tuple[str, Hashable], tuple[Achievers, tuple[tuple[Fact, Achievers], ...]] | None] = {}
@@ -166,7 +169,7 @@ class Landmarks:
 
     def _compute_clause(self, comp: str, spec: Any) -> tuple[Achievers, tuple[tuple[Fact, Achievers], ...]] | None:
         sim = self.sim
-        if comp == self.remaining or comp not in sim.index:
+        if comp in self.clock_written or comp not in sim.index:
             return None
         if comp in sim.objects:
             return frozenset({("object", comp)}), ()
@@ -236,6 +239,8 @@ class Landmarks:
                 for comp, values in sorted((allowed or {}).items()) if values and len(values) < len(self.domains[comp])]
 
     def _fact(self, fact: Fact) -> Achievers | None:
+        if fact[0] in self.clock_written:
+            return None
         if fact not in self._facts:
             comp, values = fact
             inside = set(values)
