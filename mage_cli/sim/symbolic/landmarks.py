@@ -52,6 +52,8 @@ class Landmarks:
         self._weights: dict[tuple, int] = {}
         self._clauses: dict[tuple[str, Hashable], tuple[Achievers, tuple[tuple[Fact, Achievers], ...]] | None] = {}
         self._facts: dict[Fact, Achievers | None] = {}
+        self._reads: dict[Hashable, tuple[int, ...]] = {}
+        self._counts: dict[Hashable, float] = {}  # (goal, values read) -> count: states share them
 
     # ----- the bound
     def count(self, state: State, goal: Mapping[str, Any],
@@ -59,6 +61,29 @@ class Landmarks:
         """Presses still needed for the landmarks of `goal` from `state` (a lower bound, possibly fractional).
         `weight(comp, value, spec)`: how many presses of its achievers a numeric clause needs at least (each
         counts its share; default one)."""
+        goal_key = (weight is not None, tuple(sorted((c, spec_key(v)) for c, v in goal.items())))
+        reads = self._reads.get(goal_key)
+        if reads is None:
+            reads = self._reads[goal_key] = self._read_indices(goal)
+        memo = (goal_key, tuple([state[i] for i in reads]))
+        known = self._counts.get(memo)
+        if known is None:
+            if len(self._counts) > 200_000:
+                self._counts.clear()
+            known = self._counts[memo] = self._count(state, goal, weight)
+        return known
+
+    def _read_indices(self, goal: Mapping[str, Any]) -> tuple[int, ...]:
+        """The state indices the count for `goal` reads: its components and its clauses' shared conditions."""
+        index = self.sim.index
+        comps = {c for c in goal if c in index}
+        for comp, spec in goal.items():
+            clause = self._clause(comp, spec) if comp in index else None
+            if clause is not None:
+                comps |= {fact[0] for fact, _ in clause[1]}
+        return tuple(sorted(index[c] for c in comps))
+
+    def _count(self, state: State, goal: Mapping[str, Any], weight: Callable[[str, Any, Any], int] | None) -> float:
         index = self.sim.index
         get = lambda c: state[index[c]]  # noqa: E731
         landmarks: dict[Hashable, Achievers] = {}
