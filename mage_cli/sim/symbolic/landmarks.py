@@ -198,16 +198,13 @@ class Landmarks:
             return None
         if comp in sim.objects:
             return frozenset({("object", comp)}), ()
-        meets = self._through_clock(comp, lambda value: holds({comp: spec}, lambda _: value))
-        if any(self._may_meet(rule.effects, comp, meets) for rule in sim.hag.rules):
+        found = self._achieving(comp, lambda value: holds({comp: spec}, lambda _: value))
+        if found is None:
             return None  # a rule may meet it for free
-        edges = [(aid, edge) for aid, edge, stateful in self.edges if self._edge_meets(aid, edge, stateful, comp, meets)]
-        achievers = {aid for aid, _ in edges}
-        waits = any(self._may_meet(effects, comp, meets) for effects in sim.wait_effects())
-        if waits or comp == self.status:
-            achievers.add(WAIT)
+        edges, waits = found
+        achievers = {aid for aid, _ in edges} | ({WAIT} if waits else set())
         facts: list[tuple[Fact, Achievers]] = []
-        if edges and not waits and comp != self.status:
+        if edges and not waits:
             for fact in self._shared_conditions([edge for _, edge in edges], [aid for aid, _ in edges]):
                 fact_achievers = self._fact(fact)
                 if fact_achievers is not None:
@@ -273,14 +270,22 @@ class Landmarks:
         return self._facts[fact]
 
     def _fact_achievers(self, comp: str, meets: Any) -> Achievers | None:
+        found = self._achieving(comp, meets)
+        if found is None:
+            return None
+        edges, waits = found
+        return frozenset({aid for aid, _ in edges} | ({WAIT} if waits else set()))
+
+    def _achieving(self, comp: str, meets: Callable[[Any], bool]) -> tuple[list[tuple[Hashable, Edge]], bool] | None:
+        """The edges whose effects may make `meets` true of `comp`, and whether waiting may (always for the
+        program's status: the clock moves it); None when a rule may, for free."""
         sim = self.sim
         meets = self._through_clock(comp, meets)
         if any(self._may_meet(rule.effects, comp, meets) for rule in sim.hag.rules):
             return None
-        achievers = {aid for aid, edge, stateful in self.edges if self._edge_meets(aid, edge, stateful, comp, meets)}
-        if comp == self.status or any(self._may_meet(effects, comp, meets) for effects in sim.wait_effects()):
-            achievers.add(WAIT)
-        return frozenset(achievers)
+        edges = [(aid, edge) for aid, edge, stateful in self.edges if self._edge_meets(aid, edge, stateful, comp, meets)]
+        waits = comp == self.status or any(self._may_meet(effects, comp, meets) for effects in sim.wait_effects())
+        return edges, waits
 
 
 def _action_walks(part: Any, action: str) -> dict[Any, set[Any]]:

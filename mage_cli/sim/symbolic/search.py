@@ -137,10 +137,11 @@ class _Heuristic:
         `Landmarks.moves` (every other component's conditions ignored)."""
         from mage_cli.sim.symbolic.landmarks import landmarks_for
 
+        landmarks = landmarks_for(self.sim)
         out: dict[str, dict[Any, dict[Any, int]]] = {}
-        for comp, moves in landmarks_for(self.sim).moves().items():
+        for comp, moves in landmarks.moves().items():
             graph = nx.DiGraph()
-            graph.add_nodes_from(landmarks_for(self.sim).domains[comp])
+            graph.add_nodes_from(landmarks.domains[comp])
             for src, dst, _, cost in moves:
                 if not graph.has_edge(src, dst) or graph[src][dst]["weight"] > cost:
                     graph.add_edge(src, dst, weight=cost)
@@ -273,10 +274,11 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
             raise PlanBudgetError(f"no plan found within {max_expansions} expanded states (verdict unknown)",
                                   budget="states", states=max_expansions, seconds=time.monotonic() - began,
                                   where=sim.hag.id, fix="raise the states budget (--max-states, max_expansions), or check that the goal is reachable")
-        if checkpoint is not None and expansions & 63 == 1 and time.monotonic() > checkpoint[0]:
+        now = time.monotonic() if expansions & 63 == 1 and (deadline or checkpoint) else None  # every 64th
+        if checkpoint is not None and now is not None and now > checkpoint[0]:
             call, checkpoint = checkpoint[1], None
             call()
-        if deadline is not None and expansions & 63 == 1 and time.monotonic() > deadline:  # every 64th, from the 1st
+        if deadline is not None and now is not None and now > deadline:
             seconds = time.monotonic() - began
             raise PlanBudgetError(f"no plan found within the time limit ({seconds:.2f} s, {expansions} expanded "
                                   f"states; verdict unknown)", budget="time", states=expansions, seconds=seconds,
