@@ -88,3 +88,12 @@ class MissingExtraError(MageError):
 
 class InstallError(MageError):
     """A file that mage ships (schemas, templates, the bench lock) is missing: the installation is incomplete."""
+
+
+class CollectError(MageError):
+    """A manual (file, URL or page) cannot be collected: unreadable, unsafe, over a limit or filtered out.
+    `reason` is a short machine-readable code for the manifest (`encrypted`, `too_large`, `off_allowlist`, ...)."""
+
+    def __init__(self, message: str, *, reason: str, where: str | None = None, fix: str | None = None) -> None:
+        super().__init__(message, where=where, fix=fix)
+        self.reason = reason
