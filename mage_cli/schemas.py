@@ -50,7 +50,8 @@ def require_shipped(path: Path) -> Path:
 SCHEMA_DIR = shipped_folder("schemas")
 
 # The schema_version each file kind of this release reads and writes.
-SUPPORTED_VERSIONS: dict[str, int] = {"hag": 2, "templates": 1, "task": 1, "closed_loop": 1, "aux": 1, "grounding": 1}
+SUPPORTED_VERSIONS: dict[str, int] = {"hag": 2, "templates": 1, "task": 1, "closed_loop": 1, "aux": 1, "grounding": 1,
+                                      "collect_manifest": 1}
 # Older versions a kind still reads (HAG v1 files are read as they are: v1 is a subset of v2).
 READABLE_VERSIONS: dict[str, tuple[int, ...]] = {"hag": (1, 2)}
 
@@ -178,7 +179,11 @@ _PATTERN_RULES = {
 def _describe(error: jsonschema.ValidationError) -> str:
     where = ".".join(str(p) for p in error.absolute_path) or "top level"
     if error.validator == "required":
+        if error.validator_value == ["split"] and isinstance(error.instance, dict) and "pages" in error.instance:
+            return f"{where}: 'split' is a required property (train or bench), unless the file is a draft (`draft:`)"
         return f"{where}: {error.message}"
+    if error.validator == "minItems" and where == "parts":
+        return "parts: a HAG needs at least one part; only a draft (`draft: {stage: collected, by: WHO}`) may have none"
     if error.validator == "additionalProperties":
         return f"{where}: {error.message}"
     if error.validator == "enum":

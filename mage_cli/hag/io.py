@@ -35,6 +35,10 @@ def hag_from_text_data(data: Any, lines: dict[tuple, int], source: str) -> Hag:
         more = f" (and {len(problems) - 1} more problem(s))" if len(problems) > 1 else ""
         raise HagError(first.message + more, where=f"{source}:{line_of(lines, first.path)}",
                        fix=f"run `mage validate {source}` to list every problem")
+    if "draft" in data:  # a draft validates, but planners, synthesis and the simulators need every layer
+        lacks = ", ".join(data["draft"].get("lacks", ())) or "review"
+        raise HagError(f"is a HAG draft (stage {data['draft']['stage']}; lacks {lacks}), not a finished HAG",
+                       where=source, fix="finish it (mage annotate, then review) and remove its `draft:` key")
     return hag_from_dict(data, source)
 
 

@@ -279,12 +279,7 @@ def _semantic(data: Mapping[str, Any]) -> Iterator[Problem]:
     yield from _check_ids(data)
     comps = _components(data)
     pages = {p["number"] for p in data["pages"]}
-    if data["document"]["page_count"] != len(data["pages"]):
-        yield Problem(("document", "page_count"),
-                      f"page_count is {data['document']['page_count']} but {len(data['pages'])} pages are listed")
-    for i, page in enumerate(data["pages"]):
-        if page["number"] != i + 1:
-            yield Problem(("pages", i, "number"), f"page {page['number']} is listed as page {i + 1}; number pages 1..N")
+    yield from (_check_draft_pages(data) if "draft" in data else _check_pages(data))
     yield from _check_names(data)
     for i, part in enumerate(data["parts"]):
         yield from _check_part(part, ("parts", i), comps, pages, data)
@@ -292,6 +287,33 @@ def _semantic(data: Mapping[str, Any]) -> Iterator[Problem]:
     yield from _check_logic(data, comps)
     yield from _check_objects(data, comps)
     yield from _check_v2_actions(data, comps)
+
+
+def _check_pages(data: Mapping[str, Any]) -> Iterator[Problem]:
+    """A reviewed HAG lists every page of its manual, numbered 1..page_count."""
+    if data["document"]["page_count"] != len(data["pages"]):
+        yield Problem(("document", "page_count"),
+                      f"page_count is {data['document']['page_count']} but {len(data['pages'])} pages are listed")
+    for i, page in enumerate(data["pages"]):
+        if page["number"] != i + 1:
+            yield Problem(("pages", i, "number"), f"page {page['number']} is listed as page {i + 1}; number pages 1..N")
+
+
+def _check_draft_pages(data: Mapping[str, Any]) -> Iterator[Problem]:
+    """A draft may list a subset of the manual's pages (those of one language), in order, within page_count."""
+    count, previous = data["document"]["page_count"], 0
+    for i, page in enumerate(data["pages"]):
+        if page["number"] > count:
+            yield Problem(("pages", i, "number"), f"page {page['number']} is past the manual's page_count {count}")
+        elif page["number"] <= previous:
+            yield Problem(("pages", i, "number"), f"page {page['number']} follows page {previous}; list pages in order, once each")
+        previous = page["number"]
+    for language, numbers in data["document"].get("languages", {}).items():
+        for number in numbers:
+            if number > count:
+                yield Problem(("document", "languages", language),
+                              f"page {number} is past the manual's page_count {count}")
+                break
 
 
 def _check_ids(data: Mapping[str, Any]) -> Iterator[Problem]:
