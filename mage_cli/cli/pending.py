@@ -6,7 +6,6 @@ import typer
 
 # command -> (issue number, what it will do)
 PENDING: dict[str, tuple[int | None, str]] = {
-    "collect": (None, "turn a real manual (PDF) into a HAG draft with proposed annotations"),
     "robot": (None, "drive a robot arm with a planner"),
 }
 

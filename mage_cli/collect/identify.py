@@ -25,7 +25,7 @@ _NOT_MODELS = {"CE", "EN", "IEC", "ISO", "DIN", "EC", "EU", "UK", "USA", "AC", "
 CATEGORY_WORDS: dict[str, tuple[str, ...]] = {
     "air_fryer": ("air fryer",), "air_purifier": ("air purifier", "purifier"), "blender": ("blender",),
     "bread_machine": ("bread maker", "bread machine", "breadmaker"), "clothes_dryer": ("tumble dryer", "dryer"),
-    "coffee_machine": ("coffee machine", "espresso", "coffee maker"), "deep_fryer": ("deep fryer", "fryer"),
+    "coffee_machine": ("coffee machine", "espresso", "coffee maker"), "deep_fryer": ("deep fryer", "deep-fat fryer", "deep fat fryer"),
     "dishwasher": ("dishwasher",), "electric_fan": ("fan",), "hot_pot": ("hot pot",), "ice_maker": ("ice maker",),
     "induction_cooktop": ("induction hob", "induction cooktop", "cooktop", "hob"), "kettle": ("kettle",),
     "microwave": ("microwave",), "mixer": ("stand mixer", "mixer"), "oven": ("oven",),

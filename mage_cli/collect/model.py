@@ -57,5 +57,6 @@ class SourceDoc:
     name: str  # a safe file name (no folders)
     source: str  # the path or URL it came from
     sha256: str
-    kind: str  # sniff.sniff(): pdf | png | jpeg | html | text
+    kind: str  # sniff.sniff(): pdf | png | jpeg | html | text; "images": a folder of page images (`members`)
     final_url: str | None = None
+    members: tuple[tuple[str, bytes], ...] = ()  # kind "images": (file name, bytes) per page, in page order
