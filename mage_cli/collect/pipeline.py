@@ -181,6 +181,9 @@ class Collector:
         twin = self.state.kept.get(doc.sha256)
         if twin is not None and (self.out / twin["manual"]).exists():
             return self._drop(doc, "duplicate", f"the same file (sha256) as {twin['source']}", duplicate_of=twin["manual"])
+        named = doc.name.lower().rsplit(".", 1)[-1] if "." in doc.name else ""
+        if named == "pdf" and doc.kind not in ("pdf", "empty"):  # a login page or error page saved as .pdf
+            return self._drop(doc, "not_a_pdf", f"named .pdf but the content is {doc.kind}",)
         try:
             pages = extract_in_sandbox(doc, self.options.extract)
         except CollectError as err:

@@ -1,0 +1,104 @@
+"""`mage collect` throughput: pages per second for render + text + page typing on this machine, with and
+without OCR, and the wall time for a 50-page manual (issue #13 targets: <= 15 s without OCR, OCR <= 2 s
+per page). Figures only; nothing here asserts a time.
+
+The 50-page manual is four generated manuals joined into one PDF (text, tables and figures); with
+--shared, the real manuals in ../shared/manuals are timed too (read only).
+
+    python bench/bench_collect.py [--pages 50] [--ocr-pages 6] [--dpi 100] [--shared ../shared]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _joined_manual(pages: int) -> bytes:
+    """A PDF of `pages` pages made of generated manuals joined end to end."""
+    import pypdfium2
+
+    from mage_cli.library.manual import build_pages
+    from mage_cli.library.manual.pdf import manual_pdf
+    from mage_cli.library.variants import ALL_CATEGORIES, build_instance
+
+    joined = pypdfium2.PdfDocument.new()
+    index = 0
+    while len(joined) < pages:
+        hag = build_instance(ALL_CATEGORIES[index % len(ALL_CATEGORIES)], index)
+        part = pypdfium2.PdfDocument(manual_pdf(build_pages(hag), hag))
+        take = min(len(part), pages - len(joined))
+        joined.import_pages(part, list(range(take)))
+        index += 1
+    import io
+
+    buffer = io.BytesIO()
+    joined.save(buffer)
+    return buffer.getvalue()
+
+
+def _time_collect(data: bytes, name: str, out: Path, ocr: str, dpi: int) -> tuple[float, int, int]:
+    """Seconds to collect one document (fresh collector, the page typer already loaded), pages kept, OCR pages."""
+    from mage_cli.collect.extract import ExtractOptions
+    from mage_cli.collect.model import SourceDoc
+    from mage_cli.collect.pipeline import CollectOptions, Collector
+    from mage_cli.collect.sniff import sniff
+    from mage_cli.fileio import sha256_hex
+
+    collector = Collector(CollectOptions(out=out, near_duplicates=False, extract=ExtractOptions(dpi=dpi, ocr=ocr)))
+    doc = SourceDoc(data=data, name=name, source=name, sha256=sha256_hex(data), kind=sniff(data, name))
+    tick = time.perf_counter()
+    outcome = collector.collect(doc)
+    seconds = time.perf_counter() - tick
+    if not outcome.kept:
+        raise SystemExit(f"{name} was dropped: {outcome.record['reason']}: {outcome.record.get('message')}")
+    return seconds, outcome.record["pages_kept"], outcome.record.get("ocr_pages", 0)
+
+
+def main() -> None:
+    """Print the figures."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--pages", type=int, default=50)
+    parser.add_argument("--ocr-pages", type=int, default=6, help="pages of the joined manual timed with --ocr always")
+    parser.add_argument("--dpi", type=int, default=100)
+    parser.add_argument("--shared", type=Path, default=ROOT.parent / "shared")
+    args = parser.parse_args()
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}; dpi {args.dpi}")
+    tick = time.perf_counter()
+    from mage_cli.collect.pagetype import make_page_typer
+
+    make_page_typer("embedding").predict([])  # the model load, timed apart: once per process
+    from mage_cli.collect.pagetype import PageInput
+
+    make_page_typer("embedding").predict([PageInput(text="warm up", number=1, page_count=1)])
+    print(f"page typer load: {time.perf_counter() - tick:.1f} s (once per process)")
+    data = _joined_manual(args.pages)
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        seconds, kept, _ = _time_collect(data, "joined.pdf", work / "a", "never", args.dpi)
+        print(f"{args.pages}-page manual, no OCR: {seconds:.2f} s ({kept / seconds:.1f} pages/s; target <= 15 s)")
+        seconds, kept, _ = _time_collect(data, "joined.pdf", work / "b", "auto", args.dpi)
+        print(f"{args.pages}-page manual, OCR auto (text layer fine -> no OCR): {seconds:.2f} s")
+        short = _joined_manual(args.ocr_pages)
+        base, _, _ = _time_collect(short, "short.pdf", work / "c", "never", args.dpi)
+        seconds, kept, ocr_pages = _time_collect(short, "short.pdf", work / "d", "always", args.dpi)
+        per_page = (seconds - base) / max(1, ocr_pages)
+        print(f"{args.ocr_pages}-page manual, OCR always: {seconds:.2f} s; OCR {per_page:.2f} s per page "
+              f"({ocr_pages} pages; target <= 2 s)")
+        folder = args.shared / "manuals"
+        if folder.is_dir():
+            for pdf in sorted(folder.glob("*.pdf")):
+                seconds, kept, ocr_pages = _time_collect(pdf.read_bytes(), pdf.name, work / pdf.stem, "auto", args.dpi)
+                print(f"real {pdf.name}: {seconds:.2f} s, {kept} pages kept, {ocr_pages} OCR")
+        else:
+            print(f"real manuals: skipped ({folder} absent)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,77 @@
+"""`mage collect` from the command line: one line per manual, the summary on stderr, drafts that
+`mage validate` passes, and a run killed with SIGKILL midway that a rerun finishes."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from mage_cli.cli.app import main
+from tests.collect import docs_fixtures as fx
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def manuals(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("manuals")
+    for category, index in (("kettle", 0), ("toaster", 1), ("blender", 2), ("oven", 3)):
+        (folder / f"{category}-{index}.pdf").write_bytes(fx.library_manual_pdf(category, index))
+    return folder
+
+
+def test_one_line_per_manual_and_a_summary(manuals, tmp_path, capsys) -> None:
+    out = tmp_path / "collected"
+    code = main(["collect", str(manuals / "kettle-0.pdf"), str(manuals / "toaster-1.pdf"), str(tmp_path / "missing.pdf"),
+                 "--out", str(out), "--dpi", "50"])
+    captured = capsys.readouterr()
+    lines = captured.out.splitlines()
+    assert code == 0
+    assert [line.split()[0] for line in lines] == ["kept", "kept", "dropped"]
+    assert "types: " in lines[0] and "cover 1" in lines[0] and lines[0].endswith("kettle-0.pdf")
+    assert lines[2].startswith("dropped  not_found")
+    assert captured.err.strip().splitlines()[-1] == f"2 manual(s) kept, 1 dropped (not_found 1) -> {out}"
+    drafts = sorted(out.glob("*/hag.yaml"))
+    assert len(drafts) == 2
+    assert main(["validate", *map(str, drafts)]) == 0
+
+
+def test_jsonl_output_is_the_manifest(manuals, tmp_path, capsys) -> None:
+    out = tmp_path / "collected"
+    assert main(["collect", str(manuals / "blender-2.pdf"), "--out", str(out), "--format", "jsonl", "--dpi", "50"]) == 0
+    [record] = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert record == json.loads((out / "manifest.jsonl").read_text().splitlines()[0])
+    assert record["status"] == "kept" and record["schema_version"] == 1
+
+
+def test_a_run_killed_midway_is_finished_by_a_rerun(manuals, tmp_path) -> None:
+    out = tmp_path / "collected"
+    argv = [sys.executable, "-m", "mage_cli", "collect", str(manuals), "--out", str(out), "--dpi", "50"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    proc = subprocess.Popen(argv, cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+    manifest = out / "manifest.jsonl"
+    deadline = time.monotonic() + 240
+    while time.monotonic() < deadline and proc.poll() is None:
+        if manifest.exists() and manifest.read_text().count("\n") >= 1:
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    done_before = manifest.read_text().count("\n") if manifest.exists() else 0
+    assert done_before < 4, "the run finished before it could be killed; the test proves nothing"
+    rerun = subprocess.run(argv, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+    assert rerun.returncode == 0, rerun.stderr[-500:]
+    lines = rerun.stdout.splitlines()
+    assert len(lines) == 4 and all(line.startswith("kept") for line in lines)
+    assert sum("(already collected)" in line for line in lines) == done_before
+    records = [json.loads(line) for line in manifest.read_text().splitlines()]
+    assert sorted(r["source"] for r in records) == sorted(str(p) for p in manuals.glob("*.pdf"))
+    assert not list(out.glob(".partial-*"))
+    assert all((out / r["manual"] / "hag.yaml").exists() for r in records)
