@@ -9,7 +9,6 @@ a `CollectError` with a manifest reason: "timeout", "too_much_memory", "crashed"
 from __future__ import annotations
 
 import multiprocessing
-import os
 import signal
 import sys
 import time
@@ -141,7 +140,3 @@ def _memory_error(memory_bytes: int, where: str) -> CollectError:
                         reason="too_much_memory", where=where,
                         fix="the file may be a decompression bomb; raise the memory limit only for a file you trust")
 
-
-def _self_pid() -> int:
-    """This process's id (for tests that check a function ran in a child)."""
-    return os.getpid()

@@ -69,12 +69,29 @@ def text_image(text: str, *, width: int = round(PAGE_W * _IMAGE_SCALE), height: 
     image = Image.new("L", (width, height), 255)
     draw = ImageDraw.Draw(image)
     font = ImageFont.load_default(size=size)
+    left = round(56 * _IMAGE_SCALE)
     y = round(60 * _IMAGE_SCALE)
     for line in text.split("\n"):
-        if line:
-            draw.text((round(56 * _IMAGE_SCALE), y), line, fill=0, font=font)
-        y += round(size * 1.5)
+        for piece in _wrap(line, font, width - 2 * left) if line else [""]:
+            if piece:
+                draw.text((left, y), piece, fill=0, font=font)
+            y += round(size * 1.5)
     return image
+
+
+def _wrap(line: str, font: "object", width: int) -> list[str]:
+    """`line` broken at spaces into pieces no wider than `width` pixels in `font`."""
+    pieces: list[str] = []
+    current = ""
+    for word in line.split(" "):
+        candidate = f"{current} {word}" if current else word
+        if current and font.getlength(candidate) > width:  # type: ignore[attr-defined]
+            pieces.append(current)
+            current = word
+        else:
+            current = candidate
+    pieces.append(current)
+    return pieces
 
 
 def _png(image: "object") -> bytes:
