@@ -32,6 +32,14 @@ def _decoded_head(data: bytes) -> str | None:
         return None
 
 
+def _few_controls(text: str) -> bool:
+    """True when under 5% of the characters are control characters other than whitespace, and none is NUL."""
+    if "\x00" in text:
+        return False
+    controls = sum(1 for ch in text if ord(ch) < 32 and ch not in "\t\n\r\f")
+    return controls < 0.05 * max(1, len(text))
+
+
 def _mostly_printable(data: bytes) -> bool:
     """True when at least 95% of the first 4 KB are printable bytes (a latin-1 or cp1252 text file)."""
     head = data[:4096]
@@ -46,7 +54,7 @@ def _looks_html(head: bytes) -> bool:
     if head.startswith((b"\xff\xfe", b"\xfe\xff")):
         # UTF-16: match the patterns on its UTF-8 re-encoding.
         try:
-            head = head[: len(head) // 2 * 2].decode("utf-16").encode("utf-8")
+            head = head[: len(head) // 2 * 2].decode("utf-16").lstrip("\ufeff").encode("utf-8")
         except UnicodeDecodeError:
             return False
     elif head.startswith(b"\xef\xbb\xbf"):
@@ -72,6 +80,8 @@ def sniff(data: bytes, name: str = "") -> str:
     if _looks_html(head):
         return "html"
     text = _decoded_head(data)
+    if text is not None and not _few_controls(text):
+        text = None  # valid UTF-8 made of NULs and control bytes is binary, not text
     if text is not None or _mostly_printable(data):
         lower = name.lower().split("?", 1)[0]
         # Tie-breaker: a text file named .html with some markup in it is HTML (a fragment without <html>).
