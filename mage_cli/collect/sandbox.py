@@ -41,6 +41,11 @@ def _vm_peak(pid: int) -> int:
 
 def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...]) -> None:
     """The child's body: cap the address space, run fn, send back ("ok", result) or what went wrong."""
+    import faulthandler
+
+    # A crash here is reported by the parent as a reason; an inherited fault handler would only add a
+    # traceback dump on stderr for every bomb.
+    faulthandler.disable()
     try:
         import resource
 
