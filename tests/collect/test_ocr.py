@@ -1,0 +1,70 @@
+"""ocr: rapidocr reads an image-only PDF page; reading order; cer values; the missing-extra message."""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import pytest
+
+from mage_cli.collect import ocr
+from mage_cli.collect.ocr import OcrResult, _reading_order, cer, ocr_available, ocr_png
+from mage_cli.collect.pdf import extract_pdf
+from mage_cli.errors import MissingExtraError
+from tests.collect.docs_fixtures import image_only_pdf
+
+SOURCE = ("Cleaning the filter\n"
+          "Turn the filter anticlockwise and lift it out. Rinse it under running water at 40 °C.\n"
+          "Refit the filter and turn it clockwise until it clicks.\n"
+          "Programme ECO: 227 minutes, 1.2 kWh")
+
+
+@pytest.mark.parametrize("ref,hyp,value", [
+    ("", "", 0.0),
+    ("", "abc", 1.0),
+    ("abc", "", 1.0),
+    ("abc", "abc", 0.0),
+    ("kitten", "sitting", 0.5),  # 3 edits / 6
+    ("flaw", "lawn", 0.5),
+    ("a  b\n\nc", "a b c", 0.0),  # whitespace runs fold to one space
+    ("the door", "thedoor", 1 / 8),
+])
+def test_cer_known_values(ref: str, hyp: str, value: float) -> None:
+    assert cer(ref, hyp) == pytest.approx(value)
+
+
+def test_cer_is_fast_on_a_long_page() -> None:
+    ref = ("Turn the filter anticlockwise and lift it out. " * 110)[:5000]
+    hyp = ref.replace("filter", "fi1ter").replace(" it ", " lt ")
+    assert 0.0 < cer(ref, hyp) < 0.1
+
+
+def test_reading_order_rows_then_left_to_right() -> None:
+    items = [("right", 0.9, (300.0, 102.0, 400.0, 122.0)), ("second", 0.9, (10.0, 150.0, 100.0, 170.0)),
+             ("left", 0.9, (10.0, 100.0, 100.0, 120.0))]
+    rows = _reading_order(items)
+    assert [[item[0] for item in row] for row in rows] == [["left", "right"], ["second"]]
+
+
+def test_missing_rapidocr_names_the_extra(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(ocr, "_ENGINE", None)
+    monkeypatch.setitem(sys.modules, "rapidocr_onnxruntime", None)  # an import of it now fails
+    with pytest.raises(MissingExtraError) as info:
+        ocr_png(b"")
+    assert info.value.extra == "ocr" and 'pip install "mage-cli[ocr]"' in info.value.one_line()
+    assert "\n" not in info.value.one_line()
+
+
+@pytest.mark.skipif(not ocr_available(), reason="rapidocr not installed")
+def test_ocr_reads_an_image_only_pdf_page() -> None:
+    page = extract_pdf(image_only_pdf([SOURCE]), where="scan.pdf", dpi=150)[0]
+    assert page.text_source == "none"
+    start = time.perf_counter()
+    result = ocr_png(page.png)
+    elapsed = time.perf_counter() - start
+    assert isinstance(result, OcrResult)
+    assert cer(SOURCE, result.text) < 0.15, (result.text, elapsed)
+    assert 0.5 < result.confidence <= 1.0
+    assert result.text.split("\n")[0].replace(" ", "") == "Cleaningthefilter"  # first row first
+    assert all(0.0 <= score <= 1.0 and box[2] > box[0] and box[3] > box[1] for _, score, box in result.lines)
+    assert ocr._ENGINE is not None and ocr._engine() is ocr._ENGINE  # created once, then reused
