@@ -99,20 +99,24 @@ def _split_params(header: str) -> list[tuple[str, str]]:
     """`a; k1=v1; k2="v;2"` -> [(k1, v1), (k2, v;2)], honouring quoted strings and backslash escapes."""
     params: list[tuple[str, str]] = []
     pieces: list[str] = []
-    current, quoted, escaped = [], False, False
-    for char in header:
-        if escaped:
-            current.append(char)
-            escaped = False
-        elif quoted and char == "\\":
-            escaped = True
-        elif char == '"':
+    current: list[str] = []
+    quoted, index = False, 0
+    while index < len(header):
+        char = header[index]
+        # a backslash escapes only a quote or a backslash: servers send Windows paths ("C:\\x\\y.pdf")
+        # unescaped, and their folders must still be recognised as folders
+        if quoted and char == "\\" and header[index + 1: index + 2] in ('"', "\\"):
+            current.append(header[index + 1])
+            index += 2
+            continue
+        if char == '"':
             quoted = not quoted
         elif char == ";" and not quoted:
             pieces.append("".join(current))
             current = []
         else:
             current.append(char)
+        index += 1
     pieces.append("".join(current))
     for piece in pieces[1:]:
         key, sep, value = piece.partition("=")
@@ -260,7 +264,7 @@ class ContentStore:
     def put(self, fetched: Fetched) -> None:
         """Store a download: its blob (once per hash) and an index line for its URL."""
         path = self.blob_path(fetched.sha256)
-        if not path.is_file():
+        if not self._intact(path, fetched.sha256):
             path.parent.mkdir(parents=True, exist_ok=True)
             handle, temp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-")
             try:
@@ -282,6 +286,13 @@ class ContentStore:
             out.write(line.encode("utf-8"))
             out.flush()
         self._index[fetched.url] = record
+
+    @staticmethod
+    def _intact(path: Path, sha256: str) -> bool:
+        try:
+            return _sha256(path.read_bytes()) == sha256
+        except OSError:
+            return False
 
     def _ends_with_newline(self) -> bool:
         with self.index_path.open("rb") as handle:
@@ -452,7 +463,8 @@ class Fetcher:
                                reason="robots_disallowed",
                                fix="retry later, or leave the host out")
         if not parser.can_fetch(self.config.user_agent, url):
-            raise CollectError(f"{url} is disallowed by robots.txt", reason="robots_disallowed",
+            via = "" if url == asked else f" (redirected from {asked})"
+            raise CollectError(f"{url}{via} is disallowed by robots.txt", reason="robots_disallowed",
                                fix="leave it out: the site asks crawlers not to fetch it")
 
     # -- requests --------------------------------------------------------------------------------------------------
@@ -469,8 +481,6 @@ class Fetcher:
 
     def _once(self, url: str, cap: int, truncate: bool, asked: str) -> _Response:
         """One GET; the body is read only for a final (non-redirect, non-error) answer, up to `cap` bytes."""
-        self._wait_turn(url)
-        self.network_requests += 1
         with self._client.stream("GET", url) as response:
             status = response.status_code
             if status in REDIRECT_STATUSES or status >= 400:
@@ -496,6 +506,8 @@ class Fetcher:
         last_error: CollectError | None = None
         for attempt in range(self.config.retries + 1):
             delay = self.config.backoff * 2 ** attempt
+            self._wait_turn(url)
+            self.network_requests += 1
             try:
                 response = self._once(url, cap, truncate, asked)
             except httpx.TimeoutException:
