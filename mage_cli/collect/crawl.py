@@ -18,11 +18,11 @@ from dataclasses import dataclass
 from typing import Callable, Iterator
 from urllib.parse import urlsplit
 
+from bs4 import BeautifulSoup
 from bs4.dammit import UnicodeDammit
 
 from mage_cli.collect import html as htmlmod
 from mage_cli.collect.fetch import Fetched, Fetcher
-from mage_cli.collect.html import Link
 from mage_cli.collect.policy import Candidate, Policy, model_tokens
 from mage_cli.errors import CollectError
 
@@ -83,8 +83,6 @@ def decode_html(fetched: Fetched) -> str:
 
 def target_from_page(page_html: str) -> str | None:
     """The model number a product page is about: the first model-looking token of its <h1>, else its title."""
-    from bs4 import BeautifulSoup
-
     soup = BeautifulSoup(page_html, "html.parser")
     heading = soup.find("h1")
     for text in (heading.get_text(" ") if heading else "", htmlmod.title(page_html)):

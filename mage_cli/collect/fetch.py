@@ -27,7 +27,9 @@ import httpx
 from mage_cli import __version__
 from mage_cli.errors import CollectError
 
-USER_AGENT = f"mage-collect/{__version__} (+https://github.com/mage-manuals/mage)"
+# where a site operator reads who is crawling (robots.txt groups match the "mage-collect" token)
+PROJECT_URL = "https://github.com/mage-manuals/mage"
+USER_AGENT = f"mage-collect/{__version__} (+{PROJECT_URL})"
 REDIRECT_STATUSES = frozenset({301, 302, 303, 307, 308})
 RETRY_AFTER_CAP = 60.0  # seconds: a server asking for a longer pause is treated as failing for now
 ROBOTS_MAX_BYTES = 512 * 1024  # RFC 9309 asks crawlers to parse at least 500 KiB; the rest is ignored
@@ -479,7 +481,7 @@ class Fetcher:
                 self.sleep(wait)
         self._last_request[key] = self.clock()
 
-    def _once(self, url: str, cap: int, truncate: bool, asked: str) -> _Response:
+    def _once(self, url: str, cap: int, truncate: bool) -> _Response:
         """One GET; the body is read only for a final (non-redirect, non-error) answer, up to `cap` bytes."""
         with self._client.stream("GET", url) as response:
             status = response.status_code
@@ -501,7 +503,7 @@ class Fetcher:
                 chunks.append(chunk)
             return _Response(url, status, response.headers, b"".join(chunks))
 
-    def _attempts(self, url: str, cap: int, truncate: bool, asked: str) -> _Response:
+    def _attempts(self, url: str, cap: int, truncate: bool) -> _Response:
         """`_once` with retries on timeouts, connection errors, 429 and 5xx; the last failure raised."""
         last_error: CollectError | None = None
         for attempt in range(self.config.retries + 1):
@@ -509,7 +511,7 @@ class Fetcher:
             self._wait_turn(url)
             self.network_requests += 1
             try:
-                response = self._once(url, cap, truncate, asked)
+                response = self._once(url, cap, truncate)
             except httpx.TimeoutException:
                 last_error = CollectError(f"{url} timed out after {self.config.timeout:g} s "
                                           f"({attempt + 1} attempt(s))", reason="timeout",
@@ -549,7 +551,7 @@ class Fetcher:
             self._check_url(current, url)
             if robots:
                 self._check_robots(current, url)
-            response = self._attempts(current, cap, truncate, url)
+            response = self._attempts(current, cap, truncate)
             if response.status in REDIRECT_STATUSES:
                 location = response.headers.get("Location", "").strip()
                 if not location:

@@ -6,7 +6,6 @@ respected, budgets, and a rerun over the same content store that downloads nothi
 from __future__ import annotations
 
 import io
-from pathlib import Path
 
 import pytest
 
