@@ -239,7 +239,6 @@ def crawl(
 
     from mage_cli.collect.crawl import CrawlBudget, crawl as run_crawl
     from mage_cli.collect.pipeline import Collector
-    from mage_cli.collect.policy import make_policy
     from mage_cli.errors import MageError
 
     if not start.startswith(("http://", "https://")):
@@ -249,35 +248,46 @@ def crawl(
     collector = Collector(options)
     hosts = list(allow or ()) or [urlsplit(start).netloc]
     fetcher = _fetcher(out, hosts, timeout, retries, rate, max_file_mb, robots)
-    chosen = make_policy(policy, endpoint=endpoint, model=model)
+    chosen = _policy(policy, endpoint, model)
     budget = CrawlBudget(max_depth=depth, max_pages=max_pages, max_documents=max_documents, max_bytes=int(max_mb * 2**20))
 
     def outcomes() -> Iterator[Any]:
-        from mage_cli.collect.pipeline import Outcome
-        from mage_cli.collect.manifest import append_record, manifest_record
+        import functools
 
-        for event in run_crawl(start, fetcher, chosen, budget, target=target):
+        from mage_cli.collect.inspect import inspect_document, reason_code
+        from mage_cli.collect.manifest import append_record, manifest_record
+        from mage_cli.collect.pipeline import Outcome
+
+        inspect = functools.partial(inspect_document, limits=options.extract.limits)
+        for event in run_crawl(start, fetcher, chosen, budget, target=target, inspect=inspect):
             if event.kind == "kept" and event.fetched is not None:
                 yield collector.collect(_doc_of(event.fetched))
             elif event.kind in ("dropped", "error"):
                 fields = {"sha256": event.fetched.sha256, "name": event.fetched.filename} if event.fetched is not None else {}
-                record = manifest_record(source=event.url, status="dropped", reason=_reason_code(event.reason),
-                                         message=event.reason, options=collector.key, **fields)
+                record = manifest_record(source=event.url, status="dropped", reason=reason_code(event.kind, event.reason),
+                                         message=event.message or event.reason, options=collector.key, **fields)
                 append_record(collector.manifest, record)
+                collector.state.note(record)
                 yield Outcome(record)
             elif event.kind == "visited":
                 log(f"visited  {event.url} (depth {event.depth})")
+            elif event.kind == "stopped":
+                log(f"stopped: {event.message}")
 
     return _emit(outcomes(), fmt, out)
 
 
-def _reason_code(reason: str) -> str:
-    """The leading code of a crawl event's reason ("decoy: spec sheet ..." -> decoy)."""
-    import re
+def _policy(name: str, endpoint: str | None, model: str | None) -> Any:
+    """The crawl policy by name; `openai` talks to --endpoint with --model."""
+    from mage_cli.collect.policy import get_policy
 
-    head = re.split(r"[:\s(]", reason.strip(), maxsplit=1)[0].lower()
-    code = re.sub(r"[^a-z0-9_]+", "_", head).strip("_")
-    return code or "dropped"
+    if name != "openai":
+        return get_policy(name)
+    from mage_cli.cli.console import require_endpoint
+    from mage_cli.llm import ChatClient
+
+    require_endpoint("--policy", name, endpoint)
+    return get_policy(name, client=ChatClient(endpoint, model or "gpt-4o-mini", label="--endpoint"))
 
 
 def register(app: typer.Typer) -> None:
