@@ -121,10 +121,12 @@ for _word, _langs in _WORD_WEIGHTS.items():
         _langs[_lang] = 1.0 / len(_langs)
 _PROFILES: dict[str, frozenset[str]] = {lang: frozenset(words.split()) for lang, words in _FUNCTION_WORDS.items()}
 
-# Numbers with an optional unit ("230 V", "2,5 kg", "40°C", "10 min"), and tokens holding digits
-# (model codes): removed before counting words, so that "W" (watts) is not the Polish "w".
+# Numbers with an optional unit ("230 V", "2,5 kg", "40°C", "10 min"), then tokens holding digits
+# (model codes such as "WE-763E"): removed before counting letters and words, so that "W" (watts) is
+# not the Polish "w", "l" (litres) not the French "l'", and "ZDLN" of "ZDLN5521" no word at all.
 _UNITS = r"(?:°\s*[CFcf]?|%|kWh|Wh|kW|W|V|mA|A|Hz|kg|mg|g|mm|cm|m|ml|cl|dl|l|L|bar|MPa|kPa|min|h|s|rpm|dB)"
-_NUMBER_UNIT = re.compile(r"\d+(?:[.,]\d+)*(?:\s*" + _UNITS + r"(?![^\W\d_]))?")
+_NUMBER_UNIT = re.compile(r"(?<![^\W_])\d+(?:[.,]\d+)*(?:\s*" + _UNITS + r"(?![^\W\d_])|(?![^\W_]))")
+_CODE_TOKEN = re.compile(r"[^\W_]*[-/]?[^\W_]*\d[^\W_]*")
 _TOKEN = re.compile(r"[^\W\d_]+(?:['’][^\W\d_]+)*")
 _APOSTROPHE = re.compile(r"['’]")
 
@@ -166,15 +168,16 @@ def _normalise(text: str) -> str:
     return text.replace("ş", "ș").replace("ţ", "ț").replace("Ş", "Ș").replace("Ţ", "Ț")
 
 
+def _strip(text: str) -> str:
+    """The text without numbers, their units and model codes."""
+    return _CODE_TOKEN.sub(" ", _NUMBER_UNIT.sub(" ", text))
+
+
 def _words(text: str) -> list[str]:
     """Lowercased words of a page, without numbers, units, model codes and single capital labels."""
-    text = _NUMBER_UNIT.sub(" ", text)
     words: list[str] = []
-    for match in _TOKEN.finditer(text):
+    for match in _TOKEN.finditer(_strip(text)):
         token = match.group(0)
-        end = match.end()
-        if end < len(text) and (text[end].isdigit() or text[end] in "-/") and any(c.isupper() for c in token):
-            continue  # the letters of a model code such as "WE-763E" or "ZDLN5521"
         for part in _APOSTROPHE.split(token):
             # A lone capital ("A", "B" in a parts legend) is a label, not the article "a".
             if len(part) == 1 and part.isupper() and not _APOSTROPHE.search(token):
@@ -188,7 +191,7 @@ def _too_little(scores: dict[str, float] | None = None) -> LanguageGuess:
     return LanguageGuess(None, 0.0, scores or {})
 
 
-def _cyrillic(text: str, letters: int, share: float) -> LanguageGuess:
+def _cyrillic(text: str, share: float) -> LanguageGuess:
     """ru, uk or bg: letters found in only one of them, then function words."""
     lower = text.lower()
     marks = {
@@ -217,7 +220,7 @@ def _cyrillic(text: str, letters: int, share: float) -> LanguageGuess:
     return LanguageGuess(ranked[0], round(confidence, 4), {k: round(v / total, 4) for k, v in raw.items() if v})
 
 
-def _latin(words: list[str], text: str, letters: int) -> LanguageGuess:
+def _latin(words: list[str], text: str) -> LanguageGuess:
     """Function-word scores with a diacritic tie-breaker, and a pairwise margin over the runner-up."""
     score = {lang: 0.0 for lang in LATIN_LANGUAGES}
     hits = {lang: 0 for lang in LATIN_LANGUAGES}
@@ -257,7 +260,7 @@ def detect_language(text: str) -> LanguageGuess:
     """Guess the language of one page of text; None when there is too little text or no clear winner."""
     text = _normalise(text)
     counts: dict[str, int] = {}
-    for ch in _NUMBER_UNIT.sub(" ", text):
+    for ch in _strip(text):
         if ch.isalpha():
             script = _script(ch)
             counts[script] = counts.get(script, 0) + 1
@@ -277,7 +280,7 @@ def detect_language(text: str) -> LanguageGuess:
     share = n / letters
     if share >= SCRIPT_SHARE:
         if script == "cyrillic":
-            return _cyrillic(text, letters, share)
+            return _cyrillic(text, share)
         if script == "cjk":
             # Japanese mixes kana into Han; Chinese has none.
             lang = "ja" if counts.get("kana", 0) >= 0.05 * cjk else "zh"
@@ -285,7 +288,7 @@ def detect_language(text: str) -> LanguageGuess:
             lang = {"greek": "el", "arabic": "ar", "hebrew": "he", "hangul": "ko"}[script]
         return LanguageGuess(lang, round(share, 4), {lang: round(share, 4)})
     words = [w for w in _words(text) if _script(w[0]) == "latin"]
-    return _latin(words, text, letters)
+    return _latin(words, text)
 
 
 def page_languages(pages: list[str]) -> list[LanguageGuess]:
