@@ -133,7 +133,10 @@ def _shingle_hashes(words: list[str]) -> set[int]:
     """64-bit blake2b hashes of the word SHINGLE-grams (one shingle of all words when there are fewer)."""
     if not words:
         return set()
-    grams = [words] if len(words) < SHINGLE else [words[i : i + SHINGLE] for i in range(len(words) - SHINGLE + 1)]
+    if len(words) < SHINGLE:
+        grams = [words]
+    else:
+        grams = [words[i : i + SHINGLE] for i in range(len(words) - SHINGLE + 1)]
     return {
         int.from_bytes(hashlib.blake2b(" ".join(gram).encode("utf-8"), digest_size=8).digest(), "big")
         for gram in grams

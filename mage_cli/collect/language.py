@@ -110,23 +110,31 @@ LATIN_LANGUAGES: tuple[str, ...] = tuple(
 )
 CYRILLIC_LANGUAGES: tuple[str, ...] = ("bg", "ru", "uk")
 
-# word -> {language: weight}; a word shared by k languages weighs 1/k in each, so "de" (fr, es, nl,
-# pt, ro, ...) says little and "und" says a lot.
-_WORD_WEIGHTS: dict[str, dict[str, float]] = {}
-for _lang, _words in _FUNCTION_WORDS.items():
-    for _word in set(_words.split()):
-        _WORD_WEIGHTS.setdefault(_word, {})[_lang] = 1.0
-for _word, _langs in _WORD_WEIGHTS.items():
-    for _lang in _langs:
-        _langs[_lang] = 1.0 / len(_langs)
-_PROFILES: dict[str, frozenset[str]] = {lang: frozenset(words.split()) for lang, words in _FUNCTION_WORDS.items()}
+
+
+# A word shared by k languages weighs 1/k in each, so "de" (fr, es, nl, pt, ro, ...) says little and
+# "und" says a lot.
+def _word_weights() -> dict[str, dict[str, float]]:
+    """word -> {language: 1/k}, k the number of profiles holding the word."""
+    holders: dict[str, list[str]] = {}
+    for lang, words in _FUNCTION_WORDS.items():
+        for word in sorted(set(words.split())):
+            holders.setdefault(word, []).append(lang)
+    return {word: {lang: 1.0 / len(langs) for lang in langs} for word, langs in sorted(holders.items())}
+
+
+_WORD_WEIGHTS = _word_weights()
+_PROFILES: dict[str, frozenset[str]] = {
+    lang: frozenset(words.split()) for lang, words in _FUNCTION_WORDS.items()
+}
 
 # Numbers with an optional unit ("230 V", "2,5 kg", "40°C", "10 min"), then tokens holding digits
 # (model codes such as "WE-763E"): removed before counting letters and words, so that "W" (watts) is
 # not the Polish "w", "l" (litres) not the French "l'", and "ZDLN" of "ZDLN5521" no word at all.
 _UNITS = r"(?:°\s*[CFcf]?|%|kWh|Wh|kW|W|V|mA|A|Hz|kg|mg|g|mm|cm|m|ml|cl|dl|l|L|bar|MPa|kPa|min|h|s|rpm|dB)"
 _NUMBER_UNIT = re.compile(r"(?<![^\W_])\d+(?:[.,]\d+)*(?:\s*" + _UNITS + r"(?![^\W\d_])|(?![^\W_]))")
-_CODE_TOKEN = re.compile(r"[^\W_]*[-/]?[^\W_]*\d[^\W_]*")
+# Anchored at a word start and with letters before the first digit, so a long word costs linear time.
+_CODE_TOKEN = re.compile(r"(?<![^\W_])(?:[^\W\d_]+[-/])?[^\W\d_]*\d[^\W_]*")
 _TOKEN = re.compile(r"[^\W\d_]+(?:['’][^\W\d_]+)*")
 _APOSTROPHE = re.compile(r"['’]")
 
@@ -217,7 +225,8 @@ def _cyrillic(text: str, share: float) -> LanguageGuess:
     first, second = raw[ranked[0]], raw[ranked[1]]
     margin = (first - second) / first if first else 0.0
     confidence = share * (0.5 + 0.5 * margin)
-    return LanguageGuess(ranked[0], round(confidence, 4), {k: round(v / total, 4) for k, v in raw.items() if v})
+    scores = {lang: round(v / total, 4) for lang, v in raw.items() if v}
+    return LanguageGuess(ranked[0], round(confidence, 4), scores)
 
 
 def _latin(words: list[str], text: str) -> LanguageGuess:
@@ -246,8 +255,9 @@ def _latin(words: list[str], text: str) -> LanguageGuess:
     only_runner = _PROFILES[runner] - _PROFILES[best]
     a = float(sum(1 for w in words if w in only_best))
     b = float(sum(1 for w in words if w in only_runner))
-    a += DIACRITIC_WEIGHT * sum(marked[ch] for ch in set(_DIACRITICS.get(best, "")) - set(_DIACRITICS.get(runner, "")))
-    b += DIACRITIC_WEIGHT * sum(marked[ch] for ch in set(_DIACRITICS.get(runner, "")) - set(_DIACRITICS.get(best, "")))
+    marks_best, marks_runner = set(_DIACRITICS.get(best, "")), set(_DIACRITICS.get(runner, ""))
+    a += DIACRITIC_WEIGHT * sum(marked[ch] for ch in marks_best - marks_runner)
+    b += DIACRITIC_WEIGHT * sum(marked[ch] for ch in marks_runner - marks_best)
     margin = (a - b) / (a + b) if a + b > 0 else 0.0
     evidence = min(1.0, hits[best] / FULL_EVIDENCE_HITS)
     confidence = max(0.0, margin) * evidence
