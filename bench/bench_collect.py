@@ -71,7 +71,7 @@ def main() -> None:
     args = parser.parse_args()
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}; dpi {args.dpi}")
     tick = time.perf_counter()
-    from mage_cli.collect.pagetype import make_page_typer
+    from mage_cli.collect.pipeline import make_page_typer
 
     make_page_typer("embedding").predict([])  # the model load, timed apart: once per process
     from mage_cli.collect.pagetype import PageInput

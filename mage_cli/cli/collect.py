@@ -61,6 +61,14 @@ def _options(out: Path, language: str, dpi: int, ocr: str, pages: str, typer_nam
     from mage_cli.collect.pipeline import CollectOptions
     from mage_cli.errors import MageError
 
+    if typer_name == "openai":
+        from mage_cli.cli.console import require_endpoint
+
+        require_endpoint("--typer", typer_name, endpoint)
+    else:
+        from mage_cli.collect.pagetype import PAGE_TYPERS
+
+        PAGE_TYPERS.get(typer_name)  # an unknown name fails here, with "did you mean", before any work
     if ocr not in OCR_MODES:
         raise MageError(f"--ocr {ocr!r} is not one of {', '.join(OCR_MODES)}", where="--ocr", fix="use --ocr auto")
     lo, hi = _page_range(pages)

@@ -70,6 +70,18 @@ class Outcome:
         return self.record["status"] == "kept"
 
 
+def make_page_typer(name: str = "embedding", *, endpoint: str | None = None, model: str | None = None) -> Any:
+    """The page typer called `name` (PAGE_TYPERS: "embedding", offline; "openai", at `endpoint`)."""
+    from mage_cli.collect.pagetype import PAGE_TYPERS
+
+    factory = PAGE_TYPERS.get(name)
+    if name == "openai":
+        from mage_cli.llm import ChatClient
+
+        return factory(ChatClient(endpoint, model or "gpt-4o-mini", label="--endpoint"))
+    return factory.load()
+
+
 def _keep_language(pages: list[PageRecord], language: str) -> tuple[list[PageRecord], dict[str, list[int]]]:
     """The pages in `language` (undetermined pages inside its span too), and language -> page numbers."""
     from mage_cli.collect.language import page_languages
@@ -124,8 +136,6 @@ class Collector:
     # --- the stages -------------------------------------------------------------------------------
     def _page_typer(self) -> Any:
         if self._typer is None:
-            from mage_cli.collect.pagetype import make_page_typer
-
             self._typer = make_page_typer(self.options.typer, endpoint=self.options.typer_endpoint,
                                           model=self.options.typer_model)
         return self._typer
