@@ -153,12 +153,13 @@ class Collector:
                     self._dedup.add(record["manual"], fingerprint(texts), self.options.language)
         return self._dedup
 
-    def _type_pages(self, pages: list[PageRecord], page_count: int) -> None:
+    def _type_pages(self, pages: list[PageRecord]) -> None:
         from mage_cli.collect.pagetype import PageInput
 
-        inputs = [PageInput(text=p.text, number=p.number, page_count=page_count,
+        # positions among the kept pages: the English half of a bilingual manual reads as a whole manual
+        inputs = [PageInput(text=p.text, number=i, page_count=len(pages),
                             image_area=float(p.cues.get("image_area", 0.0)), font_ratio=float(p.cues.get("font_ratio", 1.0)))
-                  for p in pages]
+                  for i, p in enumerate(pages, 1)]
         for page, found in zip(pages, self._page_typer().predict(inputs)):
             page.type, page.type_confidence, page.type_evidence = found.type, float(found.confidence), found.evidence
 
@@ -228,7 +229,7 @@ class Collector:
                 return self._drop(doc, match.kind, f"{match.kind.replace('_', ' ')} of {match.doc_id} "
                                   f"(similarity {match.similarity:.2f})", duplicate_of=match.doc_id,
                                   similarity=round(float(match.similarity), 4), page_count=total, languages=languages)
-        self._type_pages(kept, total)
+        self._type_pages(kept)
         identity = identify([p.text for p in kept])
         hag_id = manual_id(identity, doc.name, doc.sha256)
         draft = build_draft(identity=identity, hag_id=hag_id, source=doc.source, sha256=doc.sha256,
