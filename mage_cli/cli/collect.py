@@ -37,6 +37,7 @@ Endpoint = Annotated[Optional[str], typer.Option(help="OpenAI-compatible endpoin
 Model = Annotated[Optional[str], typer.Option(help="Chat model name for --typer/--policy openai.")]
 MaxMb = Annotated[float, typer.Option("--max-file-mb", min=0.001, help="Refuse files (and downloads) over this size.")]
 Seconds = Annotated[float, typer.Option("--doc-seconds", min=1, help="Time limit to process one document.")]
+MemoryMb = Annotated[float, typer.Option("--doc-memory-mb", min=16, help="Memory one document's parser may take (a bomb stops there).")]
 Format = Annotated[str, typer.Option("--format", help="stdout: text (one line per manual) or jsonl (manifest records).")]
 Allow = Annotated[Optional[list[str]], typer.Option("--allow", help="Host the fetcher may reach (repeatable; subdomains too).")]
 
@@ -55,7 +56,7 @@ def _page_range(text: str) -> tuple[int, int]:
 
 
 def _options(out: Path, language: str, dpi: int, ocr: str, pages: str, typer_name: str, endpoint: str | None,
-             model: str | None, max_file_mb: float, doc_seconds: float) -> Any:
+             model: str | None, max_file_mb: float, doc_seconds: float, doc_memory_mb: float) -> Any:
     from mage_cli.collect.extract import OCR_MODES, ExtractOptions
     from mage_cli.collect.model import Limits
     from mage_cli.collect.pipeline import CollectOptions
@@ -72,7 +73,8 @@ def _options(out: Path, language: str, dpi: int, ocr: str, pages: str, typer_nam
     if ocr not in OCR_MODES:
         raise MageError(f"--ocr {ocr!r} is not one of {', '.join(OCR_MODES)}", where="--ocr", fix="use --ocr auto")
     lo, hi = _page_range(pages)
-    limits = Limits(max_file_bytes=int(max_file_mb * 2**20), max_seconds=doc_seconds)
+    limits = Limits(max_file_bytes=int(max_file_mb * 2**20), max_seconds=doc_seconds,
+                    max_memory_bytes=int(doc_memory_mb * 2**20))
     return CollectOptions(out=out, language=language.lower(), min_pages=lo, max_pages=hi, typer=typer_name,
                           typer_endpoint=endpoint, typer_model=model,
                           extract=ExtractOptions(dpi=dpi, ocr=ocr, limits=limits))
@@ -145,12 +147,12 @@ def _url_list(path: Path) -> list[str]:
 
 
 def _fetcher(out: Path, allow: list[str], timeout: float, retries: int, rate: float, max_file_mb: float,
-             robots: bool) -> Any:
+             robots: bool, max_redirects: int = 8) -> Any:
     from mage_cli import __version__
     from mage_cli.collect.fetch import ContentStore, FetchConfig, Fetcher
 
     config = FetchConfig(allow=tuple(allow), max_bytes=int(max_file_mb * 2**20), timeout=timeout, retries=retries,
-                         backoff=0.5, host_interval=rate, max_redirects=8,
+                         backoff=0.5, host_interval=rate, max_redirects=max_redirects,
                          user_agent=f"mage-collect/{__version__} (+https://github.com/mage-dev/mage)",
                          respect_robots=robots)
     return Fetcher(config, store=ContentStore(out / ".store"))
@@ -179,6 +181,7 @@ def files(
     model: Model = None,
     max_file_mb: MaxMb = 64.0,
     doc_seconds: Seconds = 120.0,
+    doc_memory_mb: MemoryMb = 2048.0,
     timeout: Annotated[float, typer.Option(min=0.1, help="Seconds before a download times out.")] = 20.0,
     retries: Annotated[int, typer.Option(min=0, help="Retries of a failed download (with backoff).")] = 2,
     fmt: Format = "text",
@@ -194,7 +197,8 @@ def files(
     if (not given and urls is None) or given == ["-"]:
         given = _stdin_paths()
     url_items = _url_list(urls) if urls is not None else []
-    options = _options(out, language, dpi, ocr, pages, typer_name, endpoint, model, max_file_mb, doc_seconds)
+    options = _options(out, language, dpi, ocr, pages, typer_name, endpoint, model, max_file_mb, doc_seconds,
+                       doc_memory_mb)
     collector = Collector(options)
 
     def outcomes() -> Iterator[Any]:
@@ -230,6 +234,7 @@ def crawl(
     timeout: Annotated[float, typer.Option(min=0.1, help="Seconds before a request times out.")] = 20.0,
     retries: Annotated[int, typer.Option(min=0, help="Retries of a failed request (with backoff).")] = 2,
     robots: Annotated[bool, typer.Option("--robots/--no-robots", help="Respect robots.txt.")] = True,
+    max_redirects: Annotated[int, typer.Option(min=0, help="Redirects followed per request, at most.")] = 8,
     policy: Annotated[str, typer.Option(help="Which links to follow and documents to keep: keyword (default) or openai.")] = "keyword",
     language: Language = "en",
     dpi: Dpi = 100,
@@ -240,6 +245,7 @@ def crawl(
     model: Model = None,
     max_file_mb: MaxMb = 64.0,
     doc_seconds: Seconds = 120.0,
+    doc_memory_mb: MemoryMb = 2048.0,
     fmt: Format = "text",
 ) -> int:
     """Crawl from START within the allowlist, keep the manuals the policy accepts, drop the rest with reasons."""
@@ -252,10 +258,11 @@ def crawl(
     if not start.startswith(("http://", "https://")):
         raise MageError(f"{start!r} is not an http(s) URL", where="START", fix="e.g. mage collect crawl https://example.com/support")
     check_output_dir(out)
-    options = _options(out, language, dpi, ocr, pages, typer_name, endpoint, model, max_file_mb, doc_seconds)
+    options = _options(out, language, dpi, ocr, pages, typer_name, endpoint, model, max_file_mb, doc_seconds,
+                       doc_memory_mb)
     collector = Collector(options)
     hosts = list(allow or ()) or [urlsplit(start).netloc]
-    fetcher = _fetcher(out, hosts, timeout, retries, rate, max_file_mb, robots)
+    fetcher = _fetcher(out, hosts, timeout, retries, rate, max_file_mb, robots, max_redirects)
     chosen = _policy(policy, endpoint, model)
     budget = CrawlBudget(max_depth=depth, max_pages=max_pages, max_documents=max_documents, max_bytes=int(max_mb * 2**20))
 

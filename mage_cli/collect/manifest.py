@@ -69,9 +69,9 @@ def append_record(path: Path, record: dict[str, Any]) -> None:
 
 @dataclass
 class ManifestState:
-    """What earlier runs decided: the last record per (sha256, options) and the kept manuals by sha256."""
+    """What earlier runs decided: the last record per (source, sha256, options) and the kept manuals by sha256."""
 
-    decided: dict[tuple[str, str], dict[str, Any]] = field(default_factory=dict)
+    decided: dict[tuple[str, str, str], dict[str, Any]] = field(default_factory=dict)
     kept: dict[str, dict[str, Any]] = field(default_factory=dict)  # sha256 -> record
     sources: dict[str, dict[str, Any]] = field(default_factory=dict)  # source -> last record
 
@@ -88,6 +88,6 @@ class ManifestState:
         self.sources[record["source"]] = record
         sha = record.get("sha256")
         if sha:
-            self.decided[(sha, record.get("options", ""))] = record
+            self.decided[(record["source"], sha, record.get("options", ""))] = record
             if record["status"] == "kept":
                 self.kept.setdefault(sha, record)

@@ -17,7 +17,7 @@ class Limits:
     max_pages: int = 600  # pages a PDF may declare
     max_seconds: float = 120.0  # wall time to process one document (rendering, text, OCR)
     max_image_pixels: int = 60_000_000  # a page image (or an image input) larger than this is refused
-    max_memory_bytes: int = 2 * 2**30  # address space of the worker that parses one document
+    max_memory_bytes: int = 2 * 2**30  # address space the worker parsing one document may add to what it inherits
 
 
 @dataclass

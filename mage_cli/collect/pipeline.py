@@ -185,7 +185,7 @@ class Collector:
     def collect(self, doc: SourceDoc) -> Outcome:
         """Decide one document: kept (its folder written) or dropped (with the reason); resumed when an
         earlier run decided it with the same options."""
-        earlier = self.state.decided.get((doc.sha256, self.key))
+        earlier = self.state.decided.get((doc.source, doc.sha256, self.key))
         if earlier is not None and (earlier["status"] == "dropped" or (self.out / earlier["manual"] / "hag.yaml").exists()):
             return Outcome(earlier, folder=self.out / earlier["manual"] if earlier["status"] == "kept" else None,
                            types=self._folder_types(earlier), resumed=True)

@@ -25,6 +25,7 @@ _POLL_SECONDS = 0.02
 # which leaves no Python MemoryError to report, so the peak seen from the outside is the evidence.
 _MEMORY_SIGNALS = {signal.SIGABRT, signal.SIGSEGV, signal.SIGBUS, signal.SIGILL, signal.SIGTRAP, signal.SIGKILL}
 _NEAR_CAP = 0.5
+_NEAR_CAP_ABORT = 0.25
 
 
 def _vm_peak(pid: int) -> int:
@@ -39,9 +40,29 @@ def _vm_peak(pid: int) -> int:
     return 0
 
 
-def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...]) -> None:
+def _vm_size() -> int:
+    """This process's current virtual size in bytes (0 where /proc cannot tell)."""
+    try:
+        with open("/proc/self/status", "rb") as handle:
+            for line in handle:
+                if line.startswith(b"VmSize:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0
+
+
+# What the C and C++ runtimes print when an allocation fails before they abort (the child's stderr).
+_OOM_WORDS = (b"out of memory", b"bad_alloc", b"cannot allocate memory", b"memoryerror", b"oom")
+
+
+def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...], err_fd: int = -1) -> None:
     """The child's body: cap the address space, run fn, send back ("ok", result) or what went wrong."""
     import faulthandler
+    import os
+
+    if err_fd >= 0:  # the child's stderr goes to a file the parent reads if the child dies
+        os.dup2(err_fd, 2)
 
     # A crash here is reported by the parent as a reason; an inherited fault handler would only add a
     # traceback dump on stderr for every bomb.
@@ -49,7 +70,9 @@ def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any
     try:
         import resource
 
-        resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
+        # the budget is what the document may add: a parent with torch loaded already maps over a GiB
+        cap = _vm_size() + memory_bytes
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
     except (ImportError, ValueError, OSError):
         pass  # no cap on this platform: the wall-clock limit still holds
     try:
@@ -84,13 +107,17 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
 
     Returns fn's result (pickled back). Raises CollectError: "timeout" (the child was killed at the
     deadline), "too_much_memory" (MemoryError, or killed by the cap), "crashed" (any other exception or
-    death), or the CollectError fn raised itself (same message, reason, where and fix). The cap is the
-    whole address space of the child, including what it inherits from this process.
+    death), or the CollectError fn raised itself (same message, reason, where and fix). `memory_bytes` is
+    what the child may map beyond the address space it inherits from this process.
     """
+    import tempfile
+
     ctx = _context()
     receive, send = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_child, args=(send, memory_bytes, fn, args), daemon=True)
+    errors = tempfile.TemporaryFile()
+    proc = ctx.Process(target=_child, args=(send, memory_bytes, fn, args, errors.fileno()), daemon=True)
     deadline = time.monotonic() + seconds
+    base = _vm_size()  # what the forked child starts with: its peak beyond this is what the document took
     proc.start()
     send.close()  # the child holds the only writer: EOF on `receive` means it is gone
     peak = 0
@@ -118,9 +145,17 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
         if proc.is_alive() and message is None:
             proc.kill()
         proc.join()
+    errors.seek(0)
+    said = errors.read(64 * 1024).lower()
+    errors.close()
     if message is None:
         code = proc.exitcode
-        if code is not None and code < 0 and -code in _MEMORY_SIGNALS and peak >= _NEAR_CAP * memory_bytes:
+        # pdfium returns errors on damaged input and aborts when an allocation fails; the failed allocation
+        # itself (a 64 MiB inflate buffer) never shows in the peak, so an abort needs less evidence
+        grown = peak - base
+        out_of_memory = (grown >= _NEAR_CAP * memory_bytes or any(word in said for word in _OOM_WORDS)
+                         or (code == -signal.SIGABRT and grown >= _NEAR_CAP_ABORT * memory_bytes))
+        if code is not None and code < 0 and -code in _MEMORY_SIGNALS and out_of_memory:
             raise _memory_error(memory_bytes, where)
         how = f"signal {signal.Signals(-code).name}" if code is not None and code < 0 else f"exit status {code}"
         raise CollectError(f"the parser died ({how})", reason="crashed", where=where,

@@ -25,7 +25,7 @@ def test_records_round_trip_and_the_state_knows_what_was_decided(tmp_path) -> No
     assert [r["status"] for r in records] == ["kept", "dropped"]
     state = ManifestState.load(path)
     assert state.kept[SHA]["manual"] == "x_00000000"
-    assert state.decided[(SHA, "0123456789abcdef")]["source"] == "a.pdf"
+    assert state.decided[("a.pdf", SHA, "0123456789abcdef")]["manual"] == "x_00000000"
     assert state.sources["b.pdf"]["reason"] == "encrypted"
 
 
