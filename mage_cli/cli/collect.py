@@ -31,6 +31,8 @@ collect_app = typer.Typer(cls=_DefaultFiles, no_args_is_help=False, add_completi
 Language = Annotated[str, typer.Option(help="Keep the pages in this language (ISO 639-1); others are recorded.")]
 Dpi = Annotated[int, typer.Option(min=36, max=600, help="Resolution of the page images (and of OCR).")]
 Ocr = Annotated[str, typer.Option(help="auto: OCR the pages whose text layer is missing or garbage; always; never.")]
+OcrDpi = Annotated[int, typer.Option("--ocr-dpi", min=36, max=600, help="Resolution pages are OCR'd at (PDFs).")]
+OcrEngine = Annotated[str, typer.Option("--ocr-engine", help="tesseract (default, the [ocr] extra) or rapidocr ([ocr-rapid]).")]
 PageRange = Annotated[str, typer.Option("--pages", help="Keep manuals with MIN:MAX pages.")]
 Typer_ = Annotated[str, typer.Option("--typer", help="Page typer: embedding (offline, default) or openai.")]
 Endpoint = Annotated[Optional[str], typer.Option(help="OpenAI-compatible endpoint for --typer/--policy openai.")]
@@ -55,7 +57,7 @@ def _page_range(text: str) -> tuple[int, int]:
     return lo, hi
 
 
-def _options(out: Path, language: str, dpi: int, ocr: str, pages: str, typer_name: str, endpoint: str | None,
+def _options(out: Path, language: str, dpi: int, ocr: str, ocr_engine: str, ocr_dpi: int, pages: str, typer_name: str, endpoint: str | None,
              model: str | None, max_file_mb: float, doc_seconds: float, doc_memory_mb: float) -> Any:
     from mage_cli.collect.extract import OCR_MODES, ExtractOptions
     from mage_cli.collect.model import Limits
@@ -70,6 +72,11 @@ def _options(out: Path, language: str, dpi: int, ocr: str, pages: str, typer_nam
         from mage_cli.collect.pagetype import PAGE_TYPERS
 
         PAGE_TYPERS.get(typer_name)  # an unknown name fails here, with "did you mean", before any work
+    from mage_cli.collect.ocr import OCR_ENGINES
+
+    if ocr_engine not in OCR_ENGINES:
+        raise MageError(f"--ocr-engine {ocr_engine!r} is not one of {', '.join(sorted(OCR_ENGINES))}",
+                        where="--ocr-engine", fix="use --ocr-engine tesseract")
     if ocr not in OCR_MODES:
         raise MageError(f"--ocr {ocr!r} is not one of {', '.join(OCR_MODES)}", where="--ocr", fix="use --ocr auto")
     lo, hi = _page_range(pages)
@@ -77,7 +84,8 @@ def _options(out: Path, language: str, dpi: int, ocr: str, pages: str, typer_nam
                     max_memory_bytes=int(doc_memory_mb * 2**20))
     return CollectOptions(out=out, language=language.lower(), min_pages=lo, max_pages=hi, typer=typer_name,
                           typer_endpoint=endpoint, typer_model=model,
-                          extract=ExtractOptions(dpi=dpi, ocr=ocr, limits=limits))
+                          extract=ExtractOptions(dpi=dpi, ocr=ocr, ocr_engine=ocr_engine, ocr_dpi=ocr_dpi, language=language.lower(),
+                                                 limits=limits))
 
 
 def _summary_types(types: Counter[str]) -> str:
@@ -175,6 +183,8 @@ def files(
     language: Language = "en",
     dpi: Dpi = 100,
     ocr: Ocr = "auto",
+    ocr_engine: OcrEngine = "tesseract",
+    ocr_dpi: OcrDpi = 150,
     pages: PageRange = "1:500",
     typer_name: Typer_ = "embedding",
     endpoint: Endpoint = None,
@@ -197,7 +207,7 @@ def files(
     if (not given and urls is None) or given == ["-"]:
         given = _stdin_paths()
     url_items = _url_list(urls) if urls is not None else []
-    options = _options(out, language, dpi, ocr, pages, typer_name, endpoint, model, max_file_mb, doc_seconds,
+    options = _options(out, language, dpi, ocr, ocr_engine, ocr_dpi, pages, typer_name, endpoint, model, max_file_mb, doc_seconds,
                        doc_memory_mb)
     collector = Collector(options)
 
@@ -239,6 +249,8 @@ def crawl(
     language: Language = "en",
     dpi: Dpi = 100,
     ocr: Ocr = "auto",
+    ocr_engine: OcrEngine = "tesseract",
+    ocr_dpi: OcrDpi = 150,
     pages: PageRange = "1:500",
     typer_name: Typer_ = "embedding",
     endpoint: Endpoint = None,
@@ -258,7 +270,7 @@ def crawl(
     if not start.startswith(("http://", "https://")):
         raise MageError(f"{start!r} is not an http(s) URL", where="START", fix="e.g. mage collect crawl https://example.com/support")
     check_output_dir(out)
-    options = _options(out, language, dpi, ocr, pages, typer_name, endpoint, model, max_file_mb, doc_seconds,
+    options = _options(out, language, dpi, ocr, ocr_engine, ocr_dpi, pages, typer_name, endpoint, model, max_file_mb, doc_seconds,
                        doc_memory_mb)
     collector = Collector(options)
     hosts = list(allow or ()) or [urlsplit(start).netloc]

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import Callable
 
 from mage_cli.collect.model import Limits, PageRecord, SourceDoc
 from mage_cli.errors import CollectError
@@ -21,6 +22,9 @@ class ExtractOptions:
 
     dpi: int = 100
     ocr: str = "auto"  # auto: only pages whose text layer is missing or garbage; always; never
+    ocr_engine: str = "tesseract"
+    ocr_dpi: int = 150  # pages are OCR'd from a render at this resolution (Tesseract: CER 1% at 100, 0% at 150)
+    language: str = "en"  # the language OCR reads
     limits: Limits = Limits()
 
 
@@ -34,24 +38,33 @@ def _needs_ocr(page: PageRecord, mode: str) -> bool:
     return not text_quality(page.text).usable
 
 
-def _apply_ocr(pages: list[PageRecord], mode: str) -> list[PageRecord]:
-    """OCR the pages that need it; the text layer is kept when OCR reads less than it (a figure page)."""
+def _apply_ocr(pages: list[PageRecord], mode: str, options: ExtractOptions,
+               sharper: Callable[[list[int]], dict[int, tuple[bytes, int, int]]] | None = None) -> list[PageRecord]:
+    """OCR the pages that need it (from a sharper render when `sharper` gives one)."""
     todo = [page for page in pages if _needs_ocr(page, mode)]
     if not todo:
         return pages
     from mage_cli.collect.ocr import ocr_png
 
+    renders = sharper([page.number for page in todo]) if sharper is not None else {}
     for page in todo:
-        result = ocr_png(page.png)
+        png = renders[page.number][0] if page.number in renders else page.png
+        result = ocr_png(png, engine=options.ocr_engine, language=options.language)
         page.text, page.text_source, page.ocr_confidence = result.text, "ocr", float(result.confidence)
     return pages
 
 
 def _pdf_pages(data: bytes, where: str, options: ExtractOptions) -> list[PageRecord]:
-    from mage_cli.collect.pdf import extract_pdf
+    from mage_cli.collect.pdf import extract_pdf, render_pages
 
     pages = extract_pdf(data, where=where, dpi=options.dpi, render=True, limits=options.limits)
-    return _apply_ocr(pages, options.ocr)
+
+    def sharper(numbers: list[int]) -> dict[int, tuple[bytes, int, int]]:
+        if options.ocr_dpi <= options.dpi:
+            return {}
+        return render_pages(data, numbers, where=where, dpi=options.ocr_dpi, limits=options.limits)
+
+    return _apply_ocr(pages, options.ocr, options, sharper)
 
 
 def _image_pages(members: tuple[tuple[str, bytes], ...], where: str, options: ExtractOptions) -> list[PageRecord]:
@@ -62,7 +75,7 @@ def _image_pages(members: tuple[tuple[str, bytes], ...], where: str, options: Ex
         page = extract_image(data, where=f"{where}/{name}" if len(members) > 1 else where, limits=options.limits)
         page.number = number
         pages.append(page)
-    return _apply_ocr(pages, "never" if options.ocr == "never" else "always")
+    return _apply_ocr(pages, "never" if options.ocr == "never" else "always", options)
 
 
 def text_pages(text: str) -> list[str]:

@@ -234,6 +234,26 @@ def _page_record(page: Any, number: int, dpi: int, render: bool, limits: Limits,
                       text_layer_score=text_quality(text).score if has_text else None, cues=cues)
 
 
+def render_pages(data: bytes, numbers: list[int], *, where: str, dpi: int,
+                 limits: Limits = Limits()) -> dict[int, tuple[bytes, int, int]]:
+    """Renders of the given 1-based pages at `dpi` (OCR reads pages sharper than the page images are
+    kept): page number -> (PNG bytes, width, height); the same limits as extract_pdf."""
+    out: dict[int, tuple[bytes, int, int]] = {}
+    with _open(data, where, limits) as doc:
+        for number in numbers:
+            page = doc[number - 1]
+            try:
+                width, height = _render_size(page, dpi)
+                if width * height > limits.max_image_pixels:
+                    raise CollectError(f"page {number} would render to {width} x {height} pixels at {dpi} dpi, "
+                                       f"over the limit of {limits.max_image_pixels} pixels", reason="page_too_large",
+                                       where=f"{where}#page={number}", fix="OCR at a lower dpi or raise the pixel limit")
+                out[number] = _render_png(page, dpi)
+            finally:
+                page.close()
+    return out
+
+
 def blank_text_layer(data: bytes, pages: set[int], *, dpi: int = 150) -> bytes:
     """The same PDF with the given 1-based pages replaced by image-only copies (the page rendered at `dpi`
     and placed as one image, no text layer); other pages are copied unchanged."""

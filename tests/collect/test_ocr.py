@@ -1,9 +1,8 @@
-"""ocr: rapidocr reads an image-only PDF page; reading order; cer values; the missing-extra message."""
+"""ocr: both engines read an image-only PDF page; reading order; cer values; the missing-extra messages."""
 
 from __future__ import annotations
 
 import sys
-import time
 
 import pytest
 
@@ -46,25 +45,32 @@ def test_reading_order_rows_then_left_to_right() -> None:
     assert [[item[0] for item in row] for row in rows] == [["left", "right"], ["second"]]
 
 
-def test_missing_rapidocr_names_the_extra(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(ocr, "_ENGINE", None)
-    monkeypatch.setitem(sys.modules, "rapidocr_onnxruntime", None)  # an import of it now fails
+@pytest.mark.parametrize("engine, module, extra", [("tesseract", "tesserocr", "ocr"),
+                                                  ("rapidocr", "rapidocr_onnxruntime", "ocr-rapid")])
+def test_a_missing_engine_names_its_extra(monkeypatch: pytest.MonkeyPatch, engine: str, module: str, extra: str) -> None:
+    monkeypatch.setattr(ocr, "_ENGINES", {})
+    monkeypatch.setitem(sys.modules, module, None)  # an import of it now fails
     with pytest.raises(MissingExtraError) as info:
-        ocr_png(b"")
-    assert info.value.extra == "ocr" and 'pip install "mage-cli[ocr]"' in info.value.one_line()
+        ocr_png(b"", engine=engine)
+    assert info.value.extra == extra and f'pip install "mage-cli[{extra}]"' in info.value.one_line()
     assert "\n" not in info.value.one_line()
 
 
-@pytest.mark.skipif(not ocr_available(), reason="rapidocr not installed")
-def test_ocr_reads_an_image_only_pdf_page() -> None:
-    page = extract_pdf(image_only_pdf([SOURCE]), where="scan.pdf", dpi=150)[0]
+def test_a_language_without_a_tesseract_model_says_how_to_get_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(ocr, "_ENGINES", {})
+    with pytest.raises(MissingExtraError, match="needs Tesseract's 'tlh' model"):
+        ocr_png(b"", language="tlh")
+
+
+@pytest.mark.parametrize("engine, dpi, limit", [("tesseract", 150, 0.05), ("rapidocr", 150, 0.15)])
+def test_ocr_reads_an_image_only_pdf_page(engine: str, dpi: int, limit: float) -> None:
+    assert ocr_available(engine)
+    page = extract_pdf(image_only_pdf([SOURCE]), where="scan.pdf", dpi=dpi)[0]
     assert page.text_source == "none"
-    start = time.perf_counter()
-    result = ocr_png(page.png)
-    elapsed = time.perf_counter() - start
+    result = ocr_png(page.png, engine=engine)
     assert isinstance(result, OcrResult)
-    assert cer(SOURCE, result.text) < 0.15, (result.text, elapsed)
+    assert cer(SOURCE, result.text) < limit, result.text
     assert 0.5 < result.confidence <= 1.0
     assert result.text.split("\n")[0].replace(" ", "") == "Cleaningthefilter"  # first row first
     assert all(0.0 <= score <= 1.0 and box[2] > box[0] and box[3] > box[1] for _, score, box in result.lines)
-    assert ocr._ENGINE is not None and ocr._engine() is ocr._ENGINE  # created once, then reused
+    assert ocr._engine(engine, "en") is ocr._engine(engine, "en")  # created once, then reused
