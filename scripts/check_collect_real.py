@@ -2,8 +2,8 @@
 
 1. Collects all of them (the three PDFs and the text manual) into a temporary folder (or --out) and
    prints per manual: pages kept, the other-language pages recorded (and dropped), the page types.
-2. OCR against the text layer: for --ocr-pages pages of each PDF's kept language, the character error
-   rate of OCR (at --ocr-dpi) against the text layer, and the OCR seconds per page.
+2. OCR against the text layer: for the --ocr-pages kept pages of each PDF with the most text, the
+   character error rate of OCR (Tesseract at --ocr-dpi) against the text layer, and OCR seconds per page.
 3. The fallback: page 2 of each PDF with its text layer blanked out (an image-only copy of the page) is
    collected again, and its text must come from OCR.
 4. Page types against the hand labels in bench/data/real_page_types.yaml (when present): accuracy.
@@ -81,6 +81,17 @@ def _ocr_against_layer(pdf: Path, pages: list[int], dpi: int) -> tuple[list[floa
     return rates, seconds
 
 
+def _texty_pages(outcome, count: int) -> list[int]:
+    """The `count` kept pages with the most text-layer characters (CER compares reading orders too, so
+    covers and figure pages with scattered labels say little about the engine), in page order."""
+    import json
+
+    rows = [json.loads(line) for line in (outcome.folder / "pages.jsonl").read_text().splitlines()]
+    rows = [r for r in rows if r.get("text_source") == "text_layer"]
+    best = sorted(rows, key=lambda r: (-r.get("cues", {}).get("chars", 0), r["number"]))[:count]
+    return sorted(r["number"] for r in best)
+
+
 def _fallback(pdf: Path, work: Path) -> bool:
     from mage_cli.collect.pdf import blank_text_layer
 
@@ -146,7 +157,7 @@ def main() -> int:
         for pdf, outcome in zip(manuals, outcomes):
             if pdf.suffix != ".pdf" or not outcome.kept or args.ocr_pages <= 0:
                 continue
-            english = outcome.record.get("languages", {}).get("en", [])[1:1 + args.ocr_pages]
+            english = _texty_pages(outcome, args.ocr_pages)
             rates, seconds = _ocr_against_layer(pdf, english, args.ocr_dpi)
             if rates:
                 print(f"  OCR vs text layer {pdf.name}, pages {_ranges(english)} at {args.ocr_dpi} dpi: CER mean "

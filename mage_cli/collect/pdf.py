@@ -73,7 +73,14 @@ def pdf_page_count(data: bytes, *, where: str, limits: Limits = Limits()) -> int
 
 def _page_text(textpage: Any) -> str:
     """The text layer in pdfium's reading order, as "\\n"-separated lines without trailing spaces."""
-    raw = textpage.get_text_range()
+    if textpage.count_chars() <= 0:
+        return ""  # pypdfium2 raises "No text returned" on a page without characters (blank pages)
+    try:
+        raw = textpage.get_text_range()
+    except Exception as err:  # noqa: BLE001 - pypdfium2 raises a bare PdfiumError/RuntimeError when pdfium returns nothing
+        if "No text returned" in str(err):
+            return ""
+        raise
     # pdfium ends lines with CRLF, marks hyphenation points with U+0002 and can emit NULs and U+FFFE.
     raw = raw.replace("\r\n", "\n").replace("\r", "\n").replace("\x02", "-").replace("\x00", "")
     raw = raw.replace("\ufffe", "")
