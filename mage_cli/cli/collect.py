@@ -102,13 +102,16 @@ def _line(outcome: Any) -> str:
     return f"dropped  {record['reason']}  {record.get('message', '')}  <- {record['source']}"
 
 
-def _emit(outcomes: Iterable[Any], fmt: str, out: Path) -> int:
-    import json
-
+def _check_format(fmt: str) -> None:
     from mage_cli.errors import MageError
 
     if fmt not in ("text", "jsonl"):
         raise MageError(f"--format {fmt!r} is not text or jsonl", where="--format", fix="use --format text")
+
+
+def _emit(outcomes: Iterable[Any], fmt: str, out: Path) -> int:
+    import json
+
     kept, reasons = 0, Counter()
     for outcome in outcomes:
         typer.echo(json.dumps(outcome.record, ensure_ascii=False) if fmt == "jsonl" else _line(outcome))
@@ -202,6 +205,7 @@ def files(
     from mage_cli.collect.pipeline import Collector
     from mage_cli.collect.sources import iter_local
 
+    _check_format(fmt)
     check_output_dir(out)
     given = list(inputs or [])
     if (not given and urls is None) or given == ["-"]:
@@ -269,13 +273,14 @@ def crawl(
 
     if not start.startswith(("http://", "https://")):
         raise MageError(f"{start!r} is not an http(s) URL", where="START", fix="e.g. mage collect crawl https://example.com/support")
+    _check_format(fmt)
     check_output_dir(out)
     options = _options(out, language, dpi, ocr, ocr_engine, ocr_dpi, pages, typer_name, endpoint, model, max_file_mb, doc_seconds,
                        doc_memory_mb)
+    chosen = _policy(policy, endpoint, model)  # a bad name fails before anything is written
     collector = Collector(options)
     hosts = list(allow or ()) or [urlsplit(start).netloc]
     fetcher = _fetcher(out, hosts, timeout, retries, rate, max_file_mb, robots, max_redirects)
-    chosen = _policy(policy, endpoint, model)
     budget = CrawlBudget(max_depth=depth, max_pages=max_pages, max_documents=max_documents, max_bytes=int(max_mb * 2**20))
 
     def outcomes() -> Iterator[Any]:

@@ -172,6 +172,13 @@ TABLE: list[Case] = [
     case("annotate", "{oven}", "--size", "0", code=U), case("annotate", "{oven}", "--size", "abc", code=U),
     case("annotate", "nosuch.yaml", "--out", "ann", block=("pybullet",)), case("annotate", "{oven}", "--out", "ann", block=("pybullet",)),
     # ---- view
+    case("collect", stdin=None), case("collect", "{oven}", "--pages", "9:2"), case("collect", "{oven}", "--pages", "x"),
+    case("collect", "{oven}", "--ocr", "sometimes"), case("collect", "{oven}", "--ocr-engine", "abbyy"),
+    case("collect", "{oven}", "--typer", "embeding"), case("collect", "{oven}", "--typer", "openai"),
+    case("collect", "{oven}", "--format", "xml"), case("collect", "--urls", "nosuch.txt"),
+    case("collect", "--urls", "{file}"), case("collect", "{oven}", "--out", "{file}"), case("collect", "{oven}", "--dpi", "0", code=U),
+    case("collect", "crawl", code=U), case("collect", "crawl", "ftp://example.com/"), case("collect", "crawl", "https://example.com/", "--policy", "openai"),
+    case("collect", "crawl", "https://example.com/", "--policy", "keywrd"), case("collect", "crawl", "https://example.com/", "--depth", "-1", code=U),
     case("view", code=U), case("view", "nosuch.yaml", block=("pybullet",)), case("view", "{oven}", "--sheet", "/proc/x.png"),
     case("view", "{oven}", "--sheet", "{empty}"), case("view", "{oven}", "--size", "0", code=U),
     case("view", "{oven}", "--sheet", "{file}/x.png"), case("view", "{oven}", "--sheet", "v.png", block=("pybullet",)),
@@ -181,7 +188,7 @@ TABLE: list[Case] = [
     case("observe", "{tasks}", "--size", "0", code=U), case("observe", "{nohag}", "--images", "obs", block=("pybullet",)),
     case("observe", "-", stdin=""),
     # ---- pending stages: one line, exit 2
-    case("collect", "manual.pdf", code=U), case("robot", code=U),
+    case("robot", code=U),
 ]
 
 

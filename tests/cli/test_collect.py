@@ -75,3 +75,30 @@ def test_a_run_killed_midway_is_finished_by_a_rerun(manuals, tmp_path) -> None:
     assert sorted(r["source"] for r in records) == sorted(str(p) for p in manuals.glob("*.pdf"))
     assert not list(out.glob(".partial-*"))
     assert all((out / r["manual"] / "hag.yaml").exists() for r in records)
+
+
+def test_a_url_list_downloads_each_once_and_records_failures(tmp_path, capsys) -> None:
+    from tests.collect.site import FixtureSite
+
+    with FixtureSite() as site:
+        site.pdf("/manuals/kettle.pdf", fx.library_manual_pdf("kettle", 4))
+        urls = tmp_path / "urls.txt"
+        urls.write_text(f"# manuals to fetch\n{site.url('/manuals/kettle.pdf')}\n{site.url('/manuals/gone.pdf')}  # moved\n")
+        out = tmp_path / "collected"
+        argv = ["collect", "--urls", str(urls), "--out", str(out), "--dpi", "50", "--retries", "0", "--timeout", "2"]
+        assert main(argv) == 0
+        lines = capsys.readouterr().out.splitlines()
+        assert [line.split()[:2] for line in lines] == [["kept", lines[0].split()[1]], ["dropped", "http_404"]]
+        assert main(argv) == 0  # a rerun: nothing downloaded again
+        again = capsys.readouterr().out.splitlines()
+        assert again[0].endswith("(already collected)")
+        assert site.paths().count("/manuals/kettle.pdf") == 1
+
+
+def test_a_url_list_with_a_bad_line_names_it(tmp_path, capsys) -> None:
+    urls = tmp_path / "urls.txt"
+    urls.write_text("https://example.com/a.pdf\nftp://example.com/b.pdf\n")
+    assert main(["collect", "--urls", str(urls), "--out", str(tmp_path / "out")]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and f"{urls}:2" in err[0] and "is not an http(s) URL" in err[0]
+    assert not (tmp_path / "out").exists()
