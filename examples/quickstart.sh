@@ -15,6 +15,15 @@ echo "== 2. generate a small library: 44 training instances (2 per category, non
 mage library generate --count 44 --seed 0 --split train --out "$OUT/library"
 mage validate "$OUT/library" --quiet
 
+echo "== 2b. mage collect: four of those PDFs read back as a user's manuals are (page images, text layer or OCR, language, page types, HAG drafts); the fourth as a scan whose pages 2-3 have no text layer, and a copy of the first (a duplicate)" >&2
+MANUALS=$(ls -d "$OUT"/library/*/ | head -n 4)
+mkdir -p "$OUT/scans"
+python -c "import sys; from mage_cli.collect.pdf import blank_text_layer; data = open(sys.argv[1], 'rb').read(); open(sys.argv[2], 'wb').write(blank_text_layer(data, {2, 3}))" \
+    "$(echo "$MANUALS" | sed -n 4p)manual.pdf" "$OUT/scans/scanned-manual.pdf"
+cp "$(echo "$MANUALS" | sed -n 1p)manual.pdf" "$OUT/scans/copy-of-first.pdf"
+mage collect $(for m in $(echo "$MANUALS" | head -n 3); do echo "${m}manual.pdf"; done) "$OUT/scans" --out "$OUT/collected"
+mage validate "$OUT"/collected/*/hag.yaml --quiet
+
 echo "== 3. the symbolic simulator: a shortest plan, executed step by step" >&2
 mage plan examples/hag/microwave.yaml --goal "status=finished" | tee "$OUT/microwave_plan.txt"
 mage sim examples/hag/microwave.yaml "$OUT/microwave_plan.txt" --goal "status=finished" > "$OUT/microwave_states.jsonl"
