@@ -25,6 +25,9 @@ from mage_cli.collect import pagetype as pt
 HERE = Path(__file__).resolve().parent
 LABELS = HERE / "data" / "real_page_types.yaml"
 SHORT = ["cov", "saf", "ovw", "ins", "ope", "prg", "cln", "trb", "spc"]
+# The one real manual used for design decisions (the dev manual); the other two are reported apart as the
+# manuals no decision looked at.
+DEV_MANUAL = "washing_machine_samsung_sw75v9w_en.pdf"
 
 
 def confusion_text(truth: list[str], pred: list[str]) -> str:
@@ -74,6 +77,7 @@ def real(typer: pt.EmbeddingPageTyper, shared: Path, verbose: bool) -> tuple[int
     truth: list[str] = []
     pred: list[str] = []
     raw: list[str] = []
+    split: dict[bool, tuple[list[str], list[str], list[str]]] = {True: ([], [], []), False: ([], [], [])}
     seconds = 0.0
     for name, pages_labels in labels.items():
         path = shared / name
@@ -98,8 +102,13 @@ def real(typer: pt.EmbeddingPageTyper, shared: Path, verbose: bool) -> tuple[int
         truth.extend(file_truth)
         pred.extend(o.type for o in out)
         raw.extend(file_raw)
+        for bucket, values in zip(split[name == DEV_MANUAL], (file_truth, [o.type for o in out], file_raw)):
+            bucket.extend(values)
     if truth:
         report("real manuals, English pages (hand labels)", truth, pred, raw)
+        if split[True][0] and split[False][0]:
+            report(f"dev manual only ({DEV_MANUAL})", *split[True])
+            report("the other real manuals (no design decision looked at them)", *split[False])
     return len(truth), seconds
 
 
