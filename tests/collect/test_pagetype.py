@@ -149,3 +149,21 @@ def test_openai_typer_uses_a_good_answer(typer, manuals):
         out = pt.OpenAIPageTyper(server_client, fallback=typer).predict(pages)
     assert [o.type for o in out] == ["troubleshooting", "troubleshooting"]
     assert out[0].confidence == 0.7 and out[0].evidence == "openai: a problem/cause/remedy table"
+
+
+def test_handwritten_training_pages_cover_every_type():
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[2] / "scripts" / "train_page_typer.py"
+    spec = importlib.util.spec_from_file_location("train_page_typer", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    pages = module.handwritten_pages()
+    counts = {t: sum(k == t for k, _ in pages) for t in pt.PAGE_TYPES}
+    assert all(n >= 9 for n in counts.values()), counts
+    assert all(text.strip() for _, text in pages)
+
+
+def test_keyword_cues_leave_out_words_common_to_several_sections():
+    cues = {w for words in pt.KEYWORDS.values() for w in words}
+    assert not cues & {"press", "button", "turn", "start", "check", "solution*", "children", "never"}
