@@ -121,12 +121,24 @@ for stage in "${stages[@]}"; do
         expect_missing_extra train "mage train" "$work/bare/bin/mage" train data --out run
         expect_missing_extra sim "mage view" "$work/bare/bin/mage" view hag/microwave.yaml
         expect_missing_extra sim "mage annotate" "$work/bare/bin/mage" annotate hag/microwave.yaml --out annotated
+        expect_missing_extra collect "mage collect" "$work/bare/bin/mage" collect hag/microwave.yaml --out collected
         ;;
     all)
         check "python -m venv (no system site-packages)" "$python" -m venv "$work/all"
         check "pip install <wheel>[all]" "$work/all/bin/python" -m pip install -q --find-links "$work/dist" "$wheel[all]"
         base_checks "$work/all/bin"
         check "mage view (pybullet)" bash -c "'$work/all/bin/mage' view hag/microwave.yaml --sheet view.png --size 64 && test -s view.png"
+        # A manual with one page as a scan: the wheel's page typer weights and Tesseract's model must be there.
+        check "mage collect (page typer, OCR)" bash -c "'$work/all/bin/python' -c \"
+from mage_cli.library.variants import build_instance
+from mage_cli.library.manual import build_pages
+from mage_cli.library.manual.pdf import manual_pdf
+from mage_cli.collect.pdf import blank_text_layer
+h = build_instance('kettle', 0)
+open('kettle.pdf', 'wb').write(blank_text_layer(manual_pdf(build_pages(h), h), {2}))\" \
+            && '$work/all/bin/mage' collect kettle.pdf --out collected --dpi 50 > collect.txt && grep -q '^kept .*, 1 OCR' collect.txt \
+            && '$work/all/bin/mage' validate collected/*/hag.yaml"
+        log "  (mage collect said: $(cut -c1-110 "$work/run/collect.txt"))"
         # Past the torch/transformers imports to train's own check of its input folder.
         check "mage train gets past its imports" bash -c \
             "if '$work/all/bin/mage' train no-such-dataset --out run 2> err.txt; then exit 1; fi; cat err.txt; \
