@@ -13,6 +13,8 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -85,6 +87,12 @@ def main() -> None:
         print(f"{args.pages}-page manual, no OCR: {seconds:.2f} s ({kept / seconds:.1f} pages/s; target <= 15 s)")
         seconds, kept, _ = _time_collect(data, "joined.pdf", work / "b", "auto", args.dpi)
         print(f"{args.pages}-page manual, OCR auto (text layer fine -> no OCR): {seconds:.2f} s")
+        (work / "joined.pdf").write_bytes(data)
+        tick = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "mage_cli", "collect", str(work / "joined.pdf"), "--out", str(work / "cli"),
+                        "--dpi", str(args.dpi)], check=True, capture_output=True)
+        print(f"{args.pages}-page manual, `mage collect` in a fresh process (imports and model load included): "
+              f"{time.perf_counter() - tick:.2f} s")
         short = _joined_manual(args.ocr_pages)
         base, _, _ = _time_collect(short, "short.pdf", work / "c", "never", args.dpi)
         seconds, kept, ocr_pages = _time_collect(short, "short.pdf", work / "d", "always", args.dpi)

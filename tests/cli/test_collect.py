@@ -102,3 +102,13 @@ def test_a_url_list_with_a_bad_line_names_it(tmp_path, capsys) -> None:
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and f"{urls}:2" in err[0] and "is not an http(s) URL" in err[0]
     assert not (tmp_path / "out").exists()
+
+
+def test_paths_on_stdin(manuals, tmp_path, capsys, monkeypatch) -> None:
+    import io
+
+    monkeypatch.setattr("sys.stdin", io.StringIO(f"{manuals / 'oven-3.pdf'}\n\n"))
+    out = tmp_path / "collected"
+    assert main(["collect", "--out", str(out), "--dpi", "50"]) == 0
+    [line] = capsys.readouterr().out.splitlines()
+    assert line.startswith("kept") and line.endswith("oven-3.pdf")
