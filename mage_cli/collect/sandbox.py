@@ -28,28 +28,26 @@ _NEAR_CAP = 0.5
 _NEAR_CAP_ABORT = 0.25
 
 
-def _vm_peak(pid: int) -> int:
-    """The peak virtual size of a live process in bytes (0 when it cannot be read: exited, not Linux)."""
+def _vm_status(pid: int | str, field: bytes) -> int:
+    """A size field (VmPeak, VmSize) of /proc/PID/status in bytes (0 when it cannot be read: exited, not Linux)."""
     try:
-        with open(f"/proc/{pid}/status", "rb") as fh:
-            for line in fh:
-                if line.startswith(b"VmPeak:"):
+        with open(f"/proc/{pid}/status", "rb") as handle:
+            for line in handle:
+                if line.startswith(field + b":"):
                     return int(line.split()[1]) * 1024
     except (OSError, ValueError, IndexError):
         pass
     return 0
+
+
+def _vm_peak(pid: int) -> int:
+    """The peak virtual size of a live process in bytes."""
+    return _vm_status(pid, b"VmPeak")
 
 
 def _vm_size() -> int:
-    """This process's current virtual size in bytes (0 where /proc cannot tell)."""
-    try:
-        with open("/proc/self/status", "rb") as handle:
-            for line in handle:
-                if line.startswith(b"VmSize:"):
-                    return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
-        pass
-    return 0
+    """This process's current virtual size in bytes."""
+    return _vm_status("self", b"VmSize")
 
 
 # What the C and C++ runtimes print when an allocation fails before they abort (the child's stderr).
