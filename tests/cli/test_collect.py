@@ -51,7 +51,8 @@ def test_jsonl_output_is_the_manifest(manuals, tmp_path, capsys) -> None:
     assert record["status"] == "kept" and record["schema_version"] == 1
 
 
-def test_a_run_killed_midway_is_finished_by_a_rerun(manuals, tmp_path) -> None:
+@pytest.mark.parametrize("signum", [signal.SIGKILL, signal.SIGINT], ids=["kill -9", "ctrl-c"])
+def test_a_run_killed_midway_is_finished_by_a_rerun(manuals, tmp_path, signum) -> None:
     out = tmp_path / "collected"
     argv = [sys.executable, "-m", "mage_cli", "collect", str(manuals), "--out", str(out), "--dpi", "50"]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
@@ -62,8 +63,9 @@ def test_a_run_killed_midway_is_finished_by_a_rerun(manuals, tmp_path) -> None:
         if manifest.exists() and manifest.read_text().count("\n") >= 1:
             break
         time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    proc.send_signal(signum)
+    code = proc.wait(timeout=120)
+    assert code == (130 if signum == signal.SIGINT else -signal.SIGKILL)
     done_before = manifest.read_text().count("\n") if manifest.exists() else 0
     assert done_before < 4, "the run finished before it could be killed; the test proves nothing"
     rerun = subprocess.run(argv, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
