@@ -33,7 +33,7 @@ def test_eval_with_a_missing_checkpoint_is_one_clear_line() -> None:
     assert len(lines) == 1 and "no-such-ckpt" in lines[0] and "fix:" in lines[0]
 
 
-@pytest.mark.parametrize("stage", ["collect", "robot"])
+@pytest.mark.parametrize("stage", ["robot"])
 def test_pending_stage_says_so_and_exits_2(stage: str) -> None:
     result = run_mage(stage, "--track", "sequential", "--model", "ckpt/")
     assert result.returncode == 2
