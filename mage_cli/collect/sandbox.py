@@ -156,8 +156,11 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
         if code is not None and code < 0 and -code in _MEMORY_SIGNALS and out_of_memory:
             raise _memory_error(memory_bytes, where)
         how = f"signal {signal.Signals(-code).name}" if code is not None and code < 0 else f"exit status {code}"
-        raise CollectError(f"the parser died ({how})", reason="crashed", where=where,
-                           fix="the file is probably damaged; try another copy")
+        # an abort leaves no trace of the allocation that failed: say that memory may be why
+        maybe = (f", perhaps out of its {memory_bytes / 2**20:.0f} MiB memory budget"
+                 if code == -signal.SIGABRT else "")
+        raise CollectError(f"the parser died ({how}{maybe})", reason="crashed", where=where,
+                           fix="the file is probably damaged or a decompression bomb; try another copy")
     kind = message[0]
     if kind == "ok":
         return message[1]  # type: ignore[no-any-return]

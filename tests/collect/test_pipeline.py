@@ -149,7 +149,8 @@ def test_hostile_documents_are_dropped_with_their_reason(collected, name, reason
 def test_an_inflate_bomb_is_bounded_in_time_or_memory(collected) -> None:
     _, _, outcomes, _ = collected
     record = outcomes["inflate-bomb.pdf"].record
-    assert record["status"] == "dropped" and record["reason"] in ("timeout", "too_much_memory", "truncated"), record
+    assert record["status"] == "dropped" and record["reason"] in ("timeout", "too_much_memory", "crashed"), record
+    assert "memory" in record["message"] or record["reason"] == "timeout"
 
 
 def test_nothing_partial_is_left_and_a_rerun_decides_nothing_again(collected) -> None:

@@ -267,19 +267,16 @@ AFTER_SEARCH = {("rice_cooker_hr_min.yaml", ("menu=quick", "status=preset"))}
 
 @pytest.mark.parametrize("hag, goal", [t for t in _unreachable_tasks() if t not in UNPROVED])
 def test_devset_unreachable_tasks_are_proved(hag: str, goal: tuple[str, ...]) -> None:
-    """The proof, and the planner's verdict, each in under 1 s of CPU (not wall time: the shared machine's load
-    must not fail it)."""
+    """The proof, and the planner's verdict from it (not from a search run to exhaustion). How long they
+    take is bench/bench_plan_v2.py's to report, not a test's."""
     sim = Simulator(load_hag(EXAMPLES / hag))
     wanted = _goal(sim, *goal)
-    tick = time.process_time()
     assert prove_unreachable(sim, sim.initial_state(), wanted) is not None
-    assert time.process_time() - tick < 1.0, goal
     if (hag, goal) in AFTER_SEARCH:
         return
-    tick = time.process_time()
     with pytest.raises(GoalUnreachableError) as caught:
         shortest_plan(sim, sim.initial_state(), wanted, time_limit=5.0)
-    assert time.process_time() - tick < 1.0, goal  # the quick proof, not a search to exhaustion
+    assert caught.value.proved, goal
     assert caught.value.why
 
 
