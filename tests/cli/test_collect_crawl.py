@@ -27,7 +27,7 @@ def site():
     running = default_site()
     support = next(p for p in running.routes if p.startswith("/support/"))
     extra = "".join(f"<li><a href='{path}'>User manual {product()['model']} ({path.rsplit('/', 1)[1]})</a></li>"
-                    for path in HOSTILE)
+                    for path in [*HOSTILE, BOMB])
     page = running.routes[support].body.decode("utf-8").replace("</ul>", extra + "</ul>", 1)
     running.page(support, page)
     running.pdf("/docs/encrypted-manual.pdf", fx.encrypted_pdf())
