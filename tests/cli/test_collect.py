@@ -51,23 +51,27 @@ def test_jsonl_output_is_the_manifest(manuals, tmp_path, capsys) -> None:
     assert record["status"] == "kept" and record["schema_version"] == 1
 
 
-@pytest.mark.parametrize("signum", [signal.SIGKILL, signal.SIGINT], ids=["kill -9", "ctrl-c"])
-def test_a_run_killed_midway_is_finished_by_a_rerun(manuals, tmp_path, signum) -> None:
-    out = tmp_path / "collected"
-    argv = [sys.executable, "-m", "mage_cli", "collect", str(manuals), "--out", str(out), "--dpi", "50"]
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    proc = subprocess.Popen(argv, cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
-    manifest = out / "manifest.jsonl"
+def _run_until(argv: list[str], cwd: Path, env: dict, manifest: Path, lines: int, signum: int) -> int:
+    """Start `mage collect`, send it `signum` once the manifest has `lines` lines, return its exit code."""
+    proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 240
     while time.monotonic() < deadline and proc.poll() is None:
-        if manifest.exists() and manifest.read_text().count("\n") >= 1:
+        if manifest.exists() and manifest.read_text().count("\n") >= lines:
             break
         time.sleep(0.05)
     proc.send_signal(signum)
-    code = proc.wait(timeout=120)
-    assert code == (130 if signum == signal.SIGINT else -signal.SIGKILL)
-    done_before = manifest.read_text().count("\n") if manifest.exists() else 0
-    assert done_before < 4, "the run finished before it could be killed; the test proves nothing"
+    return proc.wait(timeout=120)
+
+
+def test_runs_stopped_by_ctrl_c_then_kill_9_are_finished_by_a_rerun(manuals, tmp_path) -> None:
+    out = tmp_path / "collected"
+    argv = [sys.executable, "-m", "mage_cli", "collect", str(manuals), "--out", str(out), "--dpi", "50"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    manifest = out / "manifest.jsonl"
+    assert _run_until(argv, tmp_path, env, manifest, 1, signal.SIGINT) == 130  # Ctrl-C: exit 130
+    assert _run_until(argv, tmp_path, env, manifest, 2, signal.SIGKILL) == -signal.SIGKILL
+    done_before = manifest.read_text().count("\n")
+    assert done_before < 4, "the runs finished before they could be stopped; the test proves nothing"
     rerun = subprocess.run(argv, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
     assert rerun.returncode == 0, rerun.stderr[-500:]
     lines = rerun.stdout.splitlines()
