@@ -64,12 +64,24 @@ def _report(outcome) -> bool:
     return True
 
 
-def _ocr_against_layer(pdf: Path, pages: list[int], dpi: int) -> tuple[list[float], list[float]]:
+def _word_recall(reference: str, hypothesis: str) -> float:
+    """Share of the reference's words (a multiset, case folded) that OCR read, in any order: CER also counts
+    a different reading order of columns and boxes, this counts only what was read."""
+    import re
+    from collections import Counter
+
+    ref = Counter(re.findall(r"\w+", reference.lower()))
+    hyp = Counter(re.findall(r"\w+", hypothesis.lower()))
+    total = sum(ref.values())
+    return sum((ref & hyp).values()) / total if total else 1.0
+
+
+def _ocr_against_layer(pdf: Path, pages: list[int], dpi: int) -> tuple[list[float], list[float], list[float]]:
     from mage_cli.collect.ocr import cer, ocr_png
     from mage_cli.collect.pdf import extract_pdf
 
     records = {p.number: p for p in extract_pdf(pdf.read_bytes(), where=str(pdf), dpi=dpi, render=True)}
-    rates, seconds = [], []
+    rates, seconds, recalls = [], [], []
     for number in pages:
         page = records[number]
         if not page.text.strip():
@@ -78,7 +90,8 @@ def _ocr_against_layer(pdf: Path, pages: list[int], dpi: int) -> tuple[list[floa
         result = ocr_png(page.png)
         seconds.append(time.perf_counter() - tick)
         rates.append(cer(page.text, result.text))
-    return rates, seconds
+        recalls.append(_word_recall(page.text, result.text))
+    return rates, seconds, recalls
 
 
 def _texty_pages(outcome, count: int) -> list[int]:
@@ -158,11 +171,11 @@ def main() -> int:
             if pdf.suffix != ".pdf" or not outcome.kept or args.ocr_pages <= 0:
                 continue
             english = _texty_pages(outcome, args.ocr_pages)
-            rates, seconds = _ocr_against_layer(pdf, english, args.ocr_dpi)
+            rates, seconds, recalls = _ocr_against_layer(pdf, english, args.ocr_dpi)
             if rates:
                 print(f"  OCR vs text layer {pdf.name}, pages {_ranges(english)} at {args.ocr_dpi} dpi: CER mean "
-                      f"{statistics.mean(rates):.3f} (min {min(rates):.3f}, max {max(rates):.3f}); "
-                      f"{statistics.mean(seconds):.2f} s per page")
+                      f"{statistics.mean(rates):.3f} (min {min(rates):.3f}, max {max(rates):.3f}); words read "
+                      f"{statistics.mean(recalls):.1%}; {statistics.mean(seconds):.2f} s per page")
             ok = _fallback(pdf, work) and ok
     return 0 if ok else 1
 
