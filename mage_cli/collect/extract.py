@@ -4,7 +4,6 @@ kinds a hostile file can blow up (PDF, images), so a bomb costs seconds and byte
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from typing import Callable
 
@@ -132,11 +131,6 @@ def extract_pages(doc: SourceDoc, options: ExtractOptions) -> list[PageRecord]:
                        reason="unsupported", where=where, fix="convert it to PDF or pass page images")
 
 
-def count_lines(text: str) -> int:
-    """Non-empty lines of a page text."""
-    return sum(1 for line in text.splitlines() if line.strip())
-
-
 def extract_in_sandbox(doc: SourceDoc, options: ExtractOptions) -> list[PageRecord]:
     """`extract_pages` in a child process bounded by the options' time and memory limits (PDFs and images;
     HTML and text are parsed here: nothing in them can blow up)."""
@@ -146,11 +140,3 @@ def extract_in_sandbox(doc: SourceDoc, options: ExtractOptions) -> list[PageReco
 
     return run_limited(extract_pages, doc, options, seconds=options.limits.max_seconds,
                        memory_bytes=options.limits.max_memory_bytes, where=doc.source)
-
-
-_WORD = re.compile(r"[^\W\d_]{2,}")
-
-
-def letters(text: str) -> int:
-    """Word characters in runs of two or more letters (how much readable text a page has)."""
-    return sum(len(m.group(0)) for m in _WORD.finditer(text))
