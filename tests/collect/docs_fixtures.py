@@ -134,11 +134,12 @@ ENCRYPTED_PASSWORD = "secret"
 
 
 def encrypted_pdf() -> bytes:
-    """A text PDF encrypted with the user password `ENCRYPTED_PASSWORD` (AES-128)."""
+    """A text PDF encrypted with the user password `ENCRYPTED_PASSWORD` (RC4-128: pypdf does it without the
+    optional `cryptography` package, which AES needs)."""
     from pypdf import PdfReader, PdfWriter
 
     writer = PdfWriter(clone_from=PdfReader(io.BytesIO(text_pdf(["A secret page."]))))
-    writer.encrypt(user_password=ENCRYPTED_PASSWORD, owner_password="owner", algorithm="AES-128")
+    writer.encrypt(user_password=ENCRYPTED_PASSWORD, owner_password="owner", algorithm="RC4-128")
     buf = io.BytesIO()
     writer.write(buf)
     return buf.getvalue()
