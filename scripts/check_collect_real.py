@@ -29,6 +29,8 @@ import yaml
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from mage_cli.collect.pipeline import page_ranges  # noqa: E402 (after the path)
+
 
 def _collect(paths: list[Path], out: Path, ocr: str = "auto") -> list:
     from mage_cli.collect.extract import ExtractOptions
@@ -42,12 +44,6 @@ def _collect(paths: list[Path], out: Path, ocr: str = "auto") -> list:
     return outcomes
 
 
-def _ranges(numbers: list[int]) -> str:
-    from mage_cli.collect.pipeline import _ranges as ranges
-
-    return ranges(numbers)
-
-
 def _report(outcome) -> bool:
     record = outcome.record
     name = Path(record["source"]).name
@@ -56,7 +52,7 @@ def _report(outcome) -> bool:
         return False
     others = {lang: nums for lang, nums in record.get("languages", {}).items() if lang != "en"}
     dropped = sum(len(nums) for nums in others.values())
-    other_text = ", ".join(f"{lang} {_ranges(nums)}" for lang, nums in sorted(others.items())) or "none"
+    other_text = ", ".join(f"{lang} {page_ranges(nums)}" for lang, nums in sorted(others.items())) or "none"
     types = ", ".join(f"{t} {n}" for t, n in sorted(outcome.types.items(), key=lambda kv: (-kv[1], kv[0])))
     print(f"{name}: kept {record['pages_kept']} of {record['page_count']} pages as {record['manual']}; "
           f"other-language pages dropped {dropped} ({other_text}); OCR pages {record.get('ocr_pages', 0)}")
@@ -173,7 +169,7 @@ def main() -> int:
             english = _texty_pages(outcome, args.ocr_pages)
             rates, seconds, recalls = _ocr_against_layer(pdf, english, args.ocr_dpi)
             if rates:
-                print(f"  OCR vs text layer {pdf.name}, pages {_ranges(english)} at {args.ocr_dpi} dpi: CER mean "
+                print(f"  OCR vs text layer {pdf.name}, pages {page_ranges(english)} at {args.ocr_dpi} dpi: CER mean "
                       f"{statistics.mean(rates):.3f} (min {min(rates):.3f}, max {max(rates):.3f}); words read "
                       f"{statistics.mean(recalls):.1%}; {statistics.mean(seconds):.2f} s per page")
             ok = _fallback(pdf, work) and ok

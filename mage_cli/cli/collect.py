@@ -293,20 +293,17 @@ def crawl(
         import functools
 
         from mage_cli.collect.inspect import inspect_document, reason_code
-        from mage_cli.collect.manifest import append_record, manifest_record
-        from mage_cli.collect.pipeline import Outcome
+        from mage_cli.errors import CollectError
 
         inspect = functools.partial(inspect_document, limits=options.extract.limits)
         for event in run_crawl(start, fetcher, chosen, budget, target=target, inspect=inspect):
             if event.kind == "kept" and event.fetched is not None:
                 yield collector.collect(_doc_of(event.fetched))
             elif event.kind in ("dropped", "error"):
-                fields = {"sha256": event.fetched.sha256, "name": event.fetched.filename} if event.fetched is not None else {}
-                record = manifest_record(source=event.url, status="dropped", reason=reason_code(event.kind, event.reason),
-                                         message=event.message or event.reason, options=collector.key, **fields)
-                append_record(collector.manifest, record)
-                collector.state.note(record)
-                yield Outcome(record)
+                error = CollectError(event.message or event.reason, reason=reason_code(event.kind, event.reason))
+                fetched = event.fetched
+                yield collector.drop_unfetched(event.url, error, sha256=fetched.sha256 if fetched else None,
+                                               name=fetched.filename if fetched else None)
             elif event.kind == "visited":
                 log(f"visited  {event.url} (depth {event.depth})")
             elif event.kind == "stopped":

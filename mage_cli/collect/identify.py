@@ -48,7 +48,9 @@ def _models(text: str) -> Counter[str]:
     found: Counter[str] = Counter()
     for match in _MODEL.finditer(text):
         token = match.group(0)
-        if token not in _NOT_MODELS and not re.fullmatch(r"[A-Z]{1,3}\d{1,4}", token) or re.search(r"\d{3,}", token):
+        # a norm (EN, IEC) is never a model; a short code (A12, KX2) only with three or more digits
+        short = re.fullmatch(r"[A-Z]{1,3}\d{1,4}", token) and not re.search(r"\d{3,}", token)
+        if token not in _NOT_MODELS and not short:
             found[token] += 1
     return found
 

@@ -102,7 +102,8 @@ def _keep_language(pages: list[PageRecord], language: str) -> tuple[list[PageRec
     return kept, sections
 
 
-def _ranges(numbers: list[int]) -> str:
+def page_ranges(numbers: list[int]) -> str:
+    """Page numbers as ranges: [1, 2, 3, 7] -> "1-3,7"."""
     out, start, prev = [], None, None
     for n in numbers:
         if start is None:
@@ -174,10 +175,12 @@ class Collector:
         self.state.note(record)
         return Outcome(record)
 
-    def drop_unfetched(self, source: str, error: CollectError) -> Outcome:
-        """Record a document that never arrived (a fetch error, an unreadable path)."""
-        record = manifest_record(source=source, status="dropped", reason=error.reason, message=error.one_line(),
-                                 options=self.key)
+    def drop_unfetched(self, source: str, error: CollectError, *, sha256: str | None = None,
+                       name: str | None = None) -> Outcome:
+        """Record a document that never reached the pipeline (a fetch error, an unreadable path, a crawl's
+        drop), with its sha256 and name when it was downloaded."""
+        record = manifest_record(source=source, name=name, sha256=sha256, status="dropped", reason=error.reason,
+                                 message=error.one_line(), options=self.key)
         append_record(self.manifest, record)
         self.state.note(record)
         return Outcome(record)
@@ -213,11 +216,11 @@ class Collector:
         if doc.kind in ("png", "jpeg", "images"):
             coarse = [p.number for p in pages if min(p.width, p.height) < opts.min_image_side]
             if coarse:
-                return self._drop(doc, "low_resolution", f"page(s) {_ranges(coarse)} are under {opts.min_image_side} "
+                return self._drop(doc, "low_resolution", f"page(s) {page_ranges(coarse)} are under {opts.min_image_side} "
                                   "pixels on their shorter side: too coarse to read", page_count=total)
         kept, languages = _keep_language(pages, opts.language)
         if not kept:
-            found = "; ".join(f"{lang} {_ranges(nums)}" for lang, nums in sorted(languages.items()))
+            found = "; ".join(f"{lang} {page_ranges(nums)}" for lang, nums in sorted(languages.items()))
             return self._drop(doc, "language", f"no pages in {opts.language!r} (found {found})", page_count=total,
                               languages=languages)
         if opts.near_duplicates:
