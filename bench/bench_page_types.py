@@ -25,8 +25,9 @@ from mage_cli.collect import pagetype as pt
 HERE = Path(__file__).resolve().parent
 LABELS = HERE / "data" / "real_page_types.yaml"
 SHORT = ["cov", "saf", "ovw", "ins", "ope", "prg", "cln", "trb", "spc"]
-# The one real manual used for design decisions (the dev manual); the other two are reported apart as the
-# manuals no decision looked at.
+# The one real manual used for design decisions (the dev manual); the other two are reported apart: no
+# setting was tuned on them, but their figures were seen once, when the larger hand-written training set
+# (160 pages, dev 22/24) was chosen over the smaller one (106 pages, dev 23/24).
 DEV_MANUAL = "washing_machine_samsung_sw75v9w_en.pdf"
 
 
@@ -108,7 +109,7 @@ def real(typer: pt.EmbeddingPageTyper, shared: Path, verbose: bool) -> tuple[int
         report("real manuals, English pages (hand labels)", truth, pred, raw)
         if split[True][0] and split[False][0]:
             report(f"dev manual only ({DEV_MANUAL})", *split[True])
-            report("the other real manuals (no design decision looked at them)", *split[False])
+            report("the other real manuals (nothing tuned on them)", *split[False])
     return len(truth), seconds
 
 

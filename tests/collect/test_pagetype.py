@@ -167,3 +167,19 @@ def test_handwritten_training_pages_cover_every_type():
 def test_keyword_cues_leave_out_words_common_to_several_sections():
     cues = {w for words in pt.KEYWORDS.values() for w in words}
     assert not cues & {"press", "button", "turn", "start", "check", "solution*", "children", "never"}
+
+
+def test_heading_lines_are_the_short_capitalised_lines_that_end_no_sentence():
+    text = ("12_ setting up your washer\nCLEANING THE FILTER\nClean the filter net often to keep the washer clean.\n"
+            "1. Push the upper part of the filter and pull it out.\nWhat to do if\nSee page 4: it lasts longer than "
+            "a heading ever would, so it is body text\n 3 \nTroubleshooting\n")
+    assert pt.heading_lines(text) == ["CLEANING THE FILTER", "What to do if", "Troubleshooting"]
+
+
+def test_a_heading_cue_counts_again_in_its_own_features():
+    body = "Clean the tank with a soft cloth and rinse it under the tap."
+    plain = pt._keyword_counts("Notes\n" + body)
+    headed = pt._keyword_counts("Cleaning and care\n" + body)
+    kind = pt.PAGE_TYPES.index("cleaning_maintenance") * pt.KEYWORD_FEATURES
+    assert plain[kind + 2] == 0.0 and headed[kind + 2] > 0.0
+    assert len(headed) == pt.KEYWORD_FEATURES * len(pt.PAGE_TYPES)
