@@ -134,6 +134,29 @@ def _as_draft7(node: Any) -> Any:
     return node
 
 
+def _has_local_ref(node: Any) -> bool:
+    if isinstance(node, dict):
+        return any((k == "$ref" and str(v).startswith("#")) or _has_local_ref(v) for k, v in node.items())
+    return isinstance(node, list) and any(_has_local_ref(v) for v in node)
+
+
+def _inline_refs(node: Any, depth: int = 0) -> Any:
+    """`node` with each `$ref` to another shipped schema file replaced by that schema, where the file has no
+    references of its own into itself (which would point elsewhere once inlined); the rest stays as it is."""
+    if isinstance(node, list):
+        return [_inline_refs(v, depth) for v in node]
+    if not isinstance(node, dict):
+        return node
+    ref = node.get("$ref")
+    if isinstance(ref, str) and ref.endswith(".schema.json") and "/" not in ref and depth < 8:
+        target = load_schema(ref[: -len(".schema.json")])
+        if not _has_local_ref(target):
+            inlined = {k: v for k, v in target.items() if k not in ("$schema", "$id")}
+            siblings = {k: v for k, v in node.items() if k != "$ref"}
+            return {"allOf": [_inline_refs(inlined, depth + 1)], **siblings} if siblings else _inline_refs(inlined, depth + 1)
+    return {k: (v if k in ("const", "enum", "default", "examples") else _inline_refs(v, depth)) for k, v in node.items()}
+
+
 @lru_cache(maxsize=None)
 def _fast_check(name: str) -> Any:
     """A compiled check of schema `name` (fastjsonschema: the HAG schema in about a tenth of jsonschema's
@@ -143,7 +166,7 @@ def _fast_check(name: str) -> Any:
         import fastjsonschema
     except ImportError:
         return None
-    schema = _as_draft7(load_schema(name))
+    schema = _as_draft7(_inline_refs(load_schema(name)))
     if schema is None:
         return None
     check = fastjsonschema.compile(schema)

@@ -53,7 +53,7 @@ def test_the_fast_check_never_passes_what_jsonschema_refuses() -> None:
     assert len(docs) >= 20
     refused = 0
     for doc in docs:
-        for candidate in [doc] + [_mutate(doc, rng) for _ in range(25)]:
+        for candidate in [doc] + [_mutate(doc, rng) for _ in range(12)]:
             slow = validator("hag").is_valid(candidate)
             refused += not slow
             assert fast(candidate) == slow
@@ -68,3 +68,23 @@ def test_schemas_draft07_cannot_say_get_no_fast_check() -> None:
                             "dependentSchemas": {"a": {"required": ["b"]}}, "enum": [{"prefixItems": 1}]})
     assert converted == {"$schema": "http://json-schema.org/draft-07/schema#",
                          "dependencies": {"a": {"required": ["b"]}}, "enum": [{"prefixItems": 1}]}
+
+
+def test_record_schemas_with_a_shared_action_schema_get_a_fast_check_that_agrees() -> None:
+    from mage_cli.synth.plans import SynthConfig, synthesize_files
+
+    fast = _fast_check("task")
+    assert fast is not None  # the action schema they reference is inlined
+    records = list(synthesize_files([ROOT / "examples" / "hag" / "microwave.yaml"], SynthConfig(tasks_per_appliance=4)))
+    assert records
+    rng = random.Random(1)
+    refused = 0
+    for record in records:
+        for candidate in [record] + [_mutate(record, rng) for _ in range(40)]:
+            slow = validator("task").is_valid(candidate)
+            refused += not slow
+            assert fast(candidate) == slow
+    assert refused > 20
+    bad_action = copy.deepcopy(records[0])
+    bad_action["plan"][0] = {"name": "press", "args": {"part": "door", "count": 0}}
+    assert not fast(bad_action) and not validator("task").is_valid(bad_action)

@@ -51,16 +51,19 @@ def test_jsonl_output_is_the_manifest(manuals, tmp_path, capsys) -> None:
     assert record["status"] == "kept" and record["schema_version"] == 1
 
 
-def _run_until(argv: list[str], cwd: Path, env: dict, manifest: Path, lines: int, signum: int) -> int:
-    """Start `mage collect`, send it `signum` once the manifest has `lines` lines, return its exit code."""
-    proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + 240
-    while time.monotonic() < deadline and proc.poll() is None:
-        if manifest.exists() and manifest.read_text().count("\n") >= lines:
-            break
-        time.sleep(0.05)
-    proc.send_signal(signum)
-    return proc.wait(timeout=120)
+def _run_until(argv: list[str], cwd: Path, env: dict, manifest: Path, lines: int, signum: int) -> tuple[int, str]:
+    """Start `mage collect`, send it `signum` once the manifest has `lines` lines; its exit code and stderr's end."""
+    log = cwd / f"stderr-{signum}.txt"
+    with log.open("wb") as err:
+        proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=err)
+        deadline = time.monotonic() + 240
+        while time.monotonic() < deadline and proc.poll() is None:
+            if manifest.exists() and manifest.read_text().count("\n") >= lines:
+                break
+            time.sleep(0.05)
+        proc.send_signal(signum)
+        code = proc.wait(timeout=120)
+    return code, log.read_text(errors="replace")[-600:]
 
 
 def test_runs_stopped_by_ctrl_c_then_kill_9_are_finished_by_a_rerun(manuals, tmp_path) -> None:
@@ -68,8 +71,10 @@ def test_runs_stopped_by_ctrl_c_then_kill_9_are_finished_by_a_rerun(manuals, tmp
     argv = [sys.executable, "-m", "mage_cli", "collect", str(manuals), "--out", str(out), "--dpi", "50"]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     manifest = out / "manifest.jsonl"
-    assert _run_until(argv, tmp_path, env, manifest, 1, signal.SIGINT) == 130  # Ctrl-C: exit 130
-    assert _run_until(argv, tmp_path, env, manifest, 2, signal.SIGKILL) == -signal.SIGKILL
+    code, err = _run_until(argv, tmp_path, env, manifest, 1, signal.SIGINT)
+    assert code == 130, err  # Ctrl-C: exit 130
+    code, err = _run_until(argv, tmp_path, env, manifest, 2, signal.SIGKILL)
+    assert code == -signal.SIGKILL, err
     done_before = manifest.read_text().count("\n")
     assert done_before < 4, "the runs finished before they could be stopped; the test proves nothing"
     rerun = subprocess.run(argv, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)

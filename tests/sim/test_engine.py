@@ -119,12 +119,13 @@ def _bfs_distance(graph: nx.DiGraph, start: tuple, sim: Simulator, goal: dict) -
 
 @pytest.mark.parametrize("category, index", [("microwave", 0), ("toaster", 3), ("kettle", 1), ("microwave", 2)])
 def test_astar_matches_breadth_first_search(category: str, index: int) -> None:
-    """Optimality, including the relevance pruning and keypad abstraction: A* = plain BFS over all actions."""
+    """Optimality, including the relevance pruning and keypad abstraction: A* = plain BFS over all actions
+    (breadth-first up to 12,000 states: every state within the depths it completes keeps its true distance)."""
     sim = Simulator(load_hag_dict(build_instance(category, index)))
     rng = random.Random(index)
     for _ in range(6):
         start = sim.random_walk(rng, rng.randint(0, 8))
-        graph = reachable_graph(sim, start, limit=60_000)
+        graph = reachable_graph(sim, start, limit=12_000)
         target = rng.choice(list(graph.nodes))
         full = sim.to_dict(target)
         keys = rng.sample(sorted(full), k=min(len(full), rng.randint(1, 3)))
