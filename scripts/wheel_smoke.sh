@@ -18,6 +18,8 @@
 #
 # Every check logs `wheel-smoke[LABEL]: WHAT ... ok (Ns)`; the first failure prints its output and
 # exits 1. Packages come from pip's configured indexes (torch==2.13.0 from the local wheel folder).
+# Installs skip byte-compiling (--no-compile): a smoke run imports each module once, and compiling torch
+# and transformers was more than half of the [all] install (159 s -> 64 s on the 2-core dev machine).
 set -euo pipefail
 
 repo=$(cd "$(dirname "$0")/.." && pwd)
@@ -116,7 +118,7 @@ for stage in "${stages[@]}"; do
     case $stage in
     bare)
         check "python -m venv (no system site-packages)" "$python" -m venv "$work/bare"
-        check "pip install <wheel> (no extras)" "$work/bare/bin/python" -m pip install -q "$wheel"
+        check "pip install <wheel> (no extras)" "$work/bare/bin/python" -m pip install -q --no-compile "$wheel"
         base_checks "$work/bare/bin"
         expect_missing_extra train "mage train" "$work/bare/bin/mage" train data --out run
         expect_missing_extra sim "mage view" "$work/bare/bin/mage" view hag/microwave.yaml
@@ -125,7 +127,7 @@ for stage in "${stages[@]}"; do
         ;;
     all)
         check "python -m venv (no system site-packages)" "$python" -m venv "$work/all"
-        check "pip install <wheel>[all]" "$work/all/bin/python" -m pip install -q --find-links "$work/dist" "$wheel[all]"
+        check "pip install <wheel>[all]" "$work/all/bin/python" -m pip install -q --no-compile --find-links "$work/dist" "$wheel[all]"
         base_checks "$work/all/bin"
         check "mage view (pybullet)" bash -c "'$work/all/bin/mage' view hag/microwave.yaml --sheet view.png --size 64 && test -s view.png"
         # A manual with one page as a scan: the wheel's page typer weights and Tesseract's model must be there.
@@ -154,8 +156,8 @@ assert [ep.value for ep in entry_points(group='gymnasium.envs') if ep.name == 'm
         ;;
     gym029)
         [ -x "$work/bare/bin/python" ] || { check "python -m venv" "$python" -m venv "$work/bare"
-            check "pip install <wheel>" "$work/bare/bin/python" -m pip install -q "$wheel"; }
-        check "pip install gymnasium==0.29.1 pybullet numpy" "$work/bare/bin/python" -m pip install -q \
+            check "pip install <wheel>" "$work/bare/bin/python" -m pip install -q --no-compile "$wheel"; }
+        check "pip install gymnasium==0.29.1 pybullet numpy" "$work/bare/bin/python" -m pip install -q --no-compile \
             "gymnasium==0.29.1" "pybullet==3.2.7" "numpy>=1.24"
         check "import gymnasium; gym.make(\"mage/Appliance-v0\") (plugin loader)" "$work/bare/bin/python" -c "
 import sys, gymnasium as gym
@@ -165,7 +167,7 @@ print('gymnasium', gym.__version__)"
         ;;
     deepspeed)
         [ -x "$work/all/bin/python" ] || fail "the deepspeed stage needs the all stage first"
-        check "pip install <wheel>[deepspeed] (DS_BUILD_OPS=0)" env DS_BUILD_OPS=0 "$work/all/bin/python" -m pip install -q \
+        check "pip install <wheel>[deepspeed] (DS_BUILD_OPS=0)" env DS_BUILD_OPS=0 "$work/all/bin/python" -m pip install -q --no-compile \
             --find-links "$work/dist" "$wheel[deepspeed]"
         check "import deepspeed" "$work/all/bin/python" -c "import deepspeed; print(deepspeed.__version__)"
         # The README's launcher line, with `--help` for the 7B run's arguments (8 processes on CPU),
