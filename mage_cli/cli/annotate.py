@@ -34,14 +34,23 @@ def annotate(
     from mage_cli.synth.jsonl import write_records
 
     with requires_extra("mage annotate"):
-        from mage_cli.sim.bullet.annotate import annotate_hag, parse_views
+        from mage_cli.sim.bullet.annotate import annotate_hag, laid_out_parts, parse_views
 
     check_output_dir(out)
     paths = hag_inputs(hags, "mage annotate examples/hag/*.yaml --out out/")
     chosen = parse_views(views)
     samples = []
     for path in paths:
-        data, found = annotate_hag(_read(path), views=chosen, size=size, out_dir=out)
+        raw = _read(path)
+        drawn = set(laid_out_parts(raw))
+        undrawn = [p["id"] for p in raw["parts"] if p["id"] not in drawn]
+        try:
+            data, found = annotate_hag(raw, views=chosen, size=size, out_dir=out)
+        except HagError as err:
+            raise HagError(err.message, where=str(path), fix=err.fix) from None
+        if undrawn:
+            log(f"warning: {path}: {len(undrawn)} part(s) without a layout get no rendered box and keep the boxes "
+                f"they have: {', '.join(undrawn[:8])}{' ...' if len(undrawn) > 8 else ''}")
         problems = check_hag(data)
         if problems:
             raise HagError(f"annotated HAG fails validation: {problems[0]}", where=str(path),

@@ -14,7 +14,9 @@ import copy
 from pathlib import Path
 from typing import Any, Iterable
 
+from mage_cli.errors import HagError
 from mage_cli.hag.io import load_hag_dict
+from mage_cli.sim.bullet.autolayout import auto_layout
 from mage_cli.sim.bullet.render import VIEWS, part_boxes, render, save_png
 from mage_cli.sim.bullet.scene import ApplianceScene
 
@@ -39,16 +41,30 @@ def image_path(appliance: str, view: str) -> str:
     return f"{appliance}/{view}.png"
 
 
+def laid_out_parts(hag_dict: dict[str, Any]) -> list[str]:
+    """Ids of the parts the scene draws: those with a `layout.face` (a schema_version 2 HAG written with
+    no layout at all gets a plain panel, `autolayout`, so every part of it is drawn)."""
+    hag = auto_layout(load_hag_dict(hag_dict))
+    return [p.id for p in hag.parts if p.layout.get("face")]
+
+
 def annotate_hag(hag_dict: dict[str, Any], *, views: Iterable[str] = VIEWS, size: int = 224,
                  out_dir: Path | None = None) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """(a copy of the HAG with part boxes filled per view, grounding samples of the visible parts).
 
-    With `out_dir`, each view's rgb image is saved to `out_dir/<appliance>/<view>.png`. Parts the
-    scene does not lay out (no `layout.face`) are hidden in every view."""
+    With `out_dir`, each view's rgb image is saved to `out_dir/<appliance>/<view>.png`. A HAG none of
+    whose parts the scene draws raises HagError (its views would show no part); a part the scene does
+    not draw (no `layout.face`) keeps the boxes it has, e.g. ones drawn on a photo (`laid_out_parts`)."""
     views = parse_views(list(views))
     if size < 16:
         raise ValueError(f"size must be at least 16 pixels, got {size}")
     hag = load_hag_dict(hag_dict)
+    drawn = set(laid_out_parts(hag_dict))
+    if not drawn:
+        raise HagError("no part has a layout, so a render would show none of them and give no box",
+                       where=str(hag_dict.get("id", "HAG")),
+                       fix="give the parts a `layout: {face: front, x: .., y: .., w: .., h: ..}` (docs/hag-format.md), "
+                           "or set schema_version: 2 to get a plain panel laid out for you")
     data = copy.deepcopy(hag_dict)
     appliance = str(data["id"])
     samples: list[dict[str, Any]] = []
@@ -62,6 +78,8 @@ def annotate_hag(hag_dict: dict[str, Any], *, views: Iterable[str] = VIEWS, size
                 save_png(obs, target)
             per_view[view] = part_boxes(scene, obs)
     for part in data["parts"]:
+        if part["id"] not in drawn:
+            continue  # not in the scene: its boxes (if any) came from elsewhere and stay as they are
         boxes = dict(part.get("boxes") or {})
         for view in views:
             found = per_view[view].get(part["id"], {"hidden": True})

@@ -98,3 +98,41 @@ def test_cli(tmp_path: Path) -> None:
 
     result = runner.invoke(app, ["annotate", str(src), "--views", "side", "--out", str(out)])
     assert result.exit_code != 0
+
+
+def test_a_hag_with_no_layout_is_one_clear_line_and_writes_nothing(tmp_path: Path, capsys) -> None:
+    from mage_cli.cli.app import main
+
+    fixture = Path(__file__).resolve().parents[2] / "fixtures" / "tiny_oven.yaml"  # v1, written by hand, no layout
+    out = tmp_path / "out"
+    assert main(["annotate", str(fixture), "--views", "front", "--size", str(SIZE), "--out", str(out)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(fixture) in err[0] and "no part has a layout" in err[0] and "layout:" in err[0]
+    assert not out.exists()
+
+
+def test_a_part_without_a_layout_keeps_its_boxes_and_is_named(tmp_path: Path, capsys) -> None:
+    from mage_cli.cli.app import main
+
+    data = build_instance("microwave", 1)
+    door = next(p for p in data["parts"] if p["id"] == "door")
+    del door["layout"]
+    photo_box = {"box": [3, 4, 30, 40], "provenance": {"status": "verified", "by": "a person"}}
+    door["boxes"] = {"front": photo_box}
+    save_hag(data, tmp_path / "in.yaml")
+    assert main(["annotate", str(tmp_path / "in.yaml"), "--views", "front", "--size", str(SIZE),
+                 "--out", str(tmp_path / "out")]) in (0, None)
+    err = capsys.readouterr().err
+    assert "1 part(s) without a layout" in err and "door" in err
+    new = load_hag(tmp_path / "out" / f"{data['id']}.yaml").raw
+    assert next(p for p in new["parts"] if p["id"] == "door")["boxes"] == {"front": photo_box}
+    assert all("front" in p["boxes"] for p in new["parts"] if p["id"] != "door")
+    samples = [json.loads(line) for line in (tmp_path / "out" / "grounding.jsonl").read_text().splitlines()]
+    assert samples and "door" not in {s["part"] for s in samples}
+
+
+def test_a_v2_hag_written_without_layout_gets_boxes_on_its_plain_panel(tmp_path: Path) -> None:
+    hag = load_hag(Path(__file__).resolve().parents[2] / "fixtures" / "tiny_v2.yaml").raw
+    assert not any(p.get("layout") for p in hag["parts"])
+    new, samples = annotate_hag(dict(hag), views=["front"], size=SIZE, out_dir=None)
+    assert check_hag(new) == [] and {s["part"] for s in samples} == {p["id"] for p in hag["parts"]}
