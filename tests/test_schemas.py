@@ -45,20 +45,26 @@ def _mutate(doc: dict[str, Any], rng: random.Random) -> dict[str, Any]:
     return doc
 
 
-def test_the_fast_check_never_passes_what_jsonschema_refuses() -> None:
-    fast = _fast_check("hag")
-    assert fast is not None  # fastjsonschema is a base dependency
-    rng = random.Random(0)
-    docs = _docs()
-    assert len(docs) >= 20
+def _refused_by_both(schema: str, docs: list[dict[str, Any]], mutations: int, seed: int) -> int:
+    """Check the fast check against jsonschema on `docs` and `mutations` random mutations of each; how
+    many candidates jsonschema refused."""
+    fast = _fast_check(schema)
+    assert fast is not None  # fastjsonschema is a base dependency; shared schemas are inlined
+    rng = random.Random(seed)
     refused = 0
     for doc in docs:
-        for candidate in [doc] + [_mutate(doc, rng) for _ in range(12)]:
-            slow = validator("hag").is_valid(candidate)
+        for candidate in [doc] + [_mutate(doc, rng) for _ in range(mutations)]:
+            slow = validator(schema).is_valid(candidate)
             refused += not slow
             assert fast(candidate) == slow
-            assert (list(iter_errors("hag", candidate)) == []) == slow
-    assert refused > 100  # the mutations do break documents
+            assert (list(iter_errors(schema, candidate)) == []) == slow
+    return refused
+
+
+def test_the_fast_check_never_passes_what_jsonschema_refuses() -> None:
+    docs = _docs()
+    assert len(docs) >= 20
+    assert _refused_by_both("hag", docs, 12, 0) > 100  # the mutations do break documents
 
 
 def test_schemas_draft07_cannot_say_get_no_fast_check() -> None:
@@ -73,18 +79,9 @@ def test_schemas_draft07_cannot_say_get_no_fast_check() -> None:
 def test_record_schemas_with_a_shared_action_schema_get_a_fast_check_that_agrees() -> None:
     from mage_cli.synth.plans import SynthConfig, synthesize_files
 
-    fast = _fast_check("task")
-    assert fast is not None  # the action schema they reference is inlined
     records = list(synthesize_files([ROOT / "examples" / "hag" / "microwave.yaml"], SynthConfig(tasks_per_appliance=4)))
     assert records
-    rng = random.Random(1)
-    refused = 0
-    for record in records:
-        for candidate in [record] + [_mutate(record, rng) for _ in range(40)]:
-            slow = validator("task").is_valid(candidate)
-            refused += not slow
-            assert fast(candidate) == slow
-    assert refused > 20
+    assert _refused_by_both("task", records, 40, 1) > 20
     bad_action = copy.deepcopy(records[0])
     bad_action["plan"][0] = {"name": "press", "args": {"part": "door", "count": 0}}
-    assert not fast(bad_action) and not validator("task").is_valid(bad_action)
+    assert not _fast_check("task")(bad_action) and not validator("task").is_valid(bad_action)
