@@ -9,6 +9,7 @@ a `CollectError` with a manifest reason: "timeout", "too_much_memory", "crashed"
 from __future__ import annotations
 
 import multiprocessing
+import os
 import signal
 import sys
 import time
@@ -54,11 +55,32 @@ def _vm_size() -> int:
 _OOM_WORDS = (b"out of memory", b"bad_alloc", b"cannot allocate memory", b"memoryerror", b"oom")
 
 
-def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...], err_fd: int = -1) -> None:
+def _die_with_parent() -> None:
+    """Ask Linux to SIGKILL this process when its parent dies (a `mage collect` killed with -9 leaves no
+    orphan behind); elsewhere a no-op."""
+    if not sys.platform.startswith("linux"):
+        return
+    try:
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError):
+        pass
+
+
+def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...], err_fd: int = -1,
+           reader: Any = None, parent: int = 0) -> None:
     """The child's body: cap the address space, run fn, send back ("ok", result) or what went wrong."""
     import faulthandler
     import os
 
+    # The parent's end of the pipe, inherited by the fork, is closed here: were it kept, a child whose
+    # parent was killed would block for ever writing a result into a pipe no one else reads.
+    if reader is not None:
+        reader.close()
+    _die_with_parent()
+    if parent and os.getppid() != parent:  # the parent died before the request above took effect
+        os._exit(1)
     if err_fd >= 0:  # the child's stderr goes to a file the parent reads if the child dies
         os.dup2(err_fd, 2)
 
@@ -113,7 +135,9 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
     ctx = _context()
     receive, send = ctx.Pipe(duplex=False)
     errors = tempfile.TemporaryFile()
-    proc = ctx.Process(target=_child, args=(send, memory_bytes, fn, args, errors.fileno()), daemon=True)
+    forked = ctx.get_start_method() == "fork"  # a spawned child inherits no pipe end and no parent pid to check
+    proc = ctx.Process(target=_child, args=(send, memory_bytes, fn, args, errors.fileno(),
+                                            receive if forked else None, os.getpid() if forked else 0), daemon=True)
     deadline = time.monotonic() + seconds
     base = _vm_size()  # what the forked child starts with: its peak beyond this is what the document took
     proc.start()

@@ -93,3 +93,50 @@ def test_deflate_bomb_is_bounded() -> None:
         run_limited(_extract, bomb, seconds=5, memory_bytes=GIB, where="bomb.pdf")
     assert info.value.reason in ("timeout", "too_much_memory")
     assert time.monotonic() - start < 30  # bounded by the limits, not by the bomb
+
+
+_ORPHAN_SCRIPT = """
+import os, sys, time
+from pathlib import Path
+from mage_cli.collect.sandbox import run_limited
+
+def note_pid_and_wait(path):
+    Path(path).write_text(str(os.getpid()))
+    time.sleep(60)
+    return b"x" * 200_000  # more than a pipe holds: a child that kept the pipe's reader would block here
+
+run_limited(note_pid_and_wait, sys.argv[1], seconds=120, memory_bytes=2**30, where="t")
+"""
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as handle:
+            return handle.read().split(")")[-1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="reads /proc (Linux)")
+def test_a_killed_parent_leaves_no_child_behind(tmp_path) -> None:
+    import signal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    pid_file = tmp_path / "child.pid"
+    root = Path(__file__).resolve().parents[2]
+    parent = subprocess.Popen([sys.executable, "-c", _ORPHAN_SCRIPT, str(pid_file)], cwd=tmp_path,
+                              env={**os.environ, "PYTHONPATH": str(root)})
+    deadline = time.monotonic() + 60
+    while not pid_file.exists() or not pid_file.read_text():
+        assert time.monotonic() < deadline and parent.poll() is None, "the child never started"
+        time.sleep(0.05)
+    child = int(pid_file.read_text())
+    assert _alive(child)
+    parent.send_signal(signal.SIGKILL)
+    parent.wait(timeout=30)
+    deadline = time.monotonic() + 10
+    while _alive(child) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not _alive(child), "the sandboxed child outlived its killed parent"
