@@ -1,17 +1,21 @@
-"""The part layer from a manual's page texts: numbered callout legends, kinds from each part's description.
+"""The part layer from a manual's page texts: callout legends, kinds from each part's description.
 
-A legend is a run of at least `MIN_LEGEND` lines numbered 1, 2, 3, ... in order ("1 oven door", "2: power
-button", "3. drip tray", "(4) lid", "5 - start button"), or the same items run together on one line, as
-column-order text extraction gives them. The first legend of the product-overview pages names the parts
-(any page when none of those has one). A part's kind comes from the words that describe it ("The time dial
-(4) is a rotary dial ...") where a page has them, else from its name; its pages are those that mention it.
-Every proposal keeps its evidence: the page, the character span of its legend line and the text there.
+A legend is a run of at least `MIN_LEGEND` lines keyed 1, 2, 3, ... or A, B, C, ... in order ("1 oven door",
+"2: power button", "3. drip tray", "(4) lid", "5 - start button", "11)Ground coffee button", "A. Cup tray"),
+or the same items run together on one line, as column-order text extraction gives them; an item whose
+parenthesis is still open when its line ends goes on on the next line. A trailing parenthesis ("(removable)",
+"(side)", "(short, normal or long)") is the item's note, not its name. Legends come from the product-overview
+pages (all of theirs, in order: a manual often has one for the appliance and one for its control panel), else
+from the first page that has one. Items named as lights or indicators are the state layer's (what a panel
+shows), not parts. A part's kind comes from the words that describe it ("The time dial (4) is a rotary
+dial ...") where a page has them, else from its name; its pages are those that mention it. Every proposal
+keeps its evidence: the page, the character span of its legend line(s) and the text there.
 """
 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 MIN_LEGEND = 3
@@ -24,9 +28,16 @@ _KIND_WORDS: tuple[tuple[str, str], ...] = (
     ("lever", "lever"), ("slider", "slider"), ("slide", "slider"), ("key", "key"), ("button", "button"),
     ("control", "dial"),
 )
-_ITEM = re.compile(r"^\s*\(?(\d{1,2})\)?(?:[.:)\-–]|\s-)?\s+(?P<name>\S.*?)\s*$")
+_KEY = r"(?:\d{1,2}|[A-Z])"
+_ITEM = re.compile(r"^\s*\(?(" + _KEY + r")\)?(?:[.:)\-–]\s*|\s-\s+|\s+)(?P<name>\S.*?)\s*$")
 _INLINE = re.compile(r"(?:(?<=\s)|^)\(?(\d{1,2})\)?[.:)]?\s+(?=[A-Za-z])")
-_WHERE = re.compile(r"\s*\((?:top|side|front|back|rear|inside|left|right|bottom|underneath)[^)]*\)\s*$", re.I)
+_NOTE = re.compile(r"\s*\([^()]*\)\s*$")
+_INDICATOR_WORDS = frozenset({"light", "lights", "lamp", "indicator", "indicators", "led", "leds", "symbol", "icon"})
+
+
+def _key_value(key: str) -> int:
+    """Callout keys in order: 1, 2, ... and A=1, B=2, ... (each kind counts on its own)."""
+    return int(key) if key.isdigit() else ord(key) - ord("A") + 1
 
 
 @dataclass(frozen=True)
@@ -53,8 +64,16 @@ class ProposedPart:
 
 
 def _clean_name(raw: str) -> str:
-    name = _WHERE.sub("", raw).strip(" .;:")
-    return " ".join(name.split())
+    name = " ".join(raw.split()).strip(" .;:")
+    while _NOTE.search(name) and _NOTE.sub("", name):
+        name = _NOTE.sub("", name).strip(" .;:,")
+    return name
+
+
+def is_indicator(name: str) -> bool:
+    """Whether a legend item names a light or indicator (a thing the panel shows, not a part one works)."""
+    words = re.findall(r"[a-z]+", name.lower())
+    return bool(words) and words[-1] in _INDICATOR_WORDS
 
 
 def _lines_with_spans(text: str) -> list[tuple[str, int, int]]:
@@ -66,31 +85,67 @@ def _lines_with_spans(text: str) -> list[tuple[str, int, int]]:
 
 
 def _plausible(name: str) -> bool:
+    """Whether a legend item's text can be a part's name: short, with a real word, not a sentence."""
     words = name.split()
-    return (0 < len(words) <= 6 and len(name) <= 48 and (name[0].isalnum() or name[0] in "+-–°")
-            and any(c.isalpha() for c in name) and not name.endswith("."))
+    return (0 < len(words) <= 9 and len(name) <= 64 and (name[0].isalnum() or name[0] in "+-–°")
+            and any(sum(c.isalpha() for c in w) >= 2 for w in words) and not name.endswith(".")
+            and not re.search(r"\b(?:is|are|was|can|will|should|must)\b", name.lower()))
+
+
+def _items_of_page(text: str, page: int) -> list[tuple[str, str, Evidence]]:
+    """Every keyed item line of a page (key, raw name, evidence), continuation lines joined."""
+    items: list[tuple[str, str, Evidence]] = []
+    lines = _lines_with_spans(text)
+    index = 0
+    while index < len(lines):
+        line, start, end = lines[index]
+        index += 1
+        inline = _inline_items(line, start, page)
+        if len(inline) >= 2:
+            items.extend((str(n), name, ev) for n, name, ev in inline)
+            continue
+        match = _ITEM.match(line)
+        if not match:
+            items.append(("", "", Evidence(page, (start, end), line)))  # breaks a run
+            continue
+        raw = match.group("name")
+        while raw.count("(") > raw.count(")") and index < len(lines) and len(raw) < 120:
+            raw += " " + lines[index][0].strip()  # "(Milk" goes on with "Frother)"
+            end = lines[index][2]
+            index += 1
+        items.append((match.group(1), raw, Evidence(page, (start, end), text[start:end].strip())))
+    return items
+
+
+def find_legends(text: str, page: int) -> list[list[tuple[int, str, Evidence]]]:
+    """The legends of one page text, in order: each a list of (number, name, evidence) keyed from 1 (A)."""
+    legends: list[list[tuple[int, str, Evidence]]] = []
+    run: list[tuple[int, str, Evidence]] = []
+    letters = False
+
+    def close() -> None:
+        # a run whose items mostly end in a page number is a table of contents, not a legend
+        contents = sum(bool(re.search(r"\s\d{1,3}$", name)) for _, name, _ in run) * 2 >= len(run)
+        if len(run) >= MIN_LEGEND and not contents:
+            legends.append(list(run))
+
+    for key, raw, evidence in _items_of_page(text, page):
+        name = _clean_name(raw) if key else ""
+        if not key or not _plausible(name):
+            continue  # a line that is no item (a figure's lone callout numbers, a note) does not end a legend
+        value, is_letter = _key_value(key), not key.isdigit()
+        if run and is_letter == letters and value == run[-1][0] + 1:
+            run.append((value, name, evidence))
+        elif value == 1:
+            close()
+            run, letters = [(value, name, evidence)], is_letter
+    close()
+    return legends
 
 
 def find_legend(text: str, page: int) -> list[tuple[int, str, Evidence]]:
-    """The longest numbered legend of one page text: (number, name, evidence) from 1 up, or []."""
-    best: list[tuple[int, str, Evidence]] = []
-    run: list[tuple[int, str, Evidence]] = []
-    for line, start, end in _lines_with_spans(text):
-        items = _inline_items(line, start, page)
-        if len(items) < 2:
-            match = _ITEM.match(line)
-            items = [(int(match.group(1)), _clean_name(match.group("name")), Evidence(page, (start, end), line.strip()))] \
-                if match and _plausible(_clean_name(match.group("name"))) else []
-        for item in items:
-            if item[0] == (run[-1][0] + 1 if run else 1):
-                run.append(item)
-            elif item[0] == 1:
-                run = [item]
-            else:
-                run = []
-            if len(run) > len(best):
-                best = list(run)
-    return best if len(best) >= MIN_LEGEND else []
+    """The longest legend of one page text, or []."""
+    return max(find_legends(text, page), key=len, default=[])
 
 
 def _inline_items(line: str, start: int, page: int) -> list[tuple[int, str, Evidence]]:
@@ -161,22 +216,54 @@ def _mentions(name: str, texts: Sequence[str]) -> tuple[int, ...]:
     return tuple(i + 1 for i, text in enumerate(texts) if pattern.search(text))
 
 
-def propose_parts(texts: Sequence[str], page_types: Sequence[str] | None = None) -> list[ProposedPart]:
-    """The parts the manual's legend names, in callout order. `texts[i]` is page i+1's text; `page_types`
-    (the collect step's) says where to look first (product_overview pages)."""
-    order = list(range(len(texts)))
-    if page_types is not None:
-        order.sort(key=lambda i: (page_types[i] != "product_overview", i))
-    legend: list[tuple[int, str, Evidence]] = []
-    for i in order:
-        legend = find_legend(texts[i], i + 1)
-        if legend:
-            break
+def _aliases(line: str, name: str) -> tuple[str, ...]:
+    """Names in the item's parenthesis that read as another name for the part ("Frother (Milk Frother)"),
+    not as a note ("(removable)", "(short, normal or long)")."""
+    out = []
+    for note in re.findall(r"\(([^()]*)\)", " ".join(line.split())):
+        words = note.split()
+        if 2 <= len(words) <= 4 and not re.search(r"[,;/\d]", note) and all(w[0].isupper() for w in words):
+            out.append(note)
+    return tuple(a for a in out if a.lower() != name.lower())
+
+
+def _renumbered(part: ProposedPart, numbers: Sequence[int]) -> ProposedPart:
+    def moved(ev: Evidence | None) -> Evidence | None:
+        return Evidence(numbers[ev.page - 1], ev.span, ev.text) if ev else None
+
+    return replace(part, pages=tuple(numbers[p - 1] for p in part.pages), evidence=moved(part.evidence),
+                   kind_evidence=moved(part.kind_evidence))
+
+
+def propose_parts(texts: Sequence[str], page_types: Sequence[str] | None = None,
+                  numbers: Sequence[int] | None = None) -> list[ProposedPart]:
+    """The parts the manual's legends name, in callout order. `texts[i]` is the text of page `numbers[i]`
+    (default i+1: a collected manual may keep only some pages); `page_types` (the collect step's) say where
+    the legends are (every legend of the product_overview pages)."""
+    if numbers is not None:
+        return [_renumbered(p, numbers) for p in propose_parts(texts, page_types)]
+    overview = [i for i, t in enumerate(page_types or []) if t == "product_overview"]
+    legends = [leg for i in overview for leg in find_legends(texts[i], i + 1)]
+    if page_types is None:  # untyped pages: the first legend anywhere (typed, a step list elsewhere is none)
+        for i in range(len(texts)):
+            found = find_legend(texts[i], i + 1)
+            if found:
+                legends = [found]
+                break
     taken: set[str] = set()
+    seen: set[str] = set()
     parts = []
-    for number, name, evidence in legend:
-        described = _description(name, number, texts)
-        kind = kind_of(name, described.text if described else "")
-        parts.append(ProposedPart(part_id(name, taken), name, kind, number, _mentions(name, texts) or (evidence.page,),
-                                  evidence, described))
+    for legend in legends:
+        for number, name, evidence in legend:
+            aliases = _aliases(evidence.text, name)
+            mentions = tuple(sorted(set().union(*(_mentions(n, texts) for n in (name, *aliases)))))
+            if is_indicator(name) or name.lower() in seen:
+                continue
+            if kind_of(name) == "other" and not set(mentions) - {evidence.page} and len(texts) > 1:
+                continue  # a feature list's item: named nowhere else and no kind of part in its name
+            seen.add(name.lower())
+            described = _description(name, number, texts)
+            kind = kind_of(name, described.text if described else "")
+            parts.append(ProposedPart(part_id(name, taken), name, kind, number, mentions or (evidence.page,),
+                                      evidence, described, aliases))
     return parts

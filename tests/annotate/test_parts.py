@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from mage_cli.annotate.parts import find_legend, kind_of, part_id, propose_parts
+from mage_cli.annotate.parts import find_legend, find_legends, is_indicator, kind_of, part_id, propose_parts
 
 
 @pytest.mark.parametrize("sep", [" ", ": ", ". ", " - ", ") "])
@@ -56,3 +56,33 @@ def test_a_generated_manual_gives_exactly_its_parts() -> None:
     assert all(p.evidence.page == overview and p.number == i + 1 for i, p in enumerate(parts))
     assert all(p.kind_evidence is not None and p.kind_evidence.page != overview for p in parts)
     assert all(overview in p.pages for p in parts)
+
+
+def test_letter_keys_no_space_after_the_bracket_and_items_that_go_on_the_next_line() -> None:
+    text = ("DESCRIPTION\nA. Cup tray\nB. Steam knob\nC. Frother (Milk\nFrother)\nD. Water tank (removable)\n"
+            "Control panel\n1) On/off button\n2) 1 cup and coffee temperature ready light\n3)One cup button\n"
+            "4) Coffee quantity selector dial (short, normal or\nlong)\n1\n16 15 14\n")
+    legends = find_legends(text, 6)
+    assert [[name for _, name, _ in leg] for leg in legends] == [
+        ["Cup tray", "Steam knob", "Frother", "Water tank"],
+        ["On/off button", "1 cup and coffee temperature ready light", "One cup button", "Coffee quantity selector dial"]]
+    frother = legends[0][2][2]
+    assert frother.text == "C. Frother (Milk\nFrother)" and text[frother.span[0]:frother.span[1]] == frother.text
+
+
+def test_every_legend_of_the_overview_pages_and_no_lights() -> None:
+    texts = ["Contents\n1 Safety 2\n2 Description 3\n3 Use 5\n",
+             "Parts\n1 Lid\n2 Filter basket\n3 Water tank\n",
+             "Control panel\n1 Power button\n2 Ready light\n3 Strength dial\n4 Indicators\n",
+             "Using\nFill the water tank and put the filter basket in. Press the power button. Turn the strength dial.\n",
+             "Features\n1 Aroma Plus system\n2 Frother (Milk Frother)\n3 Eco mode\n", "Use the milk frother for milk.\n"]
+    parts = propose_parts(texts, ["cover", "product_overview", "product_overview", "operating_instructions",
+                                  "product_overview", "operating_instructions"])
+    # a feature list's items are named nowhere else and name no kind of part: only the frother, used on page 6
+    assert [p.name for p in parts] == ["Lid", "Filter basket", "Water tank", "Power button", "Strength dial", "Frother"]
+    assert [p.kind for p in parts] == ["lid", "other", "other", "button", "dial", "other"]
+    assert parts[-1].aliases == ("Milk Frother",) and parts[-1].pages == (5, 6)
+    assert parts[3].pages == (3, 4) and parts[3].evidence.page == 3
+    assert [p.name for p in propose_parts(texts)] == ["Lid", "Filter basket", "Water tank"]  # untyped: the first
+    # legend (the contents list, whose items end in page numbers, is none)
+    assert is_indicator("General warning indicator light") and not is_indicator("indicator panel")
