@@ -23,6 +23,9 @@ python -c "import sys; from mage_cli.collect.pdf import blank_text_layer; data =
 cp "$(echo "$MANUALS" | sed -n 1p)manual.pdf" "$OUT/scans/copy-of-first.pdf"
 mage collect $(for m in $(echo "$MANUALS" | head -n 3); do echo "${m}manual.pdf"; done) "$OUT/scans" --out "$OUT/collected"
 mage validate "$OUT"/collected/*/hag.yaml --quiet
+echo "== 2c. mage annotate: the part layer of each collected manual proposed from its legend (FOLDER/annotated.yaml, a draft)" >&2
+mage annotate "$OUT/collected"
+mage validate "$OUT"/collected/*/annotated.yaml --quiet
 
 echo "== 3. the symbolic simulator: a shortest plan, executed step by step" >&2
 mage plan examples/hag/microwave.yaml --goal "status=finished" | tee "$OUT/microwave_plan.txt"

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, Any, Optional
 
 import typer
 
@@ -21,14 +21,64 @@ def _read(path: Path) -> dict:
     return dict(load_hag(path).raw)
 
 
+def _collected_folders(items: list[str] | None) -> tuple[list[Path], list[str]]:
+    """(the `mage collect` manual folders among the inputs, the other inputs). A collect output folder
+    (with its manifest) stands for each manual folder in it."""
+    folders: list[Path] = []
+    rest: list[str] = []
+    for item in items or []:
+        path = Path(item)
+        if path.is_dir() and (path / "hag.yaml").is_file() and (path / "pages").is_dir():
+            folders.append(path)
+        elif path.is_dir() and (path / "manifest.jsonl").is_file():
+            folders.extend(sorted(p.parent for p in path.glob("*/hag.yaml") if (p.parent / "pages").is_dir()))
+        else:
+            rest.append(item)
+    return folders, rest
+
+
+def _annotate_manuals(folders: list[Path]) -> None:
+    """Propose the part layer of each collected manual: FOLDER/annotated.yaml, beside collect's draft."""
+    from mage_cli.annotate.draft import annotate_collected
+    from mage_cli.annotate.source import read_collected
+    from mage_cli.hag.io import save_hag
+    from mage_cli.hag.validate import check_hag
+
+    for folder in folders:
+        draft, parts = annotate_collected(read_collected(folder))
+        problems = check_hag(draft)
+        if problems:
+            raise HagError(f"the annotated draft fails validation: {problems[0].message}", where=str(folder),
+                           fix="report this as a bug in mage annotate")
+        save_hag(draft, folder / "annotated.yaml")
+        kinds = ", ".join(f"{k} {n}" for k, n in sorted(_count(p.kind for p in parts).items(), key=lambda x: (-x[1], x[0])))
+        typer.echo(f"annotated {folder}: {len(parts)} part(s) proposed{f' ({kinds})' if kinds else ''} -> "
+                   f"{folder / 'annotated.yaml'}")
+
+
+def _count(items: Any) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for item in items:
+        out[item] = out.get(item, 0) + 1
+    return out
+
+
 def annotate(
-    hags: Annotated[Optional[list[str]], typer.Argument(help="HAG files, folders or globs; none or '-': read paths from stdin.")] = None,
+    hags: Annotated[Optional[list[str]], typer.Argument(help="HAG files, folders or globs, or manual folders `mage collect` wrote; none or '-': read paths from stdin.")] = None,
     views: Annotated[str, typer.Option(help="Comma-separated views to render: front, oblique, top.")] = "front,oblique,top",
     size: Annotated[int, typer.Option(min=16, max=4096, help="Image side in pixels.")] = 224,
     out: Annotated[Path, typer.Option("--out", "-o", help="Folder for images, grounding.jsonl and annotated HAGs.")] = Path("annotated"),
     in_place: Annotated[bool, typer.Option("--in-place", help="Overwrite the input HAGs (atomically) instead of writing DIR/<id>.yaml.")] = False,
 ) -> None:
-    """Render each appliance, write per-view part boxes into its HAG and grounding samples to DIR/grounding.jsonl."""
+    """Render each appliance, write per-view part boxes into its HAG and grounding samples to DIR/grounding.jsonl.
+
+    A manual folder from `mage collect` instead gets its part layer proposed from the manual's legends
+    (parts, kinds, the pages naming them, the text each was read from): FOLDER/annotated.yaml."""
+    folders, hags = _collected_folders(hags)
+    if folders:
+        _annotate_manuals(folders)
+        if not hags:
+            return
     from mage_cli.hag.io import save_hag
     from mage_cli.hag.validate import check_hag
     from mage_cli.synth.jsonl import write_records

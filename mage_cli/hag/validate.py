@@ -39,6 +39,12 @@ def check_hag(data: Any) -> list[Problem]:
     return list(_semantic(data))
 
 
+def draft_lacks(data: Mapping[str, Any], layer: str) -> bool:
+    """Whether `data` is a draft whose `draft.lacks` names `layer` (docs/hag-format.md, "Drafts")."""
+    draft = data.get("draft")
+    return isinstance(draft, Mapping) and layer in (draft.get("lacks") or ())
+
+
 def _components(data: Mapping[str, Any]) -> dict[str, tuple[str, Any]]:
     """Component id -> (kind, definition) for parts with state, variables and objects."""
     out: dict[str, tuple[str, Any]] = {}
@@ -365,7 +371,8 @@ def _check_part(part: Mapping[str, Any], path: tuple, comps: Mapping[str, Any], 
             yield Problem(gpath + ("nodes",), "a momentary part has no nodes; use type discrete for a part with states")
     else:
         if not nodes:
-            yield Problem(gpath, f"a {graph['type']} part needs nodes")
+            if not draft_lacks(data, "states"):  # a draft whose state layer is still to write may stop here
+                yield Problem(gpath, f"a {graph['type']} part needs nodes")
             return
         dup = [n for n, c in Counter(nodes).items() if c > 1]
         if dup:
@@ -385,7 +392,8 @@ def _check_part(part: Mapping[str, Any], path: tuple, comps: Mapping[str, Any], 
                 if "value" not in node or "angle" not in node:
                     yield Problem(gpath + ("nodes", k), f"continuous state {node['id']!r} needs value and angle")
     if not graph.get("edges"):
-        yield Problem(gpath, f"part {part['id']!r} has no action edges; nothing can operate it")
+        if not draft_lacks(data, "states"):
+            yield Problem(gpath, f"part {part['id']!r} has no action edges; nothing can operate it")
         return
     for k, edge in enumerate(graph["edges"]):
         yield from _check_edge(edge, gpath + ("edges", k), graph, nodes, comps)

@@ -1,0 +1,70 @@
+"""`mage annotate FOLDER` on a manual `mage collect` wrote: the part layer proposed, a valid draft beside
+collect's, every part with its page, span and quote; and the clear line for a broken folder."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from mage_cli.cli.app import main
+from mage_cli.hag.validate import check_hag
+from mage_cli.library.variants import build_instance
+from tests.collect import docs_fixtures as fx
+
+
+@pytest.fixture(scope="module")
+def collected(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("annotate_manual")
+    (root / "microwave-100.pdf").write_bytes(fx.library_manual_pdf("microwave", 100))
+    assert main(["collect", str(root / "microwave-100.pdf"), "--out", str(root / "collected"), "--dpi", "50"]) == 0
+    return root / "collected"
+
+
+def test_a_collected_manual_gets_its_parts_proposed(collected: Path, capsys) -> None:
+    [folder] = [p.parent for p in collected.glob("*/hag.yaml")]
+    capsys.readouterr()
+    assert main(["annotate", str(collected)]) in (0, None)  # the collect output folder: each manual in it
+    [line] = capsys.readouterr().out.splitlines()
+    assert line.startswith(f"annotated {folder}: 5 part(s) proposed (button 3, dial 1, door 1)")  # the display waits
+    assert line.endswith("annotated.yaml")
+    draft = yaml.safe_load((folder / "annotated.yaml").read_text())
+    assert check_hag(draft) == []
+    assert draft["draft"] == {"stage": "annotated", "by": "mage-annotate", "lacks": ["states", "logic", "boxes"]}
+    truth = build_instance("microwave", 100)
+    assert [(p["name"], p["kind"]) for p in draft["parts"]] == [(p["name"], p["kind"]) for p in truth["parts"]
+                                                                 if p["kind"] != "display"]
+    for part in draft["parts"]:
+        prov = part["provenance"]
+        page = next(p for p in draft["pages"] if p["number"] == prov["page"])
+        text = (folder / page["text_file"]).read_text(encoding="utf-8")
+        assert prov["status"] == "proposed" and text[prov["span"][0]:prov["span"][1]] == prov["quote"]
+        assert part["name"] in prov["quote"] and prov["page"] in part["pages"]
+    assert yaml.safe_load((folder / "hag.yaml").read_text())["draft"]["stage"] == "collected"  # left as it was
+
+
+def test_a_folder_with_a_missing_page_text_is_one_line(collected: Path, tmp_path: Path, capsys) -> None:
+    import shutil
+
+    [folder] = [p.parent for p in collected.glob("*/hag.yaml")]
+    broken = tmp_path / folder.name
+    shutil.copytree(folder, broken)
+    (broken / "annotated.yaml").unlink(missing_ok=True)
+    next((broken / "pages").glob("page-003.txt")).unlink()
+    capsys.readouterr()
+    assert main(["annotate", str(broken)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "page 3's text file" in err[0] and "collect the manual again" in err[0]
+    assert not (broken / "annotated.yaml").exists()
+
+
+def test_a_draft_may_leave_out_states_only_while_it_lacks_them(collected: Path) -> None:
+    [folder] = [p.parent for p in collected.glob("*/hag.yaml")]
+    if not (folder / "annotated.yaml").exists():
+        assert main(["annotate", str(folder)]) in (0, None)
+    draft = yaml.safe_load((folder / "annotated.yaml").read_text())
+    assert check_hag(draft) == [] and "states" in draft["draft"]["lacks"]
+    draft["draft"]["lacks"].remove("states")
+    problems = [p.message for p in check_hag(draft)]
+    assert any("needs nodes" in m for m in problems) and any("no action edges" in m for m in problems)
