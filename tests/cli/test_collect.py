@@ -55,7 +55,10 @@ def _run_until(argv: list[str], cwd: Path, env: dict, manifest: Path, lines: int
     """Start `mage collect`, send it `signum` once the manifest has `lines` lines; its exit code and stderr's end."""
     log = cwd / f"stderr-{signum}.txt"
     with log.open("wb") as err:
-        proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=err)
+        # SIGINT back to its default in the child: a test run started in the background by a shell without
+        # job control inherits SIGINT ignored, and Python then installs no KeyboardInterrupt handler
+        proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=err,
+                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
         deadline = time.monotonic() + 240
         while time.monotonic() < deadline and proc.poll() is None:
             if manifest.exists() and manifest.read_text().count("\n") >= lines:
