@@ -28,13 +28,29 @@ def _collected_folders(items: list[str] | None) -> tuple[list[Path], list[str]]:
     rest: list[str] = []
     for item in items or []:
         path = Path(item)
-        if path.is_dir() and (path / "hag.yaml").is_file() and (path / "pages").is_dir():
+        if _is_collected(path):
             folders.append(path)
         elif path.is_dir() and (path / "manifest.jsonl").is_file():
-            folders.extend(sorted(p.parent for p in path.glob("*/hag.yaml") if (p.parent / "pages").is_dir()))
+            folders.extend(sorted(p.parent for p in path.glob("*/hag.yaml") if _is_collected(p.parent)))
         else:
             rest.append(item)
     return folders, rest
+
+
+def _is_collected(folder: Path) -> bool:
+    """A manual folder `mage collect` wrote: its hag.yaml is a draft of stage collected (a library
+    appliance's folder has a hag.yaml and pages too, but a finished HAG, which is rendered as before)."""
+    draft_path = folder / "hag.yaml"
+    if not (folder.is_dir() and draft_path.is_file() and (folder / "pages").is_dir()):
+        return False
+    import yaml
+
+    try:
+        data = yaml.safe_load(draft_path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return False
+    draft = data.get("draft") if isinstance(data, dict) else None
+    return isinstance(draft, dict) and draft.get("stage") == "collected"
 
 
 def _annotate_manuals(folders: list[Path]) -> None:

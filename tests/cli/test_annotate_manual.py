@@ -68,3 +68,13 @@ def test_a_draft_may_leave_out_states_only_while_it_lacks_them(collected: Path) 
     draft["draft"]["lacks"].remove("states")
     problems = [p.message for p in check_hag(draft)]
     assert any("needs nodes" in m for m in problems) and any("no action edges" in m for m in problems)
+
+
+def test_a_library_appliance_folder_is_still_rendered(tmp_path: Path, capsys) -> None:
+    from mage_cli.cli.annotate import _collected_folders
+    from mage_cli.hag.io import save_hag
+
+    folder = tmp_path / "microwave_00001"
+    (folder / "pages").mkdir(parents=True)
+    save_hag(build_instance("microwave", 1), folder / "hag.yaml")  # a finished HAG beside its pages
+    assert _collected_folders([str(folder)]) == ([], [str(folder)])
