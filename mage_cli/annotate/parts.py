@@ -18,9 +18,9 @@ import re
 from dataclasses import dataclass, field, replace
 from typing import Sequence
 
+from mage_cli.collect.draft import slug
+
 MIN_LEGEND = 3
-PART_KINDS = ("door", "lid", "button", "knob", "dial", "switch", "lever", "slider", "drawer", "handle", "key",
-              "display", "tray", "other")
 # Words that name a part kind.
 _KIND_WORDS: tuple[tuple[str, str], ...] = (
     ("handle", "handle"), ("drawer", "drawer"), ("tray", "tray"), ("lid", "lid"), ("door", "door"),
@@ -191,7 +191,7 @@ def kind_of(name: str, description: str = "") -> str:
 
 def part_id(name: str, taken: set[str]) -> str:
     """A HAG id (lowercase letters, digits, _) for `name`, unique among `taken`."""
-    base = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") or "part"
+    base = slug(name) or "part"
     if base[0].isdigit():
         base = "part_" + base
     candidate, n = base, 2

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any, Optional
+from collections import Counter
+from typing import Annotated, Optional
 
 import typer
 
@@ -67,16 +68,9 @@ def _annotate_manuals(folders: list[Path]) -> None:
             raise HagError(f"the annotated draft fails validation: {problems[0].message}", where=str(folder),
                            fix="report this as a bug in mage annotate")
         save_hag(draft, folder / "annotated.yaml")
-        kinds = ", ".join(f"{k} {n}" for k, n in sorted(_count(p.kind for p in parts).items(), key=lambda x: (-x[1], x[0])))
+        kinds = ", ".join(f"{k} {n}" for k, n in sorted(Counter(p.kind for p in parts).items(), key=lambda x: (-x[1], x[0])))
         typer.echo(f"annotated {folder}: {len(parts)} part(s) proposed{f' ({kinds})' if kinds else ''} -> "
                    f"{folder / 'annotated.yaml'}")
-
-
-def _count(items: Any) -> dict[str, int]:
-    out: dict[str, int] = {}
-    for item in items:
-        out[item] = out.get(item, 0) + 1
-    return out
 
 
 def annotate(
