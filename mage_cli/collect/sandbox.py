@@ -78,6 +78,8 @@ def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any
     # parent was killed would block for ever writing a result into a pipe no one else reads.
     if reader is not None:
         reader.close()
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})  # the fork inherited it blocked
     _die_with_parent()
     if parent and os.getppid() != parent:  # the parent died before the request above took effect
         os._exit(1)
@@ -140,7 +142,16 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
                                             receive if forked else None, os.getpid() if forked else 0), daemon=True)
     deadline = time.monotonic() + seconds
     base = _vm_size()  # what the forked child starts with: its peak beyond this is what the document took
-    proc.start()
+    # SIGINT is held back while forking: a Ctrl-C landing inside fork()'s at-fork hooks (logging's lock
+    # release) is reported as "Exception ignored" and lost, and the run would go on; held, it is raised here.
+    blocked = hasattr(signal, "pthread_sigmask") and forked
+    if blocked:
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        proc.start()
+    finally:
+        if blocked:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     send.close()  # the child holds the only writer: EOF on `receive` means it is gone
     peak = 0
     message: tuple[Any, ...] | None = None
