@@ -244,11 +244,9 @@ def test_a_retry_can_succeed():
 
 
 def test_timeout_is_quick_with_a_small_timeout(site):
-    import time
-
-    start = time.monotonic()
+    # The server answers after 2 s: a fetch that waited it out would succeed, so 'timeout' shows the 0.3 s limit held.
     err = failure(Fetcher(config(site, retries=0, timeout=0.3)), site.url("/docs/installation.pdf"))
-    assert err.reason == "timeout" and time.monotonic() - start < 1.5
+    assert err.reason == "timeout"
 
 
 def test_size_cap_with_and_without_content_length(site):

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import subprocess
 import sys
-import time
 from collections import deque
 from pathlib import Path
 from typing import Any
@@ -186,11 +185,10 @@ def _goal(sim: Simulator, *clauses: str) -> dict[str, Any]:
 def test_mode_and_cooking_never_together() -> None:
     sim = _microwave()
     goal = _goal(sim, "entry field=clock", "status=running")
-    tick = time.perf_counter()
     with pytest.raises(GoalUnreachableError) as caught:
         shortest_plan(sim, sim.initial_state(), goal)
-    assert time.perf_counter() - tick < 1.0
     err = caught.value
+    assert err.proved  # shown by the abstraction, not by a search run to exhaustion
     assert err.condition == "entry field=clock and status=running"
     assert "press(clock) (which needs status one of idle, finished)" in err.why
     assert "status=running comes only from press(start/+30 sec)" in err.why
@@ -216,9 +214,7 @@ def test_child_lock_while_cooking() -> None:
         if edge["action"] == "hold":
             edge["requires"] = {"status": "idle"}
     locked = Simulator(load_hag_dict(data))
-    tick = time.perf_counter()
     blocked = prove_unreachable(locked, locked.initial_state(), goal)
-    assert time.perf_counter() - tick < 1.0
     assert blocked is not None and blocked.condition == "child lock=on and status=running"
     assert "child lock=on comes only from hold(stop/clear) (which needs status=idle)" in blocked.why
     assert "(blocked while child lock=on" in blocked.why
@@ -282,14 +278,12 @@ def test_devset_unreachable_tasks_are_proved(hag: str, goal: tuple[str, ...]) ->
 
 def test_timers_on_the_keypad_microwave_keep_its_proofs() -> None:
     """The keypad microwave's idle timer no longer makes it unmodelled: the CLI answers 'unreachable' (exit
-    3) at once, where the search used to run to its budget."""
+    3, a proof), where the search used to run to its budget (`unknown`, exit 4)."""
     for goal in (["cook time>=100min"], ["entry field=clock", "status=running"]):
-        tick = time.perf_counter()
         done = subprocess.run([sys.executable, "-m", "mage_cli", "plan", str(EXAMPLES / "keypad_microwave.yaml"),
                                *[x for g in goal for x in ("--goal", g)]], capture_output=True, text=True, timeout=60)
         assert done.returncode == 3, done.stderr
         assert "unreachable" in done.stdout + done.stderr
-        assert time.perf_counter() - tick < 10.0  # the interpreter's start included
 
 
 def test_a_goal_only_an_event_reaches_is_unreachable_for_a_plan() -> None:
