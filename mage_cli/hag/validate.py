@@ -733,7 +733,8 @@ def _check_logic(data: Mapping[str, Any], comps: Mapping[str, Any]) -> Iterator[
             yield Problem(path + ("duration",), "duration needs exactly one of part, variable, value")
         if "part" in duration:
             comp = comps.get(duration["part"])
-            if comp is None or comp[0] != "part" or any("value" not in n for n in comp[1]["states"]["nodes"]):
+            nodes = (comp[1].get("states") or {}).get("nodes") or [] if comp is not None and comp[0] == "part" else []
+            if not nodes or any("value" not in n for n in nodes):
                 yield Problem(path + ("duration", "part"), f"{duration['part']!r} is not a part whose states have values")
         if "variable" in duration:
             comp = comps.get(duration["variable"])
@@ -908,7 +909,8 @@ def _check_expr(raw: Any, path: tuple, comps: Mapping[str, Any], *, zero_ok: boo
         yield from _check_constant(raw["value"], path + ("value",), zero_ok)
     elif kind == "part":
         comp = comps.get(raw["part"])
-        if comp is None or comp[0] != "part" or any("value" not in n for n in comp[1]["states"]["nodes"]):
+        nodes = (comp[1].get("states") or {}).get("nodes") or [] if comp is not None and comp[0] == "part" else []
+        if not nodes or any("value" not in n for n in nodes):
             yield Problem(path + ("part",), f"{raw['part']!r} is not a part whose states have values")
     elif kind == "variable":
         comp = comps.get(raw["variable"])

@@ -93,3 +93,16 @@ def test_cli_validate_missing_file(tmp_path: Path, capsys: pytest.CaptureFixture
     assert main(["validate", str(tmp_path / "nope.yaml")]) == 1
     out, _ = capsys.readouterr()
     assert out.strip() == f"{tmp_path / 'nope.yaml'}: no such file (fix: check the path)"
+
+
+def test_a_program_timed_by_a_part_without_nodes_is_a_problem_not_a_crash() -> None:
+    import copy
+
+    from mage_cli.hag.validate import check_hag
+    from mage_cli.library.variants import build_instance
+
+    data = copy.deepcopy(build_instance("microwave", 100))
+    timer = next(p for p in data["parts"] if p["id"] == data["logic"]["program"]["duration"]["part"])
+    timer["states"] = {"type": "continuous"}
+    messages = [p.message for p in check_hag(data)]
+    assert any("is not a part whose states have values" in m for m in messages)
