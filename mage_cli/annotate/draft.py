@@ -1,9 +1,10 @@
-"""A collected manual's draft with the part layer proposed (`mage annotate FOLDER`).
+"""A collected manual's draft with the part and state layers proposed (`mage annotate FOLDER`).
 
 The draft `mage collect` wrote gets `draft: {stage: annotated, by: mage-annotate}`, the parts that
 mage_cli.annotate.parts reads from the manual (each with `status: proposed`, the page, span and quote of its
-legend line, and the pages that name it) and a first state-graph type from its kind, which the state layer
-replaces. What is still to write is listed in `draft.lacks`.
+legend line, and the pages that name it) and each part's state graph as mage_cli.annotate.states reads it
+from the part's section of the operating pages (nodes and edges carry the page, span and quote they were
+read from); a part the text gives no settings is momentary. What is still to write is in `draft.lacks`.
 """
 
 from __future__ import annotations
@@ -12,16 +13,38 @@ import copy
 from typing import Any
 
 from mage_cli.annotate.parts import ProposedPart, propose_parts
+from mage_cli.annotate.sections import Section, part_sections
 from mage_cli.annotate.source import CollectedManual
+from mage_cli.annotate.logic import apply_logic, read_logic
+from mage_cli.annotate.states import ProposedStates, Reading, propose_states
 
 BY = "mage-annotate"
-# The state graph a part of each kind most often has; a first guess, marked proposed like the rest.
-_STATES_BY_KIND = {"button": "momentary", "key": "momentary", "door": "binary", "lid": "binary", "switch": "binary",
-                   "drawer": "binary", "knob": "discrete", "dial": "discrete", "slider": "discrete",
-                   "lever": "binary", "handle": "momentary", "tray": "binary", "other": "binary"}
 
 
-def part_record(part: ProposedPart) -> dict[str, Any]:
+def _provenance(reading: Reading) -> dict[str, Any]:
+    return {"page": reading.page, "status": "proposed", "by": BY, "span": list(reading.span), "quote": reading.text}
+
+
+def states_record(proposed: ProposedStates) -> dict[str, Any]:
+    """The HAG `states` of a proposal, nodes and edges marked with the reading of the settings."""
+    graph = copy.deepcopy(proposed.graph)
+    values = next((r for r in proposed.readings if r.what == "values"), None)
+    if values is not None:
+        for item in graph.get("nodes", []) + graph.get("edges", []):
+            item["provenance"] = _provenance(values)
+    return graph
+
+
+def part_names(parts: list[ProposedPart]) -> list[tuple[str, str]]:
+    """(lowercase name or alias, part id) for every proposal, to find the sections about each."""
+    out = []
+    for part in parts:
+        for name in (part.name, *part.aliases):
+            out.append((" ".join(name.lower().split()), part.id))
+    return out
+
+
+def part_record(part: ProposedPart, sections: list[Section] | None = None) -> dict[str, Any]:
     """The HAG part entry of one proposal."""
     record: dict[str, Any] = {"id": part.id, "name": part.name, "kind": part.kind}
     if part.aliases:
@@ -29,7 +52,7 @@ def part_record(part: ProposedPart) -> dict[str, Any]:
     record["pages"] = list(part.pages)
     if part.kind_evidence is not None:
         record["description"] = f"{part.name} is a {part.kind_evidence.text} (page {part.kind_evidence.page})"
-    record["states"] = {"type": _STATES_BY_KIND.get(part.kind, "binary")}
+    record["states"] = states_record(propose_states(part.kind, sections or []))
     record["provenance"] = {"page": part.evidence.page, "status": "proposed", "by": BY,
                             "span": list(part.evidence.span), "quote": part.evidence.text}
     return record
@@ -39,11 +62,14 @@ def annotate_collected(manual: CollectedManual) -> tuple[dict[str, Any], list[Pr
     """(the annotated draft, the proposals it holds). Display parts are left to the state layer, which
     knows what they show (a HAG display part must say so)."""
     parts = [p for p in propose_parts(manual.texts, manual.types, manual.numbers) if p.kind != "display"]
+    sections = part_sections(manual.texts, manual.types, manual.numbers, part_names(parts))
     draft = copy.deepcopy(manual.draft)
-    lacks = [x for x in draft.get("draft", {}).get("lacks", []) if x != "parts"]
-    for layer in ("states", "logic", "boxes"):
+    lacks = [x for x in draft.get("draft", {}).get("lacks", []) if x not in ("parts", "states", "logic")]
+    for layer in ("boxes",):
         if layer not in lacks:
             lacks.append(layer)
     draft["draft"] = {"stage": "annotated", "by": BY, "lacks": lacks + ([] if parts else ["parts"])}
-    draft["parts"] = [part_record(p) for p in parts]
+    draft["parts"] = [part_record(p, sections.get(p.id)) for p in parts]
+    logic = read_logic(draft["parts"], sections, manual.texts, manual.types, manual.numbers)
+    draft.update(apply_logic(draft["parts"], logic, manual.texts, BY))
     return draft, parts

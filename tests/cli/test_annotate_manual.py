@@ -31,7 +31,7 @@ def test_a_collected_manual_gets_its_parts_proposed(collected: Path, capsys) -> 
     assert line.endswith("annotated.yaml")
     draft = yaml.safe_load((folder / "annotated.yaml").read_text())
     assert check_hag(draft) == []
-    assert draft["draft"] == {"stage": "annotated", "by": "mage-annotate", "lacks": ["states", "logic", "boxes"]}
+    assert draft["draft"] == {"stage": "annotated", "by": "mage-annotate", "lacks": ["boxes"]}
     truth = build_instance("microwave", 100)
     assert [(p["name"], p["kind"]) for p in draft["parts"]] == [(p["name"], p["kind"]) for p in truth["parts"]
                                                                  if p["kind"] != "display"]
@@ -64,10 +64,41 @@ def test_a_draft_may_leave_out_states_only_while_it_lacks_them(collected: Path) 
     if not (folder / "annotated.yaml").exists():
         assert main(["annotate", str(folder)]) in (0, None)
     draft = yaml.safe_load((folder / "annotated.yaml").read_text())
-    assert check_hag(draft) == [] and "states" in draft["draft"]["lacks"]
-    draft["draft"]["lacks"].remove("states")
+    assert check_hag(draft) == [] and "states" not in draft["draft"]["lacks"]
+    for part in draft["parts"]:
+        part["states"] = {"type": part["states"]["type"]}
     problems = [p.message for p in check_hag(draft)]
     assert any("needs nodes" in m for m in problems) and any("no action edges" in m for m in problems)
+    draft["draft"]["lacks"].append("states")
+    for layer in ("logic", "variables", "objects", "locations"):
+        draft.pop(layer, None)
+    assert check_hag(draft) == []
+
+
+def test_the_draft_plans_like_the_library_appliance(collected: Path) -> None:
+    """The offline draft of the collected microwave manual: its settings, moves and logic are the library
+    HAG's closely enough that plans made on it work in the library's simulator."""
+    from mage_cli.annotate.agreement import plan_agreement
+    from mage_cli.hag.io import load_hag_dict
+    from mage_cli.synth.plans import SynthConfig, tasks_for_hag
+
+    [folder] = [p.parent for p in collected.glob("*/hag.yaml")]
+    if not (folder / "annotated.yaml").exists():
+        assert main(["annotate", str(folder)]) in (0, None)
+    draft = yaml.safe_load((folder / "annotated.yaml").read_text())
+    truth = build_instance("microwave", 100)
+    tasks = tasks_for_hag(load_hag_dict(truth), SynthConfig(tasks_per_appliance=12))
+    result = plan_agreement(draft, truth, tasks)
+    assert result.tasks == 12 and result.agreed >= 10, result.reasons
+    door = next(p for p in draft["parts"] if p["name"] == "oven door")
+    assert [(e["from"], e["to"], e["action"]) for e in door["states"]["edges"]] == [("closed", "open", "open"),
+                                                                                    ("open", "closed", "close")]
+    start = next(p for p in draft["parts"] if p["name"] == "start button")
+    assert {"status": "running"} in [e.get("effects", {}).get("set") for e in start["states"]["edges"]]
+    for edge in start["states"]["edges"]:
+        prov = edge["provenance"]
+        text = (folder / f"pages/page-{prov['page']:03d}.txt").read_text(encoding="utf-8")
+        assert text[prov["span"][0]:prov["span"][1]] == prov["quote"] and "start button" in prov["quote"]
 
 
 def test_a_library_appliance_folder_is_still_rendered(tmp_path: Path, capsys) -> None:

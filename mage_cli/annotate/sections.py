@@ -1,0 +1,106 @@
+"""Where a manual talks about each part: the run of text under a heading that names it.
+
+Operating pages give each control its own section ("Power level button - item 3", "The timer knob"); the
+section runs to the next heading-like line, over a page break when it does not end on its page (a running
+header and a page footer in between are skipped). Text keeps its page offsets: a line break is replaced by
+a space, one character for one, so a match's span in the folded text is its span on the page.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Sequence
+
+SECTION_PAGE_TYPES = frozenset({"operating_instructions", "control_panel", "programs_settings", "product_overview"})
+_FOOTER = re.compile(r"^\s*(page\s+\d+(\s+of\s+\d+)?\b.*|\d{1,3}\s*)$", re.IGNORECASE)
+_HEADING = re.compile(r"^[A-Z][^.!?:;]*$")
+# Pages whose sections hold tables: a column header ('Setting Value How to select') looks like a heading, so
+# only the next part's heading ends a section there.
+TABLE_PAGE_TYPES = frozenset({"programs_settings"})
+_NUMBERING = re.compile(r"^(?:\(?\d{1,2}[.)]?|[A-Za-z][.)])\s+")  # numbered headings: '1. Door', 'A) Lid'
+
+
+
+@dataclass(frozen=True)
+class Section:
+    """The text about one part: the page, [start, end) characters of that page's text, and the text with
+    line breaks as spaces (same length)."""
+
+    part_id: str
+    page: int
+    start: int
+    end: int
+    text: str
+    raw: str = ""
+
+    def lines(self) -> list[str]:
+        """The section's lines as the page has them (table rows stay rows)."""
+        return [line.strip("\r") for line in (self.raw or self.text).split("\n") if line.strip()]
+
+
+def fold(text: str) -> str:
+    """Line breaks as spaces, one for one (offsets stay those of the page)."""
+    return text.replace("\r", " ").replace("\n", " ")
+
+
+def _lines(text: str) -> list[tuple[int, int, str]]:
+    out, start = [], 0
+    for line in text.split("\n"):
+        out.append((start, start + len(line), line))
+        start += len(line) + 1
+    return out
+
+
+def is_heading(line: str) -> bool:
+    """A short line that does not end or carry a sentence: the shape of a section heading."""
+    stripped = _NUMBERING.sub("", " ".join(line.split()))
+    return 2 < len(stripped) <= 60 and len(stripped.split()) <= 8 and bool(_HEADING.match(stripped))
+
+
+def heading_part(line: str, names: Sequence[tuple[str, str]]) -> str | None:
+    """The part whose name (or alias) a heading line starts with, the longest name first."""
+    low = " ".join(line.lower().split())
+    low = _NUMBERING.sub("", low)
+    low = re.sub(r"^(the|your)\s+", "", low)
+    for name, pid in names:
+        if low.startswith(name) and (len(low) == len(name) or not low[len(name)].isalnum()):
+            return pid
+    return None
+
+
+def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[int],
+                  names: Sequence[tuple[str, str]]) -> dict[str, list[Section]]:
+    """Each part's sections on the operating pages; `names`: (lowercase name or alias, part id) pairs."""
+    ordered = sorted(names, key=lambda item: -len(item[0]))
+    out: dict[str, list[Section]] = {}
+    current: str | None = None
+    for text, page_type, number in zip(texts, types, numbers):
+        if page_type not in SECTION_PAGE_TYPES:
+            current = None
+            continue
+        lines = _lines(text)
+        start = None
+        first_text_line = next((i for i, (_, _, line) in enumerate(lines) if line.strip()), None)
+        for index, (begin, end, line) in enumerate(lines):
+            if not line.strip() or _FOOTER.match(line):
+                continue
+            if not is_heading(line):
+                if current is not None and start is None:
+                    start = begin
+                continue
+            pid = heading_part(line, ordered)
+            if pid is None and index == first_text_line and current is not None:
+                continue  # a running header: the section goes on from the last page
+            if pid is None and page_type in TABLE_PAGE_TYPES and current is not None:
+                continue
+            if current is not None and start is not None:
+                out.setdefault(current, []).append(_section(current, number, text, start, begin))
+            current, start = pid, (begin if pid is not None else None)
+        if current is not None and start is not None:
+            out.setdefault(current, []).append(_section(current, number, text, start, len(text)))
+    return out
+
+
+def _section(pid: str, page: int, text: str, start: int, end: int) -> Section:
+    return Section(pid, page, start, end, fold(text[start:end]), text[start:end])
