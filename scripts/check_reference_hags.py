@@ -2,11 +2,11 @@
 
 For each reference HAG this reads its manual page by page (a PDF through pypdfium2, a .txt as one page),
 checks that the HAG's `document.page_count` is the manual's page count, and that every part's name, or
-one of its aliases, occurs in the text of one of the pages the part lists (case-insensitive, runs of
-white space as one space, ligatures and soft hyphens unfolded). It prints per manual what matched, and
-with `--suggest` the further pages where a part's names occur that its `pages` do not list, and the
-listed pages that name it by none of its names. The manuals
-are only read, never copied into the project.
+one of its aliases, occurs as whole words in the text of one of the pages the part lists (case-insensitive,
+runs of white space as one space, ligatures and soft hyphens unfolded). It prints per manual what
+matched, and with `--suggest` the further pages (in the HAG's language) where a part's names occur that
+its `pages` do not list, and the listed pages that name it by none of its names. The manuals are only
+read, never copied into the project.
 
 Exit status: 0 when every check passes, or with a "skipped: ..." line when the manuals are absent (the
 test suite never needs them); 1 when a name or a page count does not match.
@@ -60,6 +60,11 @@ def page_texts(path: Path) -> list[str]:
         doc.close()
 
 
+def names_on(name: str, text: str) -> bool:
+    """Whether the squashed page `text` holds `name` as whole words ("auto" is not named by "automatic")."""
+    return re.search(r"(?<![a-z0-9])" + re.escape(squash(name)) + r"(?![a-z0-9])", text) is not None
+
+
 def part_names(part: dict[str, Any]) -> list[str]:
     """The part's name, then its aliases."""
     return [part["name"], *part.get("aliases", ())]
@@ -72,11 +77,13 @@ def check_manual(manual: Path, hag_path: Path, suggest: bool) -> bool:
     count_ok = hag["document"]["page_count"] == len(pages)
     print(f"{hag_path.name}: follows {manual.name} ({len(pages)} page(s); HAG page_count "
           f"{hag['document']['page_count']}{'' if count_ok else ' MISMATCH'})")
+    # the pages in the HAG's language: a multilingual manual names its parts again in the others
+    own = set(hag["document"].get("languages", {}).get(hag["document"]["language"], range(1, len(pages) + 1)))
     missing = []
     for part in hag["parts"]:
         listed = part.get("pages", [])
         hit = next(((name, page) for name in part_names(part) for page in listed
-                    if 1 <= page <= len(pages) and squash(name) in pages[page - 1]), None)
+                    if 1 <= page <= len(pages) and names_on(name, pages[page - 1])), None)
         if hit is None:
             missing.append(part)
             print(f"  MISSING  {part['name']!r}: no name or alias on its pages {listed}")
@@ -86,9 +93,9 @@ def check_manual(manual: Path, hag_path: Path, suggest: bool) -> bool:
         print(f"  ok       {part['name']!r} on page {page}{via}")
         if suggest:
             more = sorted({n for name in part_names(part) for n, text in enumerate(pages, 1)
-                           if squash(name) in text} - set(listed))
+                           if n in own and names_on(name, text)} - set(listed))
             unnamed = [n for n in listed if 1 <= n <= len(pages)
-                       and not any(squash(name) in pages[n - 1] for name in part_names(part))]
+                       and not any(names_on(name, pages[n - 1]) for name in part_names(part))]
             if more:
                 print(f"           also named on page(s) {more}, not listed")
             if unnamed:
