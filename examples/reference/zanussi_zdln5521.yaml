@@ -266,7 +266,6 @@ parts:
     states: {type: momentary, edges: [{action: press}]}
   - id: extra_power_key
     name: Extra Power button
-    aliases: [Extra Power]
     kind: button
     pages: [6, 7, 13, 15, 19, 20]
     provenance: {page: 6, status: verified, by: hand}
