@@ -104,7 +104,7 @@ parts:
   - id: water_tank
     name: Water tank
     aliases: [tank]
-    kind: tray
+    kind: other
     pages: [4, 6, 8, 9, 10, 14, 16, 17, 19]
     provenance: {page: 6, status: verified, by: hand}
     description: E; removable; pushing it back in stands for refilling it
@@ -148,7 +148,7 @@ parts:
       nodes: [{id: closed, label: closed}, {id: open, label: open}]
       edges:
         - {from: closed, to: open, action: open, requires: {status: {not: running}, infuser_alarm: {not: "on"}}, message: "wait for the delivery to end; with the infuser alarm on, hold 1CUP and 2CUPS together first"}
-        - {from: open, to: closed, action: close, requires: {grounds_container: in_place, drip_tray: in_place}, message: put the drip tray and the grounds container back first}
+        - {from: open, to: closed, action: close, requires: {grounds_container: in_place, drip_tray: in_place}, message: refit the drip tray and the grounds container first}
   - id: coffee_spout
     name: Coffee spout
     aliases: ["Coffee spout, adjustable in height", coffee spouts, coffee delivery spout]
@@ -524,13 +524,13 @@ parts:
     kind: display
     pages: [6]
     provenance: {page: 6, status: verified, by: hand}
-    description: 16; the water tank is empty or missing
+    description: 16; no water left, or no tank fitted
     shows: [water_alarm, water, water_tank]
     lit: {water_alarm: "on", status: {not: "off"}}
     states: {type: display}
 logic:
   chords:
-    # infuser alarm (page 19): held together until the four lights go off (3 s assumed)
+    # infuser alarm (page 19): both keys held until the four lamps are dark (3 s assumed)
     - id: chord_infuser_reset
       name: 1CUP + 2CUPS
       keys: [one_cup, two_cups]

@@ -143,7 +143,7 @@ parts:
     kind: other
     pages: [5, 6, 10, 11, 12, 20]
     provenance: {page: 5, status: verified, by: hand}
-    description: 7; on the inside of the door; its lid (C) opens with the release button (D) and is pressed shut; closing it stands for filling it up to max
+    description: 7; in the inner door; its lid (C) opens with the release button (D) and is pressed shut; closing it stands for filling it up to max
     states:
       type: binary
       initial: closed
@@ -157,7 +157,7 @@ parts:
     kind: other
     pages: [5, 12, 13, 21]
     provenance: {page: 5, status: verified, by: hand}
-    description: 8; on the inside of the door; its lid (C) opens with the release button (B); powder or a tablet goes in compartment (A)
+    description: 8; in the inner door; its lid (C) opens with the release button (B); powder or a tablet goes in compartment (A)
     states:
       type: binary
       initial: closed
@@ -243,7 +243,7 @@ parts:
     kind: button
     pages: [6]
     provenance: {page: 6, status: verified, by: hand}
-    description: 2; delays the selected programme by 3 hours (pressed again it takes the delay back off)
+    description: 2; a fixed 3 h delay for the chosen programme (pressed again it is taken off)
     states:
       type: momentary
       edges:
@@ -353,7 +353,7 @@ parts:
     kind: display
     pages: [6, 8, 10]
     provenance: {page: 6, status: verified, by: hand}
-    description: on when the rinse aid dispenser needs refilling (unless the notification is switched off)
+    description: lights once the rinse aid has run out (unless its notification is switched off)
     shows: [rinse_aid]
     lit: {rinse_aid: empty, rinse_aid_notice: "on", status: {not: "off"}}
     states: {type: display}
@@ -363,7 +363,7 @@ parts:
     kind: display
     pages: [6, 9]
     provenance: {page: 6, status: verified, by: hand}
-    description: on when the salt container needs refilling
+    description: lights once the salt has run out
     shows: [salt]
     lit: {salt: empty, status: {not: "off"}}
     states: {type: display}
