@@ -97,3 +97,9 @@ class CollectError(MageError):
     def __init__(self, message: str, *, reason: str, where: str | None = None, fix: str | None = None) -> None:
         super().__init__(message, where=where, fix=fix)
         self.reason = reason
+
+
+class AnnotateError(MageError):
+    """`mage annotate --llm` could not get a usable draft: the endpoint failed or timed out, or the model's
+    answer still failed its checks after the last repair round. The manual folder itself is fine (that is a
+    HagError), so a caller can fall back to the offline draft."""
