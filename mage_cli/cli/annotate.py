@@ -7,13 +7,17 @@ import os
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
 from mage_cli.cli.console import check_output_dir, hag_inputs, log
 from mage_cli.errors import HagError
 from mage_cli.extras import requires_extra
+
+if TYPE_CHECKING:  # typed names only: the CLI imports the annotator when a command runs
+    from mage_cli.annotate.llm import Chat
+    from mage_cli.annotate.source import CollectedManual
 
 DEFAULT_KEY_ENV = "OPENAI_API_KEY"
 
@@ -92,7 +96,7 @@ class _Llm:
     """--llm and its options, checked before any work."""
 
     backend: str
-    client: Any
+    client: Chat
     repair_rounds: int
 
 
@@ -122,7 +126,7 @@ def _llm_options(llm: str | None, endpoint: str | None, model: str | None, repai
     return _Llm(backend, factory(endpoint, model or "gpt-4o-mini", key, timeout), repair_rounds)
 
 
-def _annotate_with_llm(manual: Any, llm: _Llm) -> None:
+def _annotate_with_llm(manual: CollectedManual, llm: _Llm) -> None:
     """One manual's draft written by the model, saved once it passes every check."""
     from mage_cli.annotate.llm import annotate_with_llm
     from mage_cli.hag.io import save_hag
