@@ -60,6 +60,15 @@ class _Carrier:
         truth_places = {loc["id"]: _key(loc.get("name", loc["id"])) for loc in truth.get("locations", []) or []}
         draft_places = {_key(loc.get("name", loc["id"])): loc["id"] for loc in draft.get("locations", []) or []}
         self.place_of = {lid: draft_places[name] for lid, name in truth_places.items() if name in draft_places}
+        for obj in truth.get("objects", []) or []:  # a place named otherwise: its rank in the object's places
+            ours = self.object_of.get(obj["id"])
+            if ours is not None and len(ours.get("locations", [])) == len(obj.get("locations", [])):
+                for theirs_place, our_place in zip(obj["locations"], ours["locations"]):
+                    self.place_of.setdefault(theirs_place, our_place)
+        draft_place_names = {loc["id"]: loc.get("name", loc["id"]) for loc in draft.get("locations", []) or []}
+        truth_place_names = {loc["id"]: loc.get("name", loc["id"]) for loc in truth.get("locations", []) or []}
+        self.place_names = {draft_place_names[ours]: truth_place_names[theirs] for theirs, ours in self.place_of.items()
+                            if ours in draft_place_names and theirs in truth_place_names}
         self.names = {theirs["name"]: ours["name"] for theirs_id, ours in self.part_of.items()
                       for theirs in [self.truth_parts[theirs_id]]}
 
@@ -102,13 +111,17 @@ def simulatable(draft: Mapping[str, Any]) -> dict[str, Any]:
     return data
 
 
-def _rename_action(action: Any, names: Mapping[str, str]) -> Any:
-    """The draft's action with the reference's part name (draft name -> reference name)."""
+def _rename_action(action: Any, names: Mapping[str, str], places: Mapping[str, str] | None = None) -> Any:
+    """The draft's action in the reference's names: its part (reference name -> draft name in `names`) and,
+    for an object's moves, its places (draft place name -> reference place name in `places`)."""
     from mage_cli.plan.action import Action
 
     back = {ours: theirs for theirs, ours in names.items()}
     if action.name == "wait" or not action.args:
         return action
+    if action.name in ("pick", "move", "place"):
+        places = places or {}
+        return Action(action.name, (action.args[0], *(places.get(str(a), a) for a in action.args[1:])))
     return Action(action.name, (back.get(str(action.args[0]), action.args[0]), *action.args[1:]))
 
 
@@ -153,7 +166,7 @@ def plan_agreement(draft: Mapping[str, Any], truth: Mapping[str, Any], tasks: Se
             out.miss(f"no plan on the draft ({type(err).__name__})")
             continue
         try:
-            actions = [_rename_action(a, carrier.names) for a in plan]
+            actions = [_rename_action(a, carrier.names, carrier.place_names) for a in plan]
             end, _, refusal = truth_sim.run(truth_sim.from_dict(dict(task["initial"])), actions)
         except MageError:
             out.miss("the reference cannot run the plan")

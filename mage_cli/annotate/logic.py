@@ -18,14 +18,15 @@ from dataclasses import dataclass, field
 from typing import Any, Sequence
 
 from mage_cli.annotate.sections import Section, fold, is_heading
+from mage_cli.annotate.states import VERB_FORMS
 from mage_cli.collect.draft import slug
 
 STATUS = "status"
 STATUS_VALUES = ["idle", "running", "paused", "finished"]
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
                  "nine": 9, "ten": 10}
-_SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z0-9(\-•])|(?<=:)\s+(?=-\s)|\s+-\s+(?=[A-Z])|\s+(?=\d[.)]\s+[A-Z])")
-_MARKER = re.compile(r"^(?:[-•]\s*|\d{1,2}[.)]\s+|note:\s+|safety feature:\s+|tip:\s+)", re.IGNORECASE)
+_SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z0-9(\-•*])|(?<=:)\s+(?=-\s)|\s+[-*•]\s+(?=[A-Z])|\s+(?=\d[.)]\s+[A-Z])")
+_MARKER = re.compile(r"^(?:[-•*]\s*|\d{1,2}[.)]\s+|note:\s+|safety feature:\s+|tip:\s+)", re.IGNORECASE)
 _ACTIVITY = re.compile(r"\b((?:the )?[a-z]+(?: [a-z]+)?) is (?:not |neither )?in progress\b")
 _APPLIANCE = re.compile(r"\bthe ([a-z]+(?: [a-z]+)?) (?:is idle|is not idle|returns to standby)\b")
 
@@ -71,6 +72,8 @@ class Vocabulary:
     appliance: str | None = None
     variables: dict[str, dict[str, Any]] = field(default_factory=dict)
     names: list[tuple[str, str]] = field(default_factory=list)
+    objects: dict[str, dict[str, Any]] = field(default_factory=dict)
+    places: dict[str, str] = field(default_factory=dict)  # location name -> id
 
     def __post_init__(self) -> None:
         for pid, part in self.parts.items():
@@ -92,6 +95,15 @@ class Vocabulary:
         for name, pid in self.names:
             if low.startswith(name) and (len(low) == len(name) or not low[len(name)].isalnum()):
                 return pid, low[len(name):].strip()
+        return None
+
+    def named_variable(self, text: str) -> tuple[str, str] | None:
+        """(variable id, rest) when `text` starts with a known variable's name ('the fan motor is running')."""
+        low = re.sub(r"^the ", "", text)
+        for vid, var in sorted(self.variables.items(), key=lambda item: -len(item[1]["name"])):
+            name = _low(var["name"])
+            if low.startswith(name + " "):
+                return vid, low[len(name):].strip()
         return None
 
     def variable(self, name: str) -> str:
@@ -118,8 +130,60 @@ def _best_phrase(found: Counter[str]) -> str | None:
     return cleaned.most_common(1)[0][0] if cleaned else None
 
 
+_CHANGES = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) (?:changes|switches) to ([a-z0-9][a-z0-9 -]{0,20}?)"
+                      r"(?=[,.;]| and | automatically| when | if |$)")
+_RANGE = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) can be set from (-?\d+(?:\.\d+)?) ?(°c|°f|%|[a-z]*) to (-?\d+(?:\.\d+)?) ?"
+                    r"(?:°c|°f|%|[a-z]*) in steps of (\d+(?:\.\d+)?) ?(?:°c|°f|%|[a-z]*)")
+_NUMERIC_START = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) is (-?\d+(?:\.\d+)?) ?(?:°c|°f|%|[a-z]*)(?= when| at first|[.;]|$)|"
+                            r"when the appliance is switched on, the ([a-z][a-z /-]{2,30}?) is (-?\d+(?:\.\d+)?)")
+
+
+def _learn_variables(vocab: "Vocabulary", texts: Sequence[str]) -> None:
+    """Enum variables from 'the fan motor changes to running' and numbers from 'The target temperature can be
+    set from 70°C to 100°C in steps of 5°C' (units as the manual writes them)."""
+    for text in texts:
+        low = " ".join(text.lower().split())
+        for match in _RANGE.finditer(low):
+            name = match.group(1)
+            if vocab.part_at(name) is not None:
+                continue
+            vid = slug(name)
+            unit = {"°c": "°C", "°f": "°F"}.get(match.group(3), match.group(3))
+            var = {"id": vid, "name": name, "type": "number", "min": _plain(float(match.group(2))),
+                   "max": _plain(float(match.group(4))), "step": _plain(float(match.group(5))), "at_end": "clamp",
+                   "initial": _plain(float(match.group(2)))}
+            if unit:
+                var["unit"] = unit
+            vocab.variables.setdefault(vid, var)
+        for match in _CHANGES.finditer(low):
+            name, value = match.group(1), match.group(2).strip()
+            if vocab.part_at(name) is not None or name.endswith("status"):
+                continue
+            vid = slug(name)
+            var = vocab.variables.setdefault(vid, {"id": vid, "name": name, "type": "enum", "values": []})
+            if var.get("type") == "enum" and value not in var["values"]:
+                var["values"].append(value)
+        for match in _NUMERIC_START.finditer(low):
+            name, value = (match.group(1), match.group(2)) if match.group(1) else (match.group(3), match.group(4))
+            var = vocab.variables.get(slug(name))
+            if var is not None and var["type"] == "number":
+                var["initial"] = _plain(float(value))
+    for text in texts:  # values an enum variable is only ever tested for ('the water in reservoir is filled')
+        low = " ".join(text.lower().split())
+        for var in vocab.variables.values():
+            if var["type"] != "enum" or var["values"] == ["off", "on"]:
+                continue
+            for match in re.finditer(rf"\bthe {re.escape(var['name'])} is (?:not )?([a-z0-9]+)\b", low):
+                if match.group(1) not in var["values"] and match.group(1) not in ("set", "at", "in", "on", "a", "the"):
+                    var["values"].append(match.group(1))
+    for var in vocab.variables.values():
+        if var["type"] == "enum" and "initial" not in var and var["values"]:
+            var["initial"] = var["values"][-1]  # 'changes to running' is told first; the last told is the rest
+
+
 def find_vocabulary(parts: Sequence[dict[str, Any]], texts: Sequence[str]) -> Vocabulary:
-    """The vocabulary of a draft: its parts, and the activity and appliance words its manual uses most."""
+    """The vocabulary of a draft: its parts, the activity and appliance words its manual uses most, and the
+    variables it names."""
     activities: Counter[str] = Counter()
     appliances: Counter[str] = Counter()
     for text in texts:
@@ -128,7 +192,9 @@ def find_vocabulary(parts: Sequence[dict[str, Any]], texts: Sequence[str]) -> Vo
         appliances.update(m.group(1) for m in _APPLIANCE.finditer(low))
     activity = _best_phrase(activities)
     appliance = _best_phrase(appliances)
-    return Vocabulary({p["id"]: p for p in parts}, activity, appliance)
+    vocab = Vocabulary({p["id"]: p for p in parts}, activity, appliance)
+    _learn_variables(vocab, texts)
+    return vocab
 
 
 # ----- conditions --------------------------------------------------------------------------------------
@@ -156,7 +222,11 @@ def parse_atom(text: str, vocab: Vocabulary) -> tuple[str, Any] | None:
     found = vocab.part_at(low)
     if found is not None:
         pid, rest = found
-        match = re.match(r"^(?:is|are) (not )?(?:set to |at |in the |in )?(.+)$", rest)
+        moved = re.match(r"^(?:is|are|has been) (not )?(\w+ed)$", rest)  # 'the door is opened': where 'open' leads
+        target = _moved_to(vocab, pid, moved.group(2)) if moved else None
+        if target is not None:
+            return pid, ({"not": target} if moved.group(1) else target)
+        match = re.match(r"^(?:is |are )?(not )?(?:set to |at |in the |in )?(.+)$", rest)  # 'with the door open'
         if match:
             labels = re.split(r",\s*|\s+or\s+", match.group(2))
             nodes = [vocab.node(pid, label) for label in labels]
@@ -164,12 +234,46 @@ def parse_atom(text: str, vocab: Vocabulary) -> tuple[str, Any] | None:
                 spec: Any = nodes[0] if len(nodes) == 1 else nodes
                 return pid, ({"not": spec} if match.group(1) else spec)
         return None
+    placed = _object_atom(low, vocab)
+    if placed is not None:
+        return placed
+    known = vocab.named_variable(low)
+    if known is not None and vocab.variables[known[0]]["type"] == "enum":
+        match = re.match(r"^(?:is|has) (not )?(.+)$", known[1])
+        values = vocab.variables[known[0]]["values"]
+        if match and match.group(2) in values:
+            return known[0], ({"not": match.group(2)} if match.group(1) else match.group(2))
     match = re.match(r"^the ([a-z][a-z /-]{2,30}?) is (not )?(on|off)$", low)
     if match:
         value = match.group(3)
         if match.group(2):
             value = "off" if value == "on" else "on"
         return vocab.variable(match.group(1)), value
+    return None
+
+
+def _moved_to(vocab: Vocabulary, pid: str, participle: str) -> str | None:
+    """The node an action ends at when the text says the part 'is <participle>' (opened -> open's target)."""
+    verb = VERB_FORMS.get(participle)
+    targets = {str(e["to"]) for e in (vocab.parts[pid].get("states") or {}).get("edges", []) or []
+               if e.get("action") == verb and "to" in e}
+    return targets.pop() if len(targets) == 1 else None
+
+
+def _object_atom(low: str, vocab: Vocabulary) -> tuple[str, Any] | None:
+    """'the bread pan is in the baking chamber' / '... is on the counter or in the pot' for a known object."""
+    for oid, obj in vocab.objects.items():
+        name = _low(obj["name"])
+        for prefix in (f"the {name} is ", f"{name} is "):
+            if low.startswith(prefix):
+                rest = low[len(prefix):]
+                negate = rest.startswith("not ")
+                places = [re.sub(r"^(?:not )?(?:in|on|inside|at) (?:the )?", "", p)
+                          for p in re.split(r",\s*|\s+or\s+", rest)]
+                ids = [vocab.places.get(p) for p in places]
+                if ids and None not in ids:
+                    spec: Any = ids[0] if len(ids) == 1 else ids
+                    return oid, ({"not": spec} if negate else spec)
     return None
 
 
@@ -189,7 +293,7 @@ def parse_condition(text: str, vocab: Vocabulary) -> dict[str, Any] | None:
     """'the door is closed and cooking is in progress' as a HAG condition, or None unless every clause is
     understood."""
     low = _low(text)
-    for pieces in _pieces(low, r",?\s+and\s+"):
+    for pieces in _pieces(low, r",?\s+and\s+|\s+while\s+"):
         atoms = [parse_atom(p, vocab) for p in pieces]
         if atoms and None not in atoms:
             out: dict[str, Any] = {}
@@ -225,6 +329,16 @@ def parse_effect(text: str, vocab: Vocabulary) -> tuple[str, Any] | None | bool:
     match = re.match(r"^the ([a-z][a-z /-]{2,30}?) is switched (on|off)$", low)
     if match:
         return vocab.variable(match.group(1)), match.group(2)
+    known = vocab.named_variable(low)
+    if known is not None:
+        var = vocab.variables[known[0]]
+        change = re.match(r"^(?:changes|switches) to (.+)$", known[1])
+        if change and var["type"] == "enum" and change.group(1) in var["values"]:
+            return known[0], change.group(1)
+        step = re.match(r"^goes (up|down) by (one|\d+) steps?\b", known[1])
+        if step and var["type"] == "number":
+            count = 1 if step.group(2) == "one" else int(step.group(2))
+            return ("@inc" if step.group(1) == "up" else "@dec") + known[0], count
     return None
 
 
@@ -277,7 +391,7 @@ def _press_forms(name: str) -> list[re.Pattern[str]]:
     passive = rf"(?:the )?{n} is (?P<verb>pressed|held|touched)(?: for (?P<dur>\w+) seconds?)?"
     return [re.compile(p) for p in (
         rf"^(?:(?:while|when|if) (?P<w>.+?), )?{phrase}(?:: | and | to )(?P<e>.+)$",
-        rf"^{phrase} while (?P<w>.+?); (?P<e>.+)$",
+        rf"^{phrase} while (?P<w>.+?)[;:] (?P<e>.+)$",
         rf"^when you {phrase}, (?P<e>.+)$",
         rf"^if you {phrase}(?: while (?P<w>.+?))?, (?P<e>.+)$",
         rf"^while (?P<w>.+?), (?P<e>.+?) as soon as {passive}$",
@@ -316,9 +430,20 @@ def _press_edge(low: str, name: str, vocab: Vocabulary) -> dict[str, Any] | None
         if when:
             edge["when"] = when
         if effects:
-            edge["effects"] = {"set": effects}
+            edge["effects"] = effects_record(effects)
         return edge
     return None
+
+
+def effects_record(effects: dict[str, Any]) -> dict[str, Any]:
+    """HAG effects from parsed ones: settings to `set`, numeric steps ('@inc'/'@dec' + id) to `inc`/`dec`."""
+    out: dict[str, Any] = {}
+    for key, value in effects.items():
+        if key.startswith("@inc") or key.startswith("@dec"):
+            out.setdefault(key[1:4], {})[key[4:]] = value
+        else:
+            out.setdefault("set", {})[key] = value
+    return out
 
 
 _PART_GUARD = re.compile(r"^(?:it only responds while|it only works while|(?:the )?.+? can only be (?:used|operated|"
@@ -347,7 +472,7 @@ def guards(pid: str, vocab: Vocabulary, found: Sequence[Sentence]) -> list[Propo
             continue
         data: dict[str, Any] = {"requires": cond, "scope": scope}
         if k > 0:
-            data["after"] = _low(found[k - 1].text)
+            data["after"], data["after_at"] = _low(found[k - 1].text), found[k - 1].start
         if k + 1 < len(found):
             message = _MESSAGE.match(_low(found[k + 1].text))
             if message:
@@ -361,6 +486,15 @@ _LOCKS = tuple(re.compile(p) for p in (
     r"(?:[:;].*)?$",
     r"^(?P<b>.+?) (?:does|do) not respond while (?P<c>.+)$",
 ))
+
+
+# 'The appliance will not start with the door open': what cannot start is each part that starts it.
+_WONT_START = re.compile(r"^(?:the )?[a-z ]+? (?:will not|does not|cannot|won't|can not) (?:start|operate|run) "
+                         r"(?:with|while|when|if|unless) (?P<c>.+)$")
+
+
+def _starters(vocab: Vocabulary) -> list[str]:
+    return [pid for pid, part in vocab.parts.items() if re.search(r"\bstart", _low(part["name"]))]
 
 
 def _blocked(text: str, vocab: Vocabulary) -> dict[str, list[str]] | None:
@@ -400,6 +534,12 @@ def interlocks(vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
             if cond and blocks:
                 out.append(Proposal("interlock", {"when": cond, "blocks": blocks}, sentence))
                 break
+        else:
+            wont = _WONT_START.match(low)
+            unless = wont is not None and " unless " in low[:wont.start("c")]
+            cond = parse_condition(wont.group("c"), vocab) if wont and not unless else None
+            if cond and _starters(vocab):
+                out.append(Proposal("interlock", {"when": cond, "blocks": {"parts": _starters(vocab)}}, sentence))
     return out
 
 
@@ -422,6 +562,7 @@ def rules(vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
                 continue
             cond = parse_condition(match.group("c"), vocab)
             effects = parse_effects(match.group("e"), vocab) if cond else None
+            effects = {k: v for k, v in (effects or {}).items() if not k.startswith("@")}
             if cond and effects:
                 out.append(Proposal("rule", {"when": cond, "set": effects}, sentence))
                 break
@@ -485,10 +626,10 @@ def read_objects(found: Sequence[Sentence], vocab: Vocabulary) -> Objects:
 
 
 _DURATION_BY_PART = tuple(re.compile(p) for p in (
-    r"^the duration of .+? is set with (?:the )?(?P<p>.+)$",
-    r"^set the time with (?:the )?(?P<p>.+?); .+$",
-    r"^how long .+? lasts depends on the (?:setting|position) of (?:the )?(?P<p>.+?)(?: \(.*\))?$",
-    r"^the duration of .+? follows from the (?:setting|position) of (?:the )?(?P<p>.+)$",
+    r"\bthe duration of .+? is set with (?:the )?(?P<p>.+)$",
+    r"\bset the time with (?:the )?(?P<p>.+?); .+$",
+    r"\bhow long .+? lasts depends on the (?:setting|position) of (?:the )?(?P<p>.+?)(?: \(.*\))?$",
+    r"\bthe duration of .+? follows from the (?:setting|position) of (?:the )?(?P<p>.+)$",
 ))
 _DURATION_FIXED = re.compile(r"^.+? (?:always )?lasts (?:about )?(?P<n>\d+(?:\.\d+)?) (?P<u>seconds?|minutes?|hours?)$")
 _FINISH = re.compile(r"^when the time is up, (?P<e>.+)$")
@@ -510,9 +651,12 @@ def _table_values(part: dict[str, Any], found: Sequence[Section]) -> tuple[str, 
             if match:
                 rows[str(node["id"])] = (float(match.group("n")), _UNITS[match.group("u")][1])
                 break
+    for node in nodes:  # an Off position has no row in a programme chart: it runs for no time
+        if str(node["id"]) not in rows and _low(str(node.get("label", node["id"]))) in ("off", "0", "stop", "o"):
+            rows[str(node["id"])] = (0.0, 60)
     if not nodes or len(rows) < len(nodes):
         return None
-    scale = min(unit for _, unit in rows.values())
+    scale = min(unit for value, unit in rows.values() if value) if any(v for v, _ in rows.values()) else 60
     unit = next(name for name, size in _UNITS.values() if size == scale)
     return unit, {nid: _plain(value * size / scale) for nid, (value, size) in rows.items()}
 
@@ -532,7 +676,7 @@ def read_program(vocab: Vocabulary, found: Sequence[Sentence], sections: dict[st
         low = _low(sentence.text)
         if "duration" not in program:
             for form in _DURATION_BY_PART:
-                match = form.match(low)
+                match = form.search(low)
                 hit = vocab.part_at(match.group("p")) if match else None
                 if hit and not hit[1] and _has_durations(by_id[hit[0]], sections.get(hit[0], [])):
                     program["duration"], where = {"part": hit[0]}, sentence
@@ -543,7 +687,7 @@ def read_program(vocab: Vocabulary, found: Sequence[Sentence], sections: dict[st
                 program["duration"], where = {"value": f"{fixed.group('n')}{unit}"}, sentence
         finish = _FINISH.match(low)
         if finish and "on_finish" not in program:
-            effects = parse_effects(finish.group("e"), vocab)
+            effects = {k: v for k, v in (parse_effects(finish.group("e"), vocab) or {}).items() if not k.startswith("@")}
             if effects:
                 program["on_finish"] = {"set": effects}
     return (program, where) if "duration" in program and where is not None else None
@@ -566,9 +710,9 @@ def _has_durations(part: dict[str, Any], found: Sequence[Section]) -> bool:
     return True
 
 
-def page_sentences(number: int, text: str) -> list[Sentence]:
-    """The sentences of a page, a heading line standing alone ('Programme chart' is no part of the sentence
-    under it)."""
+def page_sentences(number: int, text: str, offset: int = 0) -> list[Sentence]:
+    """The sentences of a page (or of its text from `offset` on), a heading line standing alone ('Programme
+    chart' is no part of the sentence under it)."""
     out: list[Sentence] = []
     start = 0
     block_start = 0
@@ -576,9 +720,9 @@ def page_sentences(number: int, text: str) -> list[Sentence]:
         end = start + (len(line) if line is not None else 0)
         if line is None or is_heading(line):
             if start > block_start:
-                out += sentences(number, fold(text[block_start:start]), block_start)
+                out += sentences(number, fold(text[block_start:start]), offset + block_start)
             if line is not None:
-                out += sentences(number, fold(line), start)
+                out += sentences(number, fold(line), offset + start)
             block_start = end + 1
         start = end + 1
     return out
@@ -588,7 +732,7 @@ def section_sentences(found: Sequence[Section]) -> list[Sentence]:
     """The sentences of a part's sections."""
     out: list[Sentence] = []
     for section in found:
-        out += sentences(section.page, section.text, section.start)
+        out += page_sentences(section.page, section.raw or section.text, section.start)
     return out
 
 
@@ -629,13 +773,15 @@ def read_logic(parts: Sequence[dict[str, Any]], sections: dict[str, list[Section
     logic_pages = [(t, n) for t, kind, n in zip(texts, types, numbers) if kind in LOGIC_PAGE_TYPES]
     vocab = find_vocabulary(parts, [t for t, _ in logic_pages])
     out = Logic(vocabulary=vocab)
+    everything = [s for text, number in logic_pages for s in page_sentences(number, text)]
+    out.objects = read_objects(everything, vocab)
+    vocab.objects = out.objects.objects
+    vocab.places = {_low(loc["name"]): lid for lid, loc in out.objects.locations.items()}
     for part in parts:
         found = section_sentences(sections.get(part["id"], []))
         if (part.get("states") or {}).get("type") == "momentary":
             out.edges[part["id"]] = _unique(press_edges(part["id"], vocab, found))
         out.guards[part["id"]] = guards(part["id"], vocab, found)
-    everything = [s for text, number in logic_pages for s in page_sentences(number, text)]
-    out.objects = read_objects(everything, vocab)
     out.program = read_program(vocab, everything, sections, parts)
     out.interlocks = _unique(interlocks(vocab, everything))
     out.rules = _unique(rules(vocab, everything))
@@ -660,10 +806,10 @@ def _fallback_edge(part: dict[str, Any], texts: Sequence[str]) -> dict[str, Any]
 
 
 def _verbs_in(text: str) -> set[str]:
+    """The edge actions a sentence's verbs name ('The door can be closed (open to closed)': close)."""
     words = set(re.findall(r"[a-z]+", text))
-    forms = {"opening": "open", "closing": "close", "lifting": "lift", "lowering": "lower", "pulling": "pull",
-             "pushing": "push", "pressing": "press", "turning": "rotate", "turn": "rotate", "slide": "set",
-             "holding": "hold"}
+    forms = {**VERB_FORMS, "turning": "rotate", "turn": "rotate", "turned": "rotate", "holding": "hold",
+             "held": "hold"}
     return {forms.get(w, w) for w in words}
 
 
@@ -680,8 +826,10 @@ def apply_logic(parts: list[dict[str, Any]], logic: Logic, texts: Sequence[str],
             edges = states.get("edges", [])
             chosen = edges
             if guard.data["scope"] == "previous" and "after" in guard.data:
+                told = [e for e in edges if (e.get("provenance") or {}).get("span", [None])[0] == guard.data["after_at"]
+                        and (e.get("provenance") or {}).get("page") == guard.sentence.page]
                 verbs = _verbs_in(guard.data["after"])
-                chosen = [e for e in edges if e.get("action") in verbs] or edges
+                chosen = told or [e for e in edges if e.get("action") in verbs] or edges
             for edge in chosen:
                 edge["requires"] = {**edge.get("requires", {}), **guard.data["requires"]}
                 if guard.data.get("message"):
@@ -738,7 +886,8 @@ def _used_components(parts: Sequence[dict[str, Any]], layers: dict[str, Any]) ->
     for part in parts:
         for edge in (part.get("states") or {}).get("edges", []) or []:
             used |= set(edge.get("when") or {}) | set(edge.get("requires") or {})
-            used |= set(((edge.get("effects") or {}).get("set") or {}))
+            for kind in ("set", "inc", "dec"):
+                used |= set(((edge.get("effects") or {}).get(kind) or {}))
     for lock in layers.get("interlocks", []):
         used |= set(lock["when"])
     for rule in layers.get("rules", []):

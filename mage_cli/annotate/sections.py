@@ -18,6 +18,7 @@ _HEADING = re.compile(r"^[A-Z][^.!?:;]*$")
 # Pages whose sections hold tables: a column header ('Setting Value How to select') looks like a heading, so
 # only the next part's heading ends a section there.
 TABLE_PAGE_TYPES = frozenset({"programs_settings"})
+_TABLE_ROW = re.compile(r"\d\s*(?:min|minutes?|hours?|h|s|sec|seconds?|°|%|kg|g|ml|l)\b", re.IGNORECASE)  # 'Eco 3 hours'
 _NUMBERING = re.compile(r"^(?:\(?\d{1,2}[.)]?|[A-Za-z][.)])\s+")  # numbered headings: '1. Door', 'A) Lid'
 
 
@@ -55,7 +56,9 @@ def _lines(text: str) -> list[tuple[int, int, str]]:
 def is_heading(line: str) -> bool:
     """A short line that does not end or carry a sentence: the shape of a section heading."""
     stripped = _NUMBERING.sub("", " ".join(line.split()))
-    return 2 < len(stripped) <= 60 and len(stripped.split()) <= 8 and bool(_HEADING.match(stripped))
+    if _TABLE_ROW.search(stripped):
+        return False
+    return 2 < len(stripped) <= 60 and len(stripped.split()) <= 10 and bool(_HEADING.match(stripped))
 
 
 def heading_part(line: str, names: Sequence[tuple[str, str]]) -> str | None:

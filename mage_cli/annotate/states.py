@@ -85,7 +85,7 @@ _BY_KIND = {"door": ("open", "close"), "lid": ("open", "close"), "drawer": ("pul
             "button": ("press", "press"), "key": ("press", "press")}
 
 
-_VERB_FORMS = {"opened": "open", "opening": "open", "closed": "close", "closing": "close", "lifted": "lift",
+VERB_FORMS = {"opened": "open", "opening": "open", "closed": "close", "closing": "close", "lifted": "lift",
                "lifting": "lift", "raised": "lift", "raising": "lift", "raise": "lift", "lowered": "lower",
                "lowering": "lower", "pulled": "pull", "pulling": "pull", "pushed": "push", "pushing": "push",
                "pressed": "press", "pressing": "press", "toggled": "toggle", "toggling": "toggle",
@@ -104,7 +104,7 @@ _IMPERATIVE = _rx(r"(?:^|[.;:]\s+|\d[.)]\s+)(?P<verb>open|close|lift|lower|pull|
 
 def _verb(word: str) -> str | None:
     word = word.lower()
-    verb = _VERB_FORMS.get(word, word)
+    verb = VERB_FORMS.get(word, word)
     return verb if verb in _VERBS or verb == "set" else None
 
 
@@ -226,9 +226,11 @@ def propose_states(kind: str, sections: Sequence[Section], initial_hint: str | N
         graph = _binary(kind, values, ids, first, text)
     elif rotary:
         graph = _rotary(values, ids, first, text, how == "scale")
+    elif kind not in ("button", "key") and _LADDER.search(text):
+        graph = _ladder(values, ids, first)
     else:
         wraps = how == "cycle-wrap" or (bool(_WRAPS.search(text)) and not _NO_WRAP.search(text))
-        graph = _cycle(values, ids, first, wraps)
+        graph = _cycle(values, ids, first, wraps or first != ids[0])  # a cycle that starts midway comes round
     return ProposedStates(graph, readings)
 
 
@@ -296,6 +298,19 @@ def _reaches(verb: str, label: str) -> bool:
 
 def _set_graph(values: Sequence[str], ids: Sequence[str], first: str) -> dict[str, Any]:
     edges = [{"from": x, "to": y, "action": "set"} for x in ids for y in ids if x != y]
+    return {"type": "discrete", "initial": first, "nodes": _nodes(values, ids), "edges": edges}
+
+
+_LADDER = _rx(r"\b(?:lift|raise|lower|tilt)")
+
+
+def _ladder(values: Sequence[str], ids: Sequence[str], first: str) -> dict[str, Any]:
+    """Positions one above the other ('tilted down', 'level', 'tilted up'): lift moves up a step, lower down."""
+    up_last = any(w in _key(values[-1]).split() for w in ("up", "raised", "high", "top", "open"))
+    rise, fall = ("lift", "lower") if up_last else ("lower", "lift")
+    edges = []
+    for x, y in zip(ids, ids[1:]):
+        edges += [{"from": x, "to": y, "action": rise}, {"from": y, "to": x, "action": fall}]
     return {"type": "discrete", "initial": first, "nodes": _nodes(values, ids), "edges": edges}
 
 

@@ -1,0 +1,102 @@
+"""mage_cli.annotate.logic: conditions, effects, guards, momentary edges, interlocks, rules, the program and
+objects read from sentences, in the draft's own vocabulary."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from mage_cli.annotate.logic import (apply_logic, find_vocabulary, page_sentences, parse_condition, parse_effects,
+                                     read_logic)
+from mage_cli.annotate.sections import fold, part_sections
+
+
+def _parts() -> list[dict[str, Any]]:
+    return [
+        {"id": "door", "name": "door", "states": {"type": "binary", "initial": "closed", "nodes": [
+            {"id": "closed", "label": "closed"}, {"id": "open", "label": "open"}], "edges": [
+            {"from": "closed", "to": "open", "action": "open"}, {"from": "open", "to": "closed", "action": "close"}]}},
+        {"id": "programme_dial", "name": "programme dial", "states": {"type": "discrete", "initial": "off", "nodes": [
+            {"id": "off", "label": "Off"}, {"id": "eco", "label": "Eco"}, {"id": "quick", "label": "Quick"}], "edges": [
+            {"from": "off", "to": "eco", "action": "rotate", "direction": "clockwise", "angle": 30},
+            {"from": "eco", "to": "quick", "action": "rotate", "direction": "clockwise", "angle": 30}]}},
+        {"id": "start_button", "name": "start button", "states": {"type": "momentary"}},
+    ]
+
+
+PAGE = """Using the dishwasher
+Start button
+Press the start button while washing is neither in progress nor paused: washing starts. This only works when
+the door is closed. If nothing happens: close the door first.
+If you press the start button while washing is in progress, washing pauses.
+Programme dial
+Eco 3 hours
+Quick 30 minutes
+How long washing lasts depends on the setting of the programme dial.
+When the time is up, the programme dial returns to Off.
+Safety
+If the door is opened while washing is in progress, washing pauses.
+The dishwasher will not start with the door open.
+While the child lock is on, every control except the door does not respond.
+Loading
+The basket can only be reached when the door is open. Take the cups from the cupboard. Place the cups in the
+basket inside the appliance.
+"""
+
+
+def _draft() -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    parts = _parts()
+    names = [(p["name"], p["id"]) for p in parts]
+    sections = part_sections([PAGE], ["operating_instructions"], [4], names)
+    logic = read_logic(parts, sections, [PAGE], ["operating_instructions"], [4])
+    return parts, apply_logic(parts, logic, [PAGE], "test")
+
+
+def test_conditions_and_effects_in_the_drafts_vocabulary() -> None:
+    vocab = find_vocabulary(_parts(), [PAGE])
+    assert vocab.activity == "washing"
+    assert parse_condition("the door is closed and washing is neither in progress nor paused", vocab) == {
+        "door": "closed", "status": {"not": ["running", "paused"]}}
+    assert parse_condition("the programme dial is not at Off", vocab) == {"programme_dial": {"not": "off"}}
+    assert parse_condition("the door is ajar", vocab) is None  # a label the part lacks: not understood
+    assert parse_effects("washing starts and the programme dial returns to Off", vocab) == {
+        "status": "running", "programme_dial": "off"}
+
+
+def test_a_momentary_button_gets_its_edges_guards_and_message() -> None:
+    parts, _ = _draft()
+    edges = parts[2]["states"]["edges"]
+    assert [(e["action"], e.get("when"), e["effects"]) for e in edges] == [
+        ("press", {"status": {"not": ["running", "paused"]}}, {"set": {"status": "running"}}),
+        ("press", {"status": "running"}, {"set": {"status": "paused"}})]
+    assert edges[0]["requires"] == {"door": "closed"} and edges[0]["message"] == "close the door first"
+    assert "requires" not in edges[1]  # 'This only works when' follows the first sentence only
+    prov = edges[0]["provenance"]
+    assert PAGE[prov["span"][0]:prov["span"][1]].replace("\n", " ") == prov["quote"]
+
+
+def test_interlocks_rules_program_and_objects() -> None:
+    _, layers = _draft()
+    logic = layers["logic"]
+    assert {"when": {"door": "open"}, "blocks": {"parts": ["start_button"]}} in [
+        {k: v for k, v in lock.items() if k in ("when", "blocks")} for lock in logic["interlocks"]]
+    assert {"when": {"child_lock": "on"}, "blocks": {"all_except": ["door"]}} in [
+        {k: v for k, v in lock.items() if k in ("when", "blocks")} for lock in logic["interlocks"]]
+    assert [(r["when"], r["set"]) for r in logic["rules"]] == [({"door": "open", "status": "running"}, {"status": "paused"})]
+    assert logic["program"] == {"status": "status", "duration": {"part": "programme_dial"},
+                                "on_finish": {"set": {"programme_dial": "off"}}}
+    assert {v["id"] for v in layers["variables"]} == {"status", "child_lock"}
+    assert layers["objects"] == [{"id": "cups", "name": "cups", "initial": "cupboard", "locations": ["cupboard", "basket"]}]
+    assert {"id": "basket", "name": "basket", "inside": True, "access": {"door": "open"}} in layers["locations"]
+
+
+def test_a_settings_table_gives_the_dial_its_durations() -> None:
+    parts, _ = _draft()
+    dial = parts[1]["states"]
+    assert dial["unit"] == "min" and [n.get("value") for n in dial["nodes"]] == [0, 180, 30]  # Off has no row
+
+
+def test_sentences_keep_page_offsets_and_headings_stand_alone() -> None:
+    found = page_sentences(4, PAGE)
+    assert found[0].text == "Using the dishwasher" and found[1].text == "Start button"
+    for sentence in found:
+        assert fold(PAGE)[sentence.start:sentence.end] == sentence.text
