@@ -97,3 +97,8 @@ class CollectError(MageError):
     def __init__(self, message: str, *, reason: str, where: str | None = None, fix: str | None = None) -> None:
         super().__init__(message, where=where, fix=fix)
         self.reason = reason
+
+
+class ReviewError(MageError):
+    """A change asked of a draft under review cannot be made (unknown item, bad field, a save that fails
+    validation), or its review history cannot be resumed."""
