@@ -41,6 +41,8 @@ MODULE_EXTRAS: dict[str, str] = {
     "onnxruntime": "ocr-rapid",
     "cv2": "ocr-rapid",
     "deepspeed": "deepspeed",
+    "flask": "review",
+    "werkzeug": "review",
 }
 
 # What each extra is for, so the message says why the command needs it.
@@ -53,6 +55,7 @@ EXTRA_PURPOSE: dict[str, str] = {
     "ocr": "OCR of scanned or photographed pages (Tesseract)",
     "ocr-rapid": "OCR with rapidocr's PP-OCR models",
     "deepspeed": "multi-GPU training with DeepSpeed",
+    "review": "the review page (a local web server)",
 }
 
 
