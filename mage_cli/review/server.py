@@ -187,7 +187,7 @@ def _actions(session: ReviewSession) -> dict[str, Handler]:
     def try_plan(body: dict[str, Any]) -> tuple[str, str | None]:
         session.tryit.load(session.data)
         result = session.tryit.plan(str(body.get("goal") or ""))
-        return f"plan: {result.verdict}", None
+        return f"plan: {result.verdict} ({result.message})", None
 
     return {"view": view, "accept": accept, "accept_layer": accept_layer, "reject": reject, "edit": edit,
             "add_part": add_part, "box": box, "meta": meta, "undo": undo, "save": save,

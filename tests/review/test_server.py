@@ -80,7 +80,7 @@ def test_try_it_and_save(client: Any) -> None:
     assert answer["message"] == "open(oven door): door=open" and "close(oven door)" in answer["panels"]["tryit"]
     post(client, "try_reset")
     status, answer = post(client, "try_plan", goal="status=running")
-    assert answer["message"] == "plan: plan" and "press(start button, 1)" in answer["panels"]["tryit"]
+    assert answer["message"] == "plan: plan (2 step(s) from the current state)" and "press(start button, 1)" in answer["panels"]["tryit"]
     status, answer = post(client, "save")
     assert answer["ok"] and "still a draft" in answer["message"]
     for layer in ("parts", "variables", "logic", "pages"):
