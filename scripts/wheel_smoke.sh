@@ -124,6 +124,7 @@ for stage in "${stages[@]}"; do
         expect_missing_extra sim "mage view" "$work/bare/bin/mage" view hag/microwave.yaml
         expect_missing_extra sim "mage annotate" "$work/bare/bin/mage" annotate hag/microwave.yaml --out annotated
         expect_missing_extra collect "mage collect" "$work/bare/bin/mage" collect hag/microwave.yaml --out collected
+        expect_missing_extra review "mage review" "$work/bare/bin/mage" review hag/microwave.yaml --no-browser
         ;;
     all)
         check "python -m venv (no system site-packages)" "$python" -m venv "$work/all"
@@ -146,6 +147,17 @@ open('kettle.pdf', 'wb').write(blank_text_layer(manual_pdf(build_pages(h), h), {
             "if '$work/all/bin/mage' train no-such-dataset --out run 2> err.txt; then exit 1; fi; cat err.txt; \
              grep -q . err.txt && ! grep -q -e 'mage-cli\[' -e Traceback err.txt"
         log "  (mage train no-such-dataset said: $(tail -1 "$work/run/err.txt"))"
+        # The review page's templates and script must ship in the wheel (package data of mage_cli.review).
+        check "mage review's page renders" "$work/all/bin/python" -c "
+import yaml
+from mage_cli.review.server import create_app
+from mage_cli.review.session import ReviewSession
+hag = yaml.safe_load(open('hag/microwave.yaml'))
+for page in hag['pages']:
+    page.pop('file', None); page.pop('text_file', None)
+open('review.yaml', 'w').write(yaml.safe_dump(hag))
+client = create_app(ReviewSession('review.yaml', by='smoke'), 't').test_client()
+assert client.get('/?token=t').status_code == 200 and client.get('/static/review.js?token=t').status_code == 200"
         check "gym.make(\"mage_cli.sim.gym_plugin:mage/Appliance-v0\")" "$work/all/bin/python" -c "
 import gymnasium as gym
 env = gym.make('mage_cli.sim.gym_plugin:mage/Appliance-v0', size=32)
