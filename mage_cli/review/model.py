@@ -118,12 +118,18 @@ class Review:
         return self.edit(key, _mapping(text, f"edit of {key}"))
 
     def edit_part(self, key: str, *, name: str, kind: str, aliases: Iterable[str] = (),
-                  states: dict[str, Any] | str | None = None) -> Change:
-        """Edit a part's name, kind, aliases and (as a mapping or YAML text) states; other fields stay."""
+                  states: dict[str, Any] | str | None = None, other: dict[str, Any] | str | None = None) -> Change:
+        """Edit a part's name, kind, aliases, states and other fields (pages, description, shows, layout ...),
+        the last two as mappings or YAML text; None leaves them as they are. Its id, boxes and provenance
+        are kept (boxes are drawn, provenance is the review's)."""
         it = self.item(key)
         if not it.is_part:
             raise ReviewError(f"{key!r} is not a part", where=key, fix="edit it as YAML")
         part = _with_fields(copy.deepcopy(self.data["parts"][it.path[1]]), _part_fields(name, kind, aliases))
+        if isinstance(other, str):
+            other = _mapping(other, f"other fields of {name}") if other.strip() else {}
+        if other is not None:
+            part = _with_other(part, other, key)
         if isinstance(states, str):
             states = _mapping(states, f"states of {name}") if states.strip() else None
         if states is not None:
@@ -174,6 +180,26 @@ def _with_fields(part: dict[str, Any], fields: dict[str, Any]) -> dict[str, Any]
         if key == "name" and fields["aliases"]:
             out["aliases"] = fields["aliases"]
     return out
+
+
+# A part's fields that the edit form has its own place for, or that the review keeps.
+OWN_FIELDS = ("id", "name", "aliases", "kind", "states", "boxes", "provenance")
+
+
+def other_fields(part: dict[str, Any]) -> dict[str, Any]:
+    """A part's fields besides OWN_FIELDS (pages, description, layout, shows, lit ...)."""
+    return {k: v for k, v in part.items() if k not in OWN_FIELDS}
+
+
+def _with_other(part: dict[str, Any], other: dict[str, Any], key: str) -> dict[str, Any]:
+    """`part` with its other fields replaced by `other`, after its id, name, aliases and kind."""
+    clash = [k for k in other if k in OWN_FIELDS]
+    if clash:
+        raise ReviewError(f"{', '.join(clash)} cannot be set among the other fields", where=key,
+                          fix="use the part's own fields (name, kind, aliases, states); boxes are drawn on the page")
+    head = {k: part[k] for k in ("id", "name", "aliases", "kind") if k in part}
+    tail = {k: part[k] for k in part if k in OWN_FIELDS and k not in head}
+    return {**head, **other, **tail}
 
 
 def _part_fields(name: str, kind: str, aliases: Iterable[str]) -> dict[str, Any]:

@@ -147,7 +147,8 @@ def _actions(session: ReviewSession) -> dict[str, Handler]:
         title = review.item(key).title
         if review.item(key).is_part:
             review.edit_part(key, name=str(body.get("name", "")), kind=str(body.get("kind", "")),
-                             aliases=_lines(body.get("aliases")), states=str(body.get("states") or ""))
+                             aliases=_lines(body.get("aliases")), states=str(body.get("states") or ""),
+                             other=str(body["other"]) if "other" in body else None)
         else:
             review.edit_yaml(key, str(body.get("yaml") or ""))
         return changed(f"edited {title}", key)

@@ -14,9 +14,11 @@ import copy
 from dataclasses import dataclass, field
 from typing import Any
 
-from mage_cli.errors import GoalUnreachableError, MageError, PlanBudgetError
+from mage_cli.errors import GoalUnreachableError, MageError, PlanBudgetError, ReviewError
 from mage_cli.hag.display import display_lines
 from mage_cli.hag.io import load_hag_dict
+from mage_cli.hag.validate import check_hag
+from mage_cli.review.outcome import where
 from mage_cli.plan.text import format_action
 from mage_cli.sim.symbolic.engine import Simulator
 from mage_cli.sim.symbolic.search import shortest_plan
@@ -50,11 +52,17 @@ class TryView:
 
 
 def simulator_for(data: dict[str, Any]) -> Simulator:
-    """The simulator of a document under review (MageError when its layers are not complete yet)."""
+    """The simulator of a document under review (ReviewError naming the first gap while its layers are not
+    complete yet)."""
     doc = copy.deepcopy(data)
     if isinstance(doc.get("draft"), dict):
         doc["draft"]["lacks"] = []  # the simulator needs every layer: check the draft as one that lacks none
     doc.setdefault("split", "train")  # hag_from_dict reads a split; the simulator never uses it
+    problems = check_hag(doc)
+    if problems:
+        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+        raise ReviewError(problems[0].message + more, where=where(doc, problems[0].path),
+                          fix="complete that item (Edit, e.g. its states), then try again")
     return Simulator(load_hag_dict(doc, source="the draft"))
 
 

@@ -15,6 +15,7 @@ from typing import Any
 from mage_cli.fileio import dump_yaml
 from mage_cli.review.changes import SPLITS, part_kinds
 from mage_cli.review.items import LAYERS, Item, by_layer, find
+from mage_cli.review.model import other_fields
 from mage_cli.review.session import ReviewSession
 
 
@@ -55,12 +56,12 @@ class Evidence:
 
     @property
     def wrap_style(self) -> str:
-        """CSS sizing the image's frame to the image's shape, at most the column's width and 58% of the window's
+        """CSS sizing the image's frame to the image's shape, at most the column's width and 52% of the window's
         height (the boxes are placed in fractions of this frame)."""
         if not self.image_size:
             return "width:100%"
         w, h = self.image_size
-        return f"aspect-ratio:{w}/{h};width:min(100%, calc(58vh * {w} / {h}))"
+        return f"aspect-ratio:{w}/{h};width:min(100%, calc(52vh * {w} / {h}))"
 
 
 def highlight(text: str, span: tuple[int, int] | None, quote: str | None) -> tuple[str, str, str]:
@@ -136,6 +137,7 @@ class Row:
     kind: str
     aliases: str  # one a line
     states: str  # YAML
+    other: str  # YAML: a part's other fields (pages, description, shows ...)
     yaml: str  # the whole item without provenance, for items edited as YAML
 
 
@@ -160,8 +162,8 @@ def _row(data: dict[str, Any], item: Item) -> Row:
     plain = {k: v for k, v in node.items() if k != "provenance"}
     if item.is_part:
         return Row(item, str(node.get("name", "")), str(node.get("kind", "")), "\n".join(node.get("aliases") or ()),
-                   _yaml(node.get("states")), "")
-    return Row(item, "", "", "", "", _yaml(plain))
+                   _yaml(node.get("states")), _yaml(other_fields(node)), "")
+    return Row(item, "", "", "", "", "", _yaml(plain))
 
 
 def groups(session: ReviewSession) -> tuple[Group, ...]:

@@ -161,3 +161,15 @@ def test_a_change_that_breaks_validation_is_kept_and_reported(review: Review) ->
     review.reject("parts/timer")  # the program's duration reads the timer
     assert review.problems() and any("timer" in p for p in review.problems())
     assert review.outcome().problems  # a save refuses it
+
+
+def test_a_parts_other_fields_are_edited_as_yaml(review: Review) -> None:
+    review.add_part("LED display", "display", page=2, states="type: display")
+    assert any("shows" in p for p in review.problems())  # a display must say what it shows
+    review.edit_part("parts/led_display", name="LED display", kind="display",
+                     other="pages: [2, 3]\nshows: [timer, status]\n")
+    part = review.data["parts"][-1]
+    assert list(part) == ["id", "name", "kind", "pages", "shows", "states", "provenance"]
+    assert review.problems() == ()
+    with pytest.raises(ReviewError, match="boxes cannot be set among the other fields"):
+        review.edit_part("parts/led_display", name="LED display", kind="display", other="boxes: {}\n")

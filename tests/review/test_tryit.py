@@ -44,7 +44,8 @@ def test_the_state_follows_the_draft_and_survives_an_edit() -> None:
     assert dict(tryit.view().state)["door"] == "open"
     review.edit_part("parts/door", name="oven door", kind="door", states="type: binary\n")  # the states are gone
     tryit.load(review.data)
-    assert tryit.view().error and "nodes" in tryit.view().error
+    error = tryit.view().error
+    assert error.startswith("parts/door/states: a binary part needs nodes") and "Edit" in error
 
 
 def test_displays_show_what_display_lines_gives() -> None:

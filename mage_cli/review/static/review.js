@@ -18,7 +18,7 @@
     // Scroll the page text to the quoted span (a real page's text is longer than its box).
     const mark = document.getElementById("evidence-mark");
     const text = document.getElementById("page-text");
-    if (mark && text) text.scrollTop = Math.max(0, mark.offsetTop - text.offsetTop - 40);
+    if (mark && text) text.scrollTop = Math.max(0, mark.offsetTop - text.offsetTop - text.clientHeight / 3);
   }
 
   async function post(action, body) {
