@@ -151,8 +151,35 @@ def _meta(data: dict[str, Any], change: Change) -> None:
             data["split"] = split
 
 
+# Where "add" puts an item the draft missed (key -> the schema's definition of it); logic/program is one
+# mapping, the others are lists.
+ADD_TARGETS: dict[str, str] = {"variables": "variable", "logic/interlocks": "interlock", "logic/rules": "rule",
+                               "logic/program": "program", "logic/timers": "timer", "logic/events": "event",
+                               "logic/chords": "chord", "objects": "object", "locations": "location"}
+
+
+def _add(data: dict[str, Any], change: Change) -> None:
+    target, item = change.get("target"), change.get("item")
+    if target not in ADD_TARGETS:
+        raise ReviewError(f"cannot add to {target!r}", where="add", fix=f"add to one of: {', '.join(ADD_TARGETS)}")
+    if not isinstance(item, dict) or not item:
+        raise ReviewError("the new item is not a mapping", where=str(target), fix="write it as YAML `key: value` lines")
+    item = dict(item)
+    if "provenance" in load_schema("hag")["$defs"][ADD_TARGETS[target]].get("properties", {}):
+        item["provenance"] = verified(item.get("provenance"), change["by"])  # added by hand: verified as written
+    *parents, last = target.split("/")
+    node = data
+    for name in parents:
+        node = node.setdefault(name, {})
+    if last == "program":
+        node[last] = item
+    else:
+        node.setdefault(last, []).append(item)
+
+
 APPLY: dict[str, Callable[[dict[str, Any], Change], None]] = {
-    "accept": _accept, "reject": _reject, "edit": _edit, "add_part": _add_part, "box": _box, "meta": _meta}
+    "accept": _accept, "reject": _reject, "edit": _edit, "add_part": _add_part, "add": _add, "box": _box,
+    "meta": _meta}
 
 
 def apply_change(data: dict[str, Any], change: Change) -> None:

@@ -157,6 +157,13 @@ class Review:
         self._record("add_part", part=part)
         return str(part["id"])
 
+    def add(self, target: str, item: dict[str, Any] | str) -> Change:
+        """Add an item the draft missed (a variable, a logic rule, the program ...: `changes.ADD_TARGETS`),
+        given as a mapping or YAML text."""
+        if isinstance(item, str):
+            item = _mapping(item, f"new item of {target}")
+        return self._record("add", target=target, item=item)
+
     def set_box(self, part: str, page: int, box: list[float]) -> Change:
         """Set a part's box on a page image, `[x1, y1, x2, y2]` in fractions of the image."""
         return self._record("box", part=part, page=page, box=list(box))

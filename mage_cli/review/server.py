@@ -158,6 +158,11 @@ def _actions(session: ReviewSession) -> dict[str, Handler]:
                                 aliases=_lines(body.get("aliases")), states=str(body.get("states") or ""))
         return changed(f"added part {ident}", f"parts/{ident}")
 
+    def add(body: dict[str, Any]) -> tuple[str, str | None]:
+        target = str(body.get("target") or "")
+        review.add(target, str(body.get("yaml") or ""))
+        return changed(f"added to {target}")
+
     def box(body: dict[str, Any]) -> tuple[str, str | None]:
         part, page = str(body.get("part") or ""), _int(body.get("page"))
         if not part:
@@ -191,7 +196,7 @@ def _actions(session: ReviewSession) -> dict[str, Handler]:
         return f"plan: {result.verdict} ({result.message})", None
 
     return {"view": view, "accept": accept, "accept_layer": accept_layer, "reject": reject, "edit": edit,
-            "add_part": add_part, "box": box, "meta": meta, "undo": undo, "save": save,
+            "add_part": add_part, "add": add, "box": box, "meta": meta, "undo": undo, "save": save,
             "try_apply": try_apply, "try_reset": try_reset, "try_plan": try_plan}
 
 

@@ -13,7 +13,7 @@ from pathlib import PurePosixPath
 from typing import Any
 
 from mage_cli.fileio import dump_yaml
-from mage_cli.review.changes import SPLITS, part_kinds
+from mage_cli.review.changes import ADD_TARGETS, SPLITS, part_kinds
 from mage_cli.review.items import LAYERS, Item, by_layer, find
 from mage_cli.review.model import other_fields
 from mage_cli.review.session import ReviewSession
@@ -186,6 +186,7 @@ def context(session: ReviewSession, key: str | None, page: int | None) -> dict[s
         "proposed": len(session.review.proposed()),
         "kinds": part_kinds(),
         "splits": SPLITS,
+        "add_targets": list(ADD_TARGETS),
         "tryit": session.tryit.view(),
         "changes": len(session.review.changes),
         "page_numbers": [p["number"] for p in session.data.get("pages") or ()],

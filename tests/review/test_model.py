@@ -173,3 +173,16 @@ def test_a_parts_other_fields_are_edited_as_yaml(review: Review) -> None:
     assert review.problems() == ()
     with pytest.raises(ReviewError, match="boxes cannot be set among the other fields"):
         review.edit_part("parts/led_display", name="LED display", kind="display", other="boxes: {}\n")
+
+
+def test_variables_and_logic_the_draft_missed_are_added_as_yaml(review: Review) -> None:
+    review.add("variables", "id: light_on\nname: light on\ntype: enum\nvalues: ['off', 'on']\ninitial: 'off'\n")
+    review.add("logic/interlocks", {"id": "door_blocks_start", "when": {"door": "open"}, "blocks": {"parts": ["start"]}})
+    review.add("logic/program", {"status": "status", "duration": {"value": "3min"}, "on_finish": {"set": {"status": "finished"}}})
+    assert review.data["variables"][-1]["provenance"] == {"status": "verified", "by": "ann"}
+    assert review.data["logic"]["interlocks"][0]["provenance"]["status"] == "verified"
+    assert "provenance" not in review.data["logic"]["program"]  # the schema has no place for it there
+    assert review.problems() == ()
+    assert [it.key for it in review.items() if it.layer == "logic"][-1] == "logic/interlocks/door_blocks_start"
+    with pytest.raises(ReviewError, match="cannot add to 'parts'"):
+        review.add("parts", {"id": "x"})

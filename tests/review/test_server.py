@@ -61,9 +61,11 @@ def test_actions_change_the_draft_and_answer_with_every_panel(client: Any) -> No
     assert answer["ok"] and 'class="box selected"' in answer["panels"]["evidence"]
     status, answer = post(client, "add_part", name="fan", kind="button", page="3")
     assert answer["ok"] and answer["view"]["key"] == "parts/fan"
+    status, answer = post(client, "add", target="logic/rules", yaml="id: r2\nwhen: {door: open}\nset: {status: idle}\n")
+    assert answer["ok"] and answer["message"] == "added to logic/rules" and "rule r2" in answer["panels"]["proposals"]
     status, answer = post(client, "undo")
-    assert answer["message"] == "undid add_part"
-    assert len(client.session_under_review.history.read_text().splitlines()) == 1 + 4
+    assert answer["message"] == "undid add"
+    assert len(client.session_under_review.history.read_text().splitlines()) == 1 + 5
 
 
 def test_a_refused_action_is_a_400_with_the_one_line_message(client: Any) -> None:

@@ -90,6 +90,8 @@
       post("edit", Object.assign({ key: itemOf(form).dataset.key }, formData(form)));
     } else if (form.id === "add-part-form") {
       post("add_part", formData(form));
+    } else if (form.id === "add-form") {
+      post("add", formData(form));
     } else if (form.id === "meta-form") {
       post("meta", formData(form));
     } else if (form.id === "try-form") {
