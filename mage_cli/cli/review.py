@@ -28,9 +28,9 @@ def review(
     OUT.history.jsonl, so running the same command again resumes the review."""
     with requires_extra("mage review"):
         from mage_cli.review.server import ReviewServer
-    from mage_cli.review.session import ReviewSession
+    from mage_cli.review.session import ReviewSession, default_out
 
-    check_output_file(out)
+    check_output_file(out or default_out(draft))  # Save and the history write there: refuse a bad place first
     session = ReviewSession(draft, by=by or os.environ.get("USER") or "reviewer", out=out, fresh=fresh)
     server = ReviewServer(session, port=port)
     if session.resumed:

@@ -17,6 +17,7 @@ import threading
 from typing import Any, Callable
 
 from flask import Flask, abort, jsonify, render_template, request, send_file
+from werkzeug.exceptions import HTTPException
 from werkzeug.serving import WSGIRequestHandler, make_server
 
 from mage_cli.errors import MageError, ReviewError
@@ -56,6 +57,15 @@ def create_app(session: ReviewSession, token: str) -> Flask:
         given = request.args.get("token") or request.headers.get("X-Review-Token") or ""
         if not hmac.compare_digest(given.encode(), token.encode()):
             abort(403)
+
+    @app.errorhandler(Exception)
+    def _unexpected(err: Exception) -> Any:
+        # A bug must not leave the page's script parsing an HTML error page: answer in the page's JSON
+        # (HTTP errors such as the 403 keep their own answer; tests run with exceptions propagated).
+        if isinstance(err, HTTPException):
+            return err
+        return jsonify({"ok": False, "panels": {}, "message": f"internal error: {type(err).__name__}: {err} "
+                        "(fix: reload the page; the history keeps every change made so far)"}), 500
 
     @app.context_processor
     def _token() -> dict[str, Any]:

@@ -65,7 +65,11 @@ class ReviewSession:
 
     def record(self) -> None:
         """Write the history as it is now (after every change and undo)."""
-        write_history(self.history, header(self.source.path, self.source.sha256), self.review.changes)
+        try:
+            write_history(self.history, header(self.source.path, self.source.sha256), self.review.changes)
+        except OSError as err:
+            raise ReviewError(f"the review history cannot be written ({err.strerror})", where=str(self.history),
+                              fix="pass --out a file in a writable folder") from None
 
     def change(self, change: Change) -> None:
         """Apply a change record (as the page sends it) and record it."""

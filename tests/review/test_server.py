@@ -94,3 +94,16 @@ def test_try_it_and_save(client: Any) -> None:
     status, answer = post(client, "save")
     assert answer["ok"] and answer["message"].startswith("saved the verified HAG")
     assert "draft" not in yaml.safe_load(client.session_under_review.out.read_text())
+
+
+def test_an_unexpected_error_is_answered_in_json(client: Any, monkeypatch: pytest.MonkeyPatch) -> None:
+    client.application.testing = False  # as served: the error handler answers instead of raising
+    client.application.config["PROPAGATE_EXCEPTIONS"] = False
+
+    def broken(*keys: str) -> None:
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(client.session_under_review.review, "accept", broken)
+    status, answer = post(client, "accept", key="parts/door")
+    assert status == 500 and not answer["ok"] and answer["message"].startswith("internal error: RuntimeError: boom")
+    assert client.get("/").status_code == 403  # HTTP errors keep their own answer
