@@ -32,6 +32,7 @@ class _QuietHandler(WSGIRequestHandler):
     """werkzeug's handler without its access log on stderr (the command's stderr is for its own lines)."""
 
     def log_request(self, code: int | str = "-", size: int | str = "-") -> None:
+        """No access log."""
         return
 
 
@@ -73,6 +74,7 @@ def create_app(session: ReviewSession, token: str) -> Flask:
 
     @app.get("/")
     def page() -> str:
+        """The whole page, showing `?key=` (default: the first proposal) on `?page=`."""
         with lock:
             proposed = session.review.proposed()
             key = request.args.get("key") or (proposed[0].key if proposed else None)
@@ -80,6 +82,7 @@ def create_app(session: ReviewSession, token: str) -> Flask:
 
     @app.get("/page/<int:number>.png")
     def page_image(number: int) -> Any:
+        """A page's image file."""
         with lock:
             try:
                 path = session.page_image(number)
@@ -89,6 +92,7 @@ def create_app(session: ReviewSession, token: str) -> Flask:
 
     @app.get("/api/state")
     def state() -> Any:
+        """The review in JSON (items, problems, what a save writes), for scripts and tests."""
         with lock:
             result = session.review.outcome()
             return jsonify({
@@ -101,6 +105,7 @@ def create_app(session: ReviewSession, token: str) -> Flask:
 
     @app.post("/api/<action>")
     def api(action: str) -> Any:
+        """Run one action and answer with its message and every panel re-rendered."""
         body = request.get_json(silent=True) or {}
         view = body.get("view") if isinstance(body.get("view"), dict) else {}
         key, page_number = view.get("key"), _int(view.get("page"))
@@ -132,27 +137,33 @@ def _actions(session: ReviewSession) -> dict[str, Handler]:
     review = session.review
 
     def changed(message: str, key: str | None = None) -> tuple[str, str | None]:
+        """Record the history after a change, then answer."""
         session.record()
         return message, key
 
     def view(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Only show another selection or page."""
         return "", None
 
     def accept(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Accept `key` or `keys`."""
         keys = body.get("keys") or [body.get("key")]
         review.accept(*keys)
         return changed(f"accepted {review.item(keys[0]).title}" if len(keys) == 1 else f"accepted {len(keys)} items")
 
     def accept_layer(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Accept every proposal of `layer`."""
         change = review.accept_layer(str(body.get("layer")))
         return changed(f"accepted {len(change['keys'])} item(s)")
 
     def reject(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Remove `key`."""
         title = review.item(str(body.get("key"))).title
         review.reject(str(body.get("key")))
         return changed(f"rejected {title}")
 
     def edit(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Edit `key`: a part by its fields, anything else as YAML."""
         key = str(body.get("key"))
         title = review.item(key).title
         if review.item(key).is_part:
@@ -164,16 +175,19 @@ def _actions(session: ReviewSession) -> dict[str, Handler]:
         return changed(f"edited {title}", key)
 
     def add_part(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Add a part the draft missed."""
         ident = review.add_part(str(body.get("name", "")), str(body.get("kind", "")), page=_int(body.get("page")),
                                 aliases=_lines(body.get("aliases")), states=str(body.get("states") or ""))
         return changed(f"added part {ident}", f"parts/{ident}")
 
     def add(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Add a variable, logic entry or object given as YAML."""
         target = str(body.get("target") or "")
         review.add(target, str(body.get("yaml") or ""))
         return changed(f"added to {target}")
 
     def box(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Set `part`'s box on `page`."""
         part, page = str(body.get("part") or ""), _int(body.get("page"))
         if not part:
             raise ReviewError("no part selected", where="box", fix="select a part (or one of its states) first, then drag")
@@ -181,26 +195,32 @@ def _actions(session: ReviewSession) -> dict[str, Handler]:
         return changed(f"set the box of {part} on page {page}")
 
     def meta(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Set the category and/or split."""
         review.set_meta(**{k: body[k] for k in ("category", "split") if k in body})
         return changed("set " + ", ".join(f"{k} {body[k] or '(none)'}" for k in ("category", "split") if k in body))
 
     def undo(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Take back the last change."""
         change = session.undo()
         return f"undid {change['op']}", None
 
     def save(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Write the output."""
         return session.save().summary(), None
 
     def try_apply(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Try an action in the simulator."""
         session.tryit.load(session.data)
         return session.tryit.apply(str(body.get("action") or "").strip()), None
 
     def try_reset(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Put the simulator back to the initial state."""
         session.tryit.load(session.data)
         session.tryit.reset()
         return "Try it: back to the initial state", None
 
     def try_plan(body: dict[str, Any]) -> tuple[str, str | None]:
+        """Plan from the simulator's state to `goal`."""
         session.tryit.load(session.data)
         result = session.tryit.plan(str(body.get("goal") or ""))
         return f"plan: {result.verdict} ({result.message})", None
