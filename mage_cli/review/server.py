@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import hmac
 import secrets
+import socket
 import threading
 from typing import Any, Callable
 
@@ -237,16 +238,24 @@ class ReviewServer:
         self.session = session
         self.token = token or secrets.token_urlsafe(24)
         self.app = create_app(session, self.token)
+        # The socket is bound here, not by werkzeug: on a failure werkzeug prints and exits the process.
+        self._socket = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         try:
-            self._server = make_server(HOST, port, self.app, threaded=True, request_handler=_QuietHandler)
+            self._socket.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # a restart on the same port
+            self._socket.bind((HOST, port))
+            self._socket.listen(64)
         except OSError as err:
+            self._socket.close()
             raise ReviewError(f"cannot listen on {HOST}:{port} ({err.strerror})", where="--port",
-                              fix="pass --port 0 for a free port") from None
+                              fix="pass another --port, or --port 0 for a free one") from None
+        self._port = int(self._socket.getsockname()[1])
+        self._server = make_server(HOST, self._port, self.app, threaded=True, request_handler=_QuietHandler,
+                                   fd=self._socket.fileno())
 
     @property
     def port(self) -> int:
         """The port it listens on."""
-        return int(self._server.server_port)
+        return self._port
 
     @property
     def url(self) -> str:
@@ -261,3 +270,4 @@ class ReviewServer:
         """Stop serving and close the socket."""
         self._server.shutdown()
         self._server.server_close()
+        self._socket.close()

@@ -80,3 +80,17 @@ def test_the_server_prints_its_url_wants_the_token_and_stops_on_ctrl_c(draft: Pa
         out, err_text = proc.communicate(timeout=30)
     assert proc.returncode == 0 and "Traceback" not in err_text
     assert "review page: " + url in err_text and err_text.strip().endswith("stopped")
+
+
+def test_a_port_in_use_is_one_line(draft: Path, capsys) -> None:
+    import socket
+
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        capsys.readouterr()
+        assert main(["review", str(draft), "--no-browser", "--port", str(port)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"error: --port: cannot listen on 127.0.0.1:{port} (Address already in use) "
+                   "(fix: pass another --port, or --port 0 for a free one)"]
