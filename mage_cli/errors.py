@@ -103,3 +103,8 @@ class AnnotateError(MageError):
     """`mage annotate --llm` could not get a usable draft: the endpoint failed or timed out, or the model's
     answer still failed its checks after the last repair round. The manual folder itself is fine (that is a
     HagError), so a caller can fall back to the offline draft."""
+
+
+class ReviewError(MageError):
+    """A change asked of a draft under review cannot be made (unknown item, bad field, a save that fails
+    validation), or its review history cannot be resumed."""
