@@ -72,4 +72,61 @@ def annotate_collected(manual: CollectedManual) -> tuple[dict[str, Any], list[Pr
     draft["parts"] = [part_record(p, sections.get(p.id)) for p in parts]
     logic = read_logic(draft["parts"], sections, manual.texts, manual.types, manual.numbers)
     draft.update(apply_logic(draft["parts"], logic, manual.texts, BY))
+    drop_invalid(draft)
     return draft, parts
+
+
+MAX_DROPS = 50
+
+
+def drop_invalid(draft: dict[str, Any]) -> list[str]:
+    """Take out the state and logic proposals the validator rejects, one at a time (a rule naming a dropped
+    variable goes next), so that the draft always validates; the paths taken out, in order. A misread
+    sentence costs its own proposal, not the draft."""
+    from mage_cli.hag.validate import check_hag
+
+    dropped: list[str] = []
+    for _ in range(MAX_DROPS):
+        problems = check_hag(draft)
+        if not problems:
+            break
+        path = next((p.path for p in problems if _droppable(draft, p.path)), None)
+        if path is None:
+            break  # a problem in the part layer itself: the CLI reports it as a bug
+        dropped.append(".".join(map(str, path)))
+        _drop(draft, path)
+    return dropped
+
+
+def _droppable(draft: dict[str, Any], path: tuple) -> bool:
+    return bool(path) and (path[0] in ("variables", "logic", "objects", "locations") or
+                           (path[0] == "parts" and len(path) >= 5 and path[2] == "states" and path[3] == "edges"))
+
+
+def _drop(draft: dict[str, Any], path: tuple) -> None:
+    """Remove the item a problem path points into: a variable, object or location, a rule or interlock,
+    the program, or one edge of a part (a part left without edges is pressed, as before)."""
+    head = path[0]
+    if head in ("variables", "objects", "locations") and len(path) >= 2 and isinstance(path[1], int):
+        del draft[head][path[1]]
+        if not draft[head]:
+            del draft[head]
+    elif head in ("variables", "objects", "locations"):
+        del draft[head]
+    elif head == "logic":
+        logic = draft["logic"]
+        if len(path) >= 3 and path[1] in ("rules", "interlocks") and isinstance(path[2], int):
+            del logic[path[1]][path[2]]
+            if not logic[path[1]]:
+                del logic[path[1]]
+        elif len(path) >= 2 and path[1] in logic:
+            del logic[path[1]]
+        else:
+            draft.pop("logic")
+        if "logic" in draft and not draft["logic"]:
+            del draft["logic"]
+    else:
+        states = draft["parts"][path[1]]["states"]
+        del states["edges"][path[4]]
+        if not states["edges"] and states.get("type") == "momentary":
+            states["edges"] = [{"action": "press"}]

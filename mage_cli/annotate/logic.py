@@ -28,6 +28,7 @@ _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z0-9(\-•*])|(?<=:)\s+(?=-\s)|\s+[-*•]\s+(?=[A-Z])|\s+(?=\d[.)]\s+[A-Z])")
 _MARKER = re.compile(r"^(?:[-•*]\s*|\d{1,2}[.)]\s+|note:\s+|safety feature:\s+|tip:\s+)", re.IGNORECASE)
 _ACTIVITY = re.compile(r"\b((?:the )?[a-z]+(?: [a-z]+)?) is (?:not |neither )?in progress\b")
+_ACTIVITY_CHANGES = re.compile(r"\b((?:the )?[a-z]+ing) (?:starts|stops|pauses|resumes|has finished|ends)\b")
 _APPLIANCE = re.compile(r"\bthe ([a-z]+(?: [a-z]+)?) (?:is idle|is not idle|returns to standby)\b")
 
 
@@ -132,8 +133,9 @@ def _best_phrase(found: Counter[str]) -> str | None:
 
 _CHANGES = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) (?:changes|switches) to ([a-z0-9][a-z0-9 -]{0,20}?)"
                       r"(?=[,.;]| and | automatically| when | if |$)")
+# one unit throughout ('from 0 seconds to 13 hours in steps of 10 minutes' is a duration, not a number)
 _RANGE = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) can be set from (-?\d+(?:\.\d+)?) ?(°c|°f|%|[a-z]*) to (-?\d+(?:\.\d+)?) ?"
-                    r"(?:°c|°f|%|[a-z]*) in steps of (\d+(?:\.\d+)?) ?(?:°c|°f|%|[a-z]*)")
+                    r"\3 in steps of (\d+(?:\.\d+)?) ?\3\b")
 _NUMERIC_START = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) is (-?\d+(?:\.\d+)?) ?(?:°c|°f|%|[a-z]*)(?= when| at first|[.;]|$)|"
                             r"when the appliance is switched on, the ([a-z][a-z /-]{2,30}?) is (-?\d+(?:\.\d+)?)")
 
@@ -191,6 +193,12 @@ def find_vocabulary(parts: Sequence[dict[str, Any]], texts: Sequence[str]) -> Vo
         activities.update(m.group(1) for m in _ACTIVITY.finditer(low))
         appliances.update(m.group(1) for m in _APPLIANCE.finditer(low))
     activity = _best_phrase(activities)
+    if activity is None:  # a manual that never says 'is in progress': the -ing word that starts and stops
+        changes: Counter[str] = Counter()
+        for text in texts:
+            low = " ".join(text.lower().split())
+            changes.update(m.group(1) for m in _ACTIVITY_CHANGES.finditer(low))
+        activity = _best_phrase(changes)
     appliance = _best_phrase(appliances)
     vocab = Vocabulary({p["id"]: p for p in parts}, activity, appliance)
     _learn_variables(vocab, texts)
@@ -388,7 +396,7 @@ def _press_forms(name: str) -> list[re.Pattern[str]]:
     """The sentence shapes that say what pressing (or holding) the part called `name` does."""
     n = re.escape(name)
     phrase = rf"(?P<verb>press and hold|press|hold down|hold|touch) (?:the )?{n}(?: for (?P<dur>\w+) seconds?)?"
-    passive = rf"(?:the )?{n} is (?P<verb>pressed|held|touched)(?: for (?P<dur>\w+) seconds?)?"
+    passive = rf"(?:the )?{n} is (?P<verb>pressed|held|touched)(?: down)?(?: for (?P<dur>\w+) seconds?)?"
     return [re.compile(p) for p in (
         rf"^(?:(?:while|when|if) (?P<w>.+?), )?{phrase}(?:: | and | to )(?P<e>.+)$",
         rf"^{phrase} while (?P<w>.+?)[;:] (?P<e>.+)$",
@@ -543,10 +551,34 @@ def interlocks(vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
     return out
 
 
-_RULES = tuple(re.compile(p) for p in (
-    r"^(?:when|if|as soon as) (?P<c>.+?), (?P<e>.+)$",
-    r"^(?P<e>.+?) (?:automatically )?(?:when|if|as soon as) (?P<c>.+)$",
-))
+def _rule_split(low: str, vocab: Vocabulary) -> tuple[dict[str, Any], dict[str, Any]] | None:
+    """(condition, effects) of 'when C, E' / 'E when C', trying each place the comma or 'when' could cut
+    (a condition may list settings with commas); a cut where every effect is understood wins."""
+    best = None
+    lead = re.match(r"^(?:when|if|as soon as) ", low)
+    cuts: list[tuple[str, str]] = []
+    if lead:
+        body = low[lead.end():]
+        cuts = [(body[:m.start()], body[m.end():]) for m in re.finditer(r", ", body)]
+    else:
+        cuts = [(low[m.end():], low[:m.start()]) for m in re.finditer(r" (?:automatically )?(?:when|if|as soon as) ", low)]
+    for cond_text, effect_text in cuts:
+        cond = parse_condition(cond_text, vocab)
+        if not cond:
+            continue
+        effects = {k: v for k, v in (parse_effects(effect_text, vocab) or {}).items() if not k.startswith("@")}
+        if not effects:
+            continue
+        if _fully(effect_text, vocab):
+            return cond, effects
+        best = best or (cond, effects)
+    return best
+
+
+def _fully(text: str, vocab: Vocabulary) -> bool:
+    """Whether every clause of an effect text is understood."""
+    return any(all(parse_effect(piece, vocab) for piece in pieces)
+               for pieces in _pieces(_low(text), r",\s+and\s+|,\s+|\s+and\s+"))
 
 
 def rules(vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
@@ -556,16 +588,9 @@ def rules(vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
         low = _low(sentence.text)
         if re.search(r"\b(?:you|press|turn|hold)\b", low):
             continue  # an action of the user's, not something the appliance does by itself
-        for form in _RULES:
-            match = form.match(low)
-            if not match:
-                continue
-            cond = parse_condition(match.group("c"), vocab)
-            effects = parse_effects(match.group("e"), vocab) if cond else None
-            effects = {k: v for k, v in (effects or {}).items() if not k.startswith("@")}
-            if cond and effects:
-                out.append(Proposal("rule", {"when": cond, "set": effects}, sentence))
-                break
+        found = _rule_split(low, vocab)
+        if found is not None:
+            out.append(Proposal("rule", {"when": found[0], "set": found[1]}, sentence))
     return out
 
 
@@ -631,7 +656,9 @@ _DURATION_BY_PART = tuple(re.compile(p) for p in (
     r"\bhow long .+? lasts depends on the (?:setting|position) of (?:the )?(?P<p>.+?)(?: \(.*\))?$",
     r"\bthe duration of .+? follows from the (?:setting|position) of (?:the )?(?P<p>.+)$",
 ))
-_DURATION_FIXED = re.compile(r"^.+? (?:always )?lasts (?:about )?(?P<n>\d+(?:\.\d+)?) (?P<u>seconds?|minutes?|hours?)$")
+_DURATION_FIXED = re.compile(r"^.+? (?:always )?(?:lasts|takes) (?:about )?(?P<d>(?:\d+(?:\.\d+)? (?:seconds?|minutes?|hours?)"
+                             r"(?:,? (?:and )?)?)+)$")
+_DURATION_PIECE = re.compile(r"(\d+(?:\.\d+)?) (seconds?|minutes?|hours?)")
 _FINISH = re.compile(r"^when the time is up, (?P<e>.+)$")
 _UNITS = {"second": ("s", 1), "seconds": ("s", 1), "s": ("s", 1), "sec": ("s", 1), "minute": ("min", 60),
           "minutes": ("min", 60), "min": ("min", 60), "mins": ("min", 60), "hour": ("h", 3600), "hours": ("h", 3600),
@@ -683,8 +710,9 @@ def read_program(vocab: Vocabulary, found: Sequence[Sentence], sections: dict[st
                     break
             fixed = _DURATION_FIXED.match(low)
             if "duration" not in program and fixed:
-                unit = _UNITS[fixed.group("u")][0]
-                program["duration"], where = {"value": f"{fixed.group('n')}{unit}"}, sentence
+                pieces = _DURATION_PIECE.findall(fixed.group("d"))
+                program["duration"] = {"value": "".join(f"{n}{_UNITS[u][0]}" for n, u in pieces)}
+                where = sentence
         finish = _FINISH.match(low)
         if finish and "on_finish" not in program:
             effects = {k: v for k, v in (parse_effects(finish.group("e"), vocab) or {}).items() if not k.startswith("@")}
@@ -844,6 +872,14 @@ def apply_logic(parts: list[dict[str, Any]], logic: Logic, texts: Sequence[str],
                             "provenance": _provenance(p.sentence, by)} for k, p in enumerate(logic.rules)]
     if logic.program is not None:
         layers["program"] = logic.program[0]
+        finishing = [r for r in layers.get("rules", []) if r["when"] == {STATUS: "finished"}]
+        if finishing and "on_finish" not in layers["program"]:
+            # 'When toasting has finished, the lever returns to raised' is what the program's end does (as a
+            # rule it would race the rule that starts toasting again while the lever is still down)
+            layers["program"]["on_finish"] = {"set": dict(finishing[0]["set"])}
+            layers["rules"] = [r for r in layers["rules"] if r is not finishing[0]]
+            if not layers["rules"]:
+                del layers["rules"]
     used = _used_components(parts, layers)
     variables = []
     if STATUS in used:

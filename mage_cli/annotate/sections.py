@@ -18,7 +18,8 @@ _HEADING = re.compile(r"^[A-Z][^.!?:;]*$")
 # Pages whose sections hold tables: a column header ('Setting Value How to select') looks like a heading, so
 # only the next part's heading ends a section there.
 TABLE_PAGE_TYPES = frozenset({"programs_settings"})
-_TABLE_ROW = re.compile(r"\d\s*(?:min|minutes?|hours?|h|s|sec|seconds?|°|%|kg|g|ml|l)\b", re.IGNORECASE)  # 'Eco 3 hours'
+_TABLE_ROW = re.compile(r"(?:^|\s)\d+(?:[.,]\d+)?\s*(?:min|minutes?|hours?|h|s|sec|seconds?|°c?|%|kg|g|ml|l)(?:\s|$)",
+                        re.IGNORECASE)  # 'Eco 3 hours', not 'Start/+30s button'
 _NUMBERING = re.compile(r"^(?:\(?\d{1,2}[.)]?|[A-Za-z][.)])\s+")  # numbered headings: '1. Door', 'A) Lid'
 
 

@@ -100,3 +100,21 @@ def test_sentences_keep_page_offsets_and_headings_stand_alone() -> None:
     assert found[0].text == "Using the dishwasher" and found[1].text == "Start button"
     for sentence in found:
         assert fold(PAGE)[sentence.start:sentence.end] == sentence.text
+
+
+def test_a_proposal_the_validator_rejects_is_dropped_not_the_draft() -> None:
+    from mage_cli.annotate.draft import drop_invalid
+    from mage_cli.hag.validate import check_hag
+    from mage_cli.library.variants import build_instance
+
+    truth = build_instance("microwave", 100)
+    draft = {k: v for k, v in truth.items() if k not in ("split",)}
+    draft["draft"] = {"stage": "annotated", "by": "test", "lacks": ["boxes"]}
+    draft["variables"] = list(draft["variables"]) + [{"id": "delay", "name": "delay", "type": "number", "min": 0,
+                                                     "max": 13, "step": 10, "initial": 0}]  # 13 is no whole step
+    draft["logic"] = dict(draft["logic"], rules=list(draft["logic"]["rules"]) + [
+        {"id": "bad", "when": {"door": "ajar"}, "set": {"status": "running"}}])
+    assert check_hag(draft)
+    dropped = drop_invalid(draft)
+    assert check_hag(draft) == [] and len(dropped) == 2
+    assert "delay" not in {v["id"] for v in draft["variables"]} and "bad" not in {r["id"] for r in draft["logic"]["rules"]}
