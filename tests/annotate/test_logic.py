@@ -109,6 +109,7 @@ def test_a_proposal_the_validator_rejects_is_dropped_not_the_draft() -> None:
 
     truth = build_instance("microwave", 100)
     draft = {k: v for k, v in truth.items() if k not in ("split",)}
+    draft["schema_version"] = 2  # drafts are v2
     draft["draft"] = {"stage": "annotated", "by": "test", "lacks": ["boxes"]}
     draft["variables"] = list(draft["variables"]) + [{"id": "delay", "name": "delay", "type": "number", "min": 0,
                                                      "max": 13, "step": 10, "initial": 0}]  # 13 is no whole step
