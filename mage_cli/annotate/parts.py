@@ -117,6 +117,19 @@ def _items_of_page(text: str, page: int) -> list[tuple[str, str, Evidence]]:
     return items
 
 
+# Controls read from a key-by-key panel description carry no callout number: their `number` is a negative
+# code for the kind the description gave (-1 button, -2 dial, -3 other).
+_CONTROL_KINDS = {-1: "button", -2: "dial", -3: "other"}
+
+
+def _controls(texts: Sequence[str]) -> list[tuple[int, str, Evidence]]:
+    """The controls every page describes key by key, as legend items numbered by kind code."""
+    from mage_cli.annotate.labels import control_names
+
+    codes = {kind: code for code, kind in _CONTROL_KINDS.items()}
+    return [(codes[kind], name, ev) for i, text in enumerate(texts) for name, kind, ev in control_names(text, i + 1)]
+
+
 def find_legends(text: str, page: int) -> list[list[tuple[int, str, Evidence]]]:
     """The legends of one page text, in order: each a list of (number, name, evidence) keyed from 1 (A)."""
     legends: list[list[tuple[int, str, Evidence]]] = []
@@ -250,6 +263,16 @@ def propose_parts(texts: Sequence[str], page_types: Sequence[str] | None = None,
             if found:
                 legends = [found]
                 break
+    if not any(legends) and page_types is not None:
+        # no overview page with a legend: a legend under a parts heading anywhere ('PRODUCT DIAGRAM' in a
+        # manual typed otherwise), else a labelled figure's bare names (numbered 0: no callouts)
+        from mage_cli.annotate.labels import figure_labels, under_parts_heading
+
+        legends = [leg for i in range(len(texts)) for leg in find_legends(texts[i], i + 1)
+                   if under_parts_heading(texts[i], leg[0][2].span[0])]
+        if not legends:
+            legends = [[(0, name, ev) for name, ev in figure_labels(texts[i], i + 1)] for i in range(len(texts))]
+    legends = legends + [_controls(texts)]
     taken: set[str] = set()
     seen: set[str] = set()
     parts = []
@@ -259,11 +282,11 @@ def propose_parts(texts: Sequence[str], page_types: Sequence[str] | None = None,
             mentions = tuple(sorted(set().union(*(_mentions(n, texts) for n in (name, *aliases)))))
             if is_indicator(name) or name.lower() in seen:
                 continue
-            if kind_of(name) == "other" and not set(mentions) - {evidence.page} and len(texts) > 1:
+            if kind_of(name) == "other" and not set(mentions) - {evidence.page} and len(texts) > 1 and number > 0:
                 continue  # a feature list's item: named nowhere else and no kind of part in its name
             seen.add(name.lower())
-            described = _description(name, number, texts)
-            kind = kind_of(name, described.text if described else "")
+            described = _description(name, number, texts) if number > 0 else None
+            kind = kind_of(name, described.text if described else "") if number >= 0 else _CONTROL_KINDS[number]
             parts.append(ProposedPart(part_id(name, taken), name, kind, number, mentions or (evidence.page,),
                                       evidence, described, aliases))
     return parts
