@@ -43,6 +43,10 @@ def read_collected(folder: Path) -> CollectedManual:
         if path is None or not path.is_file():
             raise HagError(f"page {index + 1}'s text file {name!r} is missing", where=f"{draft_path}:pages[{index}]",
                            fix="collect the manual again (the page folder is incomplete)")
+        image = page.get("file")
+        if image and not (folder / str(image)).is_file():
+            raise HagError(f"page {index + 1}'s image {image!r} is missing", where=f"{draft_path}:pages[{index}]",
+                           fix="collect the manual again (the page folder is incomplete)")
         texts.append(path.read_text(encoding="utf-8"))
         types.append(str(page.get("type", "")))
         numbers.append(int(page.get("number", index + 1)))

@@ -59,6 +59,21 @@ def test_a_folder_with_a_missing_page_text_is_one_line(collected: Path, tmp_path
     assert not (broken / "annotated.yaml").exists()
 
 
+def test_a_folder_with_a_missing_page_image_is_one_line(collected: Path, tmp_path: Path, capsys) -> None:
+    import shutil
+
+    [folder] = [p.parent for p in collected.glob("*/hag.yaml")]
+    broken = tmp_path / folder.name
+    shutil.copytree(folder, broken)
+    (broken / "annotated.yaml").unlink(missing_ok=True)
+    (broken / "pages" / "page-005.png").unlink()
+    capsys.readouterr()
+    assert main(["annotate", str(broken)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "page 5's image 'pages/page-005.png' is missing" in err[0] and "collect the manual again" in err[0]
+    assert not (broken / "annotated.yaml").exists()
+
+
 def test_a_draft_may_leave_out_states_only_while_it_lacks_them(collected: Path) -> None:
     [folder] = [p.parent for p in collected.glob("*/hag.yaml")]
     if not (folder / "annotated.yaml").exists():
