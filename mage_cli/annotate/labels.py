@@ -114,8 +114,14 @@ def under_parts_heading(text: str, offset: int, lines_back: int = 3) -> bool:
     return any(_FIGURE_SECTION.match(line) for line in before)
 
 
+_NOT_LABELS = frozenset({"legend", "key", "parts", "parts and controls", "controls", "figure", "fig", "diagram",
+                         "description", "overview", "components", "accessories", "front", "back", "top", "side"})
+
+
 def _is_label(block: str) -> bool:
     words = block.split()
+    if " ".join(words).lower().strip(" :") in _NOT_LABELS or re.match(r"^(?:fig\.?|figure)\s", block, re.IGNORECASE):
+        return False  # the figure's own caption words
     return (0 < len(words) <= 5 and block[:1].isupper() and not block.isupper() and not block.endswith((".", ":", "!"))
             and not _VERB_START.match(block) and not re.search(r"\d{2,}|_|\.indd|©", block)
             and not re.search(r"\b(?:is|are|be|will|can|must|should|make|see)\b", block.lower()))

@@ -21,6 +21,7 @@ from typing import Sequence
 from mage_cli.collect.draft import slug
 
 MIN_LEGEND = 3
+OVERVIEW_LEGEND = 2
 # Words that name a part kind.
 _KIND_WORDS: tuple[tuple[str, str], ...] = (
     ("handle", "handle"), ("drawer", "drawer"), ("tray", "tray"), ("lid", "lid"), ("door", "door"),
@@ -130,8 +131,9 @@ def _controls(texts: Sequence[str]) -> list[tuple[int, str, Evidence]]:
     return [(codes[kind], name, ev) for i, text in enumerate(texts) for name, kind, ev in control_names(text, i + 1)]
 
 
-def find_legends(text: str, page: int) -> list[list[tuple[int, str, Evidence]]]:
-    """The legends of one page text, in order: each a list of (number, name, evidence) keyed from 1 (A)."""
+def find_legends(text: str, page: int, shortest: int = MIN_LEGEND) -> list[list[tuple[int, str, Evidence]]]:
+    """The legends of one page text, in order: each a list of (number, name, evidence) keyed from 1 (A), of
+    at least `shortest` items."""
     legends: list[list[tuple[int, str, Evidence]]] = []
     run: list[tuple[int, str, Evidence]] = []
     letters = False
@@ -139,7 +141,7 @@ def find_legends(text: str, page: int) -> list[list[tuple[int, str, Evidence]]]:
     def close() -> None:
         # a run whose items mostly end in a page number is a table of contents, not a legend
         contents = sum(bool(re.search(r"\s\d{1,3}$", name)) for _, name, _ in run) * 2 >= len(run)
-        if len(run) >= MIN_LEGEND and not contents:
+        if len(run) >= shortest and not contents:
             legends.append(list(run))
 
     for key, raw, evidence in _items_of_page(text, page):
@@ -256,7 +258,8 @@ def propose_parts(texts: Sequence[str], page_types: Sequence[str] | None = None,
     if numbers is not None:
         return [_renumbered(p, numbers) for p in propose_parts(texts, page_types)]
     overview = [i for i, t in enumerate(page_types or []) if t == "product_overview"]
-    legends = [leg for i in overview for leg in find_legends(texts[i], i + 1)]
+    # an overview page's legend may be short (a kettle: lid, switch); elsewhere three items make a legend
+    legends = [leg for i in overview for leg in find_legends(texts[i], i + 1, OVERVIEW_LEGEND)]
     if page_types is None:  # untyped pages: the first legend anywhere (typed, a step list elsewhere is none)
         for i in range(len(texts)):
             found = find_legend(texts[i], i + 1)
