@@ -73,6 +73,21 @@ def heading_part(line: str, names: Sequence[tuple[str, str]]) -> str | None:
     return None
 
 
+def _caps_heading(line: str, following: str, names: Sequence[tuple[str, str]]) -> str | None:
+    """The part a control-panel entry in capitals starts with: its name in capitals opening the line, the
+    description after it ('POWER BUTTON Press ...'), or over two lines ('WATER SUPPLY' / 'BUTTON')."""
+    stripped = line.strip()
+    if not stripped[:3].isupper():
+        return None
+    for joined in (stripped, stripped + " " + following.strip()):
+        low = " ".join(joined.split())
+        for name, pid in names:
+            if low.lower().startswith(name) and low[:len(name)].isupper() and \
+                    (len(low) == len(name) or not low[len(name)].isalnum()):
+                return pid
+    return None
+
+
 def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[int],
                   names: Sequence[tuple[str, str]]) -> dict[str, list[Section]]:
     """Each part's sections on the operating pages; `names`: (lowercase name or alias, part id) pairs."""
@@ -88,6 +103,13 @@ def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[
         first_text_line = next((i for i, (_, _, line) in enumerate(lines) if line.strip()), None)
         for index, (begin, end, line) in enumerate(lines):
             if not line.strip() or _FOOTER.match(line):
+                continue
+            caps = _caps_heading(line, lines[index + 1][2] if index + 1 < len(lines) else "", ordered) \
+                if line[:1].isupper() and line.strip()[:3].isupper() else None
+            if caps is not None:  # 'POWER BUTTON Press this button ...', 'START/PAUSE' + 'BUTTON'
+                if current is not None and start is not None:
+                    out.setdefault(current, []).append(_section(current, number, text, start, begin))
+                current, start = caps, begin
                 continue
             if not is_heading(line):
                 if current is not None and start is None:

@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Sequence
 
-from mage_cli.annotate.sections import Section
+from mage_cli.annotate.sections import Section, fold
 from mage_cli.collect.draft import slug
 
 def _rx(pattern: str) -> re.Pattern[str]:
@@ -158,8 +158,32 @@ def _reading(section: Section, what: str, match: re.Match[str]) -> Reading:
     return Reading(what, section.page, (section.start + start, section.start + end), match.group(0))
 
 
+# 'Press this button repeatedly to cycle through the water options:' with the options on the line after,
+# apart by two spaces or more ('Cold  Cold & Hot  Hot  Cold'): read on the page's lines, where they end.
+_SPACED = re.compile(r"(?:cycle|step|toggle|switch)\s+(?:through|between)\s+(?:the\s+)?[^:.\n]{0,40}?:[ \t]*\r?\n?"
+                     r"[ \t]*\[?(?P<list>[^\n\]]+?)\]?[ \t\r]*(?:\n|$)", re.IGNORECASE)
+
+
+def _spaced_values(sections: Sequence[Section]) -> tuple[list[str], str, Reading] | None:
+    for section in sections:
+        raw = section.raw or section.text
+        for match in _SPACED.finditer(raw):
+            values = [v.strip() for v in re.split(r"\s{2,}|\t", match.group("list").strip()) if v.strip()]
+            wraps = len(values) > 2 and values[-1] == values[0]
+            values = values[:-1] if wraps else values
+            if len(values) >= 2 and all(len(v) <= 30 for v in values) and len(set(values)) == len(values):
+                start, end = match.span()
+                reading = Reading("values", section.page, (section.start + start, section.start + end),
+                                  fold(raw[start:end]).strip())
+                return values, "cycle-wrap" if wraps else "cycle", reading
+    return None
+
+
 def read_values(sections: Sequence[Section]) -> tuple[list[str], str | None, Reading | None]:
     """(the settings in order, how they were listed, the reading) from the first pattern that matches."""
+    spaced = _spaced_values(sections)
+    if spaced is not None:
+        return spaced
     for pattern, kind in _LIST_PATTERNS:
         for section in sections:
             match = pattern.search(section.text)

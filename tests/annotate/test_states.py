@@ -67,3 +67,14 @@ def test_a_slider_set_directly_and_a_button_without_settings() -> None:
                                    "Choose the programme, then close the door."])
 def test_a_list_of_steps_is_not_a_list_of_settings(steps: str) -> None:
     assert propose_states("button", [_section(steps)]).graph == {"type": "momentary"}
+
+
+def test_a_control_panel_in_capitals_with_options_apart_by_spaces() -> None:
+    page = ("CONTROL PANEL\nPOWER BUTTON Press this button once to turn the power on.\nWATER SUPPLY\nBUTTON\n"
+            "Press this button repeatedly to cycle through the water options:\nCold  Cold & Hot  Hot  Cold\n")
+    found = part_sections([page], ["operating_instructions"], [11], [("power button", "power"),
+                                                                    ("water supply button", "water")])
+    assert set(found) == {"power", "water"} and found["power"][0].text.startswith("POWER BUTTON Press")
+    graph = propose_states("button", found["water"]).graph
+    assert [n["label"] for n in graph["nodes"]] == ["Cold", "Cold & Hot", "Hot"]
+    assert [(e["from"], e["to"]) for e in graph["edges"]] == [("cold", "cold_hot"), ("cold_hot", "hot"), ("hot", "cold")]
