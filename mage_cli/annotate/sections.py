@@ -57,8 +57,8 @@ def _lines(text: str) -> list[tuple[int, int, str]]:
 def is_heading(line: str) -> bool:
     """A short line that does not end or carry a sentence: the shape of a section heading."""
     stripped = _NUMBERING.sub("", " ".join(line.split()))
-    if _TABLE_ROW.search(stripped):
-        return False
+    if _TABLE_ROW.search(stripped) or re.search(r"\S {2,}\S.*\S {2,}\S", line.strip()):
+        return False  # a table row, or options set apart by spaces ('Cold  Cold & Hot  Hot')
     return 2 < len(stripped) <= 60 and len(stripped.split()) <= 10 and bool(_HEADING.match(stripped))
 
 
@@ -101,8 +101,9 @@ def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[
         lines = _lines(text)
         start = None
         first_text_line = next((i for i, (_, _, line) in enumerate(lines) if line.strip()), None)
+        skip = -1
         for index, (begin, end, line) in enumerate(lines):
-            if not line.strip() or _FOOTER.match(line):
+            if not line.strip() or _FOOTER.match(line) or index == skip:
                 continue
             caps = _caps_heading(line, lines[index + 1][2] if index + 1 < len(lines) else "", ordered) \
                 if line[:1].isupper() and line.strip()[:3].isupper() else None
@@ -110,6 +111,8 @@ def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[
                 if current is not None and start is not None:
                     out.setdefault(current, []).append(_section(current, number, text, start, begin))
                 current, start = caps, begin
+                if _caps_heading(line, "", ordered) is None:
+                    skip = index + 1  # the name's second line is no heading of its own
                 continue
             if not is_heading(line):
                 if current is not None and start is None:

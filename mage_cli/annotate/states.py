@@ -164,11 +164,15 @@ _SPACED = re.compile(r"(?:cycle|step|toggle|switch)\s+(?:through|between)\s+(?:t
                      r"[ \t]*\[?(?P<list>[^\n\]]+?)\]?[ \t\r]*(?:\n|$)", re.IGNORECASE)
 
 
+# Between options: two spaces or more, a tab, or an arrow (PDF symbol fonts give private-use code points).
+_OPTION_GAP = re.compile(r"\s*[\ue000-\uf8ff→➔➜➝▶►▸]\s*|\s{2,}|\t")
+
+
 def _spaced_values(sections: Sequence[Section]) -> tuple[list[str], str, Reading] | None:
     for section in sections:
         raw = section.raw or section.text
         for match in _SPACED.finditer(raw):
-            values = [v.strip() for v in re.split(r"\s{2,}|\t", match.group("list").strip()) if v.strip()]
+            values = [v.strip() for v in _OPTION_GAP.split(match.group("list").strip()) if v.strip()]
             wraps = len(values) > 2 and values[-1] == values[0]
             values = values[:-1] if wraps else values
             if len(values) >= 2 and all(len(v) <= 30 for v in values) and len(set(values)) == len(values):

@@ -78,3 +78,9 @@ def test_a_control_panel_in_capitals_with_options_apart_by_spaces() -> None:
     graph = propose_states("button", found["water"]).graph
     assert [n["label"] for n in graph["nodes"]] == ["Cold", "Cold & Hot", "Hot"]
     assert [(e["from"], e["to"]) for e in graph["edges"]] == [("cold", "cold_hot"), ("cold_hot", "hot"), ("hot", "cold")]
+
+
+def test_options_apart_by_arrow_glyphs() -> None:
+    raw = "Press this button to toggle between the options:\n30 Min \uf0d2 15 Min \uf0d2 Off \uf0d2 30 Min\n"
+    graph = propose_states("button", [Section("x", 12, 0, len(raw), fold(raw), raw)]).graph
+    assert [n["label"] for n in graph["nodes"]] == ["30 Min", "15 Min", "Off"] and len(graph["edges"]) == 3
