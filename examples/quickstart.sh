@@ -23,7 +23,7 @@ python -c "import sys; from mage_cli.collect.pdf import blank_text_layer; data =
 cp "$(echo "$MANUALS" | sed -n 1p)manual.pdf" "$OUT/scans/copy-of-first.pdf"
 mage collect $(for m in $(echo "$MANUALS" | head -n 3); do echo "${m}manual.pdf"; done) "$OUT/scans" --out "$OUT/collected"
 mage validate "$OUT"/collected/*/hag.yaml --quiet
-echo "== 2c. mage annotate: the part layer of each collected manual proposed from its legend (FOLDER/annotated.yaml, a draft)" >&2
+echo "== 2c. mage annotate: a HAG draft of each collected manual, parts, states and logic read from it (FOLDER/annotated.yaml)" >&2
 mage annotate "$OUT/collected"
 mage validate "$OUT"/collected/*/annotated.yaml --quiet
 

@@ -76,6 +76,21 @@ def annotate_collected(manual: CollectedManual) -> tuple[dict[str, Any], list[Pr
     return draft, parts
 
 
+def layers_summary(draft: dict[str, Any]) -> str:
+    """What the state and logic layers of a draft hold, in words: '14 edge(s) (3 guarded), 2 variable(s),
+    3 rule(s), 1 interlock(s), a program, 1 object(s)'."""
+    edges = [e for p in draft.get("parts", []) for e in (p.get("states") or {}).get("edges", []) or []]
+    logic = draft.get("logic") or {}
+    bits = [f"{len(edges)} edge(s) ({sum(1 for e in edges if e.get('requires'))} guarded)"]
+    for key, items in (("variable(s)", draft.get("variables")), ("rule(s)", logic.get("rules")),
+                       ("interlock(s)", logic.get("interlocks")), ("object(s)", draft.get("objects"))):
+        if items:
+            bits.append(f"{len(items)} {key}")
+    if logic.get("program"):
+        bits.append("a program")
+    return ", ".join(bits)
+
+
 MAX_DROPS = 50
 
 

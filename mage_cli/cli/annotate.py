@@ -69,9 +69,9 @@ def _kinds(kinds: list[str]) -> str:
 
 
 def _annotate_manuals(folders: list[Path], llm: Optional[_Llm] = None) -> None:
-    """Propose the part layer of each collected manual (offline, or written by the model with --llm):
+    """Propose the draft of each collected manual (offline, or written by the model with --llm):
     FOLDER/annotated.yaml, beside collect's draft, written only once the draft passes."""
-    from mage_cli.annotate.draft import annotate_collected
+    from mage_cli.annotate.draft import annotate_collected, layers_summary
     from mage_cli.annotate.source import read_collected
     from mage_cli.hag.io import save_hag
     from mage_cli.hag.validate import check_hag
@@ -87,8 +87,8 @@ def _annotate_manuals(folders: list[Path], llm: Optional[_Llm] = None) -> None:
             raise HagError(f"the annotated draft fails validation: {problems[0].message}", where=str(folder),
                            fix="report this as a bug in mage annotate")
         save_hag(draft, folder / "annotated.yaml")
-        typer.echo(f"annotated {folder}: {len(parts)} part(s) proposed{_kinds([p.kind for p in parts])} -> "
-                   f"{folder / 'annotated.yaml'}")
+        typer.echo(f"annotated {folder}: {len(parts)} part(s) proposed{_kinds([p.kind for p in parts])}; "
+                   f"{layers_summary(draft)} -> {folder / 'annotated.yaml'}")
 
 
 @dataclass(frozen=True)
@@ -156,8 +156,10 @@ def annotate(
 ) -> None:
     """Render each appliance, write per-view part boxes into its HAG and grounding samples to DIR/grounding.jsonl.
 
-    A manual folder from `mage collect` instead gets its part layer proposed from the manual's legends
-    (parts, kinds, the pages naming them, the text each was read from): FOLDER/annotated.yaml. With --llm
+    A manual folder from `mage collect` instead gets a HAG draft proposed from the manual: parts from its
+    legends and control descriptions, each part's settings and moves, guards, what buttons do, interlocks,
+    rules, the program and objects from its operating pages, each with the page, span and text it was read
+    from: FOLDER/annotated.yaml. With --llm
     a chat model writes it (parts, states, variables, logic), checked and sent back with its problems."""
     chat = _llm_options(llm, endpoint, model, repair_rounds, llm_timeout, api_key_env)
     folders, hags = _collected_folders(hags)
