@@ -69,6 +69,11 @@ class _Carrier:
         truth_place_names = {loc["id"]: loc.get("name", loc["id"]) for loc in truth.get("locations", []) or []}
         self.place_names = {draft_place_names[ours]: truth_place_names[theirs] for theirs, ours in self.place_of.items()
                             if ours in draft_place_names and theirs in truth_place_names}
+        theirs_status = ((truth.get("logic") or {}).get("program") or {}).get("status")
+        ours_status = ((draft.get("logic") or {}).get("program") or {}).get("status")
+        draft_var_ids = {v["id"]: v for v in draft.get("variables", []) or []}
+        if theirs_status and ours_status in draft_var_ids and theirs_status not in self.var_of:
+            self.var_of[theirs_status] = draft_var_ids[ours_status]  # the program's status, whatever its name
         self.names = {theirs["name"]: ours["name"] for theirs_id, ours in self.part_of.items()
                       for theirs in [self.truth_parts[theirs_id]]}
 

@@ -75,6 +75,7 @@ class Vocabulary:
     names: list[tuple[str, str]] = field(default_factory=list)
     objects: dict[str, dict[str, Any]] = field(default_factory=dict)
     places: dict[str, str] = field(default_factory=dict)  # location name -> id
+    status_values: list[str] = field(default_factory=lambda: list(STATUS_VALUES))
 
     def __post_init__(self) -> None:
         for pid, part in self.parts.items():
@@ -227,6 +228,12 @@ def parse_atom(text: str, vocab: Vocabulary) -> tuple[str, Any] | None:
     for phrase, spec in _status_atoms(vocab):
         if low == phrase:
             return STATUS, spec
+    named = re.match(r"^the (?:status|(?:programme|program|cycle) status) is (not )?([a-z][a-z_]{1,20})$", low)
+    if named:  # 'the status is keep_warm': a status the activity words do not name
+        value = named.group(2)
+        if value not in vocab.status_values:
+            vocab.status_values.append(value)
+        return STATUS, ({"not": value} if named.group(1) else value)
     found = vocab.part_at(low)
     if found is not None:
         pid, rest = found
@@ -297,12 +304,23 @@ def _pieces(text: str, joiner: str) -> list[list[str]]:
     return out
 
 
+def _alternatives(text: str, vocab: Vocabulary) -> tuple[str, Any] | None:
+    """'the oven is idle, cooking has finished or cooking is paused': one component, any of its values."""
+    pieces = re.split(r",\s*(?:or\s+)?|\s+or\s+", text)
+    if len(pieces) < 2:
+        return None
+    atoms = [parse_atom(p, vocab) for p in pieces]
+    if None in atoms or len({a[0] for a in atoms}) != 1 or any(not isinstance(a[1], str) for a in atoms):  # type: ignore[index]
+        return None
+    return atoms[0][0], [a[1] for a in atoms]  # type: ignore[index]
+
+
 def parse_condition(text: str, vocab: Vocabulary) -> dict[str, Any] | None:
     """'the door is closed and cooking is in progress' as a HAG condition, or None unless every clause is
     understood."""
     low = _low(text)
     for pieces in _pieces(low, r",?\s+and\s+|\s+while\s+"):
-        atoms = [parse_atom(p, vocab) for p in pieces]
+        atoms = [parse_atom(p, vocab) or _alternatives(p, vocab) for p in pieces]
         if atoms and None not in atoms:
             out: dict[str, Any] = {}
             for comp, spec in atoms:  # type: ignore[misc]
@@ -883,8 +901,8 @@ def apply_logic(parts: list[dict[str, Any]], logic: Logic, texts: Sequence[str],
     used = _used_components(parts, layers)
     variables = []
     if STATUS in used:
-        variables.append({"id": STATUS, "name": STATUS, "type": "enum", "values": list(STATUS_VALUES),
-                          "initial": "idle"})
+        values = vocab.status_values if vocab is not None else STATUS_VALUES
+        variables.append({"id": STATUS, "name": STATUS, "type": "enum", "values": list(values), "initial": "idle"})
     if vocab is not None:
         variables += [v for vid, v in vocab.variables.items() if vid in used]
     if variables:
