@@ -14,7 +14,9 @@ from typing import Any, Mapping, Sequence
 from mage_cli.annotate.score import matched_parts
 from mage_cli.errors import MageError
 
-PLAN_SECONDS = 2.0  # per task, on the draft; a draft whose logic runs away must not stall the bench
+# Per task, on the draft: a budget of expanded states, not seconds, so that the figure does not depend on how
+# busy the machine is (a draft whose logic runs away must not stall the bench either).
+PLAN_STATES = 3000
 
 
 @dataclass
@@ -131,7 +133,7 @@ def _rename_action(action: Any, names: Mapping[str, str], places: Mapping[str, s
 
 
 def plan_agreement(draft: Mapping[str, Any], truth: Mapping[str, Any], tasks: Sequence[Mapping[str, Any]],
-                   seconds: float = PLAN_SECONDS) -> Agreement:
+                   states: int = PLAN_STATES) -> Agreement:
     """Agreement of `draft` with `truth` over `tasks` (task records synthesized on `truth`)."""
     from mage_cli.hag.io import load_hag_dict
     from mage_cli.sim.symbolic.engine import Simulator
@@ -166,7 +168,7 @@ def plan_agreement(draft: Mapping[str, Any], truth: Mapping[str, Any], tasks: Se
             continue
         try:
             start = draft_sim.from_dict(start_values)
-            plan = shortest_plan(draft_sim, start, goal, time_limit=seconds)
+            plan = shortest_plan(draft_sim, start, goal, max_expansions=states)
         except MageError as err:
             out.miss(f"no plan on the draft ({type(err).__name__})")
             continue

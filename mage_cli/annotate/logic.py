@@ -157,6 +157,9 @@ def _learn_variables(vocab: "Vocabulary", texts: Sequence[str]) -> None:
                    "initial": _plain(float(match.group(2)))}
             if unit:
                 var["unit"] = unit
+            if re.match(r"[;,]? (?:and )?after [^.;]+? it (?:starts again|goes back|begins again|returns) (?:at|to)",
+                        low[match.end():match.end() + 80]):
+                var["at_end"] = "wrap"  # 'after 1600 rpm it starts again at 1200 rpm'
             vocab.variables.setdefault(vid, var)
         for match in _CHANGES.finditer(low):
             name, value = match.group(1), match.group(2).strip()
