@@ -55,6 +55,9 @@ def load_hag_dict(data: dict[str, Any], source: str = "<memory>") -> Hag:
         first = problems[0]
         raise HagError(first.message, where=f"{source}:{'.'.join(map(str, first.path)) or 'top'}",
                        fix="fix the generator or the file")
+    if "split" not in data:  # only a draft may lack it (the validator passed): the model needs one
+        raise HagError("a HAG draft without a split cannot be loaded for simulation", where=f"{source}:split",
+                       fix="give the copy you simulate a split (train or bench), as mage review's Try it does")
     return hag_from_dict(data, source)
 
 

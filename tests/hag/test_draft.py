@@ -68,3 +68,18 @@ def test_finished_hag_readers_refuse_a_draft_with_the_fix(tmp_path) -> None:
         load_hag(path)
     assert "is a HAG draft (stage collected; lacks parts, states, logic)" in err.value.one_line()
     assert "remove its `draft:` key" in err.value.one_line()
+
+
+def test_a_draft_without_a_split_is_a_clear_error_in_memory() -> None:
+    from mage_cli.annotate.agreement import simulatable
+    from mage_cli.errors import HagError
+    from mage_cli.hag.io import load_hag_dict
+    from mage_cli.library.variants import build_instance
+
+    data = {k: v for k, v in build_instance("kettle", 1).items() if k != "split"}
+    data["schema_version"] = 2
+    data["draft"] = {"stage": "annotated", "by": "test", "lacks": ["boxes"]}
+    with pytest.raises(HagError) as caught:
+        load_hag_dict(data)
+    assert "without a split" in caught.value.message and caught.value.fix
+    assert load_hag_dict(simulatable(data)).split == "bench"
