@@ -28,7 +28,9 @@ _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z0-9(\-•*])|(?<=:)\s+(?=-\s)|\s+[-*•]\s+(?=[A-Z])|\s+(?=\d[.)]\s+[A-Z])")
 _MARKER = re.compile(r"^(?:[-•*]\s*|\d{1,2}[.)]\s+|note:\s+|safety feature:\s+|tip:\s+)", re.IGNORECASE)
 _ACTIVITY = re.compile(r"\b((?:the )?[a-z]+(?: [a-z]+)?) is (?:not |neither )?in progress\b")
-_ACTIVITY_CHANGES = re.compile(r"\b((?:the )?[a-z]+ing) (?:starts|stops|pauses|resumes|has finished|ends)\b")
+# the activity's noun: 'toasting', 'operation', 'the wash cycle', 'the programme'
+_ACTIVITY_CHANGES = re.compile(r"\b((?:the )?(?:[a-z]+ )?(?:[a-z]+ing|[a-z]+ion|cycle|programme|program|process)) "
+                               r"(?:starts|stops|pauses|resumes|has finished|ends)\b")
 _APPLIANCE = re.compile(r"\bthe ([a-z]+(?: [a-z]+)?) (?:is idle|is not idle|returns to standby)\b")
 
 
