@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import copy
 import socket
-from pathlib import Path
 from typing import Iterator
 
 import pytest

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from mage_cli.annotate.logic import (apply_logic, find_vocabulary, page_sentences, parse_condition, parse_effects,
-                                     read_logic)
+from mage_cli.annotate.logic import apply_logic, read_logic
 from mage_cli.annotate.sections import fold, part_sections
+from mage_cli.annotate.vocabulary import find_vocabulary, page_sentences, parse_condition, parse_effects
 
 
 def _parts() -> list[dict[str, Any]]:
