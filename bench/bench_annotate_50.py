@@ -2,8 +2,8 @@
 process, as a user runs it) and of the drafting alone, in one run. Target (issue #14): <= 30 s on 2 cores.
 
 The manual is the text layer of generated manuals (the PDFs built from library HAGs, read as `mage collect`
-reads them) run together to 50 pages, written as a `mage collect` folder (hag.yaml of stage collected and
-pages/page-NNN.txt); page images are not read by the offline annotator, so none are written.
+reads them) run together to 50 pages, written as a `mage collect` folder (hag.yaml of stage collected,
+pages/page-NNN.txt, and a small stand-in image per page: the offline annotator only checks that each is there).
 
     PYTHONPATH=. python bench/bench_annotate_50.py [--pages 50]
 """
@@ -19,6 +19,7 @@ import time
 from pathlib import Path
 
 import yaml
+from PIL import Image
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
@@ -45,8 +46,10 @@ def write_manual(folder: Path, pages: int) -> None:
     texts, types = texts[:pages], types[:pages]
     assert draft is not None and len(texts) == pages, f"only {len(texts)} pages from {len(SOURCES)} manuals"
     (folder / "pages").mkdir(parents=True)
+    image = Image.new("L", (8, 8), 255)
     for number, text in enumerate(texts, start=1):
         (folder / "pages" / f"page-{number:03d}.txt").write_text(text, encoding="utf-8")
+        image.save(folder / "pages" / f"page-{number:03d}.png")
     draft = dict(draft, pages=[{"number": n, "type": t, "file": f"pages/page-{n:03d}.png",
                                 "text_file": f"pages/page-{n:03d}.txt",
                                 "provenance": {"page": n, "status": "proposed", "by": "mage-collect"}}
