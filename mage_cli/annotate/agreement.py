@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
-from mage_cli.annotate.score import matched_parts
+from mage_cli.annotate.score import matched_parts, name_key
 from mage_cli.errors import MageError
 
 # Per task, on the draft: a budget of expanded states, not seconds, so that the figure does not depend on how
@@ -36,10 +36,6 @@ class Agreement:
         self.reasons[reason] = self.reasons.get(reason, 0) + 1
 
 
-def _key(text: Any) -> str:
-    return " ".join(str(text).lower().split())
-
-
 class _Carrier:
     """Carries component values from the reference's ids to the draft's, by names and labels."""
 
@@ -49,18 +45,18 @@ class _Carrier:
         self.truth_objects = {o["id"] for o in truth.get("objects", []) or []}
         for ours, theirs in matched_parts(draft, truth):
             self.part_of[theirs["id"]] = ours
-        draft_vars = {_key(v.get("name", v["id"])): v for v in draft.get("variables", []) or []}
-        draft_vars.update({_key(v["id"]): v for v in draft.get("variables", []) or []})
+        draft_vars = {name_key(v.get("name", v["id"])): v for v in draft.get("variables", []) or []}
+        draft_vars.update({name_key(v["id"]): v for v in draft.get("variables", []) or []})
         self.var_of = {}
         for var in truth.get("variables", []) or []:
-            found = draft_vars.get(_key(var.get("name", var["id"]))) or draft_vars.get(_key(var["id"]))
+            found = draft_vars.get(name_key(var.get("name", var["id"]))) or draft_vars.get(name_key(var["id"]))
             if found is not None:
                 self.var_of[var["id"]] = found
-        draft_objects = {_key(o.get("name", o["id"])): o for o in draft.get("objects", []) or []}
-        self.object_of = {o["id"]: draft_objects[_key(o.get("name", o["id"]))] for o in truth.get("objects", []) or []
-                          if _key(o.get("name", o["id"])) in draft_objects}
-        truth_places = {loc["id"]: _key(loc.get("name", loc["id"])) for loc in truth.get("locations", []) or []}
-        draft_places = {_key(loc.get("name", loc["id"])): loc["id"] for loc in draft.get("locations", []) or []}
+        draft_objects = {name_key(o.get("name", o["id"])): o for o in draft.get("objects", []) or []}
+        self.object_of = {o["id"]: draft_objects[name_key(o.get("name", o["id"]))] for o in truth.get("objects", []) or []
+                          if name_key(o.get("name", o["id"])) in draft_objects}
+        truth_places = {loc["id"]: name_key(loc.get("name", loc["id"])) for loc in truth.get("locations", []) or []}
+        draft_places = {name_key(loc.get("name", loc["id"])): loc["id"] for loc in draft.get("locations", []) or []}
         self.place_of = {lid: draft_places[name] for lid, name in truth_places.items() if name in draft_places}
         for obj in truth.get("objects", []) or []:  # a place named otherwise: its rank in the object's places
             ours = self.object_of.get(obj["id"])
@@ -76,8 +72,8 @@ class _Carrier:
         draft_var_ids = {v["id"]: v for v in draft.get("variables", []) or []}
         if theirs_status and ours_status in draft_var_ids and theirs_status not in self.var_of:
             self.var_of[theirs_status] = draft_var_ids[ours_status]  # the program's status, whatever its name
-        self.names = {theirs["name"]: ours["name"] for theirs_id, ours in self.part_of.items()
-                      for theirs in [self.truth_parts[theirs_id]]}
+        # draft part name -> reference part name, for the draft's plans run in the reference
+        self.names = {ours["name"]: self.truth_parts[theirs_id]["name"] for theirs_id, ours in self.part_of.items()}
 
     def kind(self, comp: str) -> str:
         """What a reference component is, for a disagreement's reason ('an object', 'a variable', ...)."""
@@ -96,7 +92,7 @@ class _Carrier:
             label = next((n.get("label", n["id"]) for n in (theirs.get("states") or {}).get("nodes", [])
                           if str(n["id"]) == str(value)), value)
             node = next((n["id"] for n in (ours.get("states") or {}).get("nodes", [])
-                         if _key(n.get("label", n["id"])) == _key(label)), None)
+                         if name_key(n.get("label", n["id"])) == name_key(label)), None)
             return (ours["id"], node) if node is not None else None
         if comp in self.object_of:
             place = self.place_of.get(str(value))
@@ -105,7 +101,7 @@ class _Carrier:
             var = self.var_of[comp]
             values = [str(v) for v in var.get("values", [])]
             if values:
-                match = next((v for v in values if _key(v) == _key(value)), None)
+                match = next((v for v in values if name_key(v) == name_key(value)), None)
                 return (var["id"], match) if match is not None else None
             return var["id"], value
         return None
@@ -119,17 +115,16 @@ def simulatable(draft: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def _rename_action(action: Any, names: Mapping[str, str], places: Mapping[str, str] | None = None) -> Any:
-    """The draft's action in the reference's names: its part (reference name -> draft name in `names`) and,
+    """The draft's action in the reference's names: its part (draft name -> reference name in `names`) and,
     for an object's moves, its places (draft place name -> reference place name in `places`)."""
     from mage_cli.plan.action import Action
 
-    back = {ours: theirs for theirs, ours in names.items()}
     if action.name == "wait" or not action.args:
         return action
     if action.name in ("pick", "move", "place"):
         places = places or {}
         return Action(action.name, (action.args[0], *(places.get(str(a), a) for a in action.args[1:])))
-    return Action(action.name, (back.get(str(action.args[0]), action.args[0]), *action.args[1:]))
+    return Action(action.name, (names.get(str(action.args[0]), action.args[0]), *action.args[1:]))
 
 
 def plan_agreement(draft: Mapping[str, Any], truth: Mapping[str, Any], tasks: Sequence[Mapping[str, Any]],

@@ -74,7 +74,8 @@ def score_parts(proposed: Sequence[tuple[str, ...]], reference: Sequence[tuple[s
                      sum(proposed[i][1] == reference[j][1] for i, j in matched))
 
 
-def _key(text: Any) -> str:
+def name_key(text: Any) -> str:
+    """A name or label compared case and spacing aside."""
     return " ".join(str(text).lower().split())
 
 
@@ -120,7 +121,7 @@ def matched_parts(draft: Mapping[str, Any], truth: Mapping[str, Any]) -> list[tu
 
 
 def _labels(states: Mapping[str, Any]) -> dict[str, str]:
-    return {str(n["id"]): _key(n.get("label", n["id"])) for n in states.get("nodes", []) or []}
+    return {str(n["id"]): name_key(n.get("label", n["id"])) for n in states.get("nodes", []) or []}
 
 
 def state_sets_right(pairs: Sequence[tuple[dict, dict]]) -> int:
@@ -135,7 +136,7 @@ def _edges(part: Mapping[str, Any]) -> set[tuple[str, ...]]:
     edges as (part name, action) (what they do is the logic layer's)."""
     states = part.get("states") or {}
     labels = _labels(states)
-    name = _key(part["name"])
+    name = name_key(part["name"])
     out: set[tuple[str, ...]] = set()
     for edge in states.get("edges", []) or []:
         if "from" in edge and "to" in edge:
@@ -149,7 +150,7 @@ def edge_counts(draft: Mapping[str, Any], truth: Mapping[str, Any]) -> Counts:
     """Edge precision/recall over all parts (an unmatched part's edges are all extra or all missed); the
     draft's part names are mapped to the reference's first."""
     pairs = matched_parts(draft, truth)
-    renamed = {_key(a["name"]): _key(b["name"]) for a, b in pairs}
+    renamed = {name_key(a["name"]): name_key(b["name"]) for a, b in pairs}
     ours: set[tuple[str, ...]] = set()
     for part in draft.get("parts", []):
         ours |= {(renamed.get(e[0], e[0]), *e[1:]) for e in _edges(part)}
@@ -161,9 +162,9 @@ def edge_counts(draft: Mapping[str, Any], truth: Mapping[str, Any]) -> Counts:
 
 
 def _component_names(hag: Mapping[str, Any]) -> dict[str, str]:
-    names = {str(p["id"]): _key(p["name"]) for p in hag.get("parts", [])}
-    names.update({str(v["id"]): _key(v.get("name", v["id"])) for v in hag.get("variables", []) or []})
-    names.update({str(o["id"]): _key(o.get("name", o["id"])) for o in hag.get("objects", []) or []})
+    names = {str(p["id"]): name_key(p["name"]) for p in hag.get("parts", [])}
+    names.update({str(v["id"]): name_key(v.get("name", v["id"])) for v in hag.get("variables", []) or []})
+    names.update({str(o["id"]): name_key(o.get("name", o["id"])) for o in hag.get("objects", []) or []})
     return names
 
 
@@ -174,7 +175,7 @@ def guards(hag: Mapping[str, Any], rename: Mapping[str, str] | None = None) -> s
     rename = rename or {}
 
     def name(comp: str) -> str:
-        plain = names.get(comp, _key(comp))
+        plain = names.get(comp, name_key(comp))
         return rename.get(plain, plain)
 
     out: set[tuple[str, str]] = set()
@@ -197,5 +198,5 @@ def guards(hag: Mapping[str, Any], rename: Mapping[str, str] | None = None) -> s
 
 def guard_counts(draft: Mapping[str, Any], truth: Mapping[str, Any]) -> Counts:
     """Guards of the draft against the reference's, part names matched first."""
-    rename = {_key(a["name"]): _key(b["name"]) for a, b in matched_parts(draft, truth)}
+    rename = {name_key(a["name"]): name_key(b["name"]) for a, b in matched_parts(draft, truth)}
     return counts(guards(draft, rename), guards(truth))
