@@ -15,6 +15,7 @@ from typing import Any
 from mage_cli.annotate.parts import ProposedPart, propose_parts
 from mage_cli.annotate.sections import Section, part_sections
 from mage_cli.annotate.source import CollectedManual
+from mage_cli.annotate.faults import fault_locks, new_locks
 from mage_cli.annotate.logic import apply_logic, read_logic
 from mage_cli.annotate.states import ProposedStates, Reading, propose_states
 
@@ -71,6 +72,9 @@ def annotate_collected(manual: CollectedManual) -> tuple[dict[str, Any], list[Pr
     draft["draft"] = {"stage": "annotated", "by": BY, "lacks": lacks + ([] if parts else ["parts"])}
     draft["parts"] = [part_record(p, sections.get(p.id)) for p in parts]
     logic = read_logic(draft["parts"], sections, manual.texts, manual.types, manual.numbers)
+    if logic.vocabulary is not None:
+        faults = fault_locks(logic.vocabulary, manual.texts, manual.types, manual.numbers)
+        logic.interlocks += new_locks(faults, logic.guards, logic.interlocks)
     draft.update(apply_logic(draft["parts"], logic, manual.texts, BY))
     drop_invalid(draft)
     return draft, parts

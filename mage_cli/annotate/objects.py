@@ -16,9 +16,13 @@ _TAKE = re.compile(r"^(?:pick up|take|remove) the (?P<obj>.+?) from the (?P<loc>
 _PLACE = re.compile(r"^(?:place|put|set) the (?P<obj>.+?) (?:in|on|into|onto) the (?P<loc>.+?)(?P<inside> inside the appliance)?$")
 
 
-_REACH = tuple(re.compile(p) for p in (r"^the (?P<loc>.+?) can only be reached (?:when|while|if) (?P<c>.+)$",
-                                        r"^you can (?:only )?reach the (?P<loc>.+?) only (?:when|while|if) (?P<c>.+)$",
-                                        r"^you can reach the (?P<loc>.+?) only (?:when|while|if) (?P<c>.+)$"))
+# a place's name holds no 'the' (a heading run into the sentence: 'Loading the shelf 2 The shelf 2 can only ...')
+_PLACE_NAME = r"(?P<loc>(?:(?!\bthe\b)[^,])+?)"
+
+
+_REACH = tuple(re.compile(p) for p in (rf"\bthe {_PLACE_NAME} can only be reached (?:when|while|if) (?P<c>.+)$",
+                                        rf"\byou can (?:only )?reach the {_PLACE_NAME} only (?:when|while|if) (?P<c>.+)$",
+                                        rf"\byou can reach the {_PLACE_NAME} only (?:when|while|if) (?P<c>.+)$"))
 
 
 @dataclass
@@ -59,7 +63,7 @@ def read_objects(found: Sequence[Sentence], vocab: Vocabulary) -> Objects:
             if lid not in obj["locations"]:
                 obj["locations"].append(lid)
         for form in _REACH:
-            match = form.match(low)
+            match = form.search(low)
             if match:
                 reach.append((match.group("loc"), match.group("c")))
                 break

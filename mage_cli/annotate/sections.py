@@ -59,7 +59,15 @@ def is_heading(line: str) -> bool:
     stripped = _NUMBERING.sub("", " ".join(line.split()))
     if _TABLE_ROW.search(stripped) or re.search(r"\S {2,}\S.*\S {2,}\S", line.strip()):
         return False  # a table row, or options set apart by spaces ('Cold  Cold & Hot  Hot')
-    return 2 < len(stripped) <= 60 and len(stripped.split()) <= 10 and bool(_HEADING.match(stripped))
+    words = stripped.split()
+    if words and words[-1].lower() in _GOES_ON:
+        return False  # a line broken mid-sentence ('The shelf can only be reached when the')
+    return 2 < len(stripped) <= 60 and len(words) <= 10 and bool(_HEADING.match(stripped))
+
+
+# words a heading does not end with but a wrapped line of a sentence does
+_GOES_ON = frozenset({"the", "a", "an", "and", "or", "of", "to", "when", "while", "if", "with", "for", "at", "by",
+                      "from", "is", "are", "be", "that", "than", "your", "its", "until", "unless"})
 
 
 def heading_part(line: str, names: Sequence[tuple[str, str]]) -> str | None:

@@ -348,10 +348,38 @@ def _cycle(values: Sequence[str], ids: Sequence[str], first: str, wraps: bool) -
     return {"type": "discrete", "initial": first, "nodes": _nodes(values, ids), "edges": edges}
 
 
+_TABLE_ANGLE = _rx(r"\bangle\b")
+
+
+def _table_angles(values: Sequence[str], text: str) -> list[float] | None:
+    """Each setting's angle from a settings table with a dial-angle column ('off 0° default oven lamp 36° turn
+    36° clockwise ...'): the first angle after each label, in the table's order; None unless every setting has
+    one and they rise."""
+    header = _TABLE_ANGLE.search(text)
+    if not header:
+        return None
+    cursor, out = header.end(), []
+    for label in values:
+        match = re.compile(rf"(?<![\w]){re.escape(label)}(?![\w°])(?:[^°]|°[CF]){{0,24}}?(?P<deg>\d+(?:\.\d+)?)\s*°(?![CF])",
+                           re.IGNORECASE).search(text, cursor)
+        if not match:
+            return None
+        out.append(float(match.group("deg")))
+        cursor = match.end()
+    rising = all(b > a for a, b in zip(out, out[1:]))
+    return out if rising and out[0] == 0 else None
+
+
+def _plain(number: float) -> float | int:
+    return int(number) if number == int(number) else number
+
+
 def _rotary(values: Sequence[str], ids: Sequence[str], first: str, text: str, scale: bool) -> dict[str, Any]:
     angle_match = _ANGLE.search(text)
     step = float(angle_match.group("deg")) if angle_match else round(270.0 / max(1, len(values) - 1), 3)
     step = int(step) if step == int(step) else step
+    told = _table_angles(values, text)
+    angles = [_plain(a) for a in told] if told else [_plain(round(step * k, 3)) for k in range(len(values))]
     directions = [d.group("dir").lower().replace("-", "") for d in _DIRECTION.finditer(text)]
     inc = "counterclockwise" if directions[:1] and directions[0] in ("anticlockwise", "counterclockwise") else "clockwise"
     dec = "clockwise" if inc == "counterclockwise" else "counterclockwise"
@@ -360,16 +388,17 @@ def _rotary(values: Sequence[str], ids: Sequence[str], first: str, text: str, sc
     numbers = [_number(v) for v in values]
     nodes = []
     for k, (node_id, label) in enumerate(zip(ids, values)):
-        node: dict[str, Any] = {"id": node_id, "label": label, "angle": step * k}
+        node: dict[str, Any] = {"id": node_id, "label": label, "angle": angles[k]}
         if scale and None not in numbers:
             node["value"] = int(numbers[k]) if float(numbers[k]).is_integer() else numbers[k]
         nodes.append(node)
-    pairs = list(zip(ids, ids[1:])) + ([(ids[-1], ids[0])] if wraps else [])
+    pairs = [(k, k + 1) for k in range(len(ids) - 1)] + ([(len(ids) - 1, 0)] if wraps else [])
     edges = []
     for x, y in pairs:
-        edges.append({"from": x, "to": y, "action": "rotate", "direction": inc, "angle": step})
+        turn = _plain(round(angles[y] - angles[x], 3)) if y > x else step
+        edges.append({"from": ids[x], "to": ids[y], "action": "rotate", "direction": inc, "angle": turn})
         if not one_way:
-            edges.append({"from": y, "to": x, "action": "rotate", "direction": dec, "angle": step})
+            edges.append({"from": ids[y], "to": ids[x], "action": "rotate", "direction": dec, "angle": turn})
     numeric = scale and None not in numbers
     graph: dict[str, Any] = {"type": "continuous" if numeric else "discrete"}
     if numeric:

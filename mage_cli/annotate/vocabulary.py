@@ -367,14 +367,13 @@ def parse_condition(text: str, vocab: Vocabulary) -> dict[str, Any] | None:
     """'the door is closed and cooking is in progress' as a HAG condition, or None unless every clause is
     understood."""
     low = lowered(text)
-    for pieces in cuts(low, r",?\s+and\s+|\s+while\s+"):
+    # a list of settings ('at grill, fan or defrost') first, then a list of clauses apart by commas
+    for pieces in cuts(low, r",?\s+and\s+|\s+while\s+") + cuts(low, r",?\s+and\s+|,\s+|\s+while\s+"):
         atoms = [parse_atom(p, vocab) or _alternatives(p, vocab) for p in pieces]
-        if atoms and None not in atoms:
-            out: dict[str, Any] = {}
-            for comp, spec in atoms:  # type: ignore[misc]
-                if comp in out:
-                    return None
-                out[comp] = spec
+        if not atoms or None in atoms:
+            continue
+        out: dict[str, Any] = dict(atoms)  # type: ignore[arg-type]
+        if len(out) == len(atoms):  # one clause per component ('idle, finished or paused' is one clause)
             return out
     return None
 

@@ -58,6 +58,12 @@ def test_conditions_and_effects_in_the_drafts_vocabulary() -> None:
         "door": "closed", "status": {"not": ["running", "paused"]}}
     assert parse_condition("the programme dial is not at Off", vocab) == {"programme_dial": {"not": "off"}}
     assert parse_condition("the door is ajar", vocab) is None  # a label the part lacks: not understood
+    # clauses listed with commas, and a setting list with commas inside one clause
+    assert parse_condition("the door is closed, the programme dial is not at Off and washing is not in progress", vocab) == {
+        "door": "closed", "programme_dial": {"not": "off"}, "status": {"not": "running"}}
+    assert parse_condition("the programme dial is at Eco, Quick or Off and the door is closed", vocab) == {
+        "programme_dial": ["eco", "quick", "off"], "door": "closed"}
+    assert parse_condition("the door is closed, the programme dial is at Max", vocab) is None  # one clause not understood
     assert parse_effects("washing starts and the programme dial returns to Off", vocab) == {
         "status": "running", "programme_dial": "off"}
 
@@ -100,6 +106,12 @@ def test_sentences_keep_page_offsets_and_headings_stand_alone() -> None:
     assert found[0].text == "Using the dishwasher" and found[1].text == "Start button"
     for sentence in found:
         assert fold(PAGE)[sentence.start:sentence.end] == sentence.text
+
+
+def test_a_short_line_broken_mid_sentence_is_no_heading() -> None:
+    page = "Loading the basket\nThe basket can only be reached when the\ndoor is open.\n"
+    texts = [s.text for s in page_sentences(4, page)]
+    assert texts == ["Loading the basket", "The basket can only be reached when the door is open."]
 
 
 def test_a_proposal_the_validator_rejects_is_dropped_not_the_draft() -> None:

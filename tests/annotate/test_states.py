@@ -47,6 +47,16 @@ def test_a_dial_with_clicks_and_end_stops() -> None:
     assert len(graph["edges"]) == 4  # both ways, no wrap
 
 
+def test_a_dial_takes_its_angles_from_a_settings_table() -> None:
+    text = ("The scale reads 0, 50°C, 100°C and 150°C. Turn the knob clockwise to increase the temperature.\n"
+            "Temperature knob Position Value Dial angle Operation 0 0 °C 0° default 50°C 50 °C 20° turn 20° clockwise "
+            "100°C 100 °C 45° turn 45° clockwise 150°C 150 °C 70° turn 70° clockwise")
+    graph = propose_states("knob", [_section(text)]).graph
+    assert [n["angle"] for n in graph["nodes"]] == [0, 20, 45, 70]
+    up = [(e["from"], e["to"], e["angle"]) for e in graph["edges"] if e["direction"] == "clockwise"]
+    assert up == [("0", "50_c", 20), ("50_c", "100_c", 25), ("100_c", "150_c", 25)]
+
+
 def test_a_door_opens_and_closes_and_a_lid_that_only_closes() -> None:
     door = propose_states("door", [_section("The door has two positions, closed and open; it is closed when the "
                                             "appliance is delivered. Open the door. Close the door.")]).graph

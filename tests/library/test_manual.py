@@ -174,3 +174,14 @@ def test_wording_varies_between_instances() -> None:
         assert len(sa ^ sb) > 10, f"{style}: the two manuals share almost every sentence"
     a, b = hag(3), hag(9)
     assert _normalised(a, "".join(page_texts(a))) != _normalised(b, "".join(page_texts(b)))
+
+
+def test_rules_that_name_no_part_are_told_among_the_automatic_functions() -> None:
+    h = build_instance("ice_maker", 100, seed=0)
+    partless = [r for r in h["logic"]["rules"] if not set(r["when"]) & {p["id"] for p in h["parts"]}]
+    assert partless  # the tank filled at the sink, the basket emptied: told by no part's section
+    operating = [t for p, t in zip(h["pages"], page_texts(h)) if p["type"] == "operating_instructions"]
+    joined = " ".join(" ".join(operating).split())
+    assert "Automatic functions" in joined or "What the appliance does by itself" in joined
+    tank = next(o["name"] for o in h["objects"])
+    assert re.search(rf"when the {tank} is on the sink", joined, re.I)

@@ -205,6 +205,32 @@ def guard_sentences(ctx: ManualContext, pid: str, rng: random.Random) -> list[st
     return out
 
 
+def rule_sentence(ctx: ManualContext, rule: dict[str, Any], rng: random.Random) -> str | None:
+    """A rule in words: 'When C, E' (None when its effects cannot be told)."""
+    lex = ctx.lex
+    clauses = lex.effect_clauses({"set": rule.get("set"), "clear": rule.get("clear")}, rule.get("when"))
+    if not clauses:
+        return None
+    cond = lex.condition(rule_condition(ctx.lex, rule))
+    return sentence(rng.choice([f"when {cond}, {join_words(clauses)}",
+                                f"{join_words(clauses)} automatically when {cond}",
+                                f"if {cond}, {join_words(clauses)}"]))
+
+
+def partless_rule_sentences(ctx: ManualContext, rng: random.Random) -> list[str]:
+    """The rules no part's section tells: those whose condition names no part (an object's place, the status,
+    a variable), which a manual tells among the appliance's automatic functions."""
+    lex = ctx.lex
+    out = []
+    for rule in lex.rules():
+        if any(cid in lex.parts for cid in rule.get("when") or {}):
+            continue
+        told = rule_sentence(ctx, rule, rng)
+        if told:
+            out.append(told)
+    return out
+
+
 def rule_sentences(ctx: ManualContext, pid: str, rng: random.Random) -> list[str]:
     """Automatic behaviour (rules, program end) that involves this part."""
     lex = ctx.lex
@@ -213,13 +239,9 @@ def rule_sentences(ctx: ManualContext, pid: str, rng: random.Random) -> list[str
         if pid not in (rule.get("when") or {}) or rule.get("id") in ctx.rules_told:
             continue
         ctx.rules_told.add(str(rule.get("id")))
-        clauses = lex.effect_clauses({"set": rule.get("set"), "clear": rule.get("clear")}, rule.get("when"))
-        if not clauses:
-            continue
-        cond = lex.condition(rule_condition(ctx.lex, rule))
-        out.append(sentence(rng.choice([f"when {cond}, {join_words(clauses)}",
-                                        f"{join_words(clauses)} automatically when {cond}",
-                                        f"if {cond}, {join_words(clauses)}"])))
+        told = rule_sentence(ctx, rule, rng)
+        if told:
+            out.append(told)
     program = lex.logic.get("program") or {}
     duration = program.get("duration") or {}
     if duration.get("part") == pid:

@@ -9,7 +9,7 @@ from mage_cli.library.manual.blocks import Block, Heading, Paragraph
 from mage_cli.library.manual.describe import cap, duration_words, join_words
 from mage_cli.library.manual.writers.behaviour import finish_clauses
 from mage_cli.library.manual.writers.context import ManualContext
-from mage_cli.library.manual.writers.controls import part_section
+from mage_cli.library.manual.writers.controls import part_section, partless_rule_sentences
 from mage_cli.library.manual.writers.phrasing import sentence
 
 
@@ -44,6 +44,11 @@ def write(ctx: ManualContext, pages: list[dict[str, Any]]) -> list[list[Block]]:
             blocks.extend(program_section(ctx, rng))
         if number == object_page:
             blocks.extend(object_section(ctx, rng))
+        if index == len(pages) - 1:
+            automatic = partless_rule_sentences(ctx, rng)
+            if automatic:
+                blocks.append(Heading(rng.choice(["Automatic functions", "What the appliance does by itself"]), 2))
+                blocks.append(ctx.items(automatic))
         out.append(blocks)
     return out
 
