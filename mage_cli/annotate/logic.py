@@ -233,7 +233,13 @@ def rules(vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
             continue  # an action of the user's, not something the appliance does by itself
         found = _rule_split(low, vocab)
         if found is not None:
-            out.append(Proposal("rule", {"when": found[0], "set": found[1]}, sentence))
+            when = dict(found[0])
+            moved = [comp for comp in found[1] if comp in vocab.parts and comp not in when]
+            if len(moved) == 1 and when != {STATUS: "finished"}:
+                # 'when the timer is at 0, the lever returns to raised': it fires while the lever is elsewhere
+                # (firing again where its effect already holds would undo what the program's end did)
+                when[moved[0]] = {"not": found[1][moved[0]]}
+            out.append(Proposal("rule", {"when": when, "set": found[1]}, sentence))
     return out
 
 
@@ -341,8 +347,12 @@ def apply_logic(parts: list[dict[str, Any]], logic: Logic, texts: Sequence[str],
     if logic.interlocks:
         layers["interlocks"] = [_interlock(k, p, by) for k, p in enumerate(_merge_locks(logic.interlocks))]
     if logic.rules:
+        # The simulator runs rules in their order: what a state entails ('the waffle changes to baked when
+        # baking has finished') before what moves the status on, whose condition may read that entailment
+        # ('baking starts when the waffle is raw and ...'); a manual tells them in any order.
+        ordered = sorted(logic.rules, key=lambda p: STATUS in p.data["set"])
         layers["rules"] = [{"id": f"rule_{k + 1}", "when": p.data["when"], "set": p.data["set"],
-                            "provenance": _provenance(p.sentence, by)} for k, p in enumerate(logic.rules)]
+                            "provenance": _provenance(p.sentence, by)} for k, p in enumerate(ordered)]
     if logic.program is not None:
         layers["program"] = logic.program[0]
         finishing = [r for r in layers.get("rules", []) if r["when"] == {STATUS: "finished"}]

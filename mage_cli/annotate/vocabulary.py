@@ -26,7 +26,7 @@ STATUS = "status"
 STATUS_VALUES = ["idle", "running", "paused", "finished"]
 
 
-_SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z0-9(\-•*])|(?<=:)\s+(?=-\s)|\s+[-*•]\s+(?=[A-Z])|\s+(?=\d[.)]\s+[A-Z])")
+_SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z0-9(\-•*])|(?<=:)\s+(?=-\s)|\s+[-*•]\s+(?=[A-Z])|\s+(?=[1-9]\d?[.)]\s+[A-Z])")
 
 
 _MARKER = re.compile(r"^(?:[-•*]\s*|\d{1,2}[.)]\s+|note:\s+|safety feature:\s+|tip:\s+)", re.IGNORECASE)
@@ -40,7 +40,7 @@ _ACTIVITY_CHANGES = re.compile(r"\b((?:the )?(?:[a-z]+ )?(?:[a-z]+ing|[a-z]+ion|
                                r"(?:starts|stops|pauses|resumes|has finished|ends)\b")
 
 
-_APPLIANCE = re.compile(r"\bthe ([a-z]+(?: [a-z]+)?) (?:is idle|is not idle|returns to standby)\b")
+_APPLIANCE = re.compile(r"\bthe ([a-z][a-z-]*(?: [a-z][a-z-]*)?) (?:is idle|is not idle|returns to standby)\b")
 
 
 @dataclass(frozen=True)
