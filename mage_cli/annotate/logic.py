@@ -209,7 +209,8 @@ def _rule_split(low: str, vocab: Vocabulary) -> tuple[dict[str, Any], dict[str, 
         cond = parse_condition(cond_text, vocab)
         if not cond:
             continue
-        effects = {k: v for k, v in (parse_effects(effect_text, vocab) or {}).items() if not k.startswith("@")}
+        effects = {k: v for k, v in (parse_effects(effect_text, vocab) or {}).items()
+                   if not k.startswith("@") or k.startswith("@clear")}
         if not effects:
             continue
         if _fully(effect_text, vocab):
@@ -234,12 +235,15 @@ def rules(vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
         found = _rule_split(low, vocab)
         if found is not None:
             when = dict(found[0])
-            moved = [comp for comp in found[1] if comp in vocab.parts and comp not in when]
+            record = effects_record(found[1])
+            sets = record.get("set", {})
+            moved = [comp for comp in sets if comp in vocab.parts and comp not in when]
             if len(moved) == 1 and when != {STATUS: "finished"}:
                 # 'when the timer is at 0, the lever returns to raised': it fires while the lever is elsewhere
                 # (firing again where its effect already holds would undo what the program's end did)
-                when[moved[0]] = {"not": found[1][moved[0]]}
-            out.append(Proposal("rule", {"when": when, "set": found[1]}, sentence))
+                when[moved[0]] = {"not": sets[moved[0]]}
+            data = {"when": when, "set": sets, **({"clear": record["clear"]} if record.get("clear") else {})}
+            out.append(Proposal("rule", data, sentence))
     return out
 
 
@@ -352,6 +356,7 @@ def apply_logic(parts: list[dict[str, Any]], logic: Logic, texts: Sequence[str],
         # ('baking starts when the waffle is raw and ...'); a manual tells them in any order.
         ordered = sorted(logic.rules, key=lambda p: STATUS in p.data["set"])
         layers["rules"] = [{"id": f"rule_{k + 1}", "when": p.data["when"], "set": p.data["set"],
+                            **({"clear": p.data["clear"]} if p.data.get("clear") else {}),
                             "provenance": _provenance(p.sentence, by)} for k, p in enumerate(ordered)]
     if logic.program is not None:
         layers["program"] = logic.program[0]
@@ -359,7 +364,8 @@ def apply_logic(parts: list[dict[str, Any]], logic: Logic, texts: Sequence[str],
         if finishing and "on_finish" not in layers["program"]:
             # 'When toasting has finished, the lever returns to raised' is what the program's end does (as a
             # rule it would race the rule that starts toasting again while the lever is still down)
-            layers["program"]["on_finish"] = {"set": dict(finishing[0]["set"])}
+            layers["program"]["on_finish"] = {"set": dict(finishing[0]["set"]),
+                                              **({"clear": finishing[0]["clear"]} if finishing[0].get("clear") else {})}
             layers["rules"] = [r for r in layers["rules"] if r is not finishing[0]]
             if not layers["rules"]:
                 del layers["rules"]
@@ -405,12 +411,14 @@ def _used_components(parts: Sequence[dict[str, Any]], layers: dict[str, Any]) ->
     for part in parts:
         for edge in (part.get("states") or {}).get("edges", []) or []:
             used |= set(edge.get("when") or {}) | set(edge.get("requires") or {})
-            for kind in ("set", "inc", "dec"):
+            for kind in ("set", "inc", "dec", "append", "clear"):
                 used |= set(((edge.get("effects") or {}).get(kind) or {}))
     for lock in layers.get("interlocks", []):
         used |= set(lock["when"])
     for rule in layers.get("rules", []):
-        used |= set(rule["when"]) | set(rule["set"])
+        used |= set(rule["when"]) | set(rule["set"]) | set(rule.get("clear", []))
     if "program" in layers:
-        used |= {STATUS} | set((layers["program"].get("on_finish") or {}).get("set") or {})
+        finish = layers["program"].get("on_finish") or {}
+        used |= {STATUS} | set(finish.get("set") or {}) | set(finish.get("clear") or [])
+        used |= {layers["program"]["duration"].get("variable")} - {None}
     return used

@@ -82,7 +82,22 @@ def read_program(vocab: Vocabulary, found: Sequence[Sentence], sections: dict[st
             effects = {k: v for k, v in (parse_effects(finish.group("e"), vocab) or {}).items() if not k.startswith("@")}
             if effects:
                 program["on_finish"] = {"set": effects}
+    if "duration" not in program:
+        timed = _entered_time(vocab, found)
+        if timed is not None:
+            program["duration"], where = {"variable": timed[0]}, timed[1]
     return (program, where) if "duration" in program and where is not None else None
+
+
+def _entered_time(vocab: Vocabulary, found: Sequence[Sentence]) -> tuple[str, Sentence] | None:
+    """The time typed on a keypad that the activity then runs for ('Enter the cooking time with the number
+    keys, then start cooking'): the one duration variable with a keypad entry, and the sentence telling it."""
+    keyed = [v for v in vocab.variables.values() if v["type"] == "duration" and v.get("entry")]
+    if len(keyed) != 1:
+        return None
+    name = lowered(keyed[0]["name"])
+    told = next((s for s in found if re.search(rf"\benter the {re.escape(name)}\b", lowered(s.text))), None)
+    return (keyed[0]["id"], told) if told is not None else None
 
 
 def _has_durations(part: dict[str, Any], found: Sequence[Section]) -> bool:

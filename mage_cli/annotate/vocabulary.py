@@ -188,11 +188,54 @@ _NUMERIC_START = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) is (-?\d+(?:\.\d+)?) 
                             r"when the appliance is switched on, the ([a-z][a-z /-]{2,30}?) is (-?\d+(?:\.\d+)?)")
 
 
+_TIME_WORDS = r"\d+ (?:hours?|minutes?|seconds?)(?: \d+ (?:hours?|minutes?|seconds?)){0,2}"
+
+
+# a time range ('The cooking time can be set from 0 seconds to 9 minutes 59 seconds [in steps of 10 seconds]')
+_TIME_RANGE = re.compile(rf"\bthe ([a-z][a-z /-]{{2,30}}?) can be set from ({_TIME_WORDS}) to ({_TIME_WORDS})"
+                         rf"(?: in steps of ({_TIME_WORDS}))?")
+
+
+# keypad entry ('Enter the cooking time as minutes and seconds (up to 3 digits)')
+_ENTRY = re.compile(r"\benter the ([a-z][a-z /-]{2,30}?) as (minutes and seconds|hours and minutes|minutes|seconds)"
+                    r"(?: \(up to (\d+) digits\))?")
+
+
+_ENTRY_KINDS = {"minutes and seconds": ("mmss", "mmss"), "hours and minutes": ("hhmm", "hmm"),
+                "minutes": ("minutes", "minutes"), "seconds": ("seconds", "seconds")}
+
+
+def time_literal(words: str) -> str:
+    """'9 minutes 59 seconds' as the HAG's '9min59s'."""
+    units = {"hour": "h", "minute": "min", "second": "s"}
+    return "".join(f"{n}{units[u]}" for n, u in re.findall(r"(\d+) (hour|minute|second)s?", words)) or "0s"
+
+
+def _learn_time_variables(vocab: "Vocabulary", low: str) -> None:
+    """Duration variables from a time range, with the keypad entry the manual tells for them."""
+    for match in _TIME_RANGE.finditer(low):
+        name = match.group(1)
+        if vocab.part_at(name) is not None:
+            continue
+        vid = slug(name)
+        step = time_literal(match.group(4)) if match.group(4) else "1s"
+        vocab.variables.setdefault(vid, {"id": vid, "name": name, "type": "duration", "min": time_literal(match.group(2)),
+                                         "max": time_literal(match.group(3)), "step": step, "at_end": "clamp",
+                                         "initial": time_literal(match.group(2))})
+    for match in _ENTRY.finditer(low):
+        var = vocab.variables.get(slug(match.group(1)))
+        if var is not None and var["type"] == "duration":
+            var["entry"], var["format"] = _ENTRY_KINDS[match.group(2)]
+            if match.group(3):
+                var["max_digits"] = int(match.group(3))
+
+
 def _learn_variables(vocab: "Vocabulary", texts: Sequence[str]) -> None:
     """Enum variables from 'the fan motor changes to running' and numbers from 'The target temperature can be
     set from 70°C to 100°C in steps of 5°C' (units as the manual writes them)."""
     for text in texts:
         low = " ".join(text.lower().split())
+        _learn_time_variables(vocab, low)
         for match in _RANGE.finditer(low):
             name = match.group(1)
             if vocab.part_at(name) is not None:
@@ -300,6 +343,11 @@ def parse_atom(text: str, vocab: Vocabulary) -> tuple[str, Any] | None:
     placed = _object_atom(low, vocab)
     if placed is not None:
         return placed
+    entered = re.match(r"^(?:a|an|the) ([a-z][a-z /-]{2,30}?) (?:has been|is) (?:entered|set)$", low)
+    if entered:
+        var = vocab.variables.get(slug(entered.group(1)))
+        if var is not None and var["type"] in ("duration", "number"):
+            return var["id"], {"ge": var["step"]}
     known = vocab.named_variable(low)
     if known is not None and vocab.variables[known[0]]["type"] == "enum":
         match = re.match(r"^(?:is|has) (not )?(.+)$", known[1])
@@ -400,14 +448,25 @@ def parse_effect(text: str, vocab: Vocabulary) -> tuple[str, Any] | None | bool:
     match = re.match(r"^the ([a-z][a-z /-]{2,30}?) is switched (on|off)$", low)
     if match:
         return vocab.variable(match.group(1)), match.group(2)
+    digit = re.match(r"^the digit (\d) is (?:added|appended) to the (.+)$", low)
+    if digit:
+        var_id = slug(digit.group(2))
+        if var_id in vocab.variables and vocab.variables[var_id].get("entry"):
+            return "@append" + var_id, digit.group(1)
     known = vocab.named_variable(low)
+    if known is not None and known[1] in ("is cleared", "is reset", "returns to zero"):
+        return "@clear" + known[0], True
+    back = re.match(r"^(?:goes back|returns|is reset) to (\d+ (?:hours?|minutes?|seconds?)(?: \d+ (?:hours?|minutes?|seconds?))*)$",
+                    known[1]) if known is not None else None
+    if known is not None and back and vocab.variables[known[0]]["type"] == "duration":
+        return known[0], time_literal(back.group(1))
     if known is not None:
         var = vocab.variables[known[0]]
         change = re.match(r"^(?:changes|switches) to (.+)$", known[1])
         if change and var["type"] == "enum" and change.group(1) in var["values"]:
             return known[0], change.group(1)
         step = re.match(r"^goes (up|down) by (one|\d+) steps?\b", known[1])
-        if step and var["type"] == "number":
+        if step and var["type"] in ("number", "duration"):
             count = 1 if step.group(2) == "one" else int(step.group(2))
             return ("@inc" if step.group(1) == "up" else "@dec") + known[0], count
     return None
@@ -441,6 +500,10 @@ def effects_record(effects: dict[str, Any]) -> dict[str, Any]:
     for key, value in effects.items():
         if key.startswith("@inc") or key.startswith("@dec"):
             out.setdefault(key[1:4], {})[key[4:]] = value
+        elif key.startswith("@append"):
+            out.setdefault("append", {})[key[len("@append"):]] = value
+        elif key.startswith("@clear"):
+            out.setdefault("clear", []).append(key[len("@clear"):])
         else:
             out.setdefault("set", {})[key] = value
     return out
