@@ -8,6 +8,7 @@ time given) or plans wrongly (refused or short of the goal in the reference) dis
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
@@ -43,6 +44,7 @@ class _Carrier:
         self.part_of: dict[str, dict] = {}  # truth component id -> draft part
         self.truth_parts = {p["id"]: p for p in truth.get("parts", [])}
         self.truth_objects = {o["id"] for o in truth.get("objects", []) or []}
+        self.truth_vars = list(truth.get("variables", []) or [])
         for ours, theirs in matched_parts(draft, truth):
             self.part_of[theirs["id"]] = ours
         draft_vars = {name_key(v.get("name", v["id"])): v for v in draft.get("variables", []) or []}
@@ -75,6 +77,18 @@ class _Carrier:
         # draft part name -> reference part name, for the draft's plans run in the reference
         self.names = {ours["name"]: self.truth_parts[theirs_id]["name"] for theirs_id, ours in self.part_of.items()}
 
+    def _shown_number(self, comp: str, value: Any) -> float | int | None:
+        """The number a reference enum variable's display shows for `value` ('t160' shown as '160°C' -> 160):
+        a manual tells such a setting by what the display shows."""
+        var = next((v for v in self.truth_vars if v["id"] == comp), None)
+        if var is None or var.get("type") != "enum":
+            return None
+        match = re.match(r"^\s*(-?\d+(?:\.\d+)?)", str((var.get("display") or {}).get(str(value), "")))
+        if not match:
+            return None
+        number = float(match.group(1))
+        return int(number) if number.is_integer() else number
+
     def kind(self, comp: str) -> str:
         """What a reference component is, for a disagreement's reason ('an object', 'a variable', ...)."""
         if comp in self.truth_parts:
@@ -103,6 +117,10 @@ class _Carrier:
             if values:
                 match = next((v for v in values if name_key(v) == name_key(value)), None)
                 return (var["id"], match) if match is not None else None
+            if var.get("type") == "number":
+                shown = self._shown_number(comp, value)
+                if shown is not None:
+                    return var["id"], shown
             return var["id"], value
         return None
 

@@ -18,7 +18,8 @@ from mage_cli.annotate.sections import Section
 from mage_cli.annotate.states import VERB_FORMS
 from mage_cli.annotate.vocabulary import (STATUS, STATUS_VALUES, Sentence, Vocabulary, lowered, cuts, effects_record,
                                           find_vocabulary, page_sentences, parse_condition, parse_effect,
-                                          parse_effects, section_sentences)
+                                          parse_effects, plain_number, section_sentences)
+from mage_cli.collect.draft import slug
 
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
                  "nine": 9, "ten": 10}
@@ -54,6 +55,7 @@ def _press_forms(name: str) -> list[re.Pattern[str]]:
         rf"^if you {phrase}(?: while (?P<w>.+?))?, (?P<e>.+)$",
         rf"^while (?P<w>.+?), (?P<e>.+?) as soon as {passive}$",
         rf"^(?P<e>.+?) when {passive}(?: while (?P<w>.+))?$",
+        rf"^(?:(?:while|when) (?P<w>.+?), )?(?:each time|every time|whenever) {passive}, (?P<e>.+)$",
     )]
 
 
@@ -103,6 +105,41 @@ _EDGE_GUARD = re.compile(r"^(?:this only works when|this is only possible if|thi
 
 _MESSAGE = re.compile(r"^(?:otherwise the appliance does not respond \((?P<m1>.+)\)|if not: (?P<m2>.+)|"
                       r"if nothing happens: (?P<m3>.+))$")
+
+
+_SELECTING = re.compile(r"^selecting (?P<l>.+?) sets (?P<e>the .+)$")
+
+
+def _setting_value(var: dict[str, Any], text: str) -> Any:
+    """A variable's value as a manual writes it ('160 °c' for a number, a label for an enum); None if not."""
+    if var["type"] == "number":
+        match = re.match(r"^(-?\d+(?:\.\d+)?)\s*(?:°c|°f|%|[a-z]*)$", text)
+        return plain_number(float(match.group(1))) if match else None
+    if var["type"] == "enum":
+        return text if text in [str(v) for v in var.get("values", [])] else None
+    return None
+
+
+def selection_effects(pid: str, vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
+    """'Selecting cake sets the set temperature to 160 °C': what moving a part to a setting does besides;
+    `data`: {to: node, set: {variable: value}}."""
+    out = []
+    for sentence in found:
+        match = _SELECTING.match(lowered(sentence.text))
+        node = vocab.node(pid, match.group("l")) if match else None
+        if node is None:
+            continue
+        sets = {}
+        for piece in re.split(r",\s*(?:and\s+)?|\s+and\s+", match.group("e")):  # type: ignore[union-attr]
+            told = re.match(r"^the (?P<v>.+?) to (?P<x>.+)$", piece)
+            var = vocab.variables.get(slug(told.group("v"))) if told else None
+            value = _setting_value(var, told.group("x")) if var is not None and told else None
+            if value is None:
+                break
+            sets[var["id"]] = value  # type: ignore[index]
+        else:
+            out.append(Proposal("selects", {"to": node, "set": sets}, sentence, pid))
+    return out
 
 
 def guards(pid: str, vocab: Vocabulary, found: Sequence[Sentence]) -> list[Proposal]:
@@ -261,6 +298,7 @@ class Logic:
 
     edges: dict[str, list[Proposal]] = field(default_factory=dict)
     guards: dict[str, list[Proposal]] = field(default_factory=dict)
+    selections: dict[str, list[Proposal]] = field(default_factory=dict)
     interlocks: list[Proposal] = field(default_factory=list)
     rules: list[Proposal] = field(default_factory=list)
     vocabulary: Vocabulary | None = None
@@ -293,6 +331,7 @@ def read_logic(parts: Sequence[dict[str, Any]], sections: dict[str, list[Section
         if (part.get("states") or {}).get("type") == "momentary":
             out.edges[part["id"]] = _unique(press_edges(part["id"], vocab, found))
         out.guards[part["id"]] = guards(part["id"], vocab, found)
+        out.selections[part["id"]] = selection_effects(part["id"], vocab, found)
     out.program = read_program(vocab, everything, sections, parts)
     out.interlocks = _unique(interlocks(vocab, everything))
     out.rules = _unique(rules(vocab, everything))
@@ -333,6 +372,11 @@ def apply_logic(parts: list[dict[str, Any]], logic: Logic, texts: Sequence[str],
             read = logic.edges.get(part["id"], [])
             states["edges"] = [dict(p.data, provenance=_provenance(p.sentence, by)) for p in read] or \
                 [_fallback_edge(part, texts)]
+        for chosen in logic.selections.get(part["id"], []):
+            for edge in states.get("edges", []):
+                if str(edge.get("to")) == chosen.data["to"]:
+                    effects = edge.setdefault("effects", {})
+                    effects["set"] = {**effects.get("set", {}), **chosen.data["set"]}
         for guard in logic.guards.get(part["id"], []):
             edges = states.get("edges", [])
             chosen = edges

@@ -230,12 +230,45 @@ def _learn_time_variables(vocab: "Vocabulary", low: str) -> None:
                 var["max_digits"] = int(match.group(3))
 
 
+# a setting stepped by a key ('raise the set temperature by 10 °C (up to 200 °C)', 'the set temperature goes
+# down by 10 °C (down to 80 °C)'): the step, the unit and one end of the range
+_STEPPED = re.compile(r"\b(?:(?:raise|lower|increase|reduce) the ([a-z][a-z /-]{2,30}?)|the ([a-z][a-z /-]{2,30}?) goes (?:up|down))"
+                      r" by (\d+(?:\.\d+)?) ?(°c|°f|%|[a-z]*) \((up|down) to (-?\d+(?:\.\d+)?) ?\4\)")
+
+
+def _stepped(match: re.Match[str]) -> tuple[str, float, str, str, float]:
+    """(name, step, unit, 'up'|'down', end) of a _STEPPED match."""
+    name = match.group(1) or match.group(2)
+    return name, float(match.group(3)), match.group(4), match.group(5), float(match.group(6))
+
+
+def _learn_stepped_variables(vocab: "Vocabulary", low: str) -> None:
+    """Number variables from both ends of a setting stepped by keys, when the manual gives no range."""
+    ends: dict[str, dict[str, Any]] = {}
+    for match in _STEPPED.finditer(low):
+        name, step, unit, way, end = _stepped(match)
+        if vocab.part_at(name) is not None or slug(name) in vocab.variables:
+            continue
+        seen = ends.setdefault(name, {"step": step, "unit": unit})
+        seen["max" if way == "up" else "min"] = end
+    for name, seen in ends.items():
+        if "max" in seen and "min" in seen and seen["min"] < seen["max"]:
+            unit = {"°c": "°C", "°f": "°F"}.get(seen["unit"], seen["unit"])
+            var = {"id": slug(name), "name": name, "type": "number", "min": plain_number(seen["min"]),
+                   "max": plain_number(seen["max"]), "step": plain_number(seen["step"]), "at_end": "clamp",
+                   "initial": plain_number(seen["min"])}
+            if unit:
+                var["unit"] = unit
+            vocab.variables[var["id"]] = var
+
+
 def _learn_variables(vocab: "Vocabulary", texts: Sequence[str]) -> None:
     """Enum variables from 'the fan motor changes to running' and numbers from 'The target temperature can be
     set from 70°C to 100°C in steps of 5°C' (units as the manual writes them)."""
     for text in texts:
         low = " ".join(text.lower().split())
         _learn_time_variables(vocab, low)
+        _learn_stepped_variables(vocab, low)
         for match in _RANGE.finditer(low):
             name = match.group(1)
             if vocab.part_at(name) is not None:
@@ -448,6 +481,13 @@ def parse_effect(text: str, vocab: Vocabulary) -> tuple[str, Any] | None | bool:
     match = re.match(r"^the ([a-z][a-z /-]{2,30}?) is switched (on|off)$", low)
     if match:
         return vocab.variable(match.group(1)), match.group(2)
+    stepped = _STEPPED.fullmatch(re.sub(r"^to ", "", low))  # '(press X) to raise the Y by 10 °C (up to 200 °C)'
+    if stepped:
+        name, step, _, way, _ = _stepped(stepped)
+        var = vocab.variables.get(slug(name))
+        if var is not None and var["type"] == "number" and var.get("step"):
+            count = max(1, round(step / float(var["step"])))
+            return ("@inc" if way == "up" else "@dec") + var["id"], count
     digit = re.match(r"^the digit (\d) is (?:added|appended) to the (.+)$", low)
     if digit:
         var_id = slug(digit.group(2))

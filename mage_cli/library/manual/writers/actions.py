@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import random
+import re
 from typing import Any
 
 from mage_cli.library.manual.describe import GERUND, PARTICIPLE, cap, degrees, duration_words, join_words, num
@@ -183,6 +184,26 @@ def step_delta(ctx: ManualContext, cid: str, before: Any, after: Any) -> float:
     return 0.0
 
 
+def shown_scale(var: dict[str, Any], domain: list[str]) -> tuple[dict[str, float], float, str] | None:
+    """({value: number shown}, step, unit) for an enum variable whose display shows evenly spaced numbers with
+    one unit ('80°C', '90°C', ...); None otherwise."""
+    display = var.get("display") or {}
+    shown: dict[str, float] = {}
+    units = set()
+    for value in domain:
+        match = re.match(r"^\s*(-?\d+(?:\.\d+)?)\s*(\S*)\s*$", str(display.get(value, "")))
+        if not match:
+            return None
+        shown[value] = float(match.group(1))
+        units.add(match.group(2))
+    numbers = [shown[v] for v in domain]
+    steps = {round(b - a, 6) for a, b in zip(numbers, numbers[1:])}
+    if len(units) != 1 or len(steps) != 1 or len(numbers) < 3:
+        return None
+    unit = units.pop()
+    return shown, abs(steps.pop()), (unit.replace("°", " °").split()[-1] if unit.startswith("°") else unit)
+
+
 def counter_sentence(ctx: ManualContext, pid: str, group: list[dict[str, Any]], rng: random.Random,
                      with_requires: bool) -> str:
     """'While the selected zone is fl, press the plus key to raise the power level by one step (up to 9).'"""
@@ -203,6 +224,12 @@ def counter_sentence(ctx: ManualContext, pid: str, group: list[dict[str, Any]], 
         ranks = sorted((domain.index(str(v)), str(v)) for v in values if str(v) in domain)
         limit = lex.label(cid, (ranks[-1] if up else ranks[0])[1]) if ranks else "the limit"
         amount = "one step" if abs(delta) == 1 else f"{num(abs(delta))} steps"
+        scale = shown_scale(lex.variables.get(cid) or {}, domain)
+        if scale is not None and ranks:
+            # a manual tells a setting as the display shows it ('by 10 °C (up to 200 °C)'), never an id
+            shown, step, unit = scale
+            limit = f"{num(shown[(ranks[-1] if up else ranks[0])[1]])} {unit}"
+            amount = f"{num(step * abs(delta))} {unit}"
     name = lex.name(cid)
     phrase = lex.action_phrase(pid, first)
     way = "up" if up else "down"
@@ -215,6 +242,30 @@ def counter_sentence(ctx: ManualContext, pid: str, group: list[dict[str, Any]], 
         text = f"{rng.choice(['while', 'when'])} {cond}, {text}"
     text = sentence(text)
     return text + requires_text(ctx, first, rng) if with_requires else text
+
+
+def shown_value(ctx: ManualContext, cid: str, value: Any) -> str:
+    """A value as the manual tells it: a part's label, or what the display shows for a variable ('160 °C')."""
+    var = ctx.lex.variables.get(cid) or {}
+    shown = (var.get("display") or {}).get(str(value))
+    if shown is not None:
+        return re.sub(r"(\d)(°)", r"\1 \2", str(shown))
+    return ctx.lex.label(cid, value)
+
+
+def selection_effects(ctx: ManualContext, pid: str, action: str) -> list[str]:
+    """What selecting each setting does besides ('Selecting cake sets the set temperature to 160 °C')."""
+    lex = ctx.lex
+    out = []
+    for edge in lex.edges(pid):
+        sets = (edge.get("effects") or {}).get("set") or {}
+        if edge.get("action") != action or edge.get("to") is None or not sets:
+            continue
+        told = [f"the {lex.name(cid)} to {shown_value(ctx, cid, value)}" for cid, value in sets.items()
+                if cid in lex.variables and cid != lex.status_var]
+        if told:
+            out.append(sentence(f"selecting {lex.label(pid, edge['to'])} sets {join_words(told)}"))
+    return out
 
 
 def cycle_sentences(ctx: ManualContext, pid: str, rng: random.Random) -> list[str]:
@@ -236,6 +287,7 @@ def cycle_sentences(ctx: ManualContext, pid: str, rng: random.Random) -> list[st
         ])]
     if not wraps and len(labels) > 1:
         out.append(f"At {labels[-1]} further presses have no effect.")
+    out += selection_effects(ctx, pid, "press")
     if len(labels) >= 3:
         k = rng.randint(2, len(labels) - 1)
         out.append(rng.choice([
