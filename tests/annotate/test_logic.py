@@ -131,3 +131,60 @@ def test_a_proposal_the_validator_rejects_is_dropped_not_the_draft() -> None:
     dropped = drop_invalid(draft)
     assert check_hag(draft) == [] and len(dropped) == 2
     assert "delay" not in {v["id"] for v in draft["variables"]} and "bad" not in {r["id"] for r in draft["logic"]["rules"]}
+
+
+def _oven_parts() -> list[dict[str, Any]]:
+    menu = {"type": "discrete", "initial": "fries", "nodes": [{"id": "fries", "label": "fries"}, {"id": "cake", "label": "cake"}],
+            "edges": [{"from": "fries", "to": "cake", "action": "press"}, {"from": "cake", "to": "fries", "action": "press"}]}
+    return [{"id": "menu_key", "name": "menu key", "states": menu},
+            {"id": "up_key", "name": "up key", "states": {"type": "momentary"}},
+            {"id": "down_key", "name": "down key", "states": {"type": "momentary"}},
+            {"id": "key_1", "name": "number 1 key", "states": {"type": "momentary"}},
+            {"id": "stop_key", "name": "stop key", "states": {"type": "momentary"}}]
+
+
+KEYPAD_PAGE = """Menu key
+Each time you press the menu key, the next setting is selected: fries, cake, and then back to fries.
+Selecting cake sets the set temperature to 160 °C.
+Up key
+Press the up key to raise the set temperature by 20 °C (up to 200 °C).
+Down key
+Each time the down key is pressed, the set temperature goes down by 20 °C (down to 80 °C).
+Number 1 key
+The cooking time can be set from 0 seconds to 9 minutes 59 seconds. Enter the cooking time as minutes and
+seconds (up to 3 digits). Press the number 1 key and the digit 1 is added to the cooking time.
+Stop key
+Press the stop key: the cooking time is cleared.
+"""
+
+
+def test_numbers_stepped_by_keys_typed_times_and_what_a_setting_sets() -> None:
+    parts = _oven_parts()
+    names = [(p["name"], p["id"]) for p in parts]
+    sections = part_sections([KEYPAD_PAGE], ["operating_instructions"], [5], names)
+    logic = read_logic(parts, sections, [KEYPAD_PAGE], ["operating_instructions"], [5])
+    layers = apply_logic(parts, logic, [KEYPAD_PAGE], "test")
+    variables = {v["id"]: v for v in layers["variables"]}
+    assert variables["set_temperature"] == {"id": "set_temperature", "name": "set temperature", "type": "number",
+                                            "min": 80, "max": 200, "step": 20, "at_end": "clamp", "initial": 80,
+                                            "unit": "°C"}
+    timed = variables["cooking_time"]
+    assert (timed["type"], timed["min"], timed["max"], timed["entry"], timed["max_digits"]) == (
+        "duration", "0s", "9min59s", "mmss", 3)
+    by_id = {p["id"]: p["states"] for p in parts}
+    assert by_id["up_key"]["edges"][0]["effects"] == {"inc": {"set_temperature": 1}}
+    assert by_id["down_key"]["edges"][0]["effects"] == {"dec": {"set_temperature": 1}}
+    assert by_id["key_1"]["edges"][0]["effects"] == {"append": {"cooking_time": "1"}}
+    assert by_id["stop_key"]["edges"][0]["effects"] == {"clear": ["cooking_time"]}
+    into_cake = next(e for e in by_id["menu_key"]["edges"] if e["to"] == "cake")
+    assert into_cake["effects"] == {"set": {"set_temperature": 160}}
+
+
+def test_rules_that_entail_come_before_rules_that_move_the_status() -> None:
+    page = ("Programme dial\nIf the programme dial is at Eco, washing starts. When washing has finished and the "
+            "programme dial is at Eco, the child lock is switched off.\n")
+    parts = _parts()
+    names = [(p["name"], p["id"]) for p in parts]
+    sections = part_sections([page], ["operating_instructions"], [4], names)
+    layers = apply_logic(parts, read_logic(parts, sections, [page], ["operating_instructions"], [4]), [page], "t")
+    assert [list(r["set"]) for r in layers["logic"]["rules"]] == [["child_lock"], ["status"]]

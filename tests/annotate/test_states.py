@@ -94,3 +94,11 @@ def test_options_apart_by_arrow_glyphs() -> None:
     raw = "Press this button to toggle between the options:\n30 Min \uf0d2 15 Min \uf0d2 Off \uf0d2 30 Min\n"
     graph = propose_states("button", [Section("x", 12, 0, len(raw), fold(raw), raw)]).graph
     assert [n["label"] for n in graph["nodes"]] == ["30 Min", "15 Min", "Off"] and len(graph["edges"]) == 3
+
+
+def test_a_time_scale_in_mixed_units_is_read_in_one_unit() -> None:
+    text = ("The timer dial sets the toasting time. The positions are marked 0min, 30s, 1min, 1min30s and 2min. "
+            "Turn the dial clockwise to increase the time.\nIt starts at 0min.")
+    graph = propose_states("dial", [_section(text)]).graph
+    assert graph["unit"] == "min"
+    assert [n["value"] for n in graph["nodes"]] == [0, 0.5, 1, 1.5, 2]

@@ -185,3 +185,11 @@ def test_rules_that_name_no_part_are_told_among_the_automatic_functions() -> Non
     assert "Automatic functions" in joined or "What the appliance does by itself" in joined
     tank = next(o["name"] for o in h["objects"])
     assert re.search(rf"when the {tank} is on the sink", joined, re.I)
+
+
+def test_a_stepped_setting_is_told_as_the_display_shows_it() -> None:
+    h = build_instance("air_fryer", 101, seed=0)
+    joined = " ".join(" ".join(page_texts(h)).split())
+    assert re.search(r"by \d+ °C \((?:up|down) to \d+ °C\)", joined)
+    assert not re.search(r"\(up to t\d+\)", joined)  # never a value's id
+    assert re.search(r"Selecting \w+ sets the set temperature to \d+ °C", joined)
