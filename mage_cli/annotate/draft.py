@@ -109,12 +109,27 @@ def drop_invalid(draft: dict[str, Any]) -> list[str]:
         problems = check_hag(draft)
         if not problems:
             break
+        if any(_operable_again(draft, p.path, p.message) for p in problems):
+            continue
         path = next((p.path for p in problems if _droppable(draft, p.path)), None)
         if path is None:
             break  # a problem in the part layer itself: the CLI reports it as a bug
         dropped.append(".".join(map(str, path)))
         _drop(draft, path)
     return dropped
+
+
+def _operable_again(draft: dict[str, Any], path: tuple, message: str) -> bool:
+    """A part whose moves were all dropped gets 'set' moves between its settings (nothing the manual said about
+    them survived, but its settings did): the draft keeps the part and a reviewer sees unproven moves."""
+    if len(path) != 3 or path[0] != "parts" or path[2] != "states" or "no action edges" not in message:
+        return False
+    states = draft["parts"][path[1]]["states"]
+    ids = [n["id"] for n in states.get("nodes", []) or []]
+    if states.get("type") == "momentary" or len(ids) < 2:
+        return False
+    states["edges"] = [{"from": a, "to": b, "action": "set"} for a in ids for b in ids if a != b]
+    return True
 
 
 def _droppable(draft: dict[str, Any], path: tuple) -> bool:

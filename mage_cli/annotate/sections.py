@@ -54,8 +54,11 @@ def _lines(text: str) -> list[tuple[int, int, str]]:
     return out
 
 
-def is_heading(line: str) -> bool:
-    """A short line that does not end or carry a sentence: the shape of a section heading."""
+def is_heading(line: str, following: str = "") -> bool:
+    """A short line that does not end or carry a sentence: the shape of a section heading (and not a line
+    whose sentence goes on in `following`, the next line, in lower case: 'changes it from pushed' / 'in to ...')."""
+    if following.strip()[:1].islower():
+        return False
     stripped = _NUMBERING.sub("", " ".join(line.split()))
     if _TABLE_ROW.search(stripped) or re.search(r"\S {2,}\S.*\S {2,}\S", line.strip()):
         return False  # a table row, or options set apart by spaces ('Cold  Cold & Hot  Hot')
@@ -122,7 +125,7 @@ def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[
                 if _caps_heading(line, "", ordered) is None:
                     skip = index + 1  # the name's second line is no heading of its own
                 continue
-            if not is_heading(line):
+            if not is_heading(line, lines[index + 1][2] if index + 1 < len(lines) else ""):
                 if current is not None and start is None:
                     start = begin
                 continue

@@ -76,9 +76,10 @@ def page_sentences(number: int, text: str, offset: int = 0) -> list[Sentence]:
     out: list[Sentence] = []
     start = 0
     block_start = 0
-    for line in text.split("\n") + [None]:  # type: ignore[list-item]
+    lines = text.split("\n")
+    for k, line in enumerate(lines + [None]):  # type: ignore[list-item]
         end = start + (len(line) if line is not None else 0)
-        if line is None or is_heading(line):
+        if line is None or is_heading(line, lines[k + 1] if k + 1 < len(lines) else ""):
             if start > block_start:
                 out += sentences(number, fold(text[block_start:start]), offset + block_start)
             if line is not None:

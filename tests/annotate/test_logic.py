@@ -133,6 +133,23 @@ def test_a_proposal_the_validator_rejects_is_dropped_not_the_draft() -> None:
     assert "delay" not in {v["id"] for v in draft["variables"]} and "bad" not in {r["id"] for r in draft["logic"]["rules"]}
 
 
+def test_a_part_whose_every_move_is_dropped_stays_operable() -> None:
+    from mage_cli.annotate.draft import drop_invalid
+    from mage_cli.hag.validate import check_hag
+    from mage_cli.library.variants import build_instance
+
+    draft = {k: v for k, v in build_instance("microwave", 100).items() if k != "split"}
+    draft["schema_version"] = 2
+    draft["draft"] = {"stage": "annotated", "by": "test", "lacks": ["boxes"]}
+    door = next(p for p in draft["parts"] if p["id"] == "door")
+    door["states"] = dict(door["states"], edges=door["states"]["edges"][:1])  # one move read, its way back lost
+    assert check_hag(draft)
+    drop_invalid(draft)
+    assert check_hag(draft) == []
+    assert {(e["from"], e["to"], e["action"]) for e in door["states"]["edges"]} == {
+        ("closed", "open", "set"), ("open", "closed", "set")}
+
+
 def _oven_parts() -> list[dict[str, Any]]:
     menu = {"type": "discrete", "initial": "fries", "nodes": [{"id": "fries", "label": "fries"}, {"id": "cake", "label": "cake"}],
             "edges": [{"from": "fries", "to": "cake", "action": "press"}, {"from": "cake", "to": "fries", "action": "press"}]}
