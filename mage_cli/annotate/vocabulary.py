@@ -366,13 +366,15 @@ def parse_atom(text: str, vocab: Vocabulary) -> tuple[str, Any] | None:
         target = _moved_to(vocab, pid, moved.group(2)) if moved else None
         if target is not None:
             return pid, ({"not": target} if moved.group(1) else target)
-        match = re.match(r"^(?:is |are )?(not )?(?:set to |at |in the |in )?(.+)$", rest)  # 'with the door open'
-        if match:
-            labels = re.split(r",\s*|\s+or\s+", match.group(2))
-            nodes = [vocab.node(pid, label) for label in labels]
-            if nodes and None not in nodes:
-                spec: Any = nodes[0] if len(nodes) == 1 else nodes
-                return pid, ({"not": spec} if match.group(1) else spec)
+        # 'with the door open', 'is set to Eco', 'is in place' (a label may start with 'in')
+        for form in (r"^(?:is |are )?(not )?(?:set to |at |in the |in )?(.+)$", r"^(?:is |are )?(not )?(.+)$"):
+            match = re.match(form, rest)
+            if match:
+                labels = re.split(r",\s*|\s+or\s+", match.group(2))
+                nodes = [vocab.node(pid, label) for label in labels]
+                if nodes and None not in nodes:
+                    spec: Any = nodes[0] if len(nodes) == 1 else nodes
+                    return pid, ({"not": spec} if match.group(1) else spec)
         return None
     placed = _object_atom(low, vocab)
     if placed is not None:

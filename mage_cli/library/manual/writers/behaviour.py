@@ -47,6 +47,8 @@ def rotation(lex: Lexicon, pid: str) -> dict[str, Any]:
 def rule_condition(lex: Lexicon, rule: dict[str, Any]) -> dict[str, Any]:
     """A rule's `when` without the guards that only stop it from firing twice (X is not <new X>)."""
     sets = rule.get("set") or {}
+    if len(sets) > 1:
+        return dict(rule.get("when") or {})  # 'X is not <new X>' also decides the other effects: told
     out = {}
     for cid, spec in (rule.get("when") or {}).items():
         if cid in sets:

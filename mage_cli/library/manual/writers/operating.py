@@ -162,7 +162,8 @@ def object_section(ctx: ManualContext, rng: random.Random) -> list[Block]:
             if lid == start:
                 continue
             loc = lex.locations.get(lid, {})
-            access = loc.get("access") or {}
+            start_access = (lex.locations.get(start, {}) or {}).get("access") or {}
+            access = {**start_access, **(loc.get("access") or {})}  # to take it out, then to put it in
             steps = []
             closing = []
             for cid, spec in access.items():
@@ -188,14 +189,17 @@ def object_section(ctx: ManualContext, rng: random.Random) -> list[Block]:
             steps.append(sentence(rng.choice(["place", "put"]) +
                                   f" the {obj_name} {lex.prep(lid)} the {lex.name(lid)}{inside}"))
             steps.extend(closing)
-            cond = lex.condition(access)
+            cond = lex.condition(loc.get("access") or {})
             heading = rng.choice([f"Putting the {lex.name(oid)} {lex.prep(lid)} the {lex.name(lid)}",
                                   f"Loading the {lex.name(lid)}", f"Using the {lex.name(lid)}"])
             blocks.append(Heading(cap(heading), 2))
-            if cond:
+            told = [(lid, cond)] if cond else []
+            if start_access:
+                told.insert(0, (start, lex.condition(start_access)))
+            for place, place_cond in told:
                 blocks.append(Paragraph(rng.choice([
-                    f"The {lex.name(lid)} can only be reached when {cond}.",
-                    f"You can reach the {lex.name(lid)} only while {cond}.",
+                    f"The {lex.name(place)} can only be reached when {place_cond}.",
+                    f"You can reach the {lex.name(place)} only while {place_cond}.",
                 ])))
             blocks.append(ctx.items(steps, steps=True))
     return blocks
