@@ -125,7 +125,9 @@ def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[
                 if _caps_heading(line, "", ordered) is None:
                     skip = index + 1  # the name's second line is no heading of its own
                 continue
-            if not is_heading(line, lines[index + 1][2] if index + 1 < len(lines) else ""):
+            # the page's first line may be a running header over the last page's sentence going on
+            following = lines[index + 1][2] if index + 1 < len(lines) and index != first_text_line else ""
+            if not is_heading(line, following):
                 if current is not None and start is None:
                     start = begin
                 continue

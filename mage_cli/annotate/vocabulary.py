@@ -79,7 +79,7 @@ def page_sentences(number: int, text: str, offset: int = 0) -> list[Sentence]:
     lines = text.split("\n")
     for k, line in enumerate(lines + [None]):  # type: ignore[list-item]
         end = start + (len(line) if line is not None else 0)
-        if line is None or is_heading(line, lines[k + 1] if k + 1 < len(lines) else ""):
+        if line is None or is_heading(line, lines[k + 1] if 0 < k < len(lines) - 1 else ""):
             if start > block_start:
                 out += sentences(number, fold(text[block_start:start]), offset + block_start)
             if line is not None:
