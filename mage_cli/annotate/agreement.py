@@ -109,8 +109,9 @@ class _Carrier:
                          if name_key(n.get("label", n["id"])) == name_key(label)), None)
             return (ours["id"], node) if node is not None else None
         if comp in self.object_of:
-            place = self.place_of.get(str(value))
-            return (self.object_of[comp]["id"], place) if place is not None else None
+            held, where = ("held:", str(value)[5:]) if str(value).startswith("held:") else ("", str(value))
+            place = self.place_of.get(where)  # 'held:reservoir': held above a place, carried by that place
+            return (self.object_of[comp]["id"], held + place) if place is not None else None
         if comp in self.var_of:
             var = self.var_of[comp]
             values = [str(v) for v in var.get("values", [])]

@@ -198,7 +198,11 @@ _TIME_RANGE = re.compile(rf"\bthe ([a-z][a-z /-]{{2,30}}?) can be set from ({_TI
 
 
 # keypad entry ('Enter the cooking time as minutes and seconds (up to 3 digits)')
-_ENTRY = re.compile(r"\benter the ([a-z][a-z /-]{2,30}?) as (minutes and seconds|hours and minutes|minutes|seconds)"
+_NAME_NO_THE = r"[a-z](?:(?!\bthe\b)[a-z /-]){2,30}?"  # a name run into a heading holds no 'the'
+
+
+_ENTRY = re.compile(rf"\b(?:(?:enter|type) the ({_NAME_NO_THE}) (?:as|in)|the ({_NAME_NO_THE}) is "
+                    r"(?:typed|entered|keyed) (?:in|as)) (minutes and seconds|hours and minutes|minutes|seconds)"
                     r"(?: \(up to (\d+) digits\))?")
 
 
@@ -224,11 +228,11 @@ def _learn_time_variables(vocab: "Vocabulary", low: str) -> None:
                                          "max": time_literal(match.group(3)), "step": step, "at_end": "clamp",
                                          "initial": time_literal(match.group(2))})
     for match in _ENTRY.finditer(low):
-        var = vocab.variables.get(slug(match.group(1)))
+        var = vocab.variables.get(slug(match.group(1) or match.group(2)))
         if var is not None and var["type"] == "duration":
-            var["entry"], var["format"] = _ENTRY_KINDS[match.group(2)]
-            if match.group(3):
-                var["max_digits"] = int(match.group(3))
+            var["entry"], var["format"] = _ENTRY_KINDS[match.group(3)]
+            if match.group(4):
+                var["max_digits"] = int(match.group(4))
 
 
 # a setting stepped by a key ('raise the set temperature by 10 °C (up to 200 °C)', 'the set temperature goes
@@ -304,7 +308,11 @@ def _learn_variables(vocab: "Vocabulary", texts: Sequence[str]) -> None:
             if var["type"] != "enum" or var["values"] == ["off", "on"]:
                 continue
             for match in re.finditer(rf"\bthe {re.escape(var['name'])} is (?:not )?([a-z0-9]+)\b", low):
-                if match.group(1) not in var["values"] and match.group(1) not in ("set", "at", "in", "on", "a", "the"):
+                if match.group(1) not in var["values"] and match.group(1) not in ("set", "at", "in", "on", "a", "the",
+                                                                                    "switched"):
+                    var["values"].append(match.group(1))
+            for match in re.finditer(rf"\bthe {re.escape(var['name'])} is switched (off|on)\b", low):
+                if match.group(1) not in var["values"]:  # 'the motor speed is switched off': one of its values
                     var["values"].append(match.group(1))
     for var in vocab.variables.values():
         if var["type"] == "enum" and "initial" not in var and var["values"]:
