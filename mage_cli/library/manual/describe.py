@@ -383,7 +383,8 @@ class Lexicon:
         placed_no = [str(v) for v in no if not str(v).startswith("held:")]
         held_yes = [str(v) for v in yes if str(v).startswith("held:")]
         name = self.name(oid)
-        if placed_no and len(placed_no) < len(placed_yes):
+        held_no = [str(v) for v in no if str(v).startswith("held:")]
+        if placed_no and (len(placed_no) < len(placed_yes) or (held_yes and not held_no)):  # held counts as 'not in X'
             where = join_words([f"{self.prep(v)} the {self.name(v)}" for v in placed_no], "or")
             return f"the {name} is not {where}"
         if placed_yes:
