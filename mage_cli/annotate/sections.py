@@ -75,12 +75,12 @@ _GOES_ON = frozenset({"the", "a", "an", "and", "or", "of", "to", "when", "while"
 
 def heading_part(line: str, names: Sequence[tuple[str, str]]) -> str | None:
     """The part whose name (or alias) a heading line starts with, the longest name first."""
-    low = " ".join(line.lower().split())
-    low = _NUMBERING.sub("", low)
-    low = re.sub(r"^(the|your)\s+", "", low)
-    for name, pid in names:
-        if low.startswith(name) and (len(low) == len(name) or not low[len(name)].isalnum()):
-            return pid
+    whole = " ".join(line.lower().split())
+    for low in (_NUMBERING.sub("", whole), whole):  # '1 pad - item 6': a name may start with a digit
+        low = re.sub(r"^(the|your)\s+", "", low)
+        for name, pid in names:
+            if low.startswith(name) and (len(low) == len(name) or not low[len(name)].isalnum()):
+                return pid
     return None
 
 
@@ -127,7 +127,7 @@ def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[
                 continue
             # the page's first line may be a running header over the last page's sentence going on
             following = lines[index + 1][2] if index + 1 < len(lines) and index != first_text_line else ""
-            if not is_heading(line, following):
+            if not is_heading(line, following) and not _digit_named(line, ordered):
                 if current is not None and start is None:
                     start = begin
                 continue
@@ -142,6 +142,14 @@ def part_sections(texts: Sequence[str], types: Sequence[str], numbers: Sequence[
         if current is not None and start is not None:
             out.setdefault(current, []).append(_section(current, number, text, start, len(text)))
     return out
+
+
+def _digit_named(line: str, names: Sequence[tuple[str, str]]) -> bool:
+    """A heading naming a part whose name starts with a digit ('1 pad - item 6'), which the numbering rule of
+    `is_heading` would read as '1' + 'pad - item 6'."""
+    stripped = " ".join(line.split())
+    return bool(re.match(r"^\d+ [a-z]", stripped)) and not re.search(r"[.!?;]", stripped) and \
+        len(stripped.split()) <= 8 and heading_part(stripped, names) is not None
 
 
 def _section(pid: str, page: int, text: str, start: int, end: int) -> Section:

@@ -247,6 +247,35 @@ def _stepped(match: re.Match[str]) -> tuple[str, float, str, str, float]:
     return name, float(match.group(3)), match.group(4), match.group(5), float(match.group(6))
 
 
+# a range with no step ('The set temperature can be set from 170°F to 550°F'): whole units
+_PLAIN_RANGE = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) can be set from (-?\d+(?:\.\d+)?) ?(°c|°f|%|[a-z]*) to "
+                          r"(-?\d+(?:\.\d+)?) ?\3(?! ?in steps)\b")
+
+
+_TYPED = re.compile(r"\bthe digit \d is (?:added|appended) to the ([a-z][a-z /-]{2,30}?)(?= when|[.;,]|$)")
+
+
+def _learn_typed_numbers(vocab: "Vocabulary", low: str) -> None:
+    """Number variables from a range with no step, and keypad entry for a number digits are added to."""
+    for match in _PLAIN_RANGE.finditer(low):
+        name = match.group(1)
+        if vocab.part_at(name) is not None or slug(name) in vocab.variables:
+            continue
+        unit = {"°c": "°C", "°f": "°F"}.get(match.group(3), match.group(3))
+        var = {"id": slug(name), "name": name, "type": "number", "min": plain_number(float(match.group(2))),
+               "max": plain_number(float(match.group(4))), "step": 1, "at_end": "clamp",
+               "initial": plain_number(float(match.group(2)))}
+        if unit:
+            var["unit"] = unit
+        vocab.variables[var["id"]] = var
+    for match in _TYPED.finditer(low):
+        var = vocab.variables.get(slug(match.group(1)))
+        if var is not None and var["type"] == "number" and "entry" not in var:
+            var["entry"] = "number"
+            var["max_digits"] = len(str(int(abs(float(var["max"])))))
+            var["initial"] = 0  # nothing typed yet (a clear goes back to it), not the range's low end
+
+
 def _learn_stepped_variables(vocab: "Vocabulary", low: str) -> None:
     """Number variables from both ends of a setting stepped by keys, when the manual gives no range."""
     ends: dict[str, dict[str, Any]] = {}
@@ -274,6 +303,7 @@ def _learn_variables(vocab: "Vocabulary", texts: Sequence[str]) -> None:
         low = " ".join(text.lower().split())
         _learn_time_variables(vocab, low)
         _learn_stepped_variables(vocab, low)
+        _learn_typed_numbers(vocab, low)
         for match in _RANGE.finditer(low):
             name = match.group(1)
             if vocab.part_at(name) is not None:
