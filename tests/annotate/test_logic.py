@@ -205,3 +205,29 @@ def test_rules_that_entail_come_before_rules_that_move_the_status() -> None:
     sections = part_sections([page], ["operating_instructions"], [4], names)
     layers = apply_logic(parts, read_logic(parts, sections, [page], ["operating_instructions"], [4]), [page], "t")
     assert [list(r["set"]) for r in layers["logic"]["rules"]] == [["child_lock"], ["status"]]
+
+
+def test_a_typed_number_a_typed_time_and_an_enum_switched_off() -> None:
+    parts = [{"id": "part_1_pad", "name": "1 pad", "states": {"type": "momentary"}},
+             {"id": "stop_key", "name": "stop key", "states": {"type": "momentary"}}]
+    page = ("Using the oven\n1 pad - item 6\nThe set temperature can be set from 170°F to 550°F. When you press the "
+            "1 pad, the digit 1 is added to the set temperature.\nStop key\nPress the stop key: the motor speed is "
+            "switched off. The motor speed changes to low when the oven is idle.\n")
+    names = [(p["name"], p["id"]) for p in parts]
+    sections = part_sections([page], ["operating_instructions"], [5], names)
+    assert sections["part_1_pad"][0].text.startswith("1 pad - item 6")  # a digit-named part's heading
+    layers = apply_logic(parts, read_logic(parts, sections, [page], ["operating_instructions"], [5]), [page], "t")
+    variables = {v["id"]: v for v in layers["variables"]}
+    assert variables["set_temperature"] == {"id": "set_temperature", "name": "set temperature", "type": "number",
+                                            "min": 170, "max": 550, "step": 1, "at_end": "clamp", "initial": 0,
+                                            "unit": "°F", "entry": "number", "max_digits": 3}
+    assert parts[0]["states"]["edges"][0]["effects"] == {"append": {"set_temperature": "1"}}
+    assert set(variables["motor_speed"]["values"]) == {"low", "off"}
+
+
+def test_a_time_typed_in_minutes_and_seconds_after_a_run_in_heading() -> None:
+    vocab = find_vocabulary(_parts(), ["The cooking time can be set from 0 seconds to 59 minutes 59 seconds.\n"
+                                       "Entering the time The cooking time is typed in minutes and seconds (up to 4 "
+                                       "digits)."])
+    timed = vocab.variables["cooking_time"]
+    assert (timed["max"], timed["entry"], timed["format"], timed["max_digits"]) == ("59min59s", "mmss", "mmss", 4)
