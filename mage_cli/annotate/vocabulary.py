@@ -255,18 +255,24 @@ _PLAIN_RANGE = re.compile(r"\bthe ([a-z][a-z /-]{2,30}?) can be set from (-?\d+(
 _TYPED = re.compile(r"\bthe digit \d is (?:added|appended) to the ([a-z][a-z /-]{2,30}?)(?= when|[.;,]|$)")
 
 
+def _number_variable(name: str, low: float, high: float, step: float, unit: str) -> dict[str, Any]:
+    """A number variable from low to high by step, clamped at the ends, in the manual's unit ('°c' -> '°C')."""
+    var: dict[str, Any] = {"id": slug(name), "name": name, "type": "number", "min": plain_number(low),
+                           "max": plain_number(high), "step": plain_number(step), "at_end": "clamp",
+                           "initial": plain_number(low)}
+    unit = {"°c": "°C", "°f": "°F"}.get(unit, unit)
+    if unit:
+        var["unit"] = unit
+    return var
+
+
 def _learn_typed_numbers(vocab: "Vocabulary", low: str) -> None:
     """Number variables from a range with no step, and keypad entry for a number digits are added to."""
     for match in _PLAIN_RANGE.finditer(low):
         name = match.group(1)
         if vocab.part_at(name) is not None or slug(name) in vocab.variables:
             continue
-        unit = {"°c": "°C", "°f": "°F"}.get(match.group(3), match.group(3))
-        var = {"id": slug(name), "name": name, "type": "number", "min": plain_number(float(match.group(2))),
-               "max": plain_number(float(match.group(4))), "step": 1, "at_end": "clamp",
-               "initial": plain_number(float(match.group(2)))}
-        if unit:
-            var["unit"] = unit
+        var = _number_variable(name, float(match.group(2)), float(match.group(4)), 1, match.group(3))
         vocab.variables[var["id"]] = var
     for match in _TYPED.finditer(low):
         var = vocab.variables.get(slug(match.group(1)))
@@ -287,12 +293,7 @@ def _learn_stepped_variables(vocab: "Vocabulary", low: str) -> None:
         seen["max" if way == "up" else "min"] = end
     for name, seen in ends.items():
         if "max" in seen and "min" in seen and seen["min"] < seen["max"]:
-            unit = {"°c": "°C", "°f": "°F"}.get(seen["unit"], seen["unit"])
-            var = {"id": slug(name), "name": name, "type": "number", "min": plain_number(seen["min"]),
-                   "max": plain_number(seen["max"]), "step": plain_number(seen["step"]), "at_end": "clamp",
-                   "initial": plain_number(seen["min"])}
-            if unit:
-                var["unit"] = unit
+            var = _number_variable(name, seen["min"], seen["max"], seen["step"], seen["unit"])
             vocab.variables[var["id"]] = var
 
 
@@ -309,12 +310,8 @@ def _learn_variables(vocab: "Vocabulary", texts: Sequence[str]) -> None:
             if vocab.part_at(name) is not None:
                 continue
             vid = slug(name)
-            unit = {"°c": "°C", "°f": "°F"}.get(match.group(3), match.group(3))
-            var = {"id": vid, "name": name, "type": "number", "min": plain_number(float(match.group(2))),
-                   "max": plain_number(float(match.group(4))), "step": plain_number(float(match.group(5))), "at_end": "clamp",
-                   "initial": plain_number(float(match.group(2)))}
-            if unit:
-                var["unit"] = unit
+            var = _number_variable(name, float(match.group(2)), float(match.group(4)), float(match.group(5)),
+                                   match.group(3))
             if re.match(r"[;,]? (?:and )?after [^.;]+? it (?:starts again|goes back|begins again|returns) (?:at|to)",
                         low[match.end():match.end() + 80]):
                 var["at_end"] = "wrap"  # 'after 1600 rpm it starts again at 1200 rpm'
