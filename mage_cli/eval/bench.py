@@ -31,11 +31,14 @@ SECOND_DISTURBANCE_SHARE = 0.16  # RealAppliance-Bench has 941 disturbance steps
 # 2: displays; a second disturbed step in 16% of tasks (943 steps)
 # 3: HAG v2 library (numeric keypads and steppers: microwave, oven, bread machine, kettle), reference plans
 #    without start/stop detours, keypad mis-touches (a neighbouring digit) among the disturbances
-BENCH_VERSION = "mage-bench-3"  # 997 tasks, 944 closed-loop steps, 1,684 grounding queries
+# 997 tasks, 944 closed-loop steps, 1,684 grounding queries; bench-4 is bench-3 with the manuals as the library now
+# writes them (rules no part's section told, stepped settings as displayed, what a preset sets): same items
+BENCH_VERSION = "mage-bench-4"
 BENCH_SEED = 1000  # a seed no training set uses by default
 TASKS_PER_APPLIANCE = 10
 LOCK = Path(__file__).with_name("mage_bench.lock.json")  # the current version's
-OLD_LOCKS = {"mage-bench-2": Path(__file__).with_name("mage_bench-2.lock.json")}  # earlier versions, still loadable
+OLD_LOCKS = {"mage-bench-3": Path(__file__).with_name("mage_bench-3.lock.json"),  # earlier versions, still loadable
+             "mage-bench-2": Path(__file__).with_name("mage_bench-2.lock.json")}
 # hags.sha256 lists the appliances' HAG files: they define the ground truth, so a changed HAG must fail verify
 FILES = ("tasks.jsonl", "closed_loop.jsonl", "grounding.jsonl", "appliances.txt", "manuals.sha256", "hags.sha256")
 LISTS = ("manuals.sha256", "hags.sha256")  # files of `sha256  relative/path` lines, each line checked

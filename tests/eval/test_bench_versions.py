@@ -55,15 +55,20 @@ def locks(tmp_path: Path, tiny_oven_text: str, monkeypatch: pytest.MonkeyPatch) 
 
 def test_the_committed_locks_cover_the_same_files_and_name_their_versions() -> None:
     current = json.loads(bench.LOCK.read_text(encoding="utf-8"))
-    assert current["version"] == BENCH_VERSION == "mage-bench-3"
+    assert current["version"] == BENCH_VERSION == "mage-bench-4"
     assert set(current["files"]) == set(FILES)
-    assert set(OLD_LOCKS) == {"mage-bench-2"}
+    assert set(OLD_LOCKS) == {"mage-bench-3", "mage-bench-2"}
     old = json.loads(OLD_LOCKS["mage-bench-2"].read_text(encoding="utf-8"))
     assert old["version"] == "mage-bench-2" and set(old["files"]) == set(FILES)
     # the earlier version's checksums are the ones it was published with, not the new bench's
     assert old["files"]["tasks.jsonl"].startswith("27853ff85f6e")
     assert old["files"] != current["files"]
-    assert bench_versions() == ("mage-bench-3", "mage-bench-2")
+    three = json.loads(OLD_LOCKS["mage-bench-3"].read_text(encoding="utf-8"))
+    # bench-4 is bench-3's items with the manuals as the library writes them now
+    assert three["version"] == "mage-bench-3" and three["files"]["manuals.sha256"] != current["files"]["manuals.sha256"]
+    assert {k: v for k, v in three["files"].items() if k != "manuals.sha256"} == \
+        {k: v for k, v in current["files"].items() if k != "manuals.sha256"}
+    assert bench_versions() == ("mage-bench-4", "mage-bench-3", "mage-bench-2")
 
 
 def test_a_folder_is_verified_against_the_lock_of_its_version(locks: dict[str, Path]) -> None:
@@ -87,7 +92,7 @@ def test_asking_for_another_version_checks_that_versions_lock(locks: dict[str, P
 def test_an_unknown_version_is_refused_with_the_known_ones(locks: dict[str, Path], tmp_path: Path) -> None:
     with pytest.raises(BenchError) as err:
         verify(locks["current"], "mage-bench-9")
-    assert "mage-bench-3, mage-bench-2" in err.value.fix
+    assert "mage-bench-4, mage-bench-3, mage-bench-2" in err.value.fix
     (locks["current"] / "manifest.json").write_text(json.dumps({"version": "mage-bench-0"}), encoding="utf-8")
     with pytest.raises(BenchError):
         load_bench(locks["current"])

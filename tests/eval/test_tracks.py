@@ -66,7 +66,7 @@ def test_cli_eval_writes_report(bench, tmp_path: Path) -> None:
     import json
 
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["benchmark"] == "mage-bench-3" and summary["tracks"]["closed_loop"]["total"]["sim_step_success"] == 100.0
+    assert summary["benchmark"] == "mage-bench-4" and summary["tracks"]["closed_loop"]["total"]["sim_step_success"] == 100.0
     assert "| **total** |" in (out / "report.md").read_text()
 
 
