@@ -44,7 +44,7 @@ class _Carrier:
         self.part_of: dict[str, dict] = {}  # truth component id -> draft part
         self.truth_parts = {p["id"]: p for p in truth.get("parts", [])}
         self.truth_objects = {o["id"] for o in truth.get("objects", []) or []}
-        self.truth_vars = list(truth.get("variables", []) or [])
+        self.truth_vars = {v["id"]: v for v in truth.get("variables", []) or []}
         for ours, theirs in matched_parts(draft, truth):
             self.part_of[theirs["id"]] = ours
         draft_vars = {name_key(v.get("name", v["id"])): v for v in draft.get("variables", []) or []}
@@ -80,7 +80,7 @@ class _Carrier:
     def _shown_number(self, comp: str, value: Any) -> float | int | None:
         """The number a reference enum variable's display shows for `value` ('t160' shown as '160°C' -> 160):
         a manual tells such a setting by what the display shows."""
-        var = next((v for v in self.truth_vars if v["id"] == comp), None)
+        var = self.truth_vars.get(comp)
         if var is None or var.get("type") != "enum":
             return None
         match = re.match(r"^\s*(-?\d+(?:\.\d+)?)", str((var.get("display") or {}).get(str(value), "")))

@@ -17,6 +17,8 @@ from typing import Any, Sequence
 
 from mage_cli.annotate.sections import Section, fold
 from mage_cli.collect.draft import slug
+from mage_cli.errors import PlanSyntaxError
+from mage_cli.plan.values import parse_duration
 
 def _rx(pattern: str) -> re.Pattern[str]:
     """Compiled, case-insensitive, a space outside brackets matching any run of whitespace (PDF text keeps
@@ -233,7 +235,7 @@ def _number(label: str) -> float | None:
     return float(found.group(0)) if found else None
 
 
-_DURATION = re.compile(r"^(?:(?P<h>\d+(?:\.\d+)?)\s*h)?\s*(?:(?P<min>\d+(?:\.\d+)?)\s*min)?\s*(?:(?P<s>\d+)\s*s)?$")
+_LEADING_UNIT = re.compile(r"^\s*\d+(?:\.\d+)?\s*(h|min|s)(?![a-z])")
 
 
 _SECONDS = {"h": 3600, "min": 60, "s": 1}
@@ -241,20 +243,21 @@ _SECONDS = {"h": 3600, "min": 60, "s": 1}
 
 def _duration_unit(label: str) -> str:
     """The unit a time label leads with ('1min30s' -> 'min')."""
-    match = _DURATION.match(label.strip().lower())
-    return next((unit for unit in _SECONDS if match and match.group(unit)), "s")
+    match = _LEADING_UNIT.match(label.lower())
+    return match.group(1) if match else "s"
 
 
 def _durations(values: Sequence[str]) -> list[float] | None:
     """A time scale's settings in the unit of its last one ('0min', '30s', '1min30s' -> 0, 0.5, 1.5 min); None
     unless every setting is a time and one holds two units or a unit other than the last's."""
-    matches = [_DURATION.match(v.strip().lower()) for v in values]
-    if not values or any(m is None or not any(m.groupdict().values()) for m in matches):
+    if not values or not all(_LEADING_UNIT.match(v.lower()) for v in values):
         return None
-    seconds = [sum(float(m.group(u)) * f for u, f in _SECONDS.items() if m.group(u)) for m in matches]  # type: ignore[union-attr]
-    units = {_duration_unit(v) for v in values}
-    compound = any(sum(1 for u in _SECONDS if m.group(u)) > 1 for m in matches)  # type: ignore[union-attr]
-    if len(units) == 1 and not compound:
+    try:
+        seconds = [parse_duration(v) for v in values]
+    except PlanSyntaxError:
+        return None
+    compound = any(len(re.findall(r"\d+(?:\.\d+)?\s*[a-z]+", v.lower())) > 1 for v in values)
+    if len({_duration_unit(v) for v in values}) == 1 and not compound:
         return None  # one plain unit: the numbers are the values already
     factor = _SECONDS[_duration_unit(values[-1])]
     return [round(x / factor, 6) for x in seconds]
@@ -412,7 +415,8 @@ def _rotary(values: Sequence[str], ids: Sequence[str], first: str, text: str, sc
     dec = "clockwise" if inc == "counterclockwise" else "counterclockwise"
     one_way = bool(_ONE_WAY.search(text))
     wraps = bool(_ROUND.search(text))
-    numbers = _durations(values) or [_number(v) for v in values]
+    durations = _durations(values)  # a time scale in mixed units, read in the last one's
+    numbers = durations or [_number(v) for v in values]
     nodes = []
     for k, (node_id, label) in enumerate(zip(ids, values)):
         node: dict[str, Any] = {"id": node_id, "label": label, "angle": angles[k]}
@@ -429,7 +433,7 @@ def _rotary(values: Sequence[str], ids: Sequence[str], first: str, text: str, sc
     numeric = scale and None not in numbers
     graph: dict[str, Any] = {"type": "continuous" if numeric else "discrete"}
     if numeric:
-        unit = _duration_unit(values[-1]) if _durations(values) else re.sub(r"[-\d.\s]+", "", values[-1]) or None
+        unit = _duration_unit(values[-1]) if durations else re.sub(r"[-\d.\s]+", "", values[-1]) or None
         if unit:
             graph["unit"] = unit
     graph.update({"initial": first, "nodes": nodes, "edges": edges})

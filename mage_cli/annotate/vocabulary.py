@@ -19,6 +19,7 @@ from typing import Any, Sequence
 from mage_cli.annotate.sections import Section, fold, is_heading
 from mage_cli.annotate.states import VERB_FORMS
 from mage_cli.collect.draft import slug
+from mage_cli.plan.values import format_duration, parse_duration
 
 STATUS = "status"
 
@@ -212,8 +213,7 @@ _ENTRY_KINDS = {"minutes and seconds": ("mmss", "mmss"), "hours and minutes": ("
 
 def time_literal(words: str) -> str:
     """'9 minutes 59 seconds' as the HAG's '9min59s'."""
-    units = {"hour": "h", "minute": "min", "second": "s"}
-    return "".join(f"{n}{units[u]}" for n, u in re.findall(r"(\d+) (hour|minute|second)s?", words)) or "0s"
+    return format_duration(parse_duration(words))
 
 
 def _learn_time_variables(vocab: "Vocabulary", low: str) -> None:
