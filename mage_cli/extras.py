@@ -43,6 +43,9 @@ MODULE_EXTRAS: dict[str, str] = {
     "deepspeed": "deepspeed",
     "flask": "review",
     "werkzeug": "review",
+    "ray": "ray",
+    "datasets": "hf",
+    "pyarrow": "hf",
 }
 
 # What each extra is for, so the message says why the command needs it.
@@ -56,6 +59,8 @@ EXTRA_PURPOSE: dict[str, str] = {
     "ocr-rapid": "OCR with rapidocr's PP-OCR models",
     "deepspeed": "multi-GPU training with DeepSpeed",
     "review": "the review page (a local web server)",
+    "ray": "running the data engine and the evaluation on a Ray cluster",
+    "hf": "exporting datasets in the Hugging Face datasets format",
 }
 
 

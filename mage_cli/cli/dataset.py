@@ -9,6 +9,8 @@ import typer
 
 from mage_cli.cli.console import check_output_dir, check_output_file, confirm_size, log
 from mage_cli.cli.options import derive
+from mage_cli.errors import MageError
+from mage_cli.extras import requires_extra
 from mage_cli.synth.config import DatasetConfig
 
 MAX_COUNT = 100_000  # appliances one build makes without --yes (the paper: 2,120)
@@ -26,10 +28,12 @@ def build(
     """Build library + tasks.jsonl + closed_loop.jsonl + dataset.json (counts, seed, versions, checksums)."""
     from tqdm import tqdm
 
+    from mage_cli.executor import check_executor
     from mage_cli.synth.dataset import build_dataset
 
     out, count, tasks = config.out, config.library.count, config.tasks_per_appliance
     check_output_dir(out)
+    check_executor(config.library.run.executor, config.library.run.ray_address)
     confirm_size(count, MAX_COUNT, "appliances", yes)
     confirm_size(count * tasks, MAX_TASKS, f"tasks ({count:,} appliances x {tasks:,})", yes, "--count x --tasks")
     bars = {"library": tqdm(total=count, desc="library", unit="inst"),
@@ -45,15 +49,38 @@ def build(
 @dataset_app.command("export")
 def export(
     dataset: Annotated[Path, typer.Argument(help="Dataset folder from `mage dataset build`.")],
-    out: Annotated[Path, typer.Option("--out", "-o", help="ShareGPT/LLaVA JSON file to write (OUT.meta beside it).")],
-    split: Annotated[str, typer.Option(help="Which split to export: train, validation, bench or all.")] = "train",
-    pages: Annotated[bool, typer.Option("--pages/--no-pages", help="Attach each appliance's manual page images.")] = True,
+    out: Annotated[Path, typer.Option("--out", "-o", help="sharegpt: the JSON file to write (OUT.meta beside it); "
+                                                          "hf: the folder to write (new or empty).")],
+    format: Annotated[str, typer.Option("--format", help="sharegpt (the authors' trainer) or hf (a Hugging Face "
+                                                          "datasets folder: Parquet shards, image features, card).")] = "sharegpt",
+    split: Annotated[str, typer.Option(help="sharegpt: which split to export: train, validation, bench or all "
+                                            "(hf writes every split).")] = "train",
+    pages: Annotated[bool, typer.Option("--pages/--no-pages", help="sharegpt: attach each appliance's manual page images.")] = True,
     absolute_paths: Annotated[bool, typer.Option(
-        "--absolute-paths", help="Write absolute image paths (default: relative to the dataset root, so pass "
-                                 "DATASET as the trainer's --image_folder).")] = False,
+        "--absolute-paths", help="sharegpt: write absolute image paths (default: relative to the dataset root, so "
+                                 "pass DATASET as the trainer's --image_folder).")] = False,
 ) -> None:
-    """Export open-loop, closed-loop, grounding and aux samples as the ShareGPT/LLaVA JSON list the authors'
-    trainer reads. Image paths are relative to DATASET unless --absolute-paths; OUT.meta says which."""
+    """Export the dataset: as the ShareGPT/LLaVA JSON list the authors' trainer reads (open-loop, closed-loop,
+    grounding and aux samples; image paths relative to DATASET unless --absolute-paths; OUT.meta says
+    which), or with --format hf as a Hugging Face `datasets` folder that `datasets.load_dataset(OUT, CONFIG)`
+    reads."""
+    kind = format.strip().lower()
+    if kind not in ("sharegpt", "hf"):
+        close = "hf" if kind.startswith("h") else "sharegpt"
+        raise MageError(f"unknown export format {format!r}", where="--format", fix=f"did you mean {close!r}? "
+                        "(sharegpt or hf)")
+    if kind == "hf":
+        check_output_dir(out)
+        with requires_extra("mage dataset export --format hf"):
+            import datasets  # noqa: F401 - checked here, so a missing extra is one line before any work
+
+        from mage_cli.synth.hf_export import export_hf
+
+        summary = export_hf(dataset, out)
+        counts = "; ".join(f"{config}: " + ", ".join(f"{n} {split}" for split, n in by_split.items())
+                           for config, by_split in summary.counts.items())
+        log(f"wrote {len(summary.files)} Parquet shards ({counts}) and the dataset card to {out}")
+        return
     check_output_file(out)  # /proc/x or a path under a file: refused before the export reads anything
     from mage_cli.synth.export import export_dataset
 

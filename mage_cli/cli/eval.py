@@ -5,6 +5,7 @@ verify the benchmark."""
 from __future__ import annotations
 
 import time
+from contextlib import closing, nullcontext
 from pathlib import Path
 from typing import Annotated, Callable, List, Optional
 
@@ -14,6 +15,7 @@ from mage_cli.cli.console import check_input_dir, check_output_dir, log, require
 from mage_cli.cli.options import derive
 from mage_cli.errors import MageError
 from mage_cli.eval.config import EvalConfig
+from mage_cli.executor.config import ExecutorOptions
 
 bench_app = typer.Typer(help="mage-bench: the frozen benchmark of held-out appliances.", no_args_is_help=True)
 eval_app = typer.Typer(help="Evaluate a planner on mage-bench, or compare runs.", invoke_without_command=True)
@@ -25,12 +27,22 @@ class CheckpointError(MageError):
 
 
 @bench_app.command("build")
-def bench_build(out: Annotated[Path, typer.Option("--out", "-o", help="Folder to write mage-bench into.")] = Path("build/mage-bench")) -> None:
+@derive
+def bench_build(run: ExecutorOptions,
+                out: Annotated[Path, typer.Option("--out", "-o", help="Folder to write mage-bench into.")] = Path("build/mage-bench"),
+                jobs: Annotated[int, typer.Option(min=1, help="Worker processes (instances split between them; same "
+                                                              "bytes).")] = 1) -> None:
     """Rebuild mage-bench deterministically and check it against the committed checksums."""
     from mage_cli.eval.bench import build_bench, verify
+    from mage_cli.executor import check_executor, make_executor
 
     check_output_dir(out)
-    build_bench(out)
+    check_executor(run.executor, run.ray_address)
+    executor = make_executor(run.executor, jobs=jobs, address=run.ray_address)
+    try:
+        build_bench(out, executor)
+    finally:
+        executor.close()
     verify(out)
     log(f"mage-bench written to {out} and verified")
 
@@ -76,7 +88,8 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
     from mage_cli.eval.images import Observations, rendering_available
     from mage_cli.eval.planners import get_planner
     from mage_cli.eval.report import markdown, paper_table, write_report
-    from mage_cli.eval.runner import TrackRunner, open_run
+    from mage_cli.eval.runner import PlannerSpec, TrackRunner, check_concurrency, open_run
+    from mage_cli.executor import LocalExecutor, check_executor, executors, make_executor
     from mage_cli.eval.tracks import summarize, tracks
 
     # every check before any work: a bad option must not cost a model load or a half-written run
@@ -94,6 +107,8 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
     if track != "all":
         tracks.get(track)  # unknown names raise with "did you mean"
     names = LANDED_TRACKS if track == "all" else (track.strip().lower().replace("-", "_"),)
+    check_executor(config.run.executor, config.run.ray_address)  # unknown names: "did you mean"
+    local = executors.get(config.run.executor) is LocalExecutor
     options = config.planner_options()
     try:
         chosen = get_planner(planner, **options)
@@ -101,6 +116,7 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
         raise CheckpointError(f"not a loadable checkpoint ({type(err).__name__}: {' '.join(str(err).split())[:160]})",
                               where=str(model) if model else planner,
                               fix="pass the folder `mage train --out` wrote (or its last/ checkpoint)") from None
+    check_concurrency(chosen, config.concurrency, distributed=not local)
     render = not config.no_images and getattr(chosen, "uses_images", True)
     if render and not rendering_available():
         log("pybullet is not installed: observations go to the planner as text (pip install 'mage-cli[sim]')")
@@ -113,7 +129,11 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
             log(f"{out}: resuming the earlier run (--fresh to start over)")
     data = load_bench(bench, version)
     results = {}
-    with TrackRunner(data, chosen, jobs=config.jobs, observations=Observations(folder) if folder else None) as runner:
+    executor = None if local else make_executor(
+        config.run.executor, jobs=config.jobs, address=config.run.ray_address)
+    runner = TrackRunner(data, chosen, jobs=config.jobs, observations=Observations(folder) if folder else None,
+                         executor=executor, spec=PlannerSpec(planner, options), concurrency=config.concurrency)
+    with runner, closing(executor) if executor is not None else nullcontext():
         for name in names:
             records = runner.run(name, limit=config.limit, categories=cats, progress=_progress(),
                                  journal=out / f"{name}.records.jsonl" if out is not None else None)
@@ -123,12 +143,13 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
         if runner.observations is not None:
             runner.observations.close()
             counts = (f": {runner.observations.renders} drawn, {runner.observations.hits} reused"
-                      if runner.jobs == 1 else " (rendered by the workers)")
+                      if runner.jobs == 1 and executor is None else " (rendered by the workers)")
             log(f"observation images in {folder}{counts}")
     if out is not None:
         hf = config.hf
         path = write_report(out, planner, {"tracks": list(names), "limit": config.limit, "categories": list(cats),
                                            "images": str(folder) if folder else None, "jobs": config.jobs,
+                                           "executor": config.run.executor, "concurrency": config.concurrency,
                                            **({"model": str(model), "constrain": hf.constrain,
                                                "temperature": hf.temperature, "monitor": hf.monitor}
                                               if planner == "hf" else {})}, results, benchmark=data.version)

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from mage_cli.errors import MageError
+from mage_cli.executor import Executor, LocalExecutor
 from mage_cli.fileio import json_line, sha256_file, write_json, write_text_atomic
 from mage_cli.hag.io import load_hag, load_hag_dict, save_hag
 from mage_cli.hag.model import Hag
@@ -70,37 +71,57 @@ def _digest(path: Path) -> str:
     return sha256_file(path)
 
 
-def build_bench(out: Path) -> dict[str, str]:
-    """Write the benchmark into `out` (hags/, tasks.jsonl, closed_loop.jsonl); return file checksums."""
-    out = Path(out)
-    tasks: list[str] = []
-    steps: list[str] = []
-    ids = []
+@dataclass(frozen=True)
+class _BenchItem:
+    """One benchmark instance's lines, as a worker hands them back (its files are written by then)."""
+
+    id: str
+    tasks: list[str]
+    steps: list[str]
+    grounding: list[str]
+    manual_sums: list[str]
+    hag_sum: str
+
+
+def _build_item(job: tuple[str, int, str]) -> _BenchItem:
+    """Worker: write one instance's views, HAG and manual under the folder; return its lines."""
     from mage_cli.sim.bullet.annotate import annotate_hag  # pybullet: only needed to build the benchmark
 
-    manual_sums: list[str] = []
-    grounding: list[str] = []
-    hag_sums: list[str] = []
-    for cat, index in bench_instances():
-        data, samples = annotate_hag(build_instance(cat, index, 0), out_dir=out / "views")
-        grounding += [json_line(sample) for sample in samples]
-        for view in sorted({sample["view"] for sample in samples}):
-            manual_sums.append(f"{_digest(out / 'views' / data['id'] / f'{view}.png')}  views/{data['id']}/{view}.png")
-        hag_file = out / "hags" / f"{data['id']}.yaml"
-        save_hag(data, hag_file)
-        hag_sums.append(f"{_digest(hag_file)}  hags/{data['id']}.yaml")
-        written = render_manual(data, out / "manuals" / data["id"])
-        for item in sorted(written.files, key=lambda f: str(f.path)):
-            manual_sums.append(f"{_digest(Path(item.path))}  {Path(item.path).relative_to(out)}")
-        hag = load_hag_dict(data, data["id"])
-        ids.append(hag.id)
-        records = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=TASKS_PER_APPLIANCE, seed=BENCH_SEED),
-                                f"hags/{hag.id}.yaml")
-        injector = Injector(hag, none_share=0.0, second_share=SECOND_DISTURBANCE_SHARE)
-        for record in records:
-            tasks.append(json_line(record))
-            for step in injector.records(record, random.Random(f"bench:{record['id']}")):
-                steps.append(json_line(step))
+    cat, index, folder = job
+    out = Path(folder)
+    data, samples = annotate_hag(build_instance(cat, index, 0), out_dir=out / "views")
+    manual_sums = [f"{_digest(out / 'views' / data['id'] / f'{view}.png')}  views/{data['id']}/{view}.png"
+                   for view in sorted({sample["view"] for sample in samples})]
+    hag_file = out / "hags" / f"{data['id']}.yaml"
+    save_hag(data, hag_file)
+    written = render_manual(data, out / "manuals" / data["id"])
+    for item in sorted(written.files, key=lambda f: str(f.path)):
+        manual_sums.append(f"{_digest(Path(item.path))}  {Path(item.path).relative_to(out)}")
+    hag = load_hag_dict(data, data["id"])
+    records = tasks_for_hag(hag, SynthConfig(tasks_per_appliance=TASKS_PER_APPLIANCE, seed=BENCH_SEED),
+                            f"hags/{hag.id}.yaml")
+    injector = Injector(hag, none_share=0.0, second_share=SECOND_DISTURBANCE_SHARE)
+    steps = [json_line(step) for record in records
+             for step in injector.records(record, random.Random(f"bench:{record['id']}"))]
+    return _BenchItem(hag.id, [json_line(r) for r in records], steps, [json_line(x) for x in samples],
+                      manual_sums, f"{_digest(hag_file)}  hags/{hag.id}.yaml")
+
+
+def build_bench(out: Path, executor: Executor | None = None,
+                instances: list[tuple[str, int]] | None = None) -> dict[str, str]:
+    """Write the benchmark into `out` (hags/, tasks.jsonl, closed_loop.jsonl); return file checksums.
+    Instances are built on `executor` (default: here, one after another); `instances` (default: all of
+    them) is for building part of it, as the executor tests do."""
+    out = Path(out)
+    chosen = bench_instances() if instances is None else instances
+    runner = executor if executor is not None else LocalExecutor(1)
+    items = list(runner.map(_build_item, [(cat, index, str(out)) for cat, index in chosen]))
+    tasks = [line for item in items for line in item.tasks]
+    steps = [line for item in items for line in item.steps]
+    grounding = [line for item in items for line in item.grounding]
+    manual_sums = [line for item in items for line in item.manual_sums]
+    hag_sums = [item.hag_sum for item in items]
+    ids = [item.id for item in items]
     write_text_atomic(out / "tasks.jsonl", "".join(t + "\n" for t in tasks))
     write_text_atomic(out / "closed_loop.jsonl", "".join(s + "\n" for s in steps))
     write_text_atomic(out / "grounding.jsonl", "".join(g + "\n" for g in grounding))

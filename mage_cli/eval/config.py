@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any, Optional
 
 from mage_cli.config import setting
+from mage_cli.executor.config import ExecutorOptions
 from mage_cli.library.config import parse_categories
 
 
@@ -73,6 +74,9 @@ class EvalConfig:
     images: Path | None = setting(None, help="Observation image cache (default OUT/observations, else "
                                              "BENCH/observations).")
     jobs: int = setting(1, min=1, help="Worker processes (appliances split between them; same records).")
+    run: ExecutorOptions = setting(default_factory=ExecutorOptions)
+    concurrency: int = setting(1, min=1, max=256, help="Queries in flight at once, in threads (planners that wait on "
+                                                       "a server: openai); same records.")
     fresh: bool = setting(False, names=("--fresh",),
                           help="Discard the records of an earlier run in --out instead of resuming.")
     openai: OpenAIOptions = setting(default_factory=OpenAIOptions)

@@ -8,6 +8,7 @@ view, size) becomes one PNG under `root`, reused across tracks, runs and resumed
 from __future__ import annotations
 
 import importlib.util
+import threading
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -42,16 +43,17 @@ class Observations:
         self.hits = 0
         self._cache: Any = None
         self._appliance: str | None = None
+        self._lock = threading.Lock()  # one pybullet scene at a time, whichever thread asks (--concurrency)
 
     def image(self, hag: Hag, state: Mapping[str, Any]) -> str:
         """The PNG path of `hag` in `state` (partial states are filled with the initial values)."""
         from mage_cli.sim.bullet.cache import RenderCache
 
-        if self._appliance != hag.id:
-            self._close_cache()
-            self._cache, self._appliance = RenderCache(self.root), hag.id
-        path = self._cache.image(hag, state, self.view, self.size)
-        return str(path)
+        with self._lock:
+            if self._appliance != hag.id:
+                self._close_cache()
+                self._cache, self._appliance = RenderCache(self.root), hag.id
+            return str(self._cache.image(hag, state, self.view, self.size))
 
     def relative(self, path: str) -> str:
         """A path under `root`, written relative to it (as records store it)."""

@@ -31,6 +31,7 @@ class OpenAIPlanner:
 
     name = "openai"
     uses_images = True
+    concurrent = True  # thread-safe and waits on the server: `mage eval --concurrency N` keeps N requests in flight
     Options = OpenAIOptions  # what `mage eval` offers for it
 
     def __init__(self, endpoint: str | None = None, model: str = "gpt-4o-mini", api_key: str | None = None,

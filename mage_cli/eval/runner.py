@@ -19,11 +19,13 @@ import os
 import queue
 import time
 import traceback
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterator, Literal
 
 from mage_cli.errors import MageError
+from mage_cli.executor import Executor
 from mage_cli.eval.bench import Bench
 from mage_cli.eval.images import Observations
 from mage_cli.eval.planners import Planner
@@ -155,14 +157,89 @@ def _serve(job: _Job) -> None:
             job.outbox.put(_Reply("error", job.worker, traceback.format_exc(limit=4).strip().splitlines()[-1]))
 
 
+@dataclass(frozen=True)
+class PlannerSpec:
+    """How a worker on another machine makes the planner: its registry name and keyword arguments."""
+
+    name: str
+    options: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class _Chunk:
+    """One appliance's pending queries of one track, as an executor's worker receives them."""
+
+    bench: str                        # the benchmark folder (on storage every worker sees)
+    version: str
+    planner: PlannerSpec
+    track: str
+    ids: tuple[str, ...]
+    images: tuple[str, str, int] | None  # (observation folder, view, size) when the planner looks at images
+
+
+_WORKER_STATE: dict[tuple[Any, ...], tuple[Bench, Planner, Observations | None]] = {}
+
+
+def _worker_state(chunk: _Chunk) -> tuple[Bench, Planner, Observations | None]:
+    """The bench, planner and observations of a worker process, made once per process (a Ray worker
+    answers many chunks; loading a checkpoint for each would cost more than the answers)."""
+    from mage_cli.eval.bench import load_bench
+    from mage_cli.eval.planners import get_planner
+
+    key = (chunk.bench, chunk.version, chunk.planner.name, json.dumps(chunk.planner.options, sort_keys=True,
+                                                                      default=str), chunk.images)
+    if key not in _WORKER_STATE:
+        for _, _, old in _WORKER_STATE.values():
+            if old is not None:
+                old.close()
+        _WORKER_STATE.clear()
+        observations = Observations(*chunk.images) if chunk.images else None
+        _WORKER_STATE[key] = (load_bench(Path(chunk.bench), chunk.version),
+                              get_planner(chunk.planner.name, **chunk.planner.options), observations)
+    return _WORKER_STATE[key]
+
+
+def answer_chunk(chunk: _Chunk) -> tuple[list[dict[str, Any]], float]:
+    """Executor worker: the records of one chunk's queries and the CPU seconds they took."""
+    started = time.process_time()
+    bench, planner, observations = _worker_state(chunk)
+    track = tracks.get(chunk.track)
+    part = track.only(bench, set(chunk.ids))
+    tasks_by_id = {t["id"]: t for t in bench.tasks}
+    records = list(track(part, planner, _Context(part, tasks_by_id, observations)))
+    return records, time.process_time() - started
+
+
+def check_concurrency(planner: Planner, concurrency: int, *, distributed: bool = False) -> None:
+    """Raise EvalError unless `concurrency` queries at once suit this planner (and no executor is used)."""
+    if concurrency <= 1:
+        return
+    if not getattr(planner, "concurrent", False):
+        raise EvalError(f"the {getattr(planner, 'name', 'chosen')} planner answers in this process, one query at a "
+                        "time", where="--concurrency",
+                        fix="use --concurrency with planners that wait on a server (openai); --jobs for the others")
+    if distributed:
+        raise EvalError("--concurrency runs queries in threads of this process; it does not combine with an executor",
+                        where="--concurrency", fix="drop --executor, or drop --concurrency")
+
+
 class TrackRunner:
-    """Runs tracks for one planner on one benchmark, in this process or in `jobs` forked workers."""
+    """Runs tracks for one planner on one benchmark: in this process, in `jobs` forked workers, on an
+    executor's workers (`executor` with `spec`: each worker loads the bench and makes the planner
+    itself), or with `concurrency` queries at once in threads (planners that wait on a server)."""
 
     def __init__(self, bench: Bench, planner: Planner, *, jobs: int = 1,
-                 observations: Observations | None = None) -> None:
+                 observations: Observations | None = None, executor: Executor | None = None,
+                 spec: PlannerSpec | None = None, concurrency: int = 1) -> None:
+        if executor is not None and spec is None:
+            raise EvalError("an executor needs the planner's spec to make the planner on its workers")
+        check_concurrency(planner, concurrency, distributed=executor is not None)
         self.bench = bench
         self.planner = planner
         self.observations = observations
+        self.executor = executor
+        self.spec = spec
+        self.concurrency = max(1, int(concurrency))
         self.jobs = max(1, int(jobs)) if "fork" in mp.get_all_start_methods() else 1
         self._tasks_by_id = {t["id"]: t for t in bench.tasks}
         self._owner: dict[str, int] = {}  # appliance -> the worker that last answered its queries
@@ -202,6 +279,12 @@ class TrackRunner:
         return records
 
     def _records(self, name: str, subset: Bench, pending: list[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        if self.concurrency > 1:
+            yield from self._threaded(name, subset, pending)
+            return
+        if self.executor is not None:
+            yield from self._distributed(name, pending)
+            return
         if self.jobs == 1:
             track = tracks.get(name)
             part = track.only(subset, {item["id"] for item in pending})
@@ -252,6 +335,37 @@ class TrackRunner:
                 dispatch(reply.worker)
             else:
                 raise EvalError(f"worker {reply.worker}, track {name}: {reply.payload}")
+
+    def _threaded(self, name: str, subset: Bench, pending: list[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        """Each pending query in a thread of its own, `concurrency` at a time; records as they finish."""
+        track = tracks.get(name)
+
+        def answer(item_id: str) -> list[dict[str, Any]]:
+            part = track.only(subset, {item_id})
+            return list(track(part, self.planner, _Context(part, self._tasks_by_id, self.observations)))
+
+        with ThreadPoolExecutor(self.concurrency, thread_name_prefix="mage-eval") as pool:
+            futures = [pool.submit(answer, item["id"]) for item in pending]
+            try:
+                for future in as_completed(futures):
+                    yield from future.result()
+            finally:
+                for future in futures:
+                    future.cancel()
+
+    def _distributed(self, name: str, pending: list[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        """One chunk per appliance on the executor; records in benchmark order of the appliances."""
+        assert self.executor is not None and self.spec is not None
+        by_appliance: dict[str, list[str]] = {}
+        for item in pending:
+            by_appliance.setdefault(item["appliance"], []).append(item["id"])
+        images = ((str(self.observations.root), self.observations.view, self.observations.size)
+                  if self.observations is not None else None)
+        chunks = [_Chunk(str(self.bench.root), self.bench.version, self.spec, name, tuple(ids), images)
+                  for ids in by_appliance.values()]
+        for records, cpu in self.executor.map(answer_chunk, chunks):
+            self.worker_cpu.setdefault(name, [0.0])[0] += cpu
+            yield from records
 
     def _start(self) -> None:
         if self._workers:

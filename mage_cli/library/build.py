@@ -11,16 +11,18 @@ Layout of a library folder::
 from __future__ import annotations
 
 import json
-import multiprocessing
 from collections import Counter
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 import yaml
 
 from mage_cli import __version__
 from mage_cli.errors import MageError
+from mage_cli.executor import Executor, make_executor
 from mage_cli.fileio import dump_yaml, sha256_hex, write_json, write_jsonl
 from mage_cli.hag.io import save_hag
 from mage_cli.hag.validate import check_hag
@@ -180,8 +182,9 @@ def _manifest(config: BuildConfig, records: list[InstanceRecord] | None) -> dict
     return out
 
 
-def iter_build(config: BuildConfig, *, force: bool = False) -> Iterator[InstanceRecord]:
-    """Build the library, yielding each instance record as it finishes (in plan order)."""
+def iter_build(config: BuildConfig, *, force: bool = False, executor: Executor | None = None) -> Iterator[InstanceRecord]:
+    """Build the library, yielding each instance record as it finishes (in plan order), on `executor`
+    (default: the one `config.run` names, opened and closed here)."""
     for cat in config.categories:
         if cat not in ALL_CATEGORIES:
             from mage_cli.library.registry import category_module
@@ -195,11 +198,21 @@ def iter_build(config: BuildConfig, *, force: bool = False) -> Iterator[Instance
     write_json(config.out / MANIFEST, _manifest(config, None))
     tasks = [(cat, index, config.seed, str(config.out), config.manuals, config.images, config.boxes)
              for cat, index in library_plan(config.count, config.categories, config.split)]
-    if config.jobs <= 1:
-        yield from map(build_one, tasks)
+    if executor is not None:
+        yield from executor.map(build_one, tasks, chunksize=4)
         return
-    with multiprocessing.get_context("spawn").Pool(config.jobs) as pool:
-        yield from pool.imap(build_one, tasks, chunksize=4)
+    with open_executor(config) as own:
+        yield from own.map(build_one, tasks, chunksize=4)
+
+
+@contextmanager
+def open_executor(config: BuildConfig) -> Iterator[Executor]:
+    """The executor `config.run` names, for `config.jobs` workers, closed afterwards."""
+    executor = make_executor(config.run.executor, jobs=config.jobs, address=config.run.ray_address)
+    try:
+        yield executor
+    finally:
+        executor.close()
 
 
 def finish_build(config: BuildConfig, records: list[InstanceRecord]) -> dict[str, Any]:

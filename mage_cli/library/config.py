@@ -13,6 +13,7 @@ from typing import Any, Optional
 
 from mage_cli.config import setting
 from mage_cli.errors import MageError, ResolveError
+from mage_cli.executor.config import ExecutorOptions
 from mage_cli.library.registry import ALL_CATEGORIES
 
 
@@ -55,6 +56,8 @@ class BuildConfig:
     manuals: bool = setting(True, names=("--manuals/--no-manuals",), help="Render the PDF manual and pages.")
     images: bool = setting(True, names=("--images/--no-images",), help="Render PNG page images.")
     jobs: int = setting(1, cli_default=0, min=0, parse=cpu_jobs, help="Worker processes (0: the CPU count).")
+    # where the instances are built (not part of the content: any executor gives the same bytes)
+    run: ExecutorOptions = setting(default_factory=ExecutorOptions, compare=False)
     # render the canonical views and write exact part boxes (needs pybullet)
     boxes: bool = setting(False, names=("--boxes/--no-boxes",),
                           help="Render views and write exact part boxes (pybullet).")

@@ -19,19 +19,20 @@ interrupted build resumes, and the same state always gives the same bytes.
 from __future__ import annotations
 
 import hashlib
-import multiprocessing
 import platform
 import random
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Iterator
+from typing import Any
 
 from mage_cli import __version__
 from mage_cli.errors import MageError
+from mage_cli.executor import Executor
 from mage_cli.fileio import json_line, sha256_file, write_json, write_text_atomic
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.hag.model import Hag
-from mage_cli.library.build import finish_build, iter_build
+from mage_cli.library.build import finish_build, iter_build, open_executor
 from mage_cli.library.variants import build_instance, library_plan
 from mage_cli.synth.aux import aux_samples
 from mage_cli.synth.config import DatasetConfig
@@ -131,19 +132,15 @@ def _appliance_records(job: _ApplianceJob) -> tuple[list[dict], list[dict], list
     return tasks, steps, aux
 
 
-def iter_appliances(config: DatasetConfig) -> Iterator[tuple[list[dict], list[dict], list[dict]]]:
-    """(tasks, closed-loop steps, auxiliary samples) per appliance, in library order."""
+def iter_appliances(config: DatasetConfig, executor: Executor) -> Iterator[tuple[list[dict], list[dict], list[dict]]]:
+    """(tasks, closed-loop steps, auxiliary samples) per appliance, in library order, made on `executor`."""
     lib = config.library
     library = str(lib.out) if lib.boxes else None
     observe = _ObserveJob(str(config.out), config.observation_view, config.observation_size) \
         if config.observations else None
     work = [_ApplianceJob(cat, index, lib.seed, config.tasks_per_appliance, config.none_share, library, observe)
             for cat, index in library_plan(lib.count, lib.categories, lib.split)]
-    if lib.jobs <= 1:
-        yield from map(_appliance_records, work)
-        return
-    with multiprocessing.get_context("spawn").Pool(lib.jobs) as pool:
-        yield from pool.imap(_appliance_records, work, chunksize=8)
+    yield from executor.map(_appliance_records, work, chunksize=8)
 
 
 def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | None = None) -> dict[str, Any]:
@@ -153,30 +150,31 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
         raise MageError("rendering boxes and observation images needs pybullet, which is not installed",
                         fix="pip install 'mage-cli[sim]', or pass --no-boxes --no-observations")
     lib = config.library
-    records = []
-    for record in iter_build(lib):
-        records.append(record)
-        if progress:
-            progress("library", 1)
-    finish_build(lib, records)
-    tasks: list[str] = []
-    steps: list[str] = []
-    aux: list[str] = []
-    counts = {"tasks": {}, "closed_loop": {}, "kinds": {}}
-    images: set[str] = set()
-    for appliance_tasks, appliance_steps, appliance_aux in iter_appliances(config):
-        for t in appliance_tasks:
-            counts["tasks"][t["split"]] = counts["tasks"].get(t["split"], 0) + 1
-        for s in appliance_steps:
-            counts["closed_loop"][s["split"]] = counts["closed_loop"].get(s["split"], 0) + 1
-            kind = s["disturbance"]["kind"]
-            counts["kinds"][kind] = counts["kinds"].get(kind, 0) + 1
-        images.update(r["image"] for r in (*appliance_tasks, *appliance_steps) if r.get("image"))
-        tasks += [json_line(t) for t in appliance_tasks]
-        steps += [json_line(s) for s in appliance_steps]
-        aux += [json_line(a) for a in appliance_aux]
-        if progress:
-            progress("tasks", 1)
+    with open_executor(lib) as executor:  # one runtime for both stages (a Ray start takes seconds)
+        records = []
+        for record in iter_build(lib, executor=executor):
+            records.append(record)
+            if progress:
+                progress("library", 1)
+        finish_build(lib, records)
+        tasks: list[str] = []
+        steps: list[str] = []
+        aux: list[str] = []
+        counts = {"tasks": {}, "closed_loop": {}, "kinds": {}}
+        images: set[str] = set()
+        for appliance_tasks, appliance_steps, appliance_aux in iter_appliances(config, executor):
+            for t in appliance_tasks:
+                counts["tasks"][t["split"]] = counts["tasks"].get(t["split"], 0) + 1
+            for s in appliance_steps:
+                counts["closed_loop"][s["split"]] = counts["closed_loop"].get(s["split"], 0) + 1
+                kind = s["disturbance"]["kind"]
+                counts["kinds"][kind] = counts["kinds"].get(kind, 0) + 1
+            images.update(r["image"] for r in (*appliance_tasks, *appliance_steps) if r.get("image"))
+            tasks += [json_line(t) for t in appliance_tasks]
+            steps += [json_line(s) for s in appliance_steps]
+            aux += [json_line(a) for a in appliance_aux]
+            if progress:
+                progress("tasks", 1)
     write_text_atomic(out / "tasks.jsonl", "".join(line + "\n" for line in tasks))
     write_text_atomic(out / "closed_loop.jsonl", "".join(line + "\n" for line in steps))
     write_text_atomic(out / "aux.jsonl", "".join(line + "\n" for line in aux))

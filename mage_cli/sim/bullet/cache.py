@@ -13,11 +13,12 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import multiprocessing as mp
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
+from mage_cli.executor import Executor, LocalExecutor
 from mage_cli.fileio import write_bytes_atomic
 from mage_cli.hag.io import load_hag_dict
 from mage_cli.hag.model import Hag
@@ -99,7 +100,7 @@ class RenderCache:
             scene.close()
         self._scenes.clear()
 
-    def __enter__(self) -> "RenderCache":
+    def __enter__(self) -> RenderCache:
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -125,22 +126,27 @@ def _render_group(job: _RenderJob) -> tuple[list[str], int]:
         return paths, cache.renders
 
 
+@dataclass(frozen=True)
+class RenderBatch:
+    """The PNGs of a `render_many` call (in input order) and how many of them had to be drawn."""
+
+    paths: list[Path]
+    drawn: int
+
+
 def render_many(items: Sequence[tuple[Mapping[str, Any], Mapping[str, Any]]], root: Path | str,
-                view: str = "front", size: int = 224, jobs: int = 1) -> list[Path]:
-    """Cached PNGs of many (raw HAG dict, state) pairs, in input order; appliances spread over a
-    spawn-context process pool when jobs > 1."""
+                view: str = "front", size: int = 224, jobs: int = 1, executor: Executor | None = None) -> RenderBatch:
+    """Cached PNGs of many (raw HAG dict, state) pairs, one work item per appliance, on `executor`
+    (default: a local pool of `jobs` processes). The images are the same bytes whoever draws them."""
     groups: dict[str, tuple[dict[str, Any], list[int]]] = {}
     for i, (raw, _) in enumerate(items):
         ident = str(raw.get("id"))
         groups.setdefault(ident, (dict(raw), []))[1].append(i)
     work = [_RenderJob(raw, [dict(items[i][1]) for i in idx], str(root), view, int(size)) for raw, idx in groups.values()]
-    if jobs > 1 and len(work) > 1:
-        with mp.get_context("spawn").Pool(min(jobs, len(work))) as pool:
-            results = pool.map(_render_group, work, chunksize=1)
-    else:
-        results = [_render_group(job) for job in work]
+    runner = executor if executor is not None else LocalExecutor(jobs)
+    results = list(runner.map(_render_group, work))
     out: list[Path | None] = [None] * len(items)
     for (_, idx), (paths, _) in zip(groups.values(), results):
         for i, path in zip(idx, paths):
             out[i] = Path(path)
-    return out  # type: ignore[return-value]
+    return RenderBatch(out, sum(drawn for _, drawn in results))  # type: ignore[arg-type]

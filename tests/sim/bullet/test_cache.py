@@ -56,11 +56,13 @@ def test_render_many_with_two_jobs(tmp_path):
     other = build_instance("kettle", 0)
     items = [(RAW, s) for s in states(RAW, 4)] + [(other, s) for s in states(other, 4, seed=1)]
     items.append(items[0])
-    paths = render_many(items, tmp_path / "pool", view="front", size=32, jobs=2)
+    batch = render_many(items, tmp_path / "pool", view="front", size=32, jobs=2)
+    paths = batch.paths
+    assert batch.drawn == len(set(paths))
     assert len(paths) == len(items) and all(p.exists() for p in paths)
     assert paths[0] == paths[-1]
     assert {p.parent.name for p in paths} == {RAW["id"], other["id"]}
-    serial = render_many(items, tmp_path / "serial", view="front", size=32, jobs=1)
+    serial = render_many(items, tmp_path / "serial", view="front", size=32, jobs=1).paths
     assert [p.read_bytes() for p in paths] == [p.read_bytes() for p in serial]
 
 
