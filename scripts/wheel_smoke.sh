@@ -6,7 +6,8 @@
 #
 #   bare    no extras: --help, --version, validate, plan | sim, synth-plans, the shipped data comes
 #           from site-packages, and commands whose extra is missing (train, view, annotate) print
-#           ONE line naming the extra and exit non-zero without a traceback.
+#           ONE line naming the extra and exit non-zero without a traceback (and so does
+#           `--executor ray` without [ray]).
 #   all     the wheel with [all]: the same, then the extras' commands get past their imports
 #           (view renders a sheet, train reaches its own input check, the Gymnasium env steps).
 #   gym029  Gymnasium 0.29 (the last with the `gymnasium.envs` plugin loader) in the bare venv:
@@ -125,6 +126,8 @@ for stage in "${stages[@]}"; do
         expect_missing_extra sim "mage annotate" "$work/bare/bin/mage" annotate hag/microwave.yaml --out annotated
         expect_missing_extra collect "mage collect" "$work/bare/bin/mage" collect hag/microwave.yaml --out collected
         expect_missing_extra review "mage review" "$work/bare/bin/mage" review hag/microwave.yaml --no-browser
+        expect_missing_extra ray "mage library generate --executor ray" "$work/bare/bin/mage" library generate \
+            --out lib --count 1 --no-manuals --executor ray
         ;;
     all)
         check "python -m venv (no system site-packages)" "$python" -m venv "$work/all"

@@ -113,3 +113,22 @@ def test_mage_errors_come_back_as_themselves(ray_runtime) -> None:
     with make_executor("ray") as executor, pytest.raises(MageError) as info:
         list(executor.map(refuse, [7]))
     assert info.value.one_line() == "worker: item 7 is bad (fix: fix it)"
+
+
+@ray_group
+def test_a_local_build_cut_short_resumes_on_ray(ray_runtime, tmp_path: Path,
+                                                capsys: pytest.CaptureFixture[str]) -> None:
+    import shutil
+
+    from mage_cli.cli.app import main
+
+    args = ["library", "generate", "--count", "4", "--no-images", "--categories", "kettle,toaster"]
+    assert main([*args, "--out", str(tmp_path / "whole"), "--jobs", "1"]) == 0
+    assert main([*args, "--out", str(tmp_path / "cut"), "--jobs", "1"]) == 0
+    for folder in sorted(p for p in (tmp_path / "cut").iterdir() if p.is_dir())[:2]:
+        shutil.rmtree(folder)  # as if the run had been killed before these two were written
+    (tmp_path / "cut" / "index.jsonl").unlink()
+    capsys.readouterr()
+    assert main([*args, "--out", str(tmp_path / "cut"), "--executor", "ray"]) == 0
+    assert "(2 resumed)" in capsys.readouterr().err
+    assert _tree(tmp_path / "cut") == _tree(tmp_path / "whole")
