@@ -74,7 +74,7 @@ class StubServer:
 
 def small_bench(root: Path, queries: int) -> Bench:
     """A benchmark of library instances with `queries` open-loop tasks in all (manual text on disk)."""
-    per = -(-queries // len(CATEGORIES))
+    per = -(-queries // len(CATEGORIES)) + 2  # an appliance may have fewer distinct tasks than asked for
     hags, tasks = {}, []
     for cat in CATEGORIES:
         hag = load_hag_dict(build_instance(cat, 200, 0))

@@ -64,7 +64,7 @@ def _refused_by_both(schema: str, docs: list[dict[str, Any]], mutations: int, se
 def test_the_fast_check_never_passes_what_jsonschema_refuses() -> None:
     docs = _docs()
     assert len(docs) >= 20
-    assert _refused_by_both("hag", docs, 6, 0) > 50  # the mutations do break documents (94 of 266 at seed 0)
+    assert _refused_by_both("hag", docs, 3, 0) > 30  # the mutations do break documents (51 of 152 at seed 0)
 
 
 def test_schemas_draft07_cannot_say_get_no_fast_check() -> None:

@@ -190,10 +190,11 @@ def _rebuild_fix(version: str) -> str:
     return f"{version} is an earlier version: rebuild it with the mage release that made it, or use {BENCH_VERSION}"
 
 
-def load_bench(root: Path, version: str | None = None) -> Bench:
-    """Load a built benchmark, checked against the lock of its version (see `verify`)."""
+def load_bench(root: Path, version: str | None = None, *, check: bool = True) -> Bench:
+    """Load a built benchmark, checked against the lock of its version (see `verify`). `check=False`
+    skips the checksums: for an executor's workers, reading a folder the parent has just verified."""
     root = Path(root)
-    version = verify(root, version)
+    version = verify(root, version) if check else resolve_version(root, version)
     ids = (root / "appliances.txt").read_text(encoding="utf-8").split()
     hags = {i: load_hag(root / "hags" / f"{i}.yaml") for i in ids}
     return Bench(root, hags, read_record_file(str(root / "tasks.jsonl"), "task"),

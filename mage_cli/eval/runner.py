@@ -177,26 +177,30 @@ class _Chunk:
     images: tuple[str, str, int] | None  # (observation folder, view, size) when the planner looks at images
 
 
-_WORKER_STATE: dict[tuple[Any, ...], tuple[Bench, Planner, Observations | None]] = {}
+_WORKER_BENCH: dict[tuple[str, str], Bench] = {}
+_WORKER_PLANNER: dict[str, tuple[Planner, Observations | None]] = {}
 
 
 def _worker_state(chunk: _Chunk) -> tuple[Bench, Planner, Observations | None]:
-    """The bench, planner and observations of a worker process, made once per process (a Ray worker
-    answers many chunks; loading a checkpoint for each would cost more than the answers)."""
+    """The bench, planner and observations of a worker process, each made once per process (a Ray
+    worker answers many chunks; loading a checkpoint for each would cost more than the answers). The
+    bench is read without its checksums: the parent verified the folder before sending any work."""
     from mage_cli.eval.bench import load_bench
     from mage_cli.eval.planners import get_planner
 
-    key = (chunk.bench, chunk.version, chunk.planner.name, json.dumps(chunk.planner.options, sort_keys=True,
-                                                                      default=str), chunk.images)
-    if key not in _WORKER_STATE:
-        for _, _, old in _WORKER_STATE.values():
+    where = (chunk.bench, chunk.version)
+    if where not in _WORKER_BENCH:
+        _WORKER_BENCH.clear()
+        _WORKER_BENCH[where] = load_bench(Path(chunk.bench), chunk.version, check=False)
+    key = json.dumps([chunk.planner.name, chunk.planner.options, chunk.images], sort_keys=True, default=str)
+    if key not in _WORKER_PLANNER:
+        for _, old in _WORKER_PLANNER.values():
             if old is not None:
                 old.close()
-        _WORKER_STATE.clear()
+        _WORKER_PLANNER.clear()
         observations = Observations(*chunk.images) if chunk.images else None
-        _WORKER_STATE[key] = (load_bench(Path(chunk.bench), chunk.version),
-                              get_planner(chunk.planner.name, **chunk.planner.options), observations)
-    return _WORKER_STATE[key]
+        _WORKER_PLANNER[key] = (get_planner(chunk.planner.name, **chunk.planner.options), observations)
+    return (_WORKER_BENCH[where], *_WORKER_PLANNER[key])
 
 
 def answer_chunk(chunk: _Chunk) -> tuple[list[dict[str, Any]], float]:

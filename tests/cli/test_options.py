@@ -180,8 +180,8 @@ def test_dataset_config_composes_the_library_config():
                                        "none_share", "boxes", "observations", "observation_view", "observation_size",
                                        "split"]
     names = [leaf.name for leaf in leaves(DatasetConfig)]
-    assert names == ["out", "count", "seed", "categories", "manuals", "images", "jobs", "boxes", "split",
-                     "tasks_per_appliance", "observations"]
+    assert names == ["out", "count", "seed", "categories", "manuals", "images", "jobs", "executor", "ray_address",
+                     "boxes", "split", "tasks_per_appliance", "observations"]
 
 
 def test_eval_config_gives_each_planner_its_declared_options():
@@ -216,6 +216,8 @@ BEFORE = {
         '--boxes/--no-boxes True',
         '--categories None',
         '--count 2120 range 1,None',
+        "--executor 'local'",  # added with the executors (issue 17): local or ray
+        '--ray-address None',
         '--images/--no-images True',
         '--jobs 0 range 0,None',
         '--manuals/--no-manuals True',
@@ -230,8 +232,11 @@ BEFORE = {
         "--bench PosixPath('build/mage-bench')",
         '--bench-version None',  # added with mage-bench-3 (issue 12): score against an older version's lock
         '--categories None',
+        '--concurrency 1 range 1,256',  # added with issue 17: openai queries in flight at once
         "--constrain 'state'",
         '--endpoint None',
+        "--executor 'local'",  # added with the executors (issue 17): local or ray
+        '--ray-address None',
         '--fresh False',
         '--images None',
         '--jobs 1 range 1,None',
@@ -250,6 +255,8 @@ BEFORE = {
         '--boxes/--no-boxes False',
         '--categories None',
         '--count 2120 range 1,None',
+        "--executor 'local'",  # added with the executors (issue 17): local or ray
+        '--ray-address None',
         '--force/--no-force False',
         '--images/--no-images True',
         '--jobs 0 range 0,None',

@@ -36,23 +36,27 @@ def manuals() -> list[tuple[list[pt.PageInput], list[str]]]:
     return [_manual(c, i) for c, i in HELD_OUT]
 
 
-def test_accuracy_on_held_out_generated_manuals(typer, manuals):
+@pytest.fixture(scope="module")
+def predicted(typer, manuals) -> list[list[pt.PageType]]:
+    """The typer's answers for each held-out manual, made once for the tests that read them."""
+    return [typer.predict(pages) for pages, _ in manuals]
+
+
+def test_accuracy_on_held_out_generated_manuals(predicted, manuals):
     right = total = 0
-    for pages, types in manuals:
-        out = typer.predict(pages)
+    for out, (_, types) in zip(predicted, manuals):
         right += sum(o.type == t for o, t in zip(out, types))
         total += len(types)
     assert total > 30
     assert right / total >= 0.95, f"{right}/{total}"
 
 
-def test_same_input_same_output(typer, manuals):
-    pages = manuals[0][0]
-    assert typer.predict(pages) == typer.predict(list(pages))
+def test_same_input_same_output(typer, manuals, predicted):
+    assert typer.predict(list(manuals[0][0])) == predicted[0]
 
 
-def test_evidence_and_confidence(typer, manuals):
-    for o in typer.predict(manuals[1][0]):
+def test_evidence_and_confidence(predicted):
+    for o in predicted[1]:
         assert o.type in pt.PAGE_TYPES
         assert 0.0 <= o.confidence <= 1.0
         assert o.evidence and "\n" not in o.evidence and o.evidence.startswith("classifier: ")

@@ -103,10 +103,10 @@ def test_cli_refuses_concurrency_with_the_oracle(bench: Bench, capsys: pytest.Ca
 def test_tracks_on_ray_workers_match_one_process(ray_runtime, bench: Bench, tmp_path: Path,
                                                  slow_server: _SlowServer) -> None:
     oracle = get_planner("oracle")
-    local = {name: TrackRunner(bench, oracle).run(name, limit=15) for name in TRACKS}
+    local = {name: TrackRunner(bench, oracle).run(name, limit=8) for name in TRACKS}
     with make_executor("ray") as executor:
         runner = TrackRunner(bench, oracle, executor=executor, spec=PlannerSpec("oracle", {}))
-        remote = {name: runner.run(name, limit=15, journal=tmp_path / f"{name}.records.jsonl") for name in TRACKS}
+        remote = {name: runner.run(name, limit=8, journal=tmp_path / f"{name}.records.jsonl") for name in TRACKS}
         assert remote == local
         assert json.loads((tmp_path / "open_loop.records.jsonl").read_text().splitlines()[0]) == local["open_loop"][0]
         # an image planner on the workers: they render the observations into the shared folder

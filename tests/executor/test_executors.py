@@ -58,11 +58,13 @@ def test_library_and_dataset_on_ray_match_local_bytes(ray_runtime, tmp_path: Pat
     for name, extra in (("local", ["--jobs", "2"]), ("ray", ["--executor", "ray"])):
         assert main(["library", "generate", "--out", str(tmp_path / f"lib-{name}"), "--count", "5", "--no-images",
                      "--categories", "kettle,microwave,oven", *extra]) == 0
-        assert main(["dataset", "build", "--out", str(tmp_path / f"ds-{name}"), "--count", "3", "--tasks", "2",
-                     "--no-images", "--no-boxes", "--no-observations", *extra]) == 0
+        # boxes and observation images are rendered by the workers (pybullet scenes of their own)
+        assert main(["dataset", "build", "--out", str(tmp_path / f"ds-{name}"), "--count", "2", "--tasks", "2",
+                     "--no-manuals", "--categories", "kettle,toaster", "--boxes", "--observations", *extra]) == 0
     assert _tree(tmp_path / "lib-local") == _tree(tmp_path / "lib-ray")
     assert len(_tree(tmp_path / "lib-ray")) > 10
     assert _tree(tmp_path / "ds-local") == _tree(tmp_path / "ds-ray")
+    assert any(p.suffix == ".png" for p in (tmp_path / "ds-ray" / "observations").rglob("*"))
 
 
 @ray_group
