@@ -64,7 +64,6 @@ def _word_recall(reference: str, hypothesis: str) -> float:
     """Share of the reference's words (a multiset, case folded) that OCR read, in any order: CER also counts
     a different reading order of columns and boxes, this counts only what was read."""
     import re
-    from collections import Counter
 
     ref = Counter(re.findall(r"\w+", reference.lower()))
     hyp = Counter(re.findall(r"\w+", hypothesis.lower()))

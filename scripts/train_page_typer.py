@@ -221,7 +221,6 @@ def train(x: np.ndarray, y: np.ndarray, hand: np.ndarray | None = None) -> dict[
     scale[scale < 1e-3] = 1.0
     z = (x - mean) / scale
     counts = np.bincount(y, minlength=k).astype(float)
-    class_w = 1.0 / np.sqrt(np.maximum(counts, 1.0))
     hand = np.zeros(len(y), dtype=bool) if hand is None else hand
     sample_w = np.zeros(len(y))
     for part, mass in ((~hand, 1.0 - HAND_WEIGHT if hand.any() else 1.0), (hand, HAND_WEIGHT)):

@@ -28,8 +28,8 @@ DROPS = {  # path -> the reason it is dropped
     "/docs/range.pdf": "decoy: brochure (2 pages, no instructions)",
     f"/docs/{OTHER}-manual.pdf": f"another product: names {OTHER}, not {MODEL}",
     f"/docs/{SLUG}-energy-label.pdf": "not followed: link scores",
-    "/download?id=7": f"duplicate of ",
-    "/download?id=8": f"duplicate of ",
+    "/download?id=7": "duplicate of ",
+    "/download?id=8": "duplicate of ",
     "/docs/care-instructions.pdf": "not a PDF: HTML",
     "/docs/addendum.pdf": "empty: 0 bytes",
 }
@@ -98,7 +98,7 @@ def test_keeps_exactly_the_user_manual_and_the_quick_start_guide(site, first):
 def test_the_target_comes_from_the_start_page(site, first):
     start = first[0][0]
     assert start.kind == "visited" and start.depth == 0 and f"target {MODEL}" in start.message
-    assert target_from_page(f"<title>Shop</title><h1>Kelvor KX-2150 dishwasher</h1>") == "KX-2150"
+    assert target_from_page("<title>Shop</title><h1>Kelvor KX-2150 dishwasher</h1>") == "KX-2150"
     assert target_from_page("<title>Kelvor KX2150 | Kelvor</title>") == "KX2150"
     assert target_from_page("<h1>All dishwashers</h1>") is None
 

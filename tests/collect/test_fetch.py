@@ -147,7 +147,7 @@ def test_allowlist_checks_every_hop_and_matches_subdomains_and_ports(site):
 
 def test_redirects_are_followed_within_the_allowlist(site):
     model = product()["model"]
-    site.redirect("/go/manual", f"/go/manual-2#frag")
+    site.redirect("/go/manual", "/go/manual-2#frag")
     site.redirect("/go/manual-2", site.url(f"/docs/{model}-user-manual.pdf"), status=301)
     got = Fetcher(config(site)).get(site.url("/go/manual"))
     assert got.final_url == site.url("/go/manual-2")[:-len("/go/manual-2")] + f"/docs/{model}-user-manual.pdf"

@@ -3,7 +3,6 @@ split and its image; the same bytes on a rerun; a one-line refusal of an existin
 
 from __future__ import annotations
 
-import io
 import json
 from pathlib import Path
 

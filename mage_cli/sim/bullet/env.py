@@ -19,7 +19,7 @@ from mage_cli.errors import MageError
 from mage_cli.hag.io import load_hag_dict
 from mage_cli.hag.model import Hag
 from mage_cli.plan.action import Action
-from mage_cli.sim.gym_plugin import ENV_ID, register_envs
+from mage_cli.sim.gym_plugin import ENV_ID, register_envs  # noqa: F401 - ENV_ID re-exported beside the env
 from mage_cli.sim.bullet.render import render
 from mage_cli.sim.bullet.scene import ApplianceScene
 from mage_cli.sim.symbolic.engine import Simulator
