@@ -99,7 +99,6 @@ def test_cli_refuses_concurrency_with_the_oracle(bench: Bench, capsys: pytest.Ca
     assert len(err.splitlines()) == 1 and err.startswith("error: --concurrency:")
 
 
-@pytest.mark.xdist_group("ray")
 def test_tracks_on_ray_workers_match_one_process(ray_runtime, bench: Bench, tmp_path: Path,
                                                  slow_server: _SlowServer) -> None:
     oracle = get_planner("oracle")

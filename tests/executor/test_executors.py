@@ -12,7 +12,6 @@ import pytest
 from mage_cli.errors import MageError, ResolveError
 from mage_cli.executor import ExecutorError, LocalExecutor, make_executor
 
-ray_group = pytest.mark.xdist_group("ray")
 
 
 def _tree(root: Path) -> dict[str, bytes]:
@@ -51,7 +50,6 @@ def test_missing_ray_extra_is_one_line(monkeypatch: pytest.MonkeyPatch, tmp_path
     assert "--executor ray needs the optional dependency 'ray'" in err and "mage-cli[ray]" in err
 
 
-@ray_group
 def test_library_and_dataset_on_ray_match_local_bytes(ray_runtime, tmp_path: Path) -> None:
     from mage_cli.cli.app import main
 
@@ -67,7 +65,6 @@ def test_library_and_dataset_on_ray_match_local_bytes(ray_runtime, tmp_path: Pat
     assert any(p.suffix == ".png" for p in (tmp_path / "ds-ray" / "observations").rglob("*"))
 
 
-@ray_group
 def test_bench_part_on_ray_matches_local_bytes(ray_runtime, tmp_path: Path) -> None:
     from mage_cli.eval.bench import build_bench
 
@@ -80,7 +77,6 @@ def test_bench_part_on_ray_matches_local_bytes(ray_runtime, tmp_path: Path) -> N
     assert len(list((tmp_path / "ray" / "hags").glob("*.yaml"))) == 3
 
 
-@ray_group
 def test_ray_retries_a_killed_worker(ray_runtime, tmp_path: Path) -> None:
     marker = tmp_path / "killed"
 
@@ -95,7 +91,6 @@ def test_ray_retries_a_killed_worker(ray_runtime, tmp_path: Path) -> None:
     assert marker.exists()
 
 
-@ray_group
 def test_ray_gives_up_after_its_retries(ray_runtime) -> None:
     from mage_cli.executor.ray_backend import RayExecutor
 
@@ -107,7 +102,6 @@ def test_ray_gives_up_after_its_retries(ray_runtime) -> None:
     assert "lost its Ray worker 1 times" in info.value.one_line() and "rerun" in info.value.one_line()
 
 
-@ray_group
 def test_mage_errors_come_back_as_themselves(ray_runtime) -> None:
     def refuse(x: int) -> int:
         raise MageError(f"item {x} is bad", where="worker", fix="fix it")
@@ -117,7 +111,6 @@ def test_mage_errors_come_back_as_themselves(ray_runtime) -> None:
     assert info.value.one_line() == "worker: item 7 is bad (fix: fix it)"
 
 
-@ray_group
 def test_a_local_build_cut_short_resumes_on_ray(ray_runtime, tmp_path: Path,
                                                 capsys: pytest.CaptureFixture[str]) -> None:
     import shutil
