@@ -15,10 +15,9 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import sys
 import tempfile
-import threading
 import time
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
 from mage_cli.eval.bench import Bench
@@ -29,47 +28,20 @@ from mage_cli.library.manual import render_manual
 from mage_cli.library.variants import build_instance
 from mage_cli.synth.plans import SynthConfig, tasks_for_hag
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the checkout: the tests' loopback chat stub
+from tests.eval.chat_stub import ChatStub  # noqa: E402
+
 CATEGORIES = ("microwave", "kettle", "oven", "washing_machine", "air_fryer", "coffee_machine", "rice_cooker",
               "toaster", "dishwasher", "blender")
 
 
-class StubServer:
-    """A threaded loopback chat-completions server: sleeps `delay` s, then answers with the task's
-    reference plan (found by its instruction) so the records are real scores."""
+def reference_plans(plans: dict[str, str]):
+    """The chat answer for a request: the reference plan of the task whose instruction it carries."""
+    def answer(body: dict) -> str:
+        text = body["messages"][1]["content"][-1]["text"]
+        return next((plan for instruction, plan in plans.items() if f"Instruction: {instruction}\n" in text), "wait(1s)")
 
-    def __init__(self, delay: float, plans: dict[str, str]) -> None:
-        self.delay, self.plans = delay, plans
-        self.in_flight = self.most = self.requests = 0
-        lock = threading.Lock()
-        outer = self
-
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self) -> None:  # noqa: N802 - the http.server hook
-                with lock:
-                    outer.in_flight += 1
-                    outer.requests += 1
-                    outer.most = max(outer.most, outer.in_flight)
-                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-                text = body["messages"][1]["content"][-1]["text"]
-                answer = next((plan for instruction, plan in outer.plans.items()
-                               if f"Instruction: {instruction}\n" in text), "wait(1s)")
-                time.sleep(outer.delay)
-                reply = json.dumps({"choices": [{"message": {"content": answer}}]}).encode()
-                self.send_response(200)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(reply)))
-                self.end_headers()
-                self.wfile.write(reply)
-                with lock:
-                    outer.in_flight -= 1
-
-            def log_message(self, *args: object) -> None:
-                pass
-
-        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self.httpd.daemon_threads = True
-        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
-        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
+    return answer
 
 
 def small_bench(root: Path, queries: int) -> Bench:
@@ -92,21 +64,21 @@ def main() -> None:
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         bench = small_bench(Path(tmp), args.queries)
-        server = StubServer(args.delay, {t["instruction"]: t["plan_text"] for t in bench.tasks})
+        server = ChatStub(reference_plans({t["instruction"]: t["plan_text"] for t in bench.tasks}), args.delay)
         planner = get_planner("openai", endpoint=server.url, model="stub")
         results, reference = {}, None
         for level in (int(x) for x in args.levels.split(",")):
-            server.most = server.requests = 0
+            server.most, server.requests = 0, []
             started = time.perf_counter()
             records = TrackRunner(bench, planner, concurrency=level).run("open_loop")
             wall = time.perf_counter() - started
             reference = reference if reference is not None else records
-            results[level] = {"wall_s": round(wall, 3), "requests": server.requests, "most_in_flight": server.most,
+            results[level] = {"wall_s": round(wall, 3), "requests": len(server.requests), "most_in_flight": server.most,
                               "same_records": records == reference,
                               "success": round(sum(r["scores"]["sim_success"] for r in records) / len(records), 3)}
             print(f"concurrency {level:3d}: {len(records)} queries in {wall:.2f} s "
-                  f"({server.requests} requests, at most {server.most} at once)")
-        server.httpd.shutdown()
+                  f"({len(server.requests)} requests, at most {server.most} at once)")
+        server.close()
     base = results[min(results)]["wall_s"]
     for level, figures in results.items():
         figures["speedup"] = round(base / figures["wall_s"], 2)

@@ -3,41 +3,17 @@
 from __future__ import annotations
 
 import json
-import threading
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
-from typing import Callable, Iterator
+from typing import Iterator
 
 import pytest
 
 from mage_cli.eval.planners import PlannerError, PlanQuery, StepQuery, get_planner
 from mage_cli.hag.io import load_hag
+from tests.eval.chat_stub import ChatStub
 
 
-class _Server:
-    def __init__(self, answers: list[str] | Callable[[dict], str]) -> None:
-        self.answers = answers
-        self.requests: list[dict] = []
-        outer = self
-
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self) -> None:  # noqa: N802
-                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-                outer.requests.append({"path": self.path, "body": body})
-                answer = outer.answers(body) if callable(outer.answers) else outer.answers.pop(0)
-                reply = json.dumps({"choices": [{"message": {"content": answer}}]}).encode()
-                self.send_response(200)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(reply)))
-                self.end_headers()
-                self.wfile.write(reply)
-
-            def log_message(self, *args: object) -> None:
-                pass
-
-        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
-        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
+_Server = ChatStub  # answers from a list or a function of the request; `.requests` records them
 
 
 @pytest.fixture

@@ -4,11 +4,8 @@ the openai planner's queries in threads give the same records as one process."""
 from __future__ import annotations
 
 import json
-import threading
-import time
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
-from typing import Iterator
+from typing import Callable, Iterator
 
 import pytest
 
@@ -17,64 +14,38 @@ from mage_cli.eval.images import Observations
 from mage_cli.eval.planners import get_planner
 from mage_cli.eval.runner import EvalError, PlannerSpec, TrackRunner
 from mage_cli.executor import make_executor
+from tests.eval.chat_stub import ChatStub
 
 TRACKS = ("grounding", "open_loop", "closed_loop", "sequential")
 
 
-class _SlowServer:
-    """Answers each chat request after `delay` s with the reference plan of the task it names (or, for
-    a step query, the reference step after the executed history); counts requests in flight."""
+def _reference_answers(bench: Bench) -> Callable[[dict], str]:
+    """A chat answer for each request: the reference plan of the task it names, or for a step query the
+    reference step after the executed history."""
+    plans = {t["instruction"]: t["plan_text"].splitlines() for t in bench.tasks}
+    plans.update({s["instruction"]: s["reference_plan"].splitlines() for s in bench.steps})
 
-    def __init__(self, bench: Bench, delay: float) -> None:
-        self.in_flight = self.most = 0
-        plans = {t["instruction"]: t["plan_text"].splitlines() for t in bench.tasks}
-        plans.update({s["instruction"]: s["reference_plan"].splitlines() for s in bench.steps})
-        lock = threading.Lock()
-        outer = self
+    def answer(body: dict) -> str:
+        text = body["messages"][1]["content"][-1]["text"]
+        plan = next((p for instruction, p in plans.items() if f"Instruction: {instruction}\n" in text), ["wait(1s)"])
+        if "Executed so far:" not in text:
+            return "\n".join(plan)
+        history = text.split("Executed so far:\n", 1)[1].split("\nAvailable actions:", 1)[0]
+        history = history.split("\nCurrent observation:", 1)[0]
+        count = 0 if history.startswith("(nothing yet)") else len(history.splitlines())
+        return plan[min(count, len(plan) - 1)]
 
-        def answer(text: str) -> str:
-            plan = next((p for instruction, p in plans.items() if f"Instruction: {instruction}\n" in text), ["wait(1s)"])
-            if "Executed so far:" not in text:
-                return "\n".join(plan)
-            done = text.split("Executed so far:\n", 1)[1].split("\n", 1)[0]
-            history = text.split("Executed so far:\n", 1)[1].split("\nCurrent observation:", 1)[0]
-            count = 0 if done == "(nothing yet)" else len(history.split("\nAvailable actions:", 1)[0].splitlines())
-            return plan[min(count, len(plan) - 1)]
-
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self) -> None:  # noqa: N802
-                with lock:
-                    outer.in_flight += 1
-                    outer.most = max(outer.most, outer.in_flight)
-                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-                reply = json.dumps({"choices": [{"message": {
-                    "content": answer(body["messages"][1]["content"][-1]["text"])}}]}).encode()
-                time.sleep(delay)
-                self.send_response(200)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(reply)))
-                self.end_headers()
-                self.wfile.write(reply)
-                with lock:
-                    outer.in_flight -= 1
-
-            def log_message(self, *args: object) -> None:
-                pass
-
-        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self.httpd.daemon_threads = True
-        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
-        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
+    return answer
 
 
 @pytest.fixture
-def slow_server(bench: Bench) -> Iterator[_SlowServer]:
-    server = _SlowServer(bench, delay=0.05)
+def slow_server(bench: Bench) -> Iterator[ChatStub]:
+    server = ChatStub(_reference_answers(bench), delay=0.05)
     yield server
-    server.httpd.shutdown()
+    server.close()
 
 
-def test_concurrent_openai_queries_give_the_same_records(bench: Bench, slow_server: _SlowServer) -> None:
+def test_concurrent_openai_queries_give_the_same_records(bench: Bench, slow_server: ChatStub) -> None:
     planner = get_planner("openai", endpoint=slow_server.url, model="stub")
     serial = {name: TrackRunner(bench, planner).run(name, limit=12) for name in ("open_loop", "sequential")}
     assert slow_server.most == 1
@@ -100,7 +71,7 @@ def test_cli_refuses_concurrency_with_the_oracle(bench: Bench, capsys: pytest.Ca
 
 
 def test_tracks_on_ray_workers_match_one_process(ray_runtime, bench: Bench, tmp_path: Path,
-                                                 slow_server: _SlowServer) -> None:
+                                                 slow_server: ChatStub) -> None:
     oracle = get_planner("oracle")
     local = {name: TrackRunner(bench, oracle).run(name, limit=8) for name in TRACKS}
     with make_executor("ray") as executor:
