@@ -363,9 +363,9 @@ class TrackRunner:
         by_appliance: dict[str, list[str]] = {}
         for item in pending:
             by_appliance.setdefault(item["appliance"], []).append(item["id"])
-        images = ((str(self.observations.root), self.observations.view, self.observations.size)
+        images = ((str(self.observations.root.resolve()), self.observations.view, self.observations.size)
                   if self.observations is not None else None)
-        chunks = [_Chunk(str(self.bench.root), self.bench.version, self.spec, name, tuple(ids), images)
+        chunks = [_Chunk(str(Path(self.bench.root).resolve()), self.bench.version, self.spec, name, tuple(ids), images)
                   for ids in by_appliance.values()]
         for records, cpu in self.executor.map(answer_chunk, chunks):
             self.worker_cpu.setdefault(name, [0.0])[0] += cpu

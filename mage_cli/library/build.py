@@ -196,7 +196,8 @@ def iter_build(config: BuildConfig, *, force: bool = False, executor: Executor |
     if not force:
         _check_resume(config)
     write_json(config.out / MANIFEST, _manifest(config, None))
-    tasks = [(cat, index, config.seed, str(config.out), config.manuals, config.images, config.boxes)
+    # absolute: a worker on another node (or another working folder) writes into the same folder
+    tasks = [(cat, index, config.seed, str(Path(config.out).resolve()), config.manuals, config.images, config.boxes)
              for cat, index in library_plan(config.count, config.categories, config.split)]
     if executor is not None:
         yield from executor.map(build_one, tasks, chunksize=4)

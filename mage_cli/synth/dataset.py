@@ -135,8 +135,8 @@ def _appliance_records(job: _ApplianceJob) -> tuple[list[dict], list[dict], list
 def iter_appliances(config: DatasetConfig, executor: Executor) -> Iterator[tuple[list[dict], list[dict], list[dict]]]:
     """(tasks, closed-loop steps, auxiliary samples) per appliance, in library order, made on `executor`."""
     lib = config.library
-    library = str(lib.out) if lib.boxes else None
-    observe = _ObserveJob(str(config.out), config.observation_view, config.observation_size) \
+    library = str(Path(lib.out).resolve()) if lib.boxes else None
+    observe = _ObserveJob(str(Path(config.out).resolve()), config.observation_view, config.observation_size) \
         if config.observations else None
     work = [_ApplianceJob(cat, index, lib.seed, config.tasks_per_appliance, config.none_share, library, observe)
             for cat, index in library_plan(lib.count, lib.categories, lib.split)]

@@ -142,11 +142,12 @@ def render_many(items: Sequence[tuple[Mapping[str, Any], Mapping[str, Any]]], ro
     for i, (raw, _) in enumerate(items):
         ident = str(raw.get("id"))
         groups.setdefault(ident, (dict(raw), []))[1].append(i)
-    work = [_RenderJob(raw, [dict(items[i][1]) for i in idx], str(root), view, int(size)) for raw, idx in groups.values()]
+    folder = str(Path(root).resolve())  # absolute, for workers with another working folder
+    work = [_RenderJob(raw, [dict(items[i][1]) for i in idx], folder, view, int(size)) for raw, idx in groups.values()]
     runner = executor if executor is not None else LocalExecutor(jobs)
     results = list(runner.map(_render_group, work))
     out: list[Path | None] = [None] * len(items)
     for (_, idx), (paths, _) in zip(groups.values(), results):
         for i, path in zip(idx, paths):
-            out[i] = Path(path)
+            out[i] = Path(root) / Path(path).relative_to(folder)  # under `root` as the caller named it
     return RenderBatch(out, sum(drawn for _, drawn in results))  # type: ignore[arg-type]
