@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import difflib
 from pathlib import Path
 from typing import Annotated
 
@@ -10,9 +11,10 @@ import typer
 from mage_cli.cli.console import check_output_dir, check_output_file, confirm_size, log
 from mage_cli.cli.options import derive
 from mage_cli.errors import MageError
-from mage_cli.extras import requires_extra
+from mage_cli.extras import check_installed
 from mage_cli.synth.config import DatasetConfig
 
+EXPORT_FORMATS = ("sharegpt", "hf")
 MAX_COUNT = 100_000  # appliances one build makes without --yes (the paper: 2,120)
 MAX_TASKS = 1_000_000  # tasks in all without --yes (the paper: about 55,000)
 
@@ -28,12 +30,11 @@ def build(
     """Build library + tasks.jsonl + closed_loop.jsonl + dataset.json (counts, seed, versions, checksums)."""
     from tqdm import tqdm
 
-    from mage_cli.executor import check_executor
     from mage_cli.synth.dataset import build_dataset
 
     out, count, tasks = config.out, config.library.count, config.tasks_per_appliance
     check_output_dir(out)
-    check_executor(config.library.run.executor, config.library.run.ray_address)
+    config.library.run.check()
     confirm_size(count, MAX_COUNT, "appliances", yes)
     confirm_size(count * tasks, MAX_TASKS, f"tasks ({count:,} appliances x {tasks:,})", yes, "--count x --tasks")
     bars = {"library": tqdm(total=count, desc="library", unit="inst"),
@@ -65,15 +66,13 @@ def export(
     which), or with --format hf as a Hugging Face `datasets` folder that `datasets.load_dataset(OUT, CONFIG)`
     reads."""
     kind = format.strip().lower()
-    if kind not in ("sharegpt", "hf"):
-        close = "hf" if kind.startswith("h") else "sharegpt"
-        raise MageError(f"unknown export format {format!r}", where="--format", fix=f"did you mean {close!r}? "
-                        "(sharegpt or hf)")
+    if kind not in EXPORT_FORMATS:
+        close = difflib.get_close_matches(kind, EXPORT_FORMATS, n=1)
+        raise MageError(f"unknown export format {format!r}", where="--format",
+                        fix=(f"did you mean {close[0]!r}? " if close else "") + f"({' or '.join(EXPORT_FORMATS)})")
     if kind == "hf":
         check_output_dir(out)
-        with requires_extra("mage dataset export --format hf"):
-            import datasets  # noqa: F401 - checked here, so a missing extra is one line before any work
-
+        check_installed("mage dataset export --format hf", "datasets", "pyarrow")  # one line before any work
         from mage_cli.synth.hf_export import export_hf
 
         summary = export_hf(dataset, out)

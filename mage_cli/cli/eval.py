@@ -5,7 +5,7 @@ verify the benchmark."""
 from __future__ import annotations
 
 import time
-from contextlib import closing, nullcontext
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated, Callable, List, Optional
 
@@ -34,15 +34,11 @@ def bench_build(run: ExecutorOptions,
                                                               "bytes).")] = 1) -> None:
     """Rebuild mage-bench deterministically and check it against the committed checksums."""
     from mage_cli.eval.bench import build_bench, verify
-    from mage_cli.executor import check_executor, make_executor
 
     check_output_dir(out)
-    check_executor(run.executor, run.ray_address)
-    executor = make_executor(run.executor, jobs=jobs, address=run.ray_address)
-    try:
+    run.check()
+    with run.open(jobs) as executor:
         build_bench(out, executor)
-    finally:
-        executor.close()
     verify(out)
     log(f"mage-bench written to {out} and verified")
 
@@ -89,7 +85,6 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
     from mage_cli.eval.planners import get_planner
     from mage_cli.eval.report import markdown, paper_table, write_report
     from mage_cli.eval.runner import PlannerSpec, TrackRunner, check_concurrency, open_run
-    from mage_cli.executor import LocalExecutor, check_executor, executors, make_executor
     from mage_cli.eval.tracks import summarize, tracks
 
     # every check before any work: a bad option must not cost a model load or a half-written run
@@ -107,8 +102,8 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
     if track != "all":
         tracks.get(track)  # unknown names raise with "did you mean"
     names = LANDED_TRACKS if track == "all" else (track.strip().lower().replace("-", "_"),)
-    check_executor(config.run.executor, config.run.ray_address)  # unknown names: "did you mean"
-    local = executors.get(config.run.executor) is LocalExecutor
+    config.run.check()  # unknown names: "did you mean"
+    local = config.run.is_local()
     options = config.planner_options()
     try:
         chosen = get_planner(planner, **options)
@@ -129,11 +124,10 @@ def evaluate(ctx: typer.Context, config: EvalConfig) -> None:
             log(f"{out}: resuming the earlier run (--fresh to start over)")
     data = load_bench(bench, version)
     results = {}
-    executor = None if local else make_executor(
-        config.run.executor, jobs=config.jobs, address=config.run.ray_address)
+    executor = None if local else config.run.open(config.jobs)  # local: the forked workers of --jobs
     runner = TrackRunner(data, chosen, jobs=config.jobs, observations=Observations(folder) if folder else None,
                          executor=executor, spec=PlannerSpec(planner, options), concurrency=config.concurrency)
-    with runner, closing(executor) if executor is not None else nullcontext():
+    with runner, executor if executor is not None else nullcontext():
         for name in names:
             records = runner.run(name, limit=config.limit, categories=cats, progress=_progress(),
                                  journal=out / f"{name}.records.jsonl" if out is not None else None)

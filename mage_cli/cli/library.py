@@ -57,12 +57,11 @@ def generate(
     """Generate instances (HAG + manual each) with index.jsonl and library.json; interrupted runs resume."""
     from tqdm import tqdm
 
-    from mage_cli.executor import check_executor
     from mage_cli.library.build import finish_build, iter_build
 
     out, count = config.out, config.count
     check_output_dir(out)
-    check_executor(config.run.executor, config.run.ray_address)
+    config.run.check()
     confirm_size(count, MAX_COUNT, "instances (about 0.1 s and 0.2 MB each with manuals)", yes)
     records = []
     for record in tqdm(iter_build(config, force=force), total=count, desc="library", unit="inst", file=None):

@@ -9,12 +9,7 @@ from typing import Annotated
 
 import typer
 
-from mage_cli.cli.console import (
-    check_output_dir,
-    check_output_file,
-    log,
-    read_text_input,
-)
+from mage_cli.cli.console import check_output_dir, check_output_file, log, read_text_input
 from mage_cli.cli.options import derive
 from mage_cli.errors import MageError
 from mage_cli.executor.config import ExecutorOptions
@@ -45,7 +40,6 @@ def observe(
     out: Annotated[Path | None, typer.Option("--out", "-o", help="Write here (atomically) instead of stdout.")] = None,
 ) -> None:
     """Render (cached: each distinct state once) and reference the observation image of every state."""
-    from mage_cli.executor import check_executor, make_executor
     from mage_cli.hag.io import load_hag
     from mage_cli.sim.symbolic.engine import Simulator
     from mage_cli.synth.jsonl import write_records
@@ -55,7 +49,7 @@ def observe(
 
     check_output_file(out)
     check_output_dir(images, "--images")
-    check_executor(run.executor, run.ray_address)
+    run.check()
     kind, rows = _read(records)
     hags: dict[str, tuple] = {}
     wanted: list[list[dict]] = []  # the states each row needs an image of
@@ -77,11 +71,8 @@ def observe(
                             where=records, fix="pass records written by synth-plans, whose plans are verified")
         wanted.append([sim.to_dict(s) for s in path.states])
     items = [(hags[row["hag"]][0].raw, state) for row, states in zip(rows, wanted) for state in states]
-    executor = make_executor(run.executor, jobs=jobs, address=run.ray_address)
-    try:
+    with run.open(jobs) as executor:
         batch = render_many(items, images, view, size, executor=executor)
-    finally:
-        executor.close()
     names = iter(str(p.relative_to(images)) for p in batch.paths)
     for row, states in zip(rows, wanted):
         if kind == "closed_loop":

@@ -177,11 +177,11 @@ class _Chunk:
     images: tuple[str, str, int] | None  # (observation folder, view, size) when the planner looks at images
 
 
-_WORKER_BENCH: dict[tuple[str, str], Bench] = {}
+_WORKER_BENCH: dict[tuple[str, str], tuple[Bench, dict[str, dict[str, Any]]]] = {}  # with its tasks by id
 _WORKER_PLANNER: dict[str, tuple[Planner, Observations | None]] = {}
 
 
-def _worker_state(chunk: _Chunk) -> tuple[Bench, Planner, Observations | None]:
+def _worker_state(chunk: _Chunk) -> tuple[Bench, dict[str, dict[str, Any]], Planner, Observations | None]:
     """The bench, planner and observations of a worker process, each made once per process (a Ray
     worker answers many chunks; loading a checkpoint for each would cost more than the answers). The
     bench is read without its checksums: the parent verified the folder before sending any work."""
@@ -191,7 +191,8 @@ def _worker_state(chunk: _Chunk) -> tuple[Bench, Planner, Observations | None]:
     where = (chunk.bench, chunk.version)
     if where not in _WORKER_BENCH:
         _WORKER_BENCH.clear()
-        _WORKER_BENCH[where] = load_bench(Path(chunk.bench), chunk.version, check=False)
+        bench = load_bench(Path(chunk.bench), chunk.version, check=False)
+        _WORKER_BENCH[where] = (bench, {t["id"]: t for t in bench.tasks})
     key = json.dumps([chunk.planner.name, chunk.planner.options, chunk.images], sort_keys=True, default=str)
     if key not in _WORKER_PLANNER:
         for _, old in _WORKER_PLANNER.values():
@@ -200,16 +201,15 @@ def _worker_state(chunk: _Chunk) -> tuple[Bench, Planner, Observations | None]:
         _WORKER_PLANNER.clear()
         observations = Observations(*chunk.images) if chunk.images else None
         _WORKER_PLANNER[key] = (get_planner(chunk.planner.name, **chunk.planner.options), observations)
-    return (_WORKER_BENCH[where], *_WORKER_PLANNER[key])
+    return (*_WORKER_BENCH[where], *_WORKER_PLANNER[key])
 
 
 def answer_chunk(chunk: _Chunk) -> tuple[list[dict[str, Any]], float]:
     """Executor worker: the records of one chunk's queries and the CPU seconds they took."""
     started = time.process_time()
-    bench, planner, observations = _worker_state(chunk)
+    bench, tasks_by_id, planner, observations = _worker_state(chunk)
     track = tracks.get(chunk.track)
     part = track.only(bench, set(chunk.ids))
-    tasks_by_id = {t["id"]: t for t in bench.tasks}
     records = list(track(part, planner, _Context(part, tasks_by_id, observations)))
     return records, time.process_time() - started
 

@@ -4,12 +4,7 @@ from __future__ import annotations
 
 import multiprocessing
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from typing import (
-    Any,
-    Protocol,
-    TypeVar,
-    runtime_checkable,
-)
+from typing import Any, Protocol, TypeVar, runtime_checkable
 
 from mage_cli.errors import MageError
 from mage_cli.registry import Registry
@@ -36,6 +31,10 @@ class Executor(Protocol):
     def close(self) -> None:
         """Release what the executor holds (worker processes, a cluster connection it opened)."""
         ...
+
+    def __enter__(self) -> "Executor": ...
+
+    def __exit__(self, *exc: object) -> None: ...
 
 
 class LocalExecutor:

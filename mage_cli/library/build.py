@@ -13,7 +13,6 @@ from __future__ import annotations
 import json
 from collections import Counter
 from collections.abc import Iterator
-from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -22,7 +21,7 @@ import yaml
 
 from mage_cli import __version__
 from mage_cli.errors import MageError
-from mage_cli.executor import Executor, make_executor
+from mage_cli.executor import Executor
 from mage_cli.fileio import dump_yaml, sha256_hex, write_json, write_jsonl
 from mage_cli.hag.io import save_hag
 from mage_cli.hag.validate import check_hag
@@ -202,18 +201,8 @@ def iter_build(config: BuildConfig, *, force: bool = False, executor: Executor |
     if executor is not None:
         yield from executor.map(build_one, tasks, chunksize=4)
         return
-    with open_executor(config) as own:
+    with config.run.open(config.jobs) as own:
         yield from own.map(build_one, tasks, chunksize=4)
-
-
-@contextmanager
-def open_executor(config: BuildConfig) -> Iterator[Executor]:
-    """The executor `config.run` names, for `config.jobs` workers, closed afterwards."""
-    executor = make_executor(config.run.executor, jobs=config.jobs, address=config.run.ray_address)
-    try:
-        yield executor
-    finally:
-        executor.close()
 
 
 def finish_build(config: BuildConfig, records: list[InstanceRecord]) -> dict[str, Any]:

@@ -32,7 +32,7 @@ from mage_cli.executor import Executor
 from mage_cli.fileio import json_line, sha256_file, write_json, write_text_atomic
 from mage_cli.hag.io import load_hag, load_hag_dict
 from mage_cli.hag.model import Hag
-from mage_cli.library.build import finish_build, iter_build, open_executor
+from mage_cli.library.build import finish_build, iter_build
 from mage_cli.library.variants import build_instance, library_plan
 from mage_cli.synth.aux import aux_samples
 from mage_cli.synth.config import DatasetConfig
@@ -150,7 +150,7 @@ def build_dataset(config: DatasetConfig, progress: Callable[[str, int], None] | 
         raise MageError("rendering boxes and observation images needs pybullet, which is not installed",
                         fix="pip install 'mage-cli[sim]', or pass --no-boxes --no-observations")
     lib = config.library
-    with open_executor(lib) as executor:  # one runtime for both stages (a Ray start takes seconds)
+    with lib.run.open(lib.jobs) as executor:  # one runtime for both stages (a Ray start takes seconds)
         records = []
         for record in iter_build(lib, executor=executor):
             records.append(record)

@@ -134,9 +134,9 @@ def _card(manifest: dict[str, Any], counts: dict[str, dict[str, int]], sums: dic
               "Written by `mage dataset export --format hf` from a `mage dataset build` folder: tasks with plans "
               "(open_loop), disturbed steps with their corrective action (closed_loop), part boxes on rendered "
               "views (grounding) and auxiliary questions (aux). Nested fields (states, plans, goals) are JSON text.",
-              "", "## Counts", "", "| config | " + " | ".join(sorted({s for c in counts.values() for s in c})) + " |"]
+              "", "## Counts", ""]
     splits = sorted({s for c in counts.values() for s in c})
-    lines.append("|---|" + "---|" * len(splits))
+    lines += ["| config | " + " | ".join(splits) + " |", "|---|" + "---|" * len(splits)]
     for config, by_split in counts.items():
         lines.append(f"| {config} | " + " | ".join(str(by_split.get(s, 0)) for s in splits) + " |")
     lines += ["", "## Build config", "", "```json", json.dumps(manifest.get("config", {}), indent=1, sort_keys=True),
@@ -152,12 +152,14 @@ def export_hf(root: Path, out: Path, *, shard_rows: int = SHARD_ROWS) -> HFExpor
 
     datasets.disable_progress_bars()  # the CLI reports what was written; datasets' bars would only add noise
     try:
-        return _export(root, out, shard_rows, datasets.Dataset)
+        return _export(root, out, shard_rows)
     finally:
         datasets.enable_progress_bars()
 
 
-def _export(root: Path, out: Path, shard_rows: int, Dataset: Any) -> HFExportSummary:  # noqa: N803 - the class
+def _export(root: Path, out: Path, shard_rows: int) -> HFExportSummary:
+    from datasets import Dataset
+
     root, out = Path(root), Path(out)
     manifest = _open_dataset(root)
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
