@@ -69,7 +69,7 @@ def export(
     if kind not in EXPORT_FORMATS:
         close = difflib.get_close_matches(kind, EXPORT_FORMATS, n=1)
         raise MageError(f"unknown export format {format!r}", where="--format",
-                        fix=(f"did you mean {close[0]!r}? " if close else "") + f"({' or '.join(EXPORT_FORMATS)})")
+                        fix=(f"did you mean {close[0]!r}? " if close else "") + f"use {' or '.join(EXPORT_FORMATS)}")
     if kind == "hf":
         check_output_dir(out)
         check_installed("mage dataset export --format hf", "datasets", "pyarrow")  # one line before any work
