@@ -7,7 +7,7 @@
 #   bare    no extras: --help, --version, validate, plan | sim, synth-plans, the shipped data comes
 #           from site-packages, and commands whose extra is missing (train, view, annotate) print
 #           ONE line naming the extra and exit non-zero without a traceback (and so does
-#           `--executor ray` without [ray]).
+#           `--executor ray` without [ray], `dataset export --format hf` without [hf]).
 #   all     the wheel with [all]: the same, then the extras' commands get past their imports
 #           (view renders a sheet, train reaches its own input check, the Gymnasium env steps).
 #   gym029  Gymnasium 0.29 (the last with the `gymnasium.envs` plugin loader) in the bare venv:
@@ -128,6 +128,8 @@ for stage in "${stages[@]}"; do
         expect_missing_extra review "mage review" "$work/bare/bin/mage" review hag/microwave.yaml --no-browser
         expect_missing_extra ray "mage library generate --executor ray" "$work/bare/bin/mage" library generate \
             --out lib --count 1 --no-manuals --executor ray
+        expect_missing_extra hf "mage dataset export --format hf" "$work/bare/bin/mage" dataset export dataset \
+            --format hf --out hf
         ;;
     all)
         check "python -m venv (no system site-packages)" "$python" -m venv "$work/all"
