@@ -11,7 +11,7 @@ import sys
 import typer
 
 from mage_cli import __version__
-from mage_cli.cli import actions, annotate, collect, dataset, eval as eval_cmd, inject, library, observe, pending, plan, review, sim, stats, synth_plans, train, validate, view
+from mage_cli.cli import actions, annotate, collect, dataset, eval as eval_cmd, inject, library, observe, pending, plan, review, robot, sim, stats, synth_plans, train, validate, view
 from mage_cli.errors import MageError, NotLandedError
 
 app = typer.Typer(
@@ -23,7 +23,7 @@ app = typer.Typer(
     rich_markup_mode=None,
 )
 
-for module in (validate, collect, library, actions, plan, sim, synth_plans, inject, dataset, stats, eval_cmd, train, annotate, review, view, observe, pending):
+for module in (validate, collect, library, actions, plan, sim, synth_plans, inject, dataset, stats, eval_cmd, train, annotate, review, view, observe, robot, pending):
     module.register(app)
 
 

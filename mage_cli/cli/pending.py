@@ -5,9 +5,7 @@ from __future__ import annotations
 import typer
 
 # command -> (issue number, what it will do)
-PENDING: dict[str, tuple[int | None, str]] = {
-    "robot": (None, "drive a robot arm with a planner"),
-}
+PENDING: dict[str, tuple[int | None, str]] = {}
 
 
 def _pending(name: str, issue: int | None, what: str) -> typer.models.CommandFunctionType:

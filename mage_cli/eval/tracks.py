@@ -129,7 +129,7 @@ def _parsed(text: str) -> list[str]:
     return [format_call(name, args) for name, args in find_actions(text)]
 
 
-def _first_action(text: str) -> tuple[Action | None, str | None]:
+def first_action(text: str) -> tuple[Action | None, str | None]:
     """The first well-formed action in an answer, or why there is none."""
     for line in text.splitlines():
         if line.strip():
@@ -185,7 +185,7 @@ def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[
                           manual_images=ctx.images(hag.id), observation=observation, initial=task["initial"],
                           state=step["state"], goal=task["goal_conditions"])
         output, error = _ask(lambda: planner.next_action(query))
-        action, why = _first_action(output)
+        action, why = first_action(output)
         sim = ctx.sim(hag.id)
         on_path = 0.0
         if action is not None:
@@ -207,7 +207,7 @@ def closed_loop(bench: Bench, planner: Planner, ctx: _Context) -> Iterator[dict[
                "failure": error or (why if not on_path else None)}
 
 
-class _Episode:
+class EpisodeGoal:
     """A task's goal judged along an episode: a plain goal on the current state (`Simulator.satisfies`,
     as always), an extended one (`{"$goal": 2, ...}`) on every state visited so far (its ordering
     constraints follow the monitor's flags)."""
@@ -251,7 +251,7 @@ def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) 
                           goal=task["goal_conditions"])
         plan_text, error = _ask(lambda: planner.plan(query))
         state = sim.from_dict(task["initial"])
-        episode = _Episode(sim, task["goal_conditions"], state)
+        episode = EpisodeGoal(sim, task["goal_conditions"], state)
         history: list[str] = []
         budget = 2 * task["steps"] + 4
         disturb_at = set(rng.sample(range(1, task["steps"] + 1), k=min(2, task["steps"]))) if task["steps"] > 1 else set()
@@ -267,7 +267,7 @@ def sequential(bench: Bench, planner: Planner, ctx: _Context, *, seed: int = 0) 
                              manual_pages=ctx.pages(hag.id), manual_images=ctx.images(hag.id), observation=seen,
                              initial=task["initial"], state=current, goal=task["goal_conditions"])
             output, error = _ask(lambda: planner.next_action(step))
-            action, why = _first_action(output)
+            action, why = first_action(output)
             if action is None:
                 failure = error or why
                 break

@@ -33,13 +33,11 @@ def test_eval_with_a_missing_checkpoint_is_one_clear_line() -> None:
     assert len(lines) == 1 and "no-such-ckpt" in lines[0] and "fix:" in lines[0]
 
 
-@pytest.mark.parametrize("stage", ["robot"])
-def test_pending_stage_says_so_and_exits_2(stage: str) -> None:
-    result = run_mage(stage, "--track", "sequential", "--model", "ckpt/")
-    assert result.returncode == 2
-    assert result.stdout == ""
+def test_robot_with_an_unknown_noise_level_is_one_clear_line(tiny_oven_path: Path, tmp_path: Path) -> None:
+    result = run_mage("robot", "run", str(tiny_oven_path), "--out", str(tmp_path / "ep"), "--noise", "loud")
+    assert result.returncode == 1 and result.stdout == ""
     lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith(f"mage {stage}: not landed yet")
+    assert len(lines) == 1 and "loud" in lines[0] and "off, low, high" in lines[0]
 
 
 def test_plan_then_sim_reaches_goal(tiny_oven_path: Path) -> None:

@@ -187,8 +187,14 @@ TABLE: list[Case] = [
     case("observe", "{emptyplan}"), case("observe", "{tasks}", "--out", "/proc/x"), case("observe", "{tasks}", "--images", "{file}"),
     case("observe", "{tasks}", "--size", "0", code=U), case("observe", "{nohag}", "--images", "obs", block=("pybullet",)),
     case("observe", "-", stdin=""),
-    # ---- pending stages: one line, exit 2
-    case("robot", code=U),
+    # ---- robot
+    case("robot", "run", code=U), case("robot", "run", "nosuch.yaml", "--out", "ep"), case("robot", "run", "{oven}", code=U),
+    case("robot", "run", "{oven}", "--out", "ep", "--noise", "loud"), case("robot", "run", "{oven}", "--out", "ep", "--planner", "orcle"),
+    case("robot", "run", "{oven}", "--out", "ep", "--planner", "hf"), case("robot", "run", "{oven}", "--out", "ep", "--task", "nosuch"),
+    case("robot", "run", "{oven}", "--out", "/proc/x"), case("robot", "run", "{oven}", "--out", "ep", "--plan", "nosuch.txt"),
+    case("robot", "run", "{oven}", "--out", "ep", "--goal", "nosuch=1"), case("robot", "run", "{oven}", "--out", "ep", "--max-steps", "0", code=U),
+    case("robot", "reach", code=U), case("robot", "reach", "nosuch.yaml"), case("robot", "table", code=U),
+    case("robot", "table", "--bench", "nosuch", "--out", "t"), case("robot", "table", "--bench", "{empty}", "--out", "t"),
 ]
 
 

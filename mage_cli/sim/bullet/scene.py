@@ -352,6 +352,12 @@ class ApplianceScene:
                 p.resetBasePositionAndOrientation(self.object_body[obj.id], pos.tolist(), [0, 0, 0, 1],
                                                   physicsClientId=self.client)
 
+    def show(self, state: Mapping[str, Any]) -> None:
+        """Redraw the displays for `state` without moving any joint or object (robot mode: physics owns them)."""
+        self.values.update({k: v for k, v in state.items() if k in self.values})
+        for pid in self.displays:
+            self._set_display(pid)
+
     def _set_display(self, part_id: str) -> None:
         """Show the display's current lines; the texture changes only when its text does."""
         lines = display_lines(self.hag, self.displays[part_id], self.values)
