@@ -77,6 +77,15 @@ class RobotBackend(Protocol):
         ...
 
 
+def pybullet_reset_object(world: RobotWorld, obj_id: str, pos: np.ndarray) -> None:
+    """Put an object at `pos`, at rest (episode start only)."""
+    import pybullet as p
+
+    body = world.scene.object_body[obj_id]
+    p.resetBasePositionAndOrientation(body, pos.tolist(), [0, 0, 0, 1], physicsClientId=world.client)
+    p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=world.client)
+
+
 class PandaBackend:
     """A Franka Panda in the pybullet scene of one HAG appliance."""
 
@@ -103,6 +112,11 @@ class PandaBackend:
         scene.set_state(scene.initial_state() | self.sim.to_dict(self.state))
         self.world.release()
         self.world.drop()
+        self.world.home()
+        values = self.sim.to_dict(self.state)
+        for obj in self.hag.objects:  # where robot mode keeps them (a slot's object waits on top, over it)
+            where = str(values[obj.id]).removeprefix(HELD)
+            pybullet_reset_object(self.world, obj.id, self.primitives.location_pose(where, obj.id))
         self.primitives.anchor_objects()
         self._sync()
         self.world.settle(0.2)
@@ -293,7 +307,7 @@ class PandaBackend:
 
     def _object_moves(self, action: Action) -> list[Action]:
         """Objects are read back by where they are: picked, carried, put down."""
-        read = self.world.scene.read_state()
+        read = self.primitives.read_objects()
         current = self.sim.to_dict(self.state)
         out = []
         for obj in self.hag.objects:

@@ -97,7 +97,7 @@ def _run(backend: PandaBackend, hag: Hag, task: dict[str, Any], planner: Planner
     budget = config.max_steps or (len(plan) if plan is not None else 2 * steps + 4)
     ended = "budget"
     for turn in range(1, budget + 1):
-        if judge.met(backend.state):
+        if plan is None and judge.met(backend.state):  # a given plan runs to its end (open loop)
             ended = "goal"
             break
         if plan is not None:
@@ -123,7 +123,9 @@ def _run(backend: PandaBackend, hag: Hag, task: dict[str, Any], planner: Planner
         images.append(result.image)
         paths.append(_save(frames_dir, turn, result.image))
     else:
-        if judge.met(backend.state):
+        if plan is not None:
+            ended = "plan"
+        elif judge.met(backend.state):
             ended = "goal"
     success = bool(judge.met(backend.state))
     record = {

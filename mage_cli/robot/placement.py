@@ -20,8 +20,8 @@ from mage_cli.sim.bullet import geometry as g
 from mage_cli.sim.bullet.scene import ApplianceScene
 
 PRE_CONTACT = 0.06  # metres out along the normal where every approach starts
-DISTANCES = (0.35, 0.45, 0.55)
-DROPS = (0.6, 0.5, 0.7)
+DISTANCES = (0.3, 0.4, 0.5, 0.6)
+DROPS = (0.6, 0.5, 0.7, 0.4)
 ROTARY_KINDS = ("knob", "dial")
 SLIDE_KINDS = ("slider", "lever")
 
@@ -109,9 +109,10 @@ def candidate_bases(scene: ApplianceScene, parts: dict[str, Touch]) -> list[tupl
 TILTS = (0.0, 35.0, 60.0)  # degrees an approach may lean from the normal towards the robot
 
 
-def approach_directions(touch: Touch, base: np.ndarray, scene: ApplianceScene) -> list[np.ndarray]:
+def approach_directions(touch: Touch, base: np.ndarray, scene: ApplianceScene,
+                        point: np.ndarray | None = None) -> list[np.ndarray]:
     """Outward approach directions to try: the face normal, then leaning towards the robot's base."""
-    towards = base - touch_point(scene, touch)
+    towards = base - (touch_point(scene, touch) if point is None else point)
     towards -= touch.normal * float(np.dot(towards, touch.normal))
     if np.linalg.norm(towards) < 1e-6:
         return [touch.normal]

@@ -21,8 +21,9 @@ from enum import Enum
 import numpy as np
 import pybullet as p
 
+from mage_cli.robot.arm import FINGER_OPEN as A_FINGER_OPEN
 from mage_cli.robot.noise import NoiseSource
-from mage_cli.robot.placement import PRE_CONTACT, Touch, approach_orientation, body_position
+from mage_cli.robot.placement import PRE_CONTACT, Touch, approach_directions, approach_orientation, body_position
 from mage_cli.robot.world import RobotWorld
 from mage_cli.sim.bullet import geometry as g
 
@@ -36,6 +37,7 @@ HINGE_SHARE = 0.95  # of a door's or lid's swing the gripper leads it through; t
 HINGE_GRASPS = (0.9, 0.7, 0.5, 0.35)  # where along a panel (from the hinge) the gripper may take it
 HINGE_TURN = 0.5  # of the panel's turn the gripper's own orientation follows (the grasp pivots)
 REGRASP_ANGLE = np.radians(120.0)  # a turn longer than this is done in several grasps
+SHELL_CLEARANCE = 0.05  # metres off the appliance's outermost point that transits keep
 FRONT_CLEARANCE = 0.08  # metres in front of the appliance (and its open doors) that carried objects pass
 REACHED = 0.015  # metres: a pose the arm ends farther from was blocked
 
@@ -99,16 +101,19 @@ class Primitives:
 
     def _transit(self, target: np.ndarray, orn: tuple[float, ...], normal: np.ndarray | None = None) -> Motion:
         """Back out from where the gripper is, then over to `target` (a pre-contact pose whose outward
-        direction is `normal`): round the corner first when the target is on another face."""
+        direction is `normal`) through the free space off that side of the appliance: out past the body and
+        everything standing out of it now (open doors, pulled drawers), across, and in."""
         w = self.world
         here, here_orn = w.ee_pose()
         back = here - _z_axis(here_orn) * 0.06
         w.move_line(back, here_orn, speed=TRANSIT_SPEED)
         if normal is not None:
-            out = float(np.dot(target - back, normal))
-            if out > 0.03:  # the target stands farther out along its normal: go out first
-                corner = back + normal * out
-                w.move_line(corner, p.getQuaternionSlerp(here_orn, orn, 0.5), speed=TRANSIT_SPEED)
+            shell = self._outer_extent(normal) + SHELL_CLEARANCE
+            lifted = [point + normal * (shell - float(np.dot(point, normal))) for point in (back, target)]
+            if float(np.dot(back, normal)) < shell - 0.01:
+                w.move_line(lifted[0], p.getQuaternionSlerp(here_orn, orn, 0.5), speed=TRANSIT_SPEED)
+            if float(np.dot(target, normal)) < shell - 0.01:
+                w.move_line(lifted[1], orn, speed=TRANSIT_SPEED)
         if not w.move_line(target, orn, speed=TRANSIT_SPEED):
             # no straight path the seeded IK can follow: a joint-space move to the target's solution
             sol = w.solve(target, orn)
@@ -118,6 +123,18 @@ class Primitives:
         if not w.settle_at(target, REACHED / 3):
             return Motion.failed(FailureKind.BLOCKED, "the arm was stopped on its way to the part")
         return Motion()
+
+    def _outer_extent(self, normal: np.ndarray) -> float:
+        """How far along `normal` the appliance reaches now: its body and every moving part's link, and the
+        objects resting on or beside it (not the one in hand)."""
+        w = self.world
+        c = w.client
+        boxes = [p.getAABB(w.scene.body, -1, physicsClientId=c)]
+        boxes += [p.getAABB(w.scene.body, t.link, physicsClientId=c) for t in w.touches.values()]
+        held = w.holding.body if w.holding is not None else None
+        boxes += [p.getAABB(b, -1, physicsClientId=c) for b in w.scene.object_body.values() if b != held]
+        return max(float(max(np.dot(lo, normal), np.dot(hi, normal))) for lo, hi in
+                   ((np.array(lo), np.array(hi)) for lo, hi in boxes) for _ in (0,))
 
     def _reachable(self, part_id: str) -> Motion:
         r = self.world.reach.get(part_id)
@@ -318,46 +335,101 @@ class Primitives:
             p.removeConstraint(cid, physicsClientId=self.world.client)
 
     def _object_direction(self, location: str) -> np.ndarray:
-        """Objects are reached from above, or through the opening of the hollow they sit in."""
+        """Objects are reached from above, or through the opening of the hollow they sit in (from above
+        when that hollow is a drawer's, pulled out)."""
         scene = self.world.scene
         owner = scene._cavity_owner(location)
         if owner is not None and owner in scene.parts:
+            if scene.joints[owner].kind == "prismatic":
+                return np.array([0.0, 0.0, 1.0])
             return scene.joints[owner].normal / np.linalg.norm(scene.joints[owner].normal)
-        if location.startswith("zone_"):
+        if location.startswith("zone_") or self._drop_in(location):
             return np.array([0.0, 0.0, 1.0])  # on the appliance's top
         # beside the appliance, on the floor: from the robot's side, so the forearm stays off the body
         return np.array([0.0, -1.0, 0.0])
+
+    def _object_approach(self, location: str, centre: np.ndarray) -> np.ndarray | None:
+        """The first approach to an object at `centre` (its way in, then leaning towards the robot) whose
+        pre-contact and contact poses the arm reaches; None when none is."""
+        w = self.world
+        first = self._object_direction(location)
+        touch = Touch("object", -1, "object", np.zeros(3), first, first, centre)
+        for direction in approach_directions(touch, w.placement.base, w.scene, centre):
+            orn = approach_orientation(direction)
+            pre = w.solve(centre + direction * (PRE_CONTACT + w.scene.object_size() / 2), orn)
+            if pre.reachable and w.solve(centre, orn, pre.joints).reachable:
+                return direction
+        return None
+
+    def location_pose(self, location: str, obj_id: str) -> np.ndarray:
+        """Where an object rests at `location` in robot mode: the scene's pose, except for a place inside
+        the body that the scene gives no hollow (a toaster's slot, a kettle's spout): that is entered from
+        the top, so the object rests on the top face, over the opening."""
+        scene = self.world.scene
+        if self._drop_in(location):
+            s = scene.object_size()
+            slot = [o.id for o in scene.hag.objects].index(obj_id)
+            rank = [l.id for l in scene.hag.locations if self._drop_in(l.id)].index(location)
+            x = (rank - 0.5 * (len(scene.hag.objects) - 1) + slot * 0.5) * s * 1.2
+            return np.array([x, 0.0, scene.dims[2] + s / 2 + 0.002])
+        pose = scene.location_pose(location, obj_id)
+        owner = scene._cavity_owner(location)
+        if owner is not None and owner in self.world.bank.joints and scene.joints[owner].kind == "prismatic":
+            spec = scene.joints[owner]  # a drawer's hollow goes where the drawer goes
+            pose = pose + spec.axis / np.linalg.norm(spec.axis) * self.world.bank.positions()[owner]
+        return pose
+
+    def _drop_in(self, location: str) -> bool:
+        scene = self.world.scene
+        loc = next((l for l in scene.hag.locations if l.id == location), None)
+        return bool(loc is not None and loc.inside and scene._location_cavity(location) is None)
+
+    def read_objects(self) -> dict[str, str]:
+        """Each object's value read from where it is: the nearest location (robot-mode poses), held while
+        the hand holds it."""
+        w = self.world
+        out = {}
+        for obj in w.scene.hag.objects:
+            pos = np.array(p.getBasePositionAndOrientation(w.scene.object_body[obj.id], physicsClientId=w.client)[0])
+            nearest = min(obj.locations, key=lambda loc: float(np.linalg.norm(self.location_pose(loc, obj.id) - pos)))
+            held = w.holding is not None and w.holding.what == obj.id
+            out[obj.id] = f"held:{nearest}" if held else nearest
+        return out
 
     def pick(self, obj_id: str, location: str) -> Motion:
         """Grasp an object where it is and lift it to the held pose."""
         w = self.world
         body = w.scene.object_body[obj_id]
         centre = np.array(p.getBasePositionAndOrientation(body, physicsClientId=w.client)[0])
-        d = self._object_direction(location)
-        touch = _object_touch(obj_id, centre, d)
-        reach = w.solve(centre + d * PRE_CONTACT, approach_orientation(d))
-        if not reach.reachable:
+        d = self._object_approach(location, centre)
+        if d is None:
             return Motion.failed(FailureKind.OUT_OF_REACH, f"{obj_id} is out of the arm's reach")
+        touch = _object_touch(obj_id, centre, d)
         self._unanchor(obj_id)
         grabbed = self._grasp_object(touch, body, obj_id, d)
         if not grabbed.ok:
             self._anchor(obj_id, body)
             return grabbed
-        w.move_line(w.ee_pose()[0] + d * 0.06, w.ee_pose()[1], speed=GRASP_SPEED)
-        lifted = w.scene.location_pose(location, obj_id) + np.array([0, 0, 0.08])
-        return self._carry_to(lifted)
+        ee, orn = w.ee_pose()
+        w.move_line(ee + d * 0.03 + np.array([0.0, 0.0, 0.04]), orn, speed=GRASP_SPEED)  # off its support, and up
+        w.settle(0.1)
+        return Motion()
 
     def _grasp_object(self, touch: Touch, body: int, obj_id: str, d: np.ndarray) -> Motion:
+        """Fingers around the object and shut; an object wider than the open fingers (8 cm) is taken by
+        contact with shut fingers instead. Either way a constraint holds it where the fingers touch it."""
         w = self.world
         orn = approach_orientation(d)
-        w.set_fingers(0.04, 0.1)
+        wide = w.scene.object_size() > 2 * A_FINGER_OPEN - 0.005
+        w.set_fingers(0.0 if wide else A_FINGER_OPEN, 0.1)
         moved = self._transit(touch.origin + d * (PRE_CONTACT + w.scene.object_size() / 2), orn, d)
         if not moved.ok:
             return moved
         w.move_line(touch.origin, orn, speed=GRASP_SPEED, stop=lambda: w.touching(body))
-        w.set_fingers(0.0, 0.25)
+        if not wide:
+            w.set_fingers(0.0, 0.25)
         if not w.touching(body):
-            w.set_fingers(0.04, 0.1)
+            w.set_fingers(A_FINGER_OPEN, 0.1)
             return Motion.failed(FailureKind.MISSED, f"the gripper closed without touching {obj_id}")
         w.attach(body, -1, obj_id, seat=w.scene.object_size() / 2 + 0.01)
         w.settle(0.2)
@@ -403,14 +475,14 @@ class Primitives:
         w = self.world
         if w.holding is None or w.holding.what != obj_id:
             return Motion.failed(FailureKind.MISSED, f"the gripper does not hold {obj_id}")
-        return self._carry_to(w.scene.location_pose(destination, obj_id) + np.array([0, 0, 0.08]))
+        return self._carry_to(self.location_pose(destination, obj_id) + np.array([0, 0, 0.08]))
 
     def place(self, obj_id: str, location: str) -> Motion:
         """Put the held object down at `location` and let go."""
         w = self.world
         if w.holding is None or w.holding.what != obj_id:
             return Motion.failed(FailureKind.MISSED, f"the gripper does not hold {obj_id}")
-        target = w.scene.location_pose(location, obj_id)
+        target = self.location_pose(location, obj_id)
         d = self._object_direction(location)
         carried = self._carry_to(target + d * 0.02)
         body = w.holding.body

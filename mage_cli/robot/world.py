@@ -187,6 +187,16 @@ class RobotWorld:
         self.drive()
         self.step(int(seconds / DT))
 
+    def home(self) -> None:
+        """The arm at its park pose, at rest, fingers open (an episode's start)."""
+        self.q = A.PARK.copy()
+        self.fingers = A.FINGER_OPEN
+        for j, q in zip(A.ARM_JOINTS, self.q):
+            p.resetJointState(self.robot, j, float(q), 0.0, physicsClientId=self.client)
+        for j in A.FINGER_JOINTS:
+            p.resetJointState(self.robot, j, A.FINGER_OPEN, 0.0, physicsClientId=self.client)
+        self.drive()
+
     def retreat(self, distance: float = 0.08) -> None:
         """Back out along the gripper's axis, away from what it worked on."""
         here, orn = self.ee_pose()
