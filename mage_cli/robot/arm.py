@@ -9,6 +9,7 @@ joint motors cannot follow (docs/robot-design.md).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -29,7 +30,9 @@ FINGER_OPEN = 0.04  # metres per finger
 IK_ROUNDS = 4
 # starting poses for the IK besides the caller's seed: the rest pose, elbow lower, wrist flipped, reaching low
 IK_SEEDS = (REST, np.array([0.0, 0.3, 0.0, -1.8, 0.0, 2.2, 0.785]), np.array([0.0, -0.3, 0.0, -2.2, 0.0, 2.0, -0.785]),
-            np.array([0.0, 0.6, 0.0, -1.2, 0.0, 1.9, 0.785]), np.array([0.0, -0.8, 0.0, -2.6, 0.0, 1.6, 0.785]))
+            np.array([0.0, 0.6, 0.0, -1.2, 0.0, 1.9, 0.785]), np.array([0.0, -0.8, 0.0, -2.6, 0.0, 1.6, 0.785]),
+            np.array([0.3, 0.9, -0.3, -1.0, 0.2, 2.4, 0.785]), np.array([-0.3, 0.9, 0.3, -1.0, -0.2, 2.4, 0.785]),
+            np.array([0.0, 1.2, 0.0, -0.6, 0.0, 2.6, 0.0]))
 IK_TOLERANCE = 0.005  # metres: a pose the IK misses by more is out of reach
 
 
@@ -103,11 +106,25 @@ def _cost(found: IkSolution) -> float:
 
 
 class ShadowIk:
-    """Null-space IK on a Panda of its own client, refined over a few rounds from a seed."""
+    """Null-space IK on a Panda of its own client, refined over a few rounds from a seed. Given a `scene`
+    (an appliance scene of its own), it also checks arm poses for collisions with the appliance."""
 
-    def __init__(self, base: np.ndarray, yaw: float) -> None:
-        self.client = p.connect(p.DIRECT)
+    def __init__(self, base: np.ndarray, yaw: float, scene: Any = None) -> None:
+        self.scene = scene
+        self.client = scene.client if scene is not None else p.connect(p.DIRECT)
         self.robot = load_panda(self.client, base, yaw)
+
+    def collides(self, joints: np.ndarray, parts: dict[int, float], allowed: tuple[int, ...] = ()) -> bool:
+        """Whether the arm at `joints` touches the appliance with its joints at `parts` (link -> position),
+        other than its links `allowed`."""
+        if self.scene is None:
+            return False
+        self._set(joints)
+        body = self.scene.body
+        for link, q in parts.items():
+            p.resetJointState(body, link, q, physicsClientId=self.client)
+        p.performCollisionDetection(physicsClientId=self.client)
+        return any(c[4] not in allowed for c in p.getContactPoints(self.robot, body, physicsClientId=self.client))
 
     def move_base(self, base: np.ndarray, yaw: float) -> None:
         """Stand the shadow arm elsewhere (trying placements without loading the arm again)."""
@@ -125,14 +142,16 @@ class ShadowIk:
         return np.array(state[4]), tuple(state[5])
 
     def solve(self, pos: np.ndarray, orn: tuple[float, ...] | None, seed: np.ndarray | None = None,
-              tolerance: float = 5e-4, restarts: bool = True) -> IkSolution:
+              tolerance: float = 5e-4, restarts: bool = True, starts: int | None = None) -> IkSolution:
         """Arm joints reaching (`pos`, `orn`; any orientation when None): refined from `seed`, then, while the
         answer is not within `tolerance` metres, from the other starting poses (null-space IK has local
-        minima). Without `restarts` only the seed is refined: a path's waypoints must not jump branches."""
+        minima). Without `restarts` only the seed is refined: a path's waypoints must not jump branches;
+        `starts` caps how many starting poses are tried (a quick check)."""
         best: IkSolution | None = None
-        starts = ([seed] if seed is not None else []) + (list(IK_SEEDS) if restarts or seed is None else [])
-        for start in starts:
-            found = self._refine(pos, orn, np.array(start, dtype=float), tolerance)
+        tried = ([seed] if seed is not None else []) + (list(IK_SEEDS) if restarts or seed is None else [])
+        rounds = IK_ROUNDS if starts is None else 2
+        for start in tried[:starts]:
+            found = self._refine(pos, orn, np.array(start, dtype=float), tolerance, rounds)
             if best is None or _cost(found) < _cost(best):
                 best = found
             if best.error < tolerance and best.angle_error < 0.01:
@@ -140,10 +159,11 @@ class ShadowIk:
         assert best is not None
         return best
 
-    def _refine(self, pos: np.ndarray, orn: tuple[float, ...] | None, joints: np.ndarray, tolerance: float) -> IkSolution:
+    def _refine(self, pos: np.ndarray, orn: tuple[float, ...] | None, joints: np.ndarray, tolerance: float,
+                rounds: int = IK_ROUNDS) -> IkSolution:
         ranges = (UPPER - LOWER).tolist()
         best: IkSolution | None = None
-        for _ in range(IK_ROUNDS):
+        for _ in range(rounds):
             self._set(joints)
             extra = {} if orn is None else {"targetOrientation": list(orn)}
             out = p.calculateInverseKinematics(
@@ -163,5 +183,7 @@ class ShadowIk:
 
     def close(self) -> None:
         """Disconnect the shadow client."""
-        if p.isConnected(self.client):
+        if self.scene is not None:
+            self.scene.close()
+        elif p.isConnected(self.client):
             p.disconnect(self.client)

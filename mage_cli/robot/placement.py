@@ -106,7 +106,8 @@ def candidate_bases(scene: ApplianceScene, parts: dict[str, Touch]) -> list[tupl
     return out
 
 
-TILTS = (0.0, 35.0, 60.0)  # degrees an approach may lean from the normal towards the robot
+TILTS = (0.0, 35.0, 60.0)
+ROLLS = (0.0, np.pi / 2, -np.pi / 2)  # turns of the gripper about its approach axis (the wrist's range)  # degrees an approach may lean from the normal towards the robot
 
 
 def approach_directions(touch: Touch, base: np.ndarray, scene: ApplianceScene,
@@ -124,9 +125,9 @@ def approach_directions(touch: Touch, base: np.ndarray, scene: ApplianceScene,
     return out
 
 
-def approach_orientation(direction: np.ndarray) -> tuple[float, ...]:
-    """The gripper pointing along -`direction` (into the part)."""
-    return A.look_along(-direction)
+def approach_orientation(direction: np.ndarray, roll: float = 0.0) -> tuple[float, ...]:
+    """The gripper pointing along -`direction` (into the part), turned `roll` about that axis."""
+    return A.look_along(-direction, roll)
 
 
 @dataclass(frozen=True)
@@ -136,6 +137,7 @@ class Reach:
     direction: np.ndarray
     error: float
     tilt: float = 0.0  # degrees the approach leans from the face normal
+    roll: float = 0.0  # radians the gripper is turned about its approach axis
 
     @property
     def ok(self) -> bool:
@@ -143,9 +145,12 @@ class Reach:
         return self.error <= A.IK_TOLERANCE
 
 
-def reach(ik: A.ShadowIk, scene: ApplianceScene, parts: dict[str, Touch], base: np.ndarray) -> dict[str, Reach]:
-    """Per part, the first approach direction whose pre-contact and contact poses the IK reaches
-    (or the best one), with the larger IK error of the two poses."""
+def reach(ik: A.ShadowIk, scene: ApplianceScene, parts: dict[str, Touch], base: np.ndarray,
+          quick: bool = False) -> dict[str, Reach]:
+    """Per part, the first approach direction (and gripper roll) whose pre-contact and contact poses the
+    IK reaches (or the best one), with the larger IK error of the poses. `quick` tries one roll and three
+    IK starting poses: enough to rank placements, which are then checked in full."""
+    rolls, starts = (ROLLS[:1], 2) if quick else (ROLLS, None)
     out = {}
     for pid, touch in parts.items():
         point = touch_point(scene, touch)
@@ -154,37 +159,71 @@ def reach(ik: A.ShadowIk, scene: ApplianceScene, parts: dict[str, Touch], base: 
         out_point = point + touch.axis * max(spec.positions) if touch.kind == "pull" and spec.positions else None
         best: Reach | None = None
         for tilt, direction in zip(TILTS, approach_directions(touch, base, scene)):
-            orn = approach_orientation(direction)
-            pre = ik.solve(point + direction * PRE_CONTACT, orn)
-            at = ik.solve(point, orn, pre.joints)
-            poses = [pre, at]
-            if out_point is not None:
-                poses.append(ik.solve(out_point + direction * PRE_CONTACT, orn, pre.joints))
-            error = max(s.error for s in poses) + (0.0 if max(s.angle_error for s in poses) <= 0.1 else 1.0)
-            if best is None or error < best.error:
-                best = Reach(direction, error, tilt)
-            if best.ok:
+            for roll in rolls:
+                orn = approach_orientation(direction, roll)
+                pre = ik.solve(point + direction * PRE_CONTACT, orn, starts=starts)
+                at = ik.solve(point, orn, pre.joints, starts=starts)
+                poses = [pre, at]
+                if out_point is not None:
+                    poses.append(ik.solve(out_point + direction * PRE_CONTACT, orn, pre.joints, starts=starts))
+                error = max(s.error for s in poses) + (0.0 if max(s.angle_error for s in poses) <= 0.1 else 1.0)
+                if best is None or error < best.error:
+                    best = Reach(direction, error, tilt, roll)
+                if best.ok:
+                    break
+            if best is not None and best.ok:
                 break
         assert best is not None
         out[pid] = best
     return out
 
 
-def choose_placement(scene: ApplianceScene):  # -> world.Placement (imported late: world imports this module)
-    """The candidate base reaching the most parts, then with the smallest summed IK error."""
+def _score(found: dict[str, Reach]) -> tuple[int, int, float]:
+    straight = sum(r.ok and r.tilt == 0.0 for r in found.values())
+    return sum(r.ok for r in found.values()), straight, -sum(min(r.error, 0.5) for r in found.values())
+
+
+FINALISTS = 2  # placements ranked by the quick check that get the full one
+
+
+_CHOSEN: dict[str, tuple] = {}  # scene geometry -> (placement, reach): the search is pure and costs seconds
+
+
+def _geometry_key(scene: ApplianceScene) -> str:
+    """What the placement depends on: the body and every part's layout."""
+    parts = [(p.id, p.kind, sorted(p.layout.items()), len(p.nodes)) for p in scene.hag.parts]
+    return repr((scene.hag.category, scene.dims, sorted(scene.appearance.items(), key=str), parts))
+
+
+def choose_placement(scene: ApplianceScene):  # -> (world.Placement, reach) (world imports this module)
+    """The candidate base reaching the most parts (then the most straight on, then with the smallest
+    summed IK error): all candidates ranked by the quick reach check, the best few checked in full.
+    Returns the placement and its full reach per part (remembered per scene geometry in this process)."""
+    key = _geometry_key(scene)
+    if key not in _CHOSEN:
+        _CHOSEN[key] = _search_placement(scene)
+    return _CHOSEN[key]
+
+
+def _search_placement(scene: ApplianceScene):
     from mage_cli.robot.world import Placement
 
     parts = touches(scene)
-    best = None
     candidates = candidate_bases(scene, parts)
     ik = A.ShadowIk(*candidates[0][:2])
-    for base, yaw, face in candidates:
-        ik.move_base(base, yaw)
-        found = reach(ik, scene, parts, base)
-        straight = sum(r.ok and r.tilt == 0.0 for r in found.values())
-        score = (sum(r.ok for r in found.values()), straight, -sum(min(r.error, 0.5) for r in found.values()))
-        if best is None or score > best[0]:
-            best = (score, Placement(base, yaw, face))
-    ik.close()
+    try:
+        ranked = []
+        for k, (base, yaw, face) in enumerate(candidates):
+            ik.move_base(base, yaw)
+            ranked.append((_score(reach(ik, scene, parts, base, quick=True)), -k, base, yaw, face))
+        ranked.sort(key=lambda item: item[:2], reverse=True)
+        best = None
+        for _, _, base, yaw, face in ranked[:FINALISTS]:
+            ik.move_base(base, yaw)
+            found = reach(ik, scene, parts, base)
+            if best is None or _score(found) > best[0]:
+                best = (_score(found), Placement(base, yaw, face), found)
+    finally:
+        ik.close()
     assert best is not None
-    return best[1]
+    return best[1], best[2]

@@ -23,7 +23,8 @@ import pybullet as p
 
 from mage_cli.robot.arm import FINGER_OPEN as A_FINGER_OPEN
 from mage_cli.robot.noise import NoiseSource
-from mage_cli.robot.placement import PRE_CONTACT, Touch, approach_directions, approach_orientation, body_position
+from mage_cli.robot.placement import (PRE_CONTACT, ROLLS, Touch, approach_directions, approach_orientation,
+                                      body_position)
 from mage_cli.robot.world import RobotWorld
 from mage_cli.sim.bullet import geometry as g
 
@@ -90,6 +91,11 @@ class Primitives:
     def _direction(self, part_id: str) -> np.ndarray:
         return self.world.reach[part_id].direction
 
+    def _orientation(self, part_id: str, direction: np.ndarray) -> tuple[float, ...]:
+        """The gripper along `direction` at the roll the reach check chose for the part."""
+        reach = self.world.reach.get(part_id)
+        return approach_orientation(direction, reach.roll if reach is not None else 0.0)
+
     def _point(self, touch: Touch, offset: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
         """The touch point where the part is now, shifted in the face plane by `offset`."""
         point = self.world.link_point(touch.link, touch.local)
@@ -152,8 +158,7 @@ class Primitives:
         if not check.ok:
             return check
         w, touch = self.world, self.world.touches[part_id]
-        d = self._direction(part_id)
-        orn = approach_orientation(d)
+        d, orn = self._approach_now(part_id, self._point(touch), self._direction(part_id))
         w.set_fingers(0.0, 0.1)
         for k in range(count):
             aim = self._point(touch, self.noise.offset())
@@ -172,12 +177,31 @@ class Primitives:
         return Motion()
 
     # ----- grasped motions
+    def _approach_now(self, part_id: str, point: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, tuple[float, ...]]:
+        """The approach to `point` as things stand now: the part's chosen one when its pre-contact and
+        contact poses are in reach and clear of the appliance, else the first such lean and roll (a drawer
+        pulled out, a lid raised), else the chosen one."""
+        w = self.world
+        link = w.touches[part_id].link if part_id in w.touches else -2
+        candidates = [(direction, self._orientation(part_id, direction))]
+        lean = Touch(part_id, -1, "object", np.zeros(3), direction, direction, point)
+        candidates += [(d, approach_orientation(d, roll)) for d in approach_directions(lean, w.placement.base, w.scene, point)
+                       for roll in ROLLS]
+        for d, orn in candidates:
+            pre = w.solve(point + d * PRE_CONTACT, orn)
+            if not (pre.reachable and w.clear(pre.joints)):
+                continue
+            at = w.solve(point, orn, pre.joints)
+            if at.reachable and w.clear(at.joints, (link,)):
+                return d, orn
+        return candidates[0]
+
     def _grasp(self, touch: Touch, body: int, link: int, what: str, direction: np.ndarray, depth: float) -> Motion:
         """Approach with open fingers, go in `depth` past the touch point, close; a constraint where touched."""
         w = self.world
-        orn = approach_orientation(direction)
-        w.set_fingers(self._opening(touch.part_id, direction), 0.1)
         point = self._point(touch, self.noise.offset())
+        direction, orn = self._approach_now(touch.part_id, point, direction)
+        w.set_fingers(self._opening(touch.part_id, direction), 0.1)
         moved = self._transit(point + direction * PRE_CONTACT, orn, direction)
         if not moved.ok:
             return moved
@@ -198,7 +222,7 @@ class Primitives:
         if w.touches[part_id].kind in ("hinge", "pull"):
             return 0.0
         spec = w.scene.joints[part_id]
-        closing = np.array(p.getMatrixFromQuaternion(approach_orientation(direction))).reshape(3, 3)[:, 1]
+        closing = np.array(p.getMatrixFromQuaternion(self._orientation(part_id, direction))).reshape(3, 3)[:, 1]
         across = float(np.dot(spec.half, np.abs(closing)))
         return float(np.clip(across + 0.006, 0.008, 0.04))
 
@@ -266,7 +290,8 @@ class Primitives:
         for share in HINGE_GRASPS:
             local = edge * 2 * share + (np.zeros(3) if inside else n * g.PANEL_T)
             point = w.link_point(touch.link, local)
-            if w.solve(point + d * PRE_CONTACT, approach_orientation(d)).reachable:
+            pre = w.solve(point + d * PRE_CONTACT, self._orientation(touch.part_id, d))
+            if pre.reachable and w.clear(pre.joints):
                 return Touch(touch.part_id, touch.link, touch.kind, local, touch.normal, touch.axis, touch.origin), d
         return touch, d
 
@@ -312,7 +337,12 @@ class Primitives:
             w.step(3)
             if slip_at is not None and k / n >= slip_at:
                 return Motion.failed(FailureKind.SLIPPED, f"the grasp on {part_id} slipped")
-        w.settle(0.2)
+        tolerance = 0.15 * abs(q1 - q0)
+        for _ in range(30):  # the part trails the gripper: hold the last pose until it has caught up
+            if abs(w.bank.positions()[part_id] - q1) <= tolerance:
+                break
+            w.step(4)
+        w.settle(0.1)
         return Motion()
 
     @staticmethod
@@ -425,10 +455,13 @@ class Primitives:
         moved = self._transit(touch.origin + d * (PRE_CONTACT + w.scene.object_size() / 2), orn, d)
         if not moved.ok:
             return moved
-        w.move_line(touch.origin, orn, speed=GRASP_SPEED, stop=lambda: w.touching(body))
+        # open fingers go on round it (a first touch is only a fingertip); shut ones stop at the touch
+        w.move_line(touch.origin, orn, speed=GRASP_SPEED, stop=(lambda: w.touching(body)) if wide else None)
         if not wide:
             w.set_fingers(0.0, 0.25)
-        if not w.touching(body):
+        centre = np.array(p.getBasePositionAndOrientation(body, physicsClientId=w.client)[0])
+        between = float(np.linalg.norm(centre - w.ee_pose()[0])) <= w.scene.object_size() / 2 + 0.01
+        if not (w.touching(body) or between):  # shut fingers with the object between them hold it
             w.set_fingers(A_FINGER_OPEN, 0.1)
             return Motion.failed(FailureKind.MISSED, f"the gripper closed without touching {obj_id}")
         w.attach(body, -1, obj_id, seat=w.scene.object_size() / 2 + 0.01)

@@ -72,13 +72,17 @@ class RobotWorld:
         p.setPhysicsEngineParameter(numSolverIterations=30, physicsClientId=self.client)
         self.ground = self._ground()
         self.bank = JointBank.build(self.scene)
-        self.placement = placement or choose_placement(self.scene)
+        if placement is None:
+            self.placement, found = choose_placement(self.scene)
+        else:
+            self.placement, found = placement, None
         self.robot = A.load_panda(self.client, self.placement.base, self.placement.yaw, A.PARK)
         for link in range(-1, 12):  # the base stands below the floor plane, which must not push it
             p.setCollisionFilterPair(self.robot, self.ground, link, -1, 0, physicsClientId=self.client)
-        self.ik = A.ShadowIk(self.placement.base, self.placement.yaw)
+        # the IK's own copy of the appliance: arm poses are checked against it before the arm moves
+        self.ik = A.ShadowIk(self.placement.base, self.placement.yaw, ApplianceScene(hag))
         self.touches = touches(self.scene)
-        self.reach = reach(self.ik, self.scene, self.touches, self.placement.base)
+        self.reach = found if found is not None else reach(self.ik, self.scene, self.touches, self.placement.base)
         self.q = A.PARK.copy()
         self.fingers = A.FINGER_OPEN
         self.grasp: Grasp | None = None  # a part held by the fingertips
@@ -132,6 +136,12 @@ class RobotWorld:
         """The measured end-effector position and orientation."""
         state = p.getLinkState(self.robot, A.EE_LINK, computeForwardKinematics=True, physicsClientId=self.client)
         return np.array(state[4]), tuple(state[5])
+
+    def clear(self, joints: np.ndarray, allowed: tuple[int, ...] = ()) -> bool:
+        """Whether the arm at `joints` would be clear of the appliance as its parts stand now (touching
+        only the links `allowed`)."""
+        parts = {j.link: q for j, q in zip(self.bank.joints.values(), self.bank.positions().values())}
+        return not self.ik.collides(joints, parts, allowed)
 
     def solve(self, pos: np.ndarray, orn: tuple[float, ...] | None, seed: np.ndarray | None = None,
               tolerance: float = 5e-4, restarts: bool = True) -> A.IkSolution:

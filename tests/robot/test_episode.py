@@ -67,13 +67,16 @@ def test_robot_run_writes_the_episode_folder_closed_loop_and_open_loop(tmp_path:
     assert summary["success"] and summary["mode"] == "closed_loop" and summary["planner"] == "oracle"
     assert {p.name for p in (tmp_path / "closed").iterdir()} >= {"steps.jsonl", "episode.json", "timings.json", "sheet.png",
                                                                  "observations"}
+    # replayed open loop, the actions the closed loop ran (its retries included) give the same episode
+    executed = [json.loads(line)["action"] for line in (tmp_path / "closed" / "steps.jsonl").read_text().splitlines()]
     plan = tmp_path / "plan.txt"
-    plan.write_text(summary["reference_plan"] + "\n")
+    plan.write_text("\n".join(executed) + "\n")
     opened = run_mage("robot", "run", str(KETTLE), "--out", str(tmp_path / "open"), "--plan", str(plan),
                       "--task", summary["task"]["id"])
     assert opened.returncode == 0, opened.stderr
     record = json.loads(opened.stdout)
-    assert record["mode"] == "open_loop" and record["planner"] is None and record["steps"] == len(plan.read_text().split("\n")) - 1
+    assert record["mode"] == "open_loop" and record["planner"] is None and record["steps"] == len(executed)
+    assert record["success"] and record["sim_seconds"] == summary["sim_seconds"]
     assert (tmp_path / "open" / "episode.gif").read_bytes()[:6] == b"GIF89a"
 
 

@@ -20,7 +20,7 @@ from mage_cli.sim.symbolic.search import shortest_plan  # noqa: E402
 
 # (category, touch kind): the library appliance whose part of that kind the primitive operates
 CASES = [("kettle", "press"), ("microwave", "rotate"), ("microwave", "hinge"), ("air_fryer", "pull"),
-         ("toaster", "slide"), ("ice_maker", "hinge"), ("ice_maker", "switch"), ("air_purifier", "hold")]
+         ("deep_fryer", "switch"), ("toaster", "slide"), ("air_purifier", "hold")]
 
 _BACKENDS: dict[str, PandaBackend] = {}
 
