@@ -34,6 +34,7 @@ GRASP_SPEED = 0.08
 PUSH_EXTRA = 0.004  # metres past the key's full travel the push may go
 JOINT_STEP_ANGLE = np.radians(3.0)
 JOINT_STEP_SLIDE = 0.004
+PIVOTED = ("hinge",)  # taken with a point grasp: the panel turns in the fingers as it swings
 HINGE_SHARE = 0.95  # of a door's or lid's swing the gripper leads it through; the detent does the rest
 HINGE_GRASPS = (0.9, 0.7, 0.5, 0.35)  # where along a panel (from the hinge) the gripper may take it
 HINGE_TURN = 0.5  # of the panel's turn the gripper's own orientation follows (the grasp pivots)
@@ -78,6 +79,7 @@ class Primitives:
         self.world = world
         self.noise = noise
         self.object_anchor: dict[str, int] = {}
+        self._opened = 0.0  # the finger opening of the last grasp's approach
         self.anchor_objects()
 
     def anchor_objects(self) -> None:
@@ -185,8 +187,12 @@ class Primitives:
         link = w.touches[part_id].link if part_id in w.touches else -2
         candidates = [(direction, self._orientation(part_id, direction))]
         lean = Touch(part_id, -1, "object", np.zeros(3), direction, direction, point)
-        candidates += [(d, approach_orientation(d, roll)) for d in approach_directions(lean, w.placement.base, w.scene, point)
-                       for roll in ROLLS]
+        leans = approach_directions(lean, w.placement.base, w.scene, point)
+        up = np.array([0.0, 0.0, 1.0])
+        if abs(float(np.dot(direction, up))) < 0.9:  # also from above: over the top of what stands below it
+            leans += [(direction * np.cos(t) + up * np.sin(t)) / np.linalg.norm(direction * np.cos(t) + up * np.sin(t))
+                      for t in np.radians((35.0, 60.0))]
+        candidates += [(d, approach_orientation(d, roll)) for d in leans for roll in ROLLS]
         for d, orn in candidates:
             pre = w.solve(point + d * PRE_CONTACT, orn)
             if not (pre.reachable and w.clear(pre.joints)):
@@ -201,7 +207,8 @@ class Primitives:
         w = self.world
         point = self._point(touch, self.noise.offset())
         direction, orn = self._approach_now(touch.part_id, point, direction)
-        w.set_fingers(self._opening(touch.part_id, direction), 0.1)
+        self._opened = self._opening(touch.part_id, direction)
+        w.set_fingers(self._opened, 0.1)
         moved = self._transit(point + direction * PRE_CONTACT, orn, direction)
         if not moved.ok:
             return moved
@@ -211,7 +218,7 @@ class Primitives:
         if not w.touching(body, link if link >= 0 else None):
             w.set_fingers(0.04, 0.1)
             return Motion.failed(FailureKind.MISSED, f"the gripper closed without touching {what}")
-        w.attach(body, link, what, pivot=touch.kind == "hinge")
+        w.attach(body, link, what, pivot=touch.kind in PIVOTED)
         return Motion()
 
     def _opening(self, part_id: str, direction: np.ndarray) -> float:
@@ -229,7 +236,7 @@ class Primitives:
     def _let_go(self, direction: np.ndarray) -> None:
         w = self.world
         w.release()
-        w.set_fingers(min(w.fingers + 0.006, 0.04), 0.15)
+        w.set_fingers(min(self._opened + 0.008, 0.04), 0.15)  # wider than on the way in: nothing is dragged back
         here, orn = w.ee_pose()
         w.move_line(here + direction * PRE_CONTACT, orn, speed=GRASP_SPEED)
 
@@ -316,7 +323,7 @@ class Primitives:
         step = JOINT_STEP_ANGLE if spec.kind == "revolute" else JOINT_STEP_SLIDE
         n = max(1, int(np.ceil(abs(q1 - q0) / step)))
         slip_at = self.noise.slips()
-        pivots = w.touches[part_id].kind == "hinge"
+        pivots = w.touches[part_id].kind in PIVOTED
         for k in range(1, n + 1):
             q = q0 + (q1 - q0) * k / n
             lp, lo = self._link_frame(link_origin, axis, spec.kind, q)
@@ -324,8 +331,9 @@ class Primitives:
             turn = q0 + (q - q0) * HINGE_TURN if pivots else q
             _, orn = p.multiplyTransforms(*self._link_frame(link_origin, axis, spec.kind, turn), rel_pos, rel_orn)
             sol = w.solve(np.array(pos), orn, tolerance=0.001, restarts=False)
-            if pivots and (sol.error > 0.02 or sol.angle_error > 0.2):
-                sol = w.solve(np.array(pos), None, tolerance=0.001, restarts=False)  # the pivot lets it turn freely
+            if w.touches[part_id].kind != "rotate" and (sol.error > 0.02 or sol.angle_error > 0.2):
+                # a pivot grasp lets the panel turn freely; a slide or switch is guided by its own joint
+                sol = w.solve(np.array(pos), None, tolerance=0.001, restarts=False)
             if sol.error > 0.02 or sol.angle_error > 0.2:
                 done = abs(q - q0) / abs(q1 - q0)
                 if pivots and done * HINGE_SHARE > 0.55:

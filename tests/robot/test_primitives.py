@@ -20,7 +20,8 @@ from mage_cli.sim.symbolic.search import shortest_plan  # noqa: E402
 
 # (category, touch kind): the library appliance whose part of that kind the primitive operates
 CASES = [("kettle", "press"), ("microwave", "rotate"), ("microwave", "hinge"), ("air_fryer", "pull"),
-         ("deep_fryer", "switch"), ("toaster", "slide"), ("air_purifier", "hold")]
+         ("deep_fryer", "switch"), ("waffle_maker", "switch"), ("toaster", "slide"), ("air_purifier", "hold"),
+         ("ice_maker", "hinge"), ("waffle_maker", "hinge")]
 
 _BACKENDS: dict[str, PandaBackend] = {}
 
