@@ -59,4 +59,8 @@ cat "$OUT/eval-model.md" >&2
 echo "   (40 steps of a tiny model built from a config, not from pretrained weights: a smoke test of the pipeline," >&2
 echo "    so expect scores near 0, grounding included; the model has trained on every category, held-out appliances aside)" >&2
 
+echo "== 8. mage robot: a simulated Franka Panda runs a kettle task closed loop (oracle planner): motion primitives, joints read back, GIF and contact sheet" >&2
+mage robot reach examples/hag/kettle.yaml > "$OUT/robot-reach.jsonl"
+mage robot run examples/hag/kettle.yaml --task kettle_00012-t0001 --out "$OUT/robot-kettle" > "$OUT/robot-kettle.json"
+
 echo "== done: outputs in $OUT" >&2

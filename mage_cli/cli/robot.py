@@ -15,6 +15,7 @@ import typer
 
 from mage_cli.cli.console import check_input_dir, check_output_dir, log, read_text_input, require_endpoint
 from mage_cli.errors import MageError
+from mage_cli.extras import requires_extra
 
 robot_app = typer.Typer(help="Drive a simulated Franka Panda with a planner (closed loop) or a plan.",
                         no_args_is_help=True)
@@ -105,7 +106,8 @@ def run(
         name = "hf" if model is not None and planner == "oracle" else planner  # --model alone: the checkpoint
         chosen = get_planner(name, **_planner_options(name, model, endpoint, model_name))
     episode_task = _task(hag, sim, task, goal)
-    from mage_cli.robot.episode import EpisodeConfig, run_episode  # pybullet: only once the options are good
+    with requires_extra("mage robot"):  # pybullet: only once the options are good
+        from mage_cli.robot.episode import EpisodeConfig, run_episode
 
     config = EpisodeConfig(noise=level, noise_name=noise, seed=seed, max_steps=max_steps,
                            frame_every=48 if gif else 0, gui=gui)
@@ -126,7 +128,9 @@ def reach(hag_path: Annotated[Path, typer.Argument(metavar="HAG", help="HAG YAML
     lines); exit 1 when a part is out of reach."""
     from mage_cli.fileio import json_line
     from mage_cli.hag.io import load_hag
-    from mage_cli.robot.world import RobotWorld
+
+    with requires_extra("mage robot"):
+        from mage_cli.robot.world import RobotWorld
 
     world = RobotWorld(load_hag(hag_path))
     try:
@@ -169,6 +173,8 @@ def table(
     names = planner or (["oracle", "hf"] if model is not None else ["oracle"])
     planners = [(name, _planner_options(name, model, None, None)) for name in names]
     cats = tuple(c.strip() for c in categories.split(",")) if categories else TABLE_CATEGORIES
+    with requires_extra("mage robot"):
+        import pybullet  # noqa: F401  (the workers need it: say so before any work)
     data = load_bench(bench)
     items = table_items(data, planners, levels, tasks, seed, cats)
     log(f"{len(items)} episodes ({len(cats)} appliances x {tasks} tasks x {len(planners)} planners x {len(levels)} noise levels)")

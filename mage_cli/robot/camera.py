@@ -16,11 +16,10 @@ if TYPE_CHECKING:
 def episode_camera(world: "RobotWorld") -> Camera:
     """From the front-left, above: the appliance, the arm and the gripper's work in one view."""
     w, d, h = world.scene.dims
-    base = world.placement.base
     target = np.array([0.0, -d / 2 - 0.12, h * 0.55])
-    span = max(w, h, 0.35) + 0.35 * float(np.linalg.norm(base[:2]))
+    span = max(w, h, 0.25) + 0.3
     direction = np.array([-0.75, -1.0, 0.55])
-    eye = target + direction / np.linalg.norm(direction) * span * 2.1
+    eye = target + direction / np.linalg.norm(direction) * span * 1.9
     return Camera(tuple(eye), tuple(target), (0.0, 0.0, 1.0), FOV, 0.05, 10.0)
 
 

@@ -32,6 +32,7 @@ from mage_cli.robot.noise import Noise
 
 SCHEMA_VERSION = 1
 GIF_MS = 100
+STUCK_AFTER = 3  # the same action failing this many times running, state unchanged, ends the episode
 
 
 @dataclass(frozen=True)
@@ -55,7 +56,7 @@ class Episode:
     results: list[ActionResult]
     success: bool
     completion: float
-    ended: str  # goal | budget | planner | plan
+    ended: str  # goal | budget | planner | stuck | plan
     reference_plan: str
     record: dict[str, Any]
 
@@ -122,6 +123,9 @@ def _run(backend: PandaBackend, hag: Hag, task: dict[str, Any], planner: Planner
         state = result.state
         images.append(result.image)
         paths.append(_save(frames_dir, turn, result.image))
+        if plan is None and _stuck(results):
+            ended = "stuck"
+            break
     else:
         if plan is not None:
             ended = "plan"
@@ -143,6 +147,14 @@ def _run(backend: PandaBackend, hag: Hag, task: dict[str, Any], planner: Planner
     if out is not None:
         _write(out, episode, backend, images, time.perf_counter() - wall)
     return episode
+
+
+def _stuck(results: list[ActionResult]) -> bool:
+    """The same action failed STUCK_AFTER times running, leaving the state as it was: the loop is not getting
+    anywhere (a real robot's operator would stop it)."""
+    last = results[-STUCK_AFTER:]
+    return (len(last) == STUCK_AFTER and all(not r.ok for r in last) and len({r.action for r in last}) == 1
+            and all(r.state == last[0].state for r in last))
 
 
 def _primitive_counts(results: list[ActionResult]) -> dict[str, dict[str, int]]:

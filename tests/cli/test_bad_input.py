@@ -195,6 +195,7 @@ TABLE: list[Case] = [
     case("robot", "run", "{oven}", "--out", "ep", "--goal", "nosuch=1"), case("robot", "run", "{oven}", "--out", "ep", "--max-steps", "0", code=U),
     case("robot", "reach", code=U), case("robot", "reach", "nosuch.yaml"), case("robot", "table", code=U),
     case("robot", "table", "--bench", "nosuch", "--out", "t"), case("robot", "table", "--bench", "{empty}", "--out", "t"),
+    case("robot", "run", "{oven}", "--out", "ep", block=("pybullet",)), case("robot", "reach", "{oven}", block=("pybullet",)),
 ]
 
 
