@@ -20,6 +20,7 @@ DISTRIBUTION = "mage-cli"
 # (loss curves), but [plots] is the smaller group to name.
 MODULE_EXTRAS: dict[str, str] = {
     "pybullet": "sim",
+    "pybullet_data": "sim",  # ships in the pybullet wheel (the Panda's URDF)
     "gymnasium": "sim",
     "numpy": "sim",
     "torch": "train",

@@ -106,7 +106,7 @@ def run(
         name = "hf" if model is not None and planner == "oracle" else planner  # --model alone: the checkpoint
         chosen = get_planner(name, **_planner_options(name, model, endpoint, model_name))
     episode_task = _task(hag, sim, task, goal)
-    with requires_extra("mage robot"):  # pybullet: only once the options are good
+    with requires_extra("mage robot"):  # pybullet: only once the options are good, before any output
         from mage_cli.robot.episode import EpisodeConfig, run_episode
 
     config = EpisodeConfig(noise=level, noise_name=noise, seed=seed, max_steps=max_steps,

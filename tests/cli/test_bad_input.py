@@ -328,7 +328,8 @@ def _block(monkeypatch: pytest.MonkeyPatch, names: tuple[str, ...]) -> None:
         for loaded in [m for m in sys.modules if m == name or m.startswith(name + ".")]:
             monkeypatch.delitem(sys.modules, loaded)
         monkeypatch.setitem(sys.modules, name, None)
-    for loaded in [m for m in sys.modules if m.startswith(("mage_cli.sim.bullet", "mage_cli.train", "mage_cli.eval.hf_planner"))]:
+    for loaded in [m for m in sys.modules if m.startswith(("mage_cli.sim.bullet", "mage_cli.train", "mage_cli.eval.hf_planner",
+                                                           "mage_cli.robot"))]:
         monkeypatch.delitem(sys.modules, loaded)
 
 
