@@ -105,6 +105,15 @@ def _cost(found: IkSolution) -> float:
     return found.error + 0.05 * found.angle_error
 
 
+def _better(best: IkSolution | None, found: IkSolution) -> IkSolution:
+    """The better of two solutions (position error first, orientation weighted in)."""
+    return found if best is None or _cost(found) < _cost(best) else best
+
+
+def _solved(found: IkSolution, tolerance: float) -> bool:
+    return found.error < tolerance and found.angle_error < 0.01
+
+
 class ShadowIk:
     """Null-space IK on a Panda of its own client, refined over a few rounds from a seed. Given a `scene`
     (an appliance scene of its own), it also checks arm poses for collisions with the appliance."""
@@ -151,10 +160,8 @@ class ShadowIk:
         tried = ([seed] if seed is not None else []) + (list(IK_SEEDS) if restarts or seed is None else [])
         rounds = IK_ROUNDS if starts is None else 2
         for start in tried[:starts]:
-            found = self._refine(pos, orn, np.array(start, dtype=float), tolerance, rounds)
-            if best is None or _cost(found) < _cost(best):
-                best = found
-            if best.error < tolerance and best.angle_error < 0.01:
+            best = _better(best, self._refine(pos, orn, np.array(start, dtype=float), tolerance, rounds))
+            if _solved(best, tolerance):
                 break
         assert best is not None
         return best
@@ -173,10 +180,8 @@ class ShadowIk:
             joints = np.clip(np.array(out[:7]), LOWER, UPPER)
             reached, reached_orn = self.ee_pose(joints)
             angle = 0.0 if orn is None else quat_angle(reached_orn, orn)
-            found = IkSolution(joints, float(np.linalg.norm(reached - pos)), angle)
-            if best is None or _cost(found) < _cost(best):
-                best = found
-            if best.error < tolerance and best.angle_error < 0.01:
+            best = _better(best, IkSolution(joints, float(np.linalg.norm(reached - pos)), angle))
+            if _solved(best, tolerance):
                 break
         assert best is not None
         return best
