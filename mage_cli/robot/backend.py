@@ -158,7 +158,9 @@ class PandaBackend:
             return "unknown", Motion.failed(FailureKind.UNKNOWN_TARGET, f"no part is called {action.args[0]!r}"), None
         touch = self.world.touches.get(part.id)
         if touch is None:
-            return "none", Motion.failed(FailureKind.UNSUPPORTED, f"{part.name} has nothing to operate"), part.id
+            why = ("it is not in the scene: the HAG gives it no layout (face, x, y, w, h; docs/hag-format.md)"
+                   if part.id not in self.world.scene.parts else "it has no moving joint (a display or a fixed part)")
+            return "none", Motion.failed(FailureKind.UNSUPPORTED, f"{part.name} cannot be operated: {why}"), part.id
         if name == "press":
             return "press", self._press(part.id, int(action.args[1])), part.id
         if name == "hold":
