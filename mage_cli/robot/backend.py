@@ -162,11 +162,11 @@ class PandaBackend:
                    if part.id not in self.world.scene.parts else "it has no moving joint (a display or a fixed part)")
             return "none", Motion.failed(FailureKind.UNSUPPORTED, f"{part.name} cannot be operated: {why}"), part.id
         if name == "press":
-            return "press", self._press(part.id, int(action.args[1])), part.id
+            return "press", prim.press(part.id, int(action.args[1])), part.id
         if name == "hold":
             return "hold", prim.press(part.id, 1, hold=float(action.args[1])), part.id
         if touch.kind == "press":  # a key asked to toggle or set: it is pressed
-            return "press", self._press(part.id, 1), part.id
+            return "press", prim.press(part.id, 1), part.id
         if name == "rotate":
             rotation = action.args[2]
             assert isinstance(rotation, Rotation)
@@ -176,9 +176,6 @@ class PandaBackend:
         if target is None:
             return touch.kind, Motion.failed(FailureKind.NO_EFFECT, f"{name} names no other position of {part.name}"), part.id
         return touch.kind, prim.manipulate(part.id, target), part.id
-
-    def _press(self, part_id: str, count: int) -> Motion:
-        return self.primitives.press(part_id, count)
 
     def _part(self, name: str) -> Part | None:
         try:

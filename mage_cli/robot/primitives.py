@@ -141,8 +141,7 @@ class Primitives:
         boxes += [p.getAABB(w.scene.body, t.link, physicsClientId=c) for t in w.touches.values()]
         held = w.holding.body if w.holding is not None else None
         boxes += [p.getAABB(b, -1, physicsClientId=c) for b in w.scene.object_body.values() if b != held]
-        return max(float(max(np.dot(lo, normal), np.dot(hi, normal))) for lo, hi in
-                   ((np.array(lo), np.array(hi)) for lo, hi in boxes) for _ in (0,))
+        return max(float(max(np.dot(lo, normal), np.dot(hi, normal))) for lo, hi in boxes)
 
     def _reachable(self, part_id: str) -> Motion:
         r = self.world.reach.get(part_id)

@@ -219,20 +219,14 @@ class RobotWorld:
         return _HiddenArm(self)
 
     # ----- contact and grasps
-    def touching(self, body: int, link: int | None = None, robot_links: tuple[int, ...] | None = None) -> bool:
-        """Whether the arm (or some of its links) touches `body` (or one of its links)."""
+    def touching(self, body: int, link: int | None = None) -> bool:
+        """Whether the arm touches `body` (or one of its links)."""
         kwargs = {} if link is None else {"linkIndexB": link}
-        contacts = p.getContactPoints(self.robot, body, physicsClientId=self.client, **kwargs)
-        return any(robot_links is None or c[3] in robot_links for c in contacts)
-
-    def touched_links(self, body: int) -> set[int]:
-        """Links of `body` the arm touches now."""
-        return {c[4] for c in p.getContactPoints(self.robot, body, physicsClientId=self.client)}
+        return bool(p.getContactPoints(self.robot, body, physicsClientId=self.client, **kwargs))
 
     def attach(self, body: int, link: int, what: str, seat: float | None = None, pivot: bool = False) -> Grasp:
         """A fixed constraint (with `pivot`, a point one) from the gripper to (body, link) at their current
-        relative pose; with `seat`,
-        an object is seated that far behind the fingertips (in the hand, its collisions with the hand off),
+        relative pose; with `seat`, an object is seated that far behind the fingertips (in the hand, its collisions with the hand off),
         so the fingertips stay free to push a key or pull a door while it is held."""
         ee_pos, ee_orn = self.ee_pose()
         if link >= 0:
@@ -278,11 +272,6 @@ class RobotWorld:
         state = p.getLinkState(self.scene.body, link, computeForwardKinematics=True, physicsClientId=self.client)
         pos, _ = p.multiplyTransforms(state[4], state[5], local.tolist(), [0, 0, 0, 1])
         return np.array(pos)
-
-    def link_rotation(self, link: int) -> np.ndarray:
-        """A link's world rotation matrix."""
-        state = p.getLinkState(self.scene.body, link, computeForwardKinematics=True, physicsClientId=self.client)
-        return np.array(p.getMatrixFromQuaternion(state[5])).reshape(3, 3)
 
     def close(self) -> None:
         """Disconnect both clients."""
