@@ -187,3 +187,21 @@ def test_a_heading_cue_counts_again_in_its_own_features():
     kind = pt.PAGE_TYPES.index("cleaning_maintenance") * pt.KEYWORD_FEATURES
     assert plain[kind + 2] == 0.0 and headed[kind + 2] > 0.0
     assert len(headed) == pt.KEYWORD_FEATURES * len(pt.PAGE_TYPES)
+
+
+@pytest.mark.parametrize(("tokens", "picked"), [
+    (0, [[]]),
+    (5, [[0, 1, 2, 3, 4]]),
+    (25, [list(range(10)), list(range(10, 20)), list(range(20, 25))]),  # three windows: all of them
+    (45, [list(range(10)), list(range(20, 30)), list(range(40, 45))]),  # five: first, middle, last
+    (60, [list(range(10)), list(range(20, 30)), list(range(50, 60))]),  # six: the middle rounds half to even
+])
+def test_spread_windows_take_the_first_middle_and_last_window(tokens, picked):
+    assert pt.spread_windows(list(range(tokens)), size=10, count=3) == picked
+
+
+def test_the_end_of_a_long_page_reaches_its_embedding():
+    start = "Wash the drum with warm water. " * 60  # several windows of one text
+    ends = ["Descale the water tank monthly with citric acid.", "Error E4: the door is not shut; close it."]
+    emb = pt._Embedder.get().embed([start + ends[0], start + ends[1], start + ends[0]])
+    assert emb[0] @ emb[2] > 0.9999 and emb[0] @ emb[1] < 0.999
