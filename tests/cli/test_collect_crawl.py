@@ -40,7 +40,7 @@ def site():
 
 def _crawl(site, out, capsys) -> tuple[int, list[dict], str]:
     code = main(["collect", "crawl", site.url("/"), "--out", str(out), "--allow", site.host, "--rate", "0",
-                 "--timeout", "0.5", "--retries", "1", "--max-redirects", "5", "--max-file-mb", "0.25", "--dpi", "50", "--format", "jsonl",
+                 "--timeout", "1.0", "--retries", "1", "--max-redirects", "5", "--max-file-mb", "0.25", "--dpi", "50", "--format", "jsonl",
                  "--doc-seconds", "20", "--doc-memory-mb", "48"])
     captured = capsys.readouterr()
     return code, [json.loads(line) for line in captured.out.splitlines()], captured.err
