@@ -154,21 +154,20 @@ class Collector:
                     self._dedup.add(record["manual"], fingerprint(texts), self.options.language)
         return self._dedup
 
-    def _prefetch(self) -> tuple[Any, list[Any]]:
-        """A preview callback for the sandbox that starts embedding a PDF's pages in `--language` while
-        they render, and the list it puts that EmbeddingPrefetch in; (None, []) for a typer that does
-        not embed."""
+    def _prefetch(self) -> tuple[Any, Any]:
+        """(a preview callback for the sandbox, a getter of the EmbeddingPrefetch it started) when the page
+        typer embeds pages: a PDF's text is embedded while its pages render. (None, None) otherwise."""
         from mage_cli.collect.pagetype import EmbeddingPageTyper, EmbeddingPrefetch
 
-        started: list[EmbeddingPrefetch] = []
         if not isinstance(self._page_typer(), EmbeddingPageTyper):
-            return None, started
+            return None, lambda: None
+        started: list[EmbeddingPrefetch] = []
 
         def preview(records: list[PageRecord]) -> None:
             kept, _ = _keep_language(records, self.options.language)
             started.append(EmbeddingPrefetch([p.text for p in kept]))
 
-        return preview, started
+        return preview, lambda: started[0] if started else None
 
     def _type_pages(self, pages: list[PageRecord], prefetch: Any = None) -> None:
         from mage_cli.collect.pagetype import PageInput
@@ -217,16 +216,16 @@ class Collector:
         named = doc.name.lower().rsplit(".", 1)[-1] if "." in doc.name else ""
         if named == "pdf" and doc.kind not in ("pdf", "empty"):  # a login page or error page saved as .pdf
             return self._drop(doc, "not_a_pdf", f"named .pdf but the content is {doc.kind}",)
-        preview, started = self._prefetch()
+        preview, prefetched = self._prefetch()
         try:
             try:
                 pages = extract_in_sandbox(doc, self.options.extract, preview=preview)
             except CollectError as err:
                 return self._drop(doc, err.reason, err.one_line())
-            return self._filter_and_write(doc, pages, started[0] if started else None)
+            return self._filter_and_write(doc, pages, prefetched())
         finally:
-            for prefetch in started:  # joined before the next document's sandbox forks
-                prefetch.cancel()
+            if prefetched() is not None:
+                prefetched().cancel()
 
     def _filter_and_write(self, doc: SourceDoc, pages: list[PageRecord], prefetch: Any = None) -> Outcome:
         total = max((p.number for p in pages), default=0)
