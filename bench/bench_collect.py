@@ -46,8 +46,7 @@ def _joined_manual(pages: int) -> bytes:
 
 
 def _time_collect(data: bytes, name: str, out: Path, ocr: str, dpi: int) -> tuple[float, int, int]:
-    """Seconds to collect one document (fresh collector, the page typer loaded and the schemas compiled), pages
-    kept, OCR pages."""
+    """Seconds to collect one document (fresh collector, the page typer already loaded), pages kept, OCR pages."""
     from mage_cli.collect.extract import ExtractOptions
     from mage_cli.collect.model import SourceDoc
     from mage_cli.collect.pipeline import CollectOptions, Collector
@@ -80,10 +79,7 @@ def main() -> None:
     from mage_cli.collect.pagetype import PageInput
 
     make_page_typer("embedding").predict([PageInput(text="warm up", number=1, page_count=1)])
-    from mage_cli.schemas import iter_errors
-
-    list(iter_errors("hag", {}))  # the draft's schema check compiled: once per process, like the model load
-    print(f"page typer load and schema compile: {time.perf_counter() - tick:.1f} s (once per process)")
+    print(f"page typer load: {time.perf_counter() - tick:.1f} s (once per process)")
     data = _joined_manual(args.pages)
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)

@@ -5,7 +5,7 @@ kinds a hostile file can blow up (PDF, images), so a bomb costs seconds and byte
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Callable
 
 from mage_cli.collect.model import Limits, PageRecord, SourceDoc
 from mage_cli.errors import CollectError
@@ -131,29 +131,12 @@ def extract_pages(doc: SourceDoc, options: ExtractOptions) -> list[PageRecord]:
                        reason="unsupported", where=where, fix="convert it to PDF or pass page images")
 
 
-def _pages_with_preview(doc: SourceDoc, options: ExtractOptions) -> Any:
-    """In the sandbox: a PDF's text layer first (a fraction of the time rendering takes), then every page
-    as `extract_pages` gives it; other kinds as `extract_pages` gives them."""
-    from mage_cli.collect.sandbox import Streamed
-
-    if doc.kind != "pdf":
-        return extract_pages(doc, options)
-    from mage_cli.collect.pdf import extract_pdf
-
-    preview = extract_pdf(doc.data, where=doc.source, dpi=options.dpi, render=False, limits=options.limits)
-    return Streamed(iter([preview]), lambda: extract_pages(doc, options))
-
-
-def extract_in_sandbox(doc: SourceDoc, options: ExtractOptions,
-                       preview: Callable[[list[PageRecord]], None] | None = None) -> list[PageRecord]:
+def extract_in_sandbox(doc: SourceDoc, options: ExtractOptions) -> list[PageRecord]:
     """`extract_pages` in a child process bounded by the options' time and memory limits (PDFs and images;
-    HTML and text are parsed here: nothing in them can blow up). `preview`, when given, gets a PDF's pages
-    with their text layer (no images, no OCR) while the child renders them, so the caller can start on
-    the text; what this returns is the whole result."""
+    HTML and text are parsed here: nothing in them can blow up)."""
     if doc.kind not in ("pdf", "png", "jpeg", "images"):
         return extract_pages(doc, options)
     from mage_cli.collect.sandbox import run_limited
 
-    return run_limited(_pages_with_preview if preview is not None else extract_pages, doc, options,
-                       seconds=options.limits.max_seconds, memory_bytes=options.limits.max_memory_bytes,
-                       where=doc.source, on_item=preview)
+    return run_limited(extract_pages, doc, options, seconds=options.limits.max_seconds,
+                       memory_bytes=options.limits.max_memory_bytes, where=doc.source)

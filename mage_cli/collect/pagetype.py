@@ -227,63 +227,6 @@ class _Embedder:
         return out / np.maximum(norms, 1e-9)
 
 
-class EmbeddingPrefetch:
-    """Page embeddings made in a background thread while the caller does other work (a PDF renders in
-    its sandbox). Texts are embedded in fixed chunks of consecutive texts, so a text's vector does not
-    depend on how far the thread got: `matrix` finishes any chunk the thread did not reach, whole.
-    The caller must end it (`matrix` or `cancel`) before it forks again."""
-
-    CHUNK = 8
-
-    def __init__(self, texts: Sequence[str]) -> None:
-        unique = list(dict.fromkeys(texts))
-        self._chunks = [unique[i:i + self.CHUNK] for i in range(0, len(unique), self.CHUNK)]
-        self._done: dict[str, np.ndarray] = {}
-        self._lock = threading.Lock()
-        self._cancelled = threading.Event()
-        self._thread = threading.Thread(target=self._run, name="page-embeddings", daemon=True)
-        self._thread.start()
-
-    def _chunk(self, index: int) -> None:
-        chunk = self._chunks[index]
-        with self._lock:
-            if chunk[0] in self._done:
-                return
-        vectors = _Embedder.get().embed(chunk)
-        with self._lock:
-            self._done.update(zip(chunk, vectors))
-
-    def _run(self) -> None:
-        try:
-            for index in range(len(self._chunks)):
-                if self._cancelled.is_set():
-                    return
-                self._chunk(index)
-        except Exception:  # noqa: BLE001 - `matrix` embeds what is missing itself and raises there
-            return
-
-    def cancel(self) -> None:
-        """Stop after the chunk in hand, and wait for it (the document was dropped). Nothing may fork
-        while the thread is inside BLAS: OpenBLAS's fork handler would wait for it for ever."""
-        self._cancelled.set()
-        self._thread.join()
-
-    def matrix(self, texts: Sequence[str]) -> np.ndarray:
-        """One embedding row per text: the thread's, the rest of its chunks, then texts it never had."""
-        self._cancelled.set()
-        self._thread.join()
-        wanted = set(texts)
-        for index, chunk in enumerate(self._chunks):
-            if wanted.intersection(chunk):
-                self._chunk(index)
-        missing = [t for t in dict.fromkeys(texts) if t not in self._done]
-        if missing:
-            self._done.update(zip(missing, _Embedder.get().embed(missing)))
-        if not texts:
-            return np.zeros((0, 384), np.float32)
-        return np.stack([self._done[t] for t in texts])
-
-
 def page_features(pages: Sequence[PageInput], embeddings: np.ndarray | None = None) -> np.ndarray:
     """The feature matrix (pages x features): embedding, layout cues, keyword cues. A near-empty page's
     embedding part is zero. `embeddings` (one row per page) skips embedding when given."""

@@ -154,32 +154,14 @@ class Collector:
                     self._dedup.add(record["manual"], fingerprint(texts), self.options.language)
         return self._dedup
 
-    def _prefetch(self) -> tuple[Any, Any]:
-        """(a preview callback for the sandbox, a getter of the EmbeddingPrefetch it started) when the page
-        typer embeds pages: a PDF's text is embedded while its pages render. (None, None) otherwise."""
-        from mage_cli.collect.pagetype import EmbeddingPageTyper, EmbeddingPrefetch
-
-        if not isinstance(self._page_typer(), EmbeddingPageTyper):
-            return None, lambda: None
-        started: list[EmbeddingPrefetch] = []
-
-        def preview(records: list[PageRecord]) -> None:
-            kept, _ = _keep_language(records, self.options.language)
-            started.append(EmbeddingPrefetch([p.text for p in kept]))
-
-        return preview, lambda: started[0] if started else None
-
-    def _type_pages(self, pages: list[PageRecord], prefetch: Any = None) -> None:
+    def _type_pages(self, pages: list[PageRecord]) -> None:
         from mage_cli.collect.pagetype import PageInput
 
         # positions among the kept pages: the English half of a bilingual manual reads as a whole manual
         inputs = [PageInput(text=p.text, number=i, page_count=len(pages),
                             image_area=float(p.cues.get("image_area", 0.0)), font_ratio=float(p.cues.get("font_ratio", 1.0)))
                   for i, p in enumerate(pages, 1)]
-        typer = self._page_typer()
-        found_types = (typer.predict(inputs, prefetch.matrix([p.text for p in pages])) if prefetch is not None
-                       else typer.predict(inputs))
-        for page, found in zip(pages, found_types):
+        for page, found in zip(pages, self._page_typer().predict(inputs)):
             page.type, page.type_confidence, page.type_evidence = found.type, float(found.confidence), found.evidence
 
     # --- one document -----------------------------------------------------------------------------
@@ -216,18 +198,13 @@ class Collector:
         named = doc.name.lower().rsplit(".", 1)[-1] if "." in doc.name else ""
         if named == "pdf" and doc.kind not in ("pdf", "empty"):  # a login page or error page saved as .pdf
             return self._drop(doc, "not_a_pdf", f"named .pdf but the content is {doc.kind}",)
-        preview, prefetched = self._prefetch()
         try:
-            try:
-                pages = extract_in_sandbox(doc, self.options.extract, preview=preview)
-            except CollectError as err:
-                return self._drop(doc, err.reason, err.one_line())
-            return self._filter_and_write(doc, pages, prefetched())
-        finally:
-            if prefetched() is not None:
-                prefetched().cancel()
+            pages = extract_in_sandbox(doc, self.options.extract)
+        except CollectError as err:
+            return self._drop(doc, err.reason, err.one_line())
+        return self._filter_and_write(doc, pages)
 
-    def _filter_and_write(self, doc: SourceDoc, pages: list[PageRecord], prefetch: Any = None) -> Outcome:
+    def _filter_and_write(self, doc: SourceDoc, pages: list[PageRecord]) -> Outcome:
         total = max((p.number for p in pages), default=0)
         opts = self.options
         if total < opts.min_pages:
@@ -255,7 +232,7 @@ class Collector:
                 return self._drop(doc, match.kind, f"{match.kind.replace('_', ' ')} of {match.doc_id} "
                                   f"(similarity {match.similarity:.2f})", duplicate_of=match.doc_id,
                                   similarity=round(float(match.similarity), 4), page_count=total, languages=languages)
-        self._type_pages(kept, prefetch)
+        self._type_pages(kept)
         identity = identify([p.text for p in kept])
         hag_id = manual_id(identity, doc.name, doc.sha256)
         draft = build_draft(identity=identity, hag_id=hag_id, source=doc.source, sha256=doc.sha256,

@@ -13,7 +13,7 @@ import os
 import signal
 import sys
 import time
-from typing import Any, Callable, Iterable, TypeVar
+from typing import Any, Callable, TypeVar
 
 from mage_cli.errors import CollectError, MissingExtraError
 
@@ -98,12 +98,7 @@ def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any
     except (ImportError, ValueError, OSError):
         pass  # no cap on this platform: the wall-clock limit still holds
     try:
-        result = fn(*args)
-        if isinstance(result, Streamed):  # early items go back as they come; the last is the result
-            for item in result.items:
-                conn.send(("item", item))
-            result = result.final()
-        message: tuple[Any, ...] = ("ok", result)
+        message: tuple[Any, ...] = ("ok", fn(*args))
     except CollectError as err:
         message = ("collect", err.message, err.reason, err.where, err.fix)
     except MissingExtraError as err:
@@ -123,28 +118,16 @@ def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any
         conn.close()
 
 
-class Streamed:
-    """What a sandboxed function returns to hand the parent early items before its result: `items` (an
-    iterable, sent back one by one as the child makes them, given to `run_limited`'s `on_item`) and then
-    `final()`, the result."""
-
-    def __init__(self, items: Iterable[Any], final: Callable[[], Any]) -> None:
-        self.items = items
-        self.final = final
-
-
 def _context() -> Any:
     """fork where there is one (Linux: the child inherits loaded modules, no re-import), else spawn."""
     methods = multiprocessing.get_all_start_methods()
     return multiprocessing.get_context("fork" if "fork" in methods and sys.platform != "darwin" else "spawn")
 
 
-def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: int, where: str,
-                on_item: Callable[[Any], None] | None = None) -> T:
+def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: int, where: str) -> T:
     """fn(*args) run in a child process with `memory_bytes` of address space and `seconds` of wall time.
 
-    Returns fn's result (pickled back); when fn returns a `Streamed`, its early items are passed to
-    `on_item` (in this process, while the child goes on) and its final value is the result. Raises CollectError: "timeout" (the child was killed at the
+    Returns fn's result (pickled back). Raises CollectError: "timeout" (the child was killed at the
     deadline), "too_much_memory" (MemoryError, or killed by the cap), "crashed" (any other exception or
     death), or the CollectError fn raised itself (same message, reason, where and fix). `memory_bytes` is
     what the child may map beyond the address space it inherits from this process.
@@ -179,11 +162,6 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
                     message = receive.recv()
                 except (EOFError, OSError):
                     message = None
-                if message is not None and message[0] == "item":
-                    item, message = message[1], None
-                    if on_item is not None:
-                        on_item(item)
-                    continue
                 break
             if proc.pid is not None:
                 peak = max(peak, _vm_peak(proc.pid))

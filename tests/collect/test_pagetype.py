@@ -205,16 +205,3 @@ def test_the_end_of_a_long_page_reaches_its_embedding():
     ends = ["Descale the water tank monthly with citric acid.", "Error E4: the door is not shut; close it."]
     emb = pt._Embedder.get().embed([start + ends[0], start + ends[1], start + ends[0]])
     assert emb[0] @ emb[2] > 0.9999 and emb[0] @ emb[1] < 0.999
-
-
-def test_a_prefetched_embedding_does_not_depend_on_how_far_the_thread_got():
-    texts = [f"Page {i}: descale the tank with {i} ml of citric acid, then rinse it twice." for i in range(19)]
-    finished = pt.EmbeddingPrefetch(texts)
-    finished._thread.join()
-    stopped = pt.EmbeddingPrefetch(texts)
-    stopped.cancel()  # at most the first chunk in hand
-    wanted = texts[3:12] + ["A page OCR changed after the preview."]
-    a, b = finished.matrix(wanted), stopped.matrix(wanted)
-    assert a.shape == (10, 384) and (a == b).all()
-    alone = pt._Embedder.get().embed(wanted)
-    assert float((a * alone).sum(axis=1).min()) > 0.9999

@@ -174,28 +174,3 @@ def test_the_same_manual_collected_twice_gives_byte_identical_folders(collected,
     assert names == sorted(p.relative_to(second.folder) for p in second.folder.rglob("*") if p.is_file())
     for name in names:
         assert (first / name).read_bytes() == (second.folder / name).read_bytes(), name
-
-
-def test_no_embedding_thread_outlives_its_document(collected) -> None:
-    # PDFs are embedded while they render; dropped ones (near-duplicate, French only) stop their thread,
-    # which must be gone before the next document's sandbox forks
-    import threading
-
-    _, _, outcomes, _ = collected
-    assert not outcomes["reupload.pdf"].kept and not outcomes["french-only.pdf"].kept
-    assert not [t for t in threading.enumerate() if t.name == "page-embeddings" and t.is_alive()]
-
-
-def test_a_prefetched_pdf_gets_the_types_of_a_plain_typing(collected, tmp_path) -> None:
-    from mage_cli.collect.extract import extract_pages
-    from mage_cli.collect.pipeline import _keep_language
-
-    root, _, outcomes, _ = collected
-    [(_, doc)] = list(iter_local([str(root / "manual.pdf")], LIMITS))
-    collector = Collector(_options(tmp_path))
-    kept, _ = _keep_language(extract_pages(doc, collector.options.extract), "en")
-    collector._type_pages(kept)  # typed in one go, no prefetch
-    folder = outcomes["manual.pdf"].folder
-    written = [json.loads(line) for line in (folder / "pages.jsonl").read_text().splitlines() if line.strip()]
-    assert [p["type"] for p in written] == [p.type for p in kept]
-    assert [p["type_confidence"] for p in written] == pytest.approx([p.type_confidence for p in kept], abs=1e-3)

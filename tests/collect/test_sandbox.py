@@ -8,7 +8,7 @@ import time
 import pytest
 
 from mage_cli.collect.pdf import extract_pdf
-from mage_cli.collect.sandbox import Streamed, run_limited
+from mage_cli.collect.sandbox import run_limited
 from mage_cli.errors import CollectError
 from tests.collect.docs_fixtures import deflate_bomb_pdf, text_pdf
 
@@ -37,15 +37,6 @@ def _allocate() -> bytes:
 
 def _abort() -> None:
     os.abort()
-
-
-def _streamed(fail: bool) -> Streamed:
-    def final() -> str:
-        if fail:
-            raise CollectError("bad page", reason="unreadable", where="a.pdf#page=3", fix="try another copy")
-        return f"done in {os.getpid()}"
-
-    return Streamed(iter([("early", os.getpid()), ("later", os.getpid())]), final)
 
 
 def test_result_comes_back_from_a_child() -> None:
@@ -105,7 +96,7 @@ def test_deflate_bomb_is_bounded() -> None:
 _ORPHAN_SCRIPT = """
 import os, sys, time
 from pathlib import Path
-from mage_cli.collect.sandbox import Streamed, run_limited
+from mage_cli.collect.sandbox import run_limited
 
 def note_pid_and_wait(path):
     Path(path).write_text(str(os.getpid()))
@@ -147,17 +138,3 @@ def test_a_killed_parent_leaves_no_child_behind(tmp_path) -> None:
     while _alive(child) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert not _alive(child), "the sandboxed child outlived its killed parent"
-
-
-def test_streamed_items_reach_the_parent_before_the_result() -> None:
-    seen: list[tuple[str, int]] = []
-    result = run_limited(_streamed, False, seconds=30, memory_bytes=GIB, where="x", on_item=seen.append)
-    assert [name for name, _ in seen] == ["early", "later"]
-    assert all(pid != os.getpid() for _, pid in seen) and result == f"done in {seen[0][1]}"
-
-
-def test_an_error_after_streamed_items_is_still_the_error() -> None:
-    seen: list[tuple[str, int]] = []
-    with pytest.raises(CollectError) as err:
-        run_limited(_streamed, True, seconds=30, memory_bytes=GIB, where="x", on_item=seen.append)
-    assert err.value.reason == "unreadable" and len(seen) == 2
