@@ -123,6 +123,9 @@ class Collector:
     near-duplicate index of the manuals kept so far and the page typer)."""
 
     def __init__(self, options: CollectOptions) -> None:
+        from mage_cli.collect.sandbox import start_server
+
+        start_server()  # its imports overlap with this run's own loading (page typer, schemas)
         self.options = options
         self.out = options.out
         self.out.mkdir(parents=True, exist_ok=True)

@@ -1,20 +1,21 @@
 """Run one document's parsing in a child process bounded in wall time and address space (`run_limited`).
 
 A hostile PDF can inflate a few megabytes into gigabytes or make a parser loop for minutes, and pdfium
-aborts the whole process when an allocation fails. So the work runs in a forked child with RLIMIT_AS
-set; the parent waits on a pipe with a deadline and turns every way the child can end into a result or
-a `CollectError` with a manifest reason: "timeout", "too_much_memory", "crashed", or the child's own.
+aborts the whole process when an allocation fails. So the work runs in a child with RLIMIT_AS set; the
+parent waits on a pipe with a deadline and turns every way the child can end into a result or a
+`CollectError` with a manifest reason: "timeout", "too_much_memory", "crashed", or the child's own.
+The child is forked from a small server process (`forkserver`), not from this one, so that the cap
+bounds what the document takes; where there is no fork (Windows) it is a spawned process.
 """
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import signal
-import sys
 import time
 from typing import Any, Callable, TypeVar
 
+from mage_cli.collect import forkserver
 from mage_cli.errors import CollectError, MissingExtraError
 
 T = TypeVar("T")
@@ -55,49 +56,27 @@ def _vm_size() -> int:
 _OOM_WORDS = (b"out of memory", b"bad_alloc", b"cannot allocate memory", b"memoryerror", b"oom")
 
 
-def _die_with_parent() -> None:
-    """Ask Linux to SIGKILL this process when its parent dies (a `mage collect` killed with -9 leaves no
-    orphan behind); elsewhere a no-op."""
-    if not sys.platform.startswith("linux"):
-        return
-    try:
-        import ctypes
-
-        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG = 1
-    except (OSError, AttributeError):
-        pass
-
-
-def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...], err_fd: int = -1,
-           reader: Any = None, parent: int = 0) -> None:
-    """The child's body: cap the address space, run fn, send back ("ok", result) or what went wrong."""
+def _sandboxed(memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...], err_path: str, conn: Any) -> None:
+    """The child's body: cap the address space, send ("base", its size), run fn, send back ("ok", result)
+    or what went wrong."""
     import faulthandler
-    import os
 
-    # The parent's end of the pipe, inherited by the fork, is closed here: were it kept, a child whose
-    # parent was killed would block for ever writing a result into a pipe no one else reads.
-    if reader is not None:
-        reader.close()
-    if hasattr(signal, "pthread_sigmask"):
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})  # the fork inherited it blocked
-    _die_with_parent()
-    if parent and os.getppid() != parent:  # the parent died before the request above took effect
-        os._exit(1)
-    if err_fd >= 0:  # the child's stderr goes to a file the parent reads if the child dies
+    if err_path:  # the child's stderr goes to a file the parent reads if the child dies
+        err_fd = os.open(err_path, os.O_WRONLY | os.O_APPEND)
         os.dup2(err_fd, 2)
-
+        os.close(err_fd)
     # A crash here is reported by the parent as a reason; an inherited fault handler would only add a
     # traceback dump on stderr for every bomb.
     faulthandler.disable()
     try:
         import resource
 
-        # the budget is what the document may add: a parent with torch loaded already maps over a GiB
-        cap = _vm_size() + memory_bytes
-        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+        base = _vm_size()  # the budget is what the document may add to what the child starts with
+        resource.setrlimit(resource.RLIMIT_AS, (base + memory_bytes, base + memory_bytes))
     except (ImportError, ValueError, OSError):
-        pass  # no cap on this platform: the wall-clock limit still holds
+        base = 0  # no cap on this platform: the wall-clock limit still holds
     try:
+        conn.send(("base", base))
         message: tuple[Any, ...] = ("ok", fn(*args))
     except CollectError as err:
         message = ("collect", err.message, err.reason, err.where, err.fix)
@@ -118,74 +97,94 @@ def _child(conn: Any, memory_bytes: int, fn: Callable[..., Any], args: tuple[Any
         conn.close()
 
 
-def _context() -> Any:
-    """fork where there is one (Linux: the child inherits loaded modules, no re-import), else spawn."""
-    methods = multiprocessing.get_all_start_methods()
-    return multiprocessing.get_context("fork" if "fork" in methods and sys.platform != "darwin" else "spawn")
+class _Spawned:
+    """A child started by multiprocessing's spawn (no fork server here), with `forkserver.Child`'s interface."""
+
+    def __init__(self, target: Callable[..., None], args: tuple[Any, ...]) -> None:
+        import multiprocessing
+
+        ctx = multiprocessing.get_context("spawn")
+        self.messages, send = ctx.Pipe(duplex=False)
+        self._proc = ctx.Process(target=target, args=(*args, send), daemon=True)
+        self._proc.start()
+        send.close()  # the child holds the only writer: EOF on `messages` means it is gone
+        self.pid = self._proc.pid
+
+    def kill(self) -> None:
+        """SIGKILL (TerminateProcess) the child."""
+        self._proc.kill()
+
+    def wait(self) -> int | None:
+        """The child's exit code once it has exited."""
+        self._proc.join()
+        return self._proc.exitcode
+
+
+def _start(memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...], err_path: str) -> Any:
+    job = (memory_bytes, fn, args, err_path)
+    if forkserver.available():
+        return forkserver.ForkServer.get().start(_sandboxed, job)
+    return _Spawned(_sandboxed, job)
+
+
+def start_server() -> None:
+    """Start the fork server now, so that it imports the parsers while the caller loads its own models;
+    `run_limited` starts it on first use otherwise."""
+    if forkserver.available():
+        forkserver.ForkServer.get()
+
+
+def _wait_for_message(child: Any, deadline: float, seconds: float, where: str) -> tuple[tuple[Any, ...] | None, int, int]:
+    """The child's last message (None when it died without one), its starting and its peak address space."""
+    base = peak = 0
+    while True:
+        if child.messages.poll(_POLL_SECONDS):
+            try:
+                message = child.messages.recv()
+            except (EOFError, OSError):
+                return None, base, peak
+            if message[0] != "base":
+                return message, base, peak
+            base = message[1]
+            continue
+        peak = max(peak, _vm_peak(child.pid))
+        if time.monotonic() > deadline:
+            raise CollectError(f"parsing took longer than {seconds:g} s and was stopped", reason="timeout",
+                               where=where, fix="the file may be a decompression bomb or badly damaged; "
+                               "raise the time limit only for a file you trust")
 
 
 def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: int, where: str) -> T:
     """fn(*args) run in a child process with `memory_bytes` of address space and `seconds` of wall time.
 
-    Returns fn's result (pickled back). Raises CollectError: "timeout" (the child was killed at the
-    deadline), "too_much_memory" (MemoryError, or killed by the cap), "crashed" (any other exception or
-    death), or the CollectError fn raised itself (same message, reason, where and fix). `memory_bytes` is
-    what the child may map beyond the address space it inherits from this process.
+    fn must be importable by name (a module-level function). Returns fn's result (pickled back). Raises
+    CollectError: "timeout" (the child was killed at the deadline), "too_much_memory" (MemoryError, or
+    killed by the cap), "crashed" (any other exception or death), or the CollectError fn raised itself
+    (same message, reason, where and fix). `memory_bytes` is what the child may map beyond the address
+    space it starts with.
     """
     import tempfile
 
-    ctx = _context()
-    receive, send = ctx.Pipe(duplex=False)
-    errors = tempfile.TemporaryFile()
-    forked = ctx.get_start_method() == "fork"  # a spawned child inherits no pipe end and no parent pid to check
-    proc = ctx.Process(target=_child, args=(send, memory_bytes, fn, args, errors.fileno(),
-                                            receive if forked else None, os.getpid() if forked else 0), daemon=True)
     deadline = time.monotonic() + seconds
-    base = _vm_size()  # what the forked child starts with: its peak beyond this is what the document took
-    # SIGINT is held back while forking: a Ctrl-C landing inside fork()'s at-fork hooks (logging's lock
-    # release) is reported as "Exception ignored" and lost, and the run would go on; held, it is raised here.
-    blocked = hasattr(signal, "pthread_sigmask") and forked
-    if blocked:
-        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        proc.start()
-    finally:
-        if blocked:
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
-    send.close()  # the child holds the only writer: EOF on `receive` means it is gone
-    peak = 0
-    message: tuple[Any, ...] | None = None
-    try:
-        while True:
-            if receive.poll(_POLL_SECONDS):
-                try:
-                    message = receive.recv()
-                except (EOFError, OSError):
-                    message = None
-                break
-            if proc.pid is not None:
-                peak = max(peak, _vm_peak(proc.pid))
-            if not proc.is_alive():
-                break
-            if time.monotonic() > deadline:
-                proc.kill()
-                proc.join()
-                raise CollectError(f"parsing took longer than {seconds:g} s and was stopped", reason="timeout",
-                                   where=where, fix="the file may be a decompression bomb or badly damaged; "
-                                   "raise the time limit only for a file you trust")
-    finally:
-        receive.close()
-        if proc.is_alive() and message is None:
-            proc.kill()
-        proc.join()
-    errors.seek(0)
-    said = errors.read(64 * 1024).lower()
-    errors.close()
+    with tempfile.NamedTemporaryFile(prefix="mage-sandbox-", suffix=".err") as errors:
+        child = _start(memory_bytes, fn, args, errors.name)
+        message = None
+        try:
+            message, base, peak = _wait_for_message(child, deadline, seconds, where)
+        finally:
+            child.messages.close()
+            if message is None:
+                child.kill()
+            try:
+                code = child.wait()
+            except (EOFError, OSError):  # the fork server itself is gone; the next call starts another
+                code = None
+        errors.seek(0)
+        said = errors.read(64 * 1024).lower()
     if message is None:
-        code = proc.exitcode
         # pdfium returns errors on damaged input and aborts when an allocation fails; the failed allocation
         # itself (a 64 MiB inflate buffer) never shows in the peak, so an abort needs less evidence
-        grown = peak - base
+        grown = peak - base if base else 0
         out_of_memory = (grown >= _NEAR_CAP * memory_bytes or any(word in said for word in _OOM_WORDS)
                          or (code == -signal.SIGABRT and grown >= _NEAR_CAP_ABORT * memory_bytes))
         if code is not None and code < 0 and -code in _MEMORY_SIGNALS and out_of_memory:

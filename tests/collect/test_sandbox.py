@@ -93,15 +93,19 @@ def test_deflate_bomb_is_bounded() -> None:
     assert info.value.reason in ("timeout", "too_much_memory")
 
 
-_ORPHAN_SCRIPT = """
-import os, sys, time
-from pathlib import Path
-from mage_cli.collect.sandbox import run_limited
+def note_pid_and_wait(path: str) -> bytes:
+    """Write this process's pid to `path`, then outlive any test."""
+    from pathlib import Path
 
-def note_pid_and_wait(path):
     Path(path).write_text(str(os.getpid()))
     time.sleep(60)
     return b"x" * 200_000  # more than a pipe holds: a child that kept the pipe's reader would block here
+
+
+_ORPHAN_SCRIPT = """
+import sys
+from mage_cli.collect.sandbox import run_limited
+from tests.collect.test_sandbox import note_pid_and_wait
 
 run_limited(note_pid_and_wait, sys.argv[1], seconds=120, memory_bytes=2**30, where="t")
 """
@@ -138,3 +142,35 @@ def test_a_killed_parent_leaves_no_child_behind(tmp_path) -> None:
     while _alive(child) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert not _alive(child), "the sandboxed child outlived its killed parent"
+
+
+
+# A parent that freed a lot of heap keeps it mapped: a child forked from it could fill that space without
+# mapping anything, past any address-space cap (an inflating PDF was then parsed for minutes).
+_FREED_HEAP_SCRIPT = """
+import sys
+from mage_cli.collect.sandbox import run_limited
+from tests.collect.docs_fixtures import deflate_bomb_pdf
+from tests.collect.test_sandbox import _extract
+
+spare = bytearray(30 * 2**20)
+del spare  # glibc now serves blocks up to 30 MiB from the heap instead of mapping them
+blocks = [bytearray(2**20) for _ in range(1500)]
+last = blocks[-1]
+del blocks  # 1.5 GiB of freed heap, kept mapped below the last block
+try:
+    run_limited(_extract, deflate_bomb_pdf(2**26), seconds=120, memory_bytes=48 * 2**20, where="bomb.pdf")
+except Exception as err:
+    print(getattr(err, "reason", type(err).__name__))
+"""
+
+
+def test_a_parent_with_freed_heap_does_not_widen_the_budget(tmp_path) -> None:
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    done = subprocess.run([sys.executable, "-c", _FREED_HEAP_SCRIPT], cwd=tmp_path, capture_output=True, text=True,
+                          env={**os.environ, "PYTHONPATH": str(root)}, timeout=300)
+    assert done.stdout.strip() == "too_much_memory", (done.stdout, done.stderr[-500:])
