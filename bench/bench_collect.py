@@ -104,8 +104,36 @@ def main() -> None:
             for pdf in sorted(folder.glob("*.pdf")):
                 seconds, kept, ocr_pages = _time_collect(pdf.read_bytes(), pdf.name, work / pdf.stem, "auto", args.dpi)
                 print(f"real {pdf.name}: {seconds:.2f} s, {kept} pages kept, {ocr_pages} OCR")
+            for pdf in sorted(folder.glob("*.pdf")):
+                _real_ocr(pdf, args.ocr_pages)
         else:
             print(f"real manuals: skipped ({folder} absent)")
+
+
+def _real_ocr(pdf: Path, count: int, dpi: int = 150) -> None:
+    """OCR seconds per page on a real manual's densest text pages (the first `count` with at least 1,500
+    characters in the text layer), one page at a time and `ocr_workers` at a time, from 150-dpi renders."""
+    from mage_cli.collect.model import Limits
+    from mage_cli.collect.ocr import ocr_pngs, ocr_workers
+    from mage_cli.collect.pdf import extract_pdf, render_pages
+
+    data = pdf.read_bytes()
+    dense = [p.number for p in extract_pdf(data, where=pdf.name, render=False) if len(p.text) >= 1500][:count]
+    if not dense:
+        return
+    renders = render_pages(data, dense, where=pdf.name, dpi=dpi, limits=Limits())
+    pngs = [renders[number][0] for number in dense]
+    ocr_pngs(pngs[:1], workers=1)  # the engine's load, not timed
+    tick = time.perf_counter()
+    serial = ocr_pngs(pngs, workers=1)
+    one = (time.perf_counter() - tick) / len(pngs)
+    tick = time.perf_counter()
+    together = ocr_pngs(pngs)
+    many = (time.perf_counter() - tick) / len(pngs)
+    same = [r.text for r in serial] == [r.text for r in together]
+    print(f"real {pdf.name}: OCR of {len(pngs)} dense pages at {dpi} dpi: {one:.2f} s per page one at a time, "
+          f"{many:.2f} s per page {ocr_workers('tesseract', len(pngs))} at a time ({one / many:.2f}x; same text: {same}; "
+          "target <= 2 s)")
 
 
 if __name__ == "__main__":

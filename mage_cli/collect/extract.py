@@ -43,12 +43,11 @@ def _apply_ocr(pages: list[PageRecord], mode: str, options: ExtractOptions,
     todo = [page for page in pages if _needs_ocr(page, mode)]
     if not todo:
         return pages
-    from mage_cli.collect.ocr import ocr_png
+    from mage_cli.collect.ocr import ocr_pngs
 
     renders = sharper([page.number for page in todo]) if sharper is not None else {}
-    for page in todo:
-        png = renders[page.number][0] if page.number in renders else page.png
-        result = ocr_png(png, engine=options.ocr_engine, language=options.language)
+    pngs = [renders[page.number][0] if page.number in renders else page.png for page in todo]
+    for page, result in zip(todo, ocr_pngs(pngs, engine=options.ocr_engine, language=options.language)):
         page.text, page.text_source, page.ocr_confidence = result.text, "ocr", float(result.confidence)
     return pages
 

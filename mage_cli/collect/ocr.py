@@ -1,4 +1,4 @@
-"""OCR of page images (`ocr_png`) with a choice of engines, and the character error rate used to measure
+"""OCR of page images (`ocr_png`, `ocr_pngs` for several at once) with a choice of engines, and the character error rate used to measure
 it (`cer`).
 
 Engines (`OCR_ENGINES`): "tesseract" (the default: Tesseract 5 through tesserocr, whose wheel bundles the
@@ -20,7 +20,7 @@ from typing import Any, Callable
 from mage_cli.errors import MissingExtraError
 from mage_cli.extras import install_hint
 
-_ENGINES: dict[tuple[str, str], Any] = {}
+_ENGINES: dict[tuple[str, str, int], Any] = {}
 _ENGINE_LOCK = threading.Lock()
 # Two boxes are on the same row when their vertical centres are closer than this share of the smaller height.
 _SAME_ROW = 0.5
@@ -94,9 +94,10 @@ def _rapidocr(language: str) -> Any:
 
 
 def _engine(engine: str, language: str) -> Any:
-    """The process's engine for (engine, language), created on first use."""
+    """This thread's engine for (engine, language), created on first use (an engine is not thread-safe;
+    a thread whose id is reused after another ended gets that one's engine, never a busy one)."""
     with _ENGINE_LOCK:
-        key = (engine, language)
+        key = (engine, language, threading.get_ident())
         if key not in _ENGINES:
             _ENGINES[key] = _FACTORIES[engine](language)
         return _ENGINES[key]
@@ -193,6 +194,28 @@ def ocr_png(png: bytes, *, engine: str = DEFAULT_ENGINE, language: str = "en") -
     weight = sum(len(item[0]) for item in ordered)
     confidence = sum(item[1] * len(item[0]) for item in ordered) / weight if weight else 0.0
     return OcrResult(text=text, confidence=round(confidence, 4), lines=ordered)
+
+
+def ocr_workers(engine: str, pages: int) -> int:
+    """How many pages to OCR at once: one per core for Tesseract (one thread each, and tesserocr lets go
+    of the GIL while it reads), one for RapidOCR (onnxruntime already uses every core)."""
+    if engine != "tesseract" or pages < 2:
+        return 1
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(pages, cores))
+
+
+def ocr_pngs(pngs: list[bytes], *, engine: str = DEFAULT_ENGINE, language: str = "en",
+             workers: int | None = None) -> list[OcrResult]:
+    """`ocr_png` of each page image, in order, `workers` pages at a time (default `ocr_workers`); the
+    results do not depend on the number of workers."""
+    count = ocr_workers(engine, len(pngs)) if workers is None else max(1, workers)
+    if count == 1:
+        return [ocr_png(png, engine=engine, language=language) for png in pngs]
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=count, thread_name_prefix="mage-ocr") as pool:
+        return list(pool.map(lambda png: ocr_png(png, engine=engine, language=language), pngs))
 
 
 def _fold(text: str) -> str:

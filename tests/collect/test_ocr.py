@@ -7,7 +7,7 @@ import sys
 import pytest
 
 from mage_cli.collect import ocr
-from mage_cli.collect.ocr import OcrResult, _reading_order, cer, ocr_available, ocr_png
+from mage_cli.collect.ocr import OcrResult, _reading_order, cer, ocr_available, ocr_png, ocr_pngs, ocr_workers
 from mage_cli.collect.pdf import extract_pdf
 from mage_cli.errors import MissingExtraError
 from tests.collect.docs_fixtures import image_only_pdf
@@ -74,3 +74,16 @@ def test_ocr_reads_an_image_only_pdf_page(engine: str, dpi: int, limit: float) -
     assert result.text.split("\n")[0].replace(" ", "") == "Cleaningthefilter"  # first row first
     assert all(0.0 <= score <= 1.0 and box[2] > box[0] and box[3] > box[1] for _, score, box in result.lines)
     assert ocr._engine(engine, "en") is ocr._engine(engine, "en")  # created once, then reused
+
+
+def test_pages_read_together_match_pages_read_one_at_a_time() -> None:
+    texts = [SOURCE, "Descaling\nFill the tank with water and descaler.", "Error E3: the door is open."]
+    pngs = [page.png for page in extract_pdf(image_only_pdf(texts), where="scan.pdf", dpi=150)]
+    together = ocr_pngs(pngs, workers=3)
+    assert together == ocr_pngs(pngs, workers=1)
+    assert [cer(text, result.text) < 0.1 for text, result in zip(texts, together)] == [True, True, True]
+
+
+def test_only_tesseract_reads_pages_in_parallel() -> None:
+    assert ocr_workers("rapidocr", 10) == 1 and ocr_workers("tesseract", 1) == 1
+    assert 1 <= ocr_workers("tesseract", 10) <= 10
