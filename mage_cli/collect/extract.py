@@ -130,6 +130,15 @@ def extract_pages(doc: SourceDoc, options: ExtractOptions) -> list[PageRecord]:
                        reason="unsupported", where=where, fix="convert it to PDF or pass page images")
 
 
+def pdf_head(data: bytes, where: str, limits: Limits, pages: int) -> tuple[list[str], int]:
+    """The text of a PDF's first `pages` pages and its page count (no renders): what the crawl's policy
+    reads of a candidate. Lives here, not in `inspect`, so that a sandboxed child imports no HTTP client."""
+    from mage_cli.collect.pdf import extract_pdf
+
+    records = extract_pdf(data, where=where, render=False, limits=limits)
+    return [record.text for record in records[:pages]], len(records)
+
+
 def extract_in_sandbox(doc: SourceDoc, options: ExtractOptions) -> list[PageRecord]:
     """`extract_pages` in a child process bounded by the options' time and memory limits (PDFs and images;
     HTML and text are parsed here: nothing in them can blow up)."""

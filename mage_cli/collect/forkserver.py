@@ -33,7 +33,7 @@ from typing import Any, Callable
 # skipped here; the child that needs it reports it missing).
 # What a child imports after its address space is capped counts against the document's budget (numpy and
 # its BLAS alone map tens of MiB), so everything a PDF or page image needs is imported here.
-PRELOAD = ("mage_cli.collect.sandbox", "mage_cli.collect.extract", "mage_cli.collect.inspect", "mage_cli.collect.pdf",
+PRELOAD = ("mage_cli.collect.sandbox", "mage_cli.collect.extract", "mage_cli.collect.pdf",
            "mage_cli.collect.images", "mage_cli.collect.ocr", "mage_cli.collect.textlayer", "pypdfium2", "numpy",
            "PIL.Image", "PIL.PngImagePlugin", "PIL.JpegImagePlugin", "tesserocr", "tessdata")
 _PID = struct.Struct("!q")

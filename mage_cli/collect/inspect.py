@@ -13,20 +13,14 @@ from mage_cli.errors import CollectError
 HEAD_PAGES = 3  # pages whose text the policy reads
 
 
-def _head(data: bytes, where: str, limits: Limits) -> tuple[list[str], int]:
-    from mage_cli.collect.pdf import extract_pdf
-
-    pages = extract_pdf(data, where=where, render=False, limits=limits)
-    return [page.text for page in pages[:HEAD_PAGES]], len(pages)
-
-
 def inspect_document(fetched: Fetched, *, limits: Limits) -> Candidate | CollectError:
     """A Candidate with the first pages' text and the page count, or the CollectError that makes the
     document unreadable (encrypted, truncated, a bomb: bounded by `limits` in a child process)."""
+    from mage_cli.collect.extract import pdf_head
     from mage_cli.collect.sandbox import run_limited
 
     try:
-        texts, count = run_limited(_head, fetched.data, fetched.url, limits, seconds=min(30.0, limits.max_seconds),
+        texts, count = run_limited(pdf_head, fetched.data, fetched.url, limits, HEAD_PAGES, seconds=min(30.0, limits.max_seconds),
                                    memory_bytes=limits.max_memory_bytes, where=fetched.url)
     except CollectError as err:
         return err
