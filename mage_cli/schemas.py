@@ -157,6 +157,52 @@ def _inline_refs(node: Any, depth: int = 0) -> Any:
     return {k: (v if k in ("const", "enum", "default", "examples") else _inline_refs(v, depth)) for k, v in node.items()}
 
 
+def cache_dir() -> Path:
+    """Where mage keeps what it can rebuild (compiled schema checks): $MAGE_CACHE_DIR, else
+    $XDG_CACHE_HOME/mage, else ~/.cache/mage. Deleting it only costs time."""
+    import os
+
+    if os.environ.get("MAGE_CACHE_DIR"):
+        return Path(os.environ["MAGE_CACHE_DIR"])
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "mage"
+
+
+def _compiled_check(schema: dict) -> Any:
+    """fastjsonschema's check of `schema`, its generated code compiled once per machine: generating and
+    compiling the HAG check takes about 0.35 s, loading the cached code object about a millisecond. The
+    cache key holds the schema, fastjsonschema's and Python's versions; a cache that cannot be read or
+    written is skipped."""
+    import hashlib
+    import marshal
+    import os
+    import re
+    import sys
+
+    import fastjsonschema
+
+    text = json.dumps(schema, sort_keys=True)
+    key = hashlib.sha256(f"{fastjsonschema.VERSION}\n{sys.version}\n{text}".encode()).hexdigest()[:32]
+    path = cache_dir() / "schemas" / f"{key}.marshal"
+    try:
+        name, code = marshal.loads(path.read_bytes())
+    except (OSError, ValueError, EOFError, TypeError):
+        source = fastjsonschema.compile_to_code(schema)
+        first = re.search(r"^def (\w+)\(", source, re.MULTILINE)  # the generated module's root validator
+        if first is None:
+            return fastjsonschema.compile(schema)
+        name, code = first.group(1), compile(source, f"<fastjsonschema check {key}>", "exec")
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            partial = path.with_name(f".{path.name}.{os.getpid()}")
+            partial.write_bytes(marshal.dumps((name, code)))
+            os.replace(partial, path)
+        except OSError:
+            pass
+    namespace: dict[str, Any] = {}
+    exec(code, namespace)  # noqa: S102 - code fastjsonschema generated from a shipped schema
+    return namespace[name]
+
+
 @lru_cache(maxsize=None)
 def _fast_check(name: str) -> Any:
     """A compiled check of schema `name` (fastjsonschema: the HAG schema in about a tenth of jsonschema's
@@ -169,7 +215,7 @@ def _fast_check(name: str) -> Any:
     schema = _as_draft7(_inline_refs(load_schema(name)))
     if schema is None:
         return None
-    check = fastjsonschema.compile(schema)
+    check = _compiled_check(schema)
 
     def valid(data: Any) -> bool:
         try:

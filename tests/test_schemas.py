@@ -85,3 +85,40 @@ def test_record_schemas_with_a_shared_action_schema_get_a_fast_check_that_agrees
     bad_action = copy.deepcopy(records[0])
     bad_action["plan"][0] = {"name": "press", "args": {"part": "door", "count": 0}}
     assert not _fast_check("task")(bad_action) and not validator("task").is_valid(bad_action)
+
+
+def test_the_compiled_check_is_cached_on_disk_and_a_bad_cache_file_is_rebuilt(tmp_path, monkeypatch) -> None:
+    import fastjsonschema
+
+    from mage_cli.schemas import _compiled_check, _inline_refs, load_schema
+
+    monkeypatch.setenv("MAGE_CACHE_DIR", str(tmp_path))
+    schema = _as_draft7(_inline_refs(load_schema("hag")))
+    fresh = fastjsonschema.compile(schema)
+    first = _compiled_check(schema)
+    [cached] = list((tmp_path / "schemas").iterdir())
+    second = _compiled_check(schema)  # from the file
+    rng = random.Random(3)
+    for doc in _docs():
+        for candidate in [doc, *(_mutate(doc, rng) for _ in range(20))]:
+            answers = []
+            for check in (fresh, first, second):
+                try:
+                    check(candidate)
+                    answers.append(True)
+                except fastjsonschema.JsonSchemaException:
+                    answers.append(False)
+            assert answers[0] == answers[1] == answers[2]
+    cached.write_bytes(b"not a code object")
+    rebuilt = _compiled_check(schema)
+    valid = next(doc for doc in _docs() if not list(iter_errors("hag", doc)))
+    assert rebuilt(valid) == fresh(valid)  # both hand back the checked data
+    with_bad_id = {**valid, "parts": [{**valid["parts"][0], "id": "Bad Id!"}]}
+    raised = []
+    for check in (fresh, rebuilt):
+        try:
+            check(with_bad_id)
+        except fastjsonschema.JsonSchemaException:
+            raised.append(True)
+    assert raised == [True, True]
+    assert cached.read_bytes() != b"not a code object"
