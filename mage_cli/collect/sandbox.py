@@ -180,7 +180,8 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
             except (EOFError, OSError):  # the fork server itself is gone; the next call starts another
                 code = None
         errors.seek(0)
-        said = errors.read(64 * 1024).lower()
+        stderr = errors.read(64 * 1024)
+        said = stderr.lower()
     if message is None:
         # pdfium returns errors on damaged input and aborts when an allocation fails; the failed allocation
         # itself (a 64 MiB inflate buffer) never shows in the peak, so an abort needs less evidence
@@ -193,7 +194,8 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
         # an abort leaves no trace of the allocation that failed: say that memory may be why
         maybe = (f", perhaps out of its {memory_bytes / 2**20:.0f} MiB memory budget"
                  if code == -signal.SIGABRT else "")
-        raise CollectError(f"the parser died ({how}{maybe})", reason="crashed", where=where,
+        last = _last_line(stderr)
+        raise CollectError(f"the parser died ({how}{maybe}{'; it said: ' + last if last else ''})", reason="crashed", where=where,
                            fix="the file is probably damaged or a decompression bomb; try another copy")
     kind = message[0]
     if kind == "ok":
@@ -207,6 +209,14 @@ def run_limited(fn: Callable[..., T], *args: Any, seconds: float, memory_bytes: 
     detail = f"{message[1]}: {message[2]}" if message[2] else message[1]
     raise CollectError(f"the parser failed ({detail})", reason="crashed", where=where,
                        fix="the file is probably damaged; try another copy")
+
+
+def _last_line(stderr: bytes, width: int = 160) -> str:
+    """The child's last non-empty stderr line, shortened to `width` characters ("" when it said nothing)."""
+    lines = [line.strip() for line in stderr.decode("utf-8", errors="replace").splitlines() if line.strip()]
+    if not lines:
+        return ""
+    return lines[-1] if len(lines[-1]) <= width else lines[-1][: width - 3] + "..."
 
 
 def _memory_error(memory_bytes: int, where: str) -> CollectError:

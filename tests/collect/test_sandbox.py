@@ -79,6 +79,19 @@ def test_memory_error_in_the_child() -> None:
     assert info.value.reason == "too_much_memory"
 
 
+def _say_and_exit() -> None:
+    os.write(2, b"warming up\nfatal: the font table is broken\n\n")
+    os._exit(3)
+
+
+def test_a_child_that_dies_without_a_result_is_reported_with_its_last_words() -> None:
+    with pytest.raises(CollectError) as info:
+        run_limited(_say_and_exit, seconds=10, memory_bytes=4 * GIB, where="x")
+    message = info.value.one_line()
+    assert info.value.reason == "crashed" and "exit status 3" in message
+    assert "it said: fatal: the font table is broken" in message and "warming up" not in message
+
+
 def test_abort_far_below_the_cap_is_a_crash() -> None:
     with pytest.raises(CollectError) as info:
         run_limited(_abort, seconds=10, memory_bytes=64 * GIB, where="x")
