@@ -142,36 +142,33 @@ def fewest_presses(sim: Simulator, goal: dict[str, Any]) -> int:
     return found
 
 
-PROVED = {"unreachable": 0, "proved": 0}
+def test_proofs_are_sound_and_not_vacuous() -> None:
+    """Never a proof for a reachable goal, and the planner's verdict matches exhaustive search; and the
+    random panels do produce proofs (soundness is not passing by proving nothing)."""
+    proved = {"unreachable": 0, "proved": 0}
 
+    @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(panels())
+    def check(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
+        data, goal = panel
+        sim = Simulator(load_hag_dict(data))
+        truth = reachable(sim, goal)
+        blocked = prove_unreachable(sim, sim.initial_state(), goal)
+        if truth:
+            assert blocked is None, (goal, blocked)
+            plan = shortest_plan(sim, sim.initial_state(), goal)
+            assert sim.satisfies(sim.trajectory(sim.initial_state(), plan).end, goal)
+            assert sum(presses(a) for a in plan) == fewest_presses(sim, goal), plan  # still shortest in presses
+        else:
+            proved["unreachable"] += 1
+            proved["proved"] += blocked is not None
+            with pytest.raises(GoalUnreachableError):
+                shortest_plan(sim, sim.initial_state(), goal)
+            if blocked is not None:
+                assert set(blocked.components) <= set(goal) and blocked.why
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(panels())
-def test_proofs_are_sound(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
-    """Never a proof for a reachable goal; and the planner's verdict matches exhaustive search."""
-    data, goal = panel
-    sim = Simulator(load_hag_dict(data))
-    truth = reachable(sim, goal)
-    blocked = prove_unreachable(sim, sim.initial_state(), goal)
-    if truth:
-        assert blocked is None, (goal, blocked)
-        plan = shortest_plan(sim, sim.initial_state(), goal)
-        assert sim.satisfies(sim.trajectory(sim.initial_state(), plan).end, goal)
-        assert sum(presses(a) for a in plan) == fewest_presses(sim, goal), plan  # still shortest in presses
-    else:
-        PROVED["unreachable"] += 1
-        PROVED["proved"] += blocked is not None
-        with pytest.raises(GoalUnreachableError):
-            shortest_plan(sim, sim.initial_state(), goal)
-        if blocked is not None:
-            assert set(blocked.components) <= set(goal) and blocked.why
-
-
-def test_proofs_are_not_vacuous() -> None:
-    """The random panels above do produce proofs (the soundness test is not passing by proving nothing)."""
-    if PROVED["unreachable"] < 10:
-        pytest.skip("run with test_proofs_are_sound first")
-    assert PROVED["proved"] >= PROVED["unreachable"] // 3, PROVED
+    check()
+    assert proved["unreachable"] >= 10 and proved["proved"] >= proved["unreachable"] // 3, proved
 
 
 def _microwave() -> Simulator:
@@ -427,27 +424,23 @@ def _panel_doc(parts: list[dict[str, Any]], variables: list[dict[str, Any]]) -> 
             "pages": [{"number": 1, "type": "cover"}], "parts": parts, "variables": variables}
 
 
-V2_PROVED = {"unreachable": 0, "proved": 0}
+def test_v2_proofs_are_sound_and_not_vacuous() -> None:
+    """Never a proof for a goal exhaustive search reaches, on panels with the v2 constructs; and those
+    random panels do produce proofs."""
+    proved = {"unreachable": 0, "proved": 0}
 
+    @settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(v2_panels())
+    def check(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
+        data, goal = panel
+        sim = Simulator(load_hag_dict(data))
+        assert reachability.prover(sim).unmodelled is None  # every construct here is modelled
+        blocked = prove_unreachable(sim, sim.initial_state(), goal)
+        if reachable(sim, goal):
+            assert blocked is None, (goal, blocked)
+        else:
+            proved["unreachable"] += 1
+            proved["proved"] += blocked is not None
 
-@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(v2_panels())
-def test_v2_proofs_are_sound(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
-    """Never a proof for a goal exhaustive search reaches, on panels with the v2 constructs."""
-    data, goal = panel
-    sim = Simulator(load_hag_dict(data))
-    assert reachability.prover(sim).unmodelled is None  # every construct here is modelled
-    blocked = prove_unreachable(sim, sim.initial_state(), goal)
-    truth = reachable(sim, goal)
-    if truth:
-        assert blocked is None, (goal, blocked)
-    else:
-        V2_PROVED["unreachable"] += 1
-        V2_PROVED["proved"] += blocked is not None
-
-
-def test_v2_proofs_are_not_vacuous() -> None:
-    """The v2 random panels do produce proofs."""
-    if V2_PROVED["unreachable"] < 10:
-        pytest.skip("run with test_v2_proofs_are_sound first")
-    assert V2_PROVED["proved"] >= V2_PROVED["unreachable"] // 4, V2_PROVED
+    check()
+    assert proved["unreachable"] >= 10 and proved["proved"] >= proved["unreachable"] // 4, proved
