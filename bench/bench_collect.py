@@ -123,7 +123,7 @@ def _real_ocr(pdf: Path, count: int, dpi: int = 150) -> None:
         return
     renders = render_pages(data, dense, where=pdf.name, dpi=dpi, limits=Limits())
     pngs = [renders[number][0] for number in dense]
-    ocr_pngs(pngs[:1], workers=1)  # the engine's load, not timed
+    ocr_pngs(pngs[:ocr_workers("tesseract", len(pngs))])  # the engines' load (one per worker), not timed
     tick = time.perf_counter()
     serial = ocr_pngs(pngs, workers=1)
     one = (time.perf_counter() - tick) / len(pngs)

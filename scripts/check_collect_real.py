@@ -71,10 +71,10 @@ def _word_recall(reference: str, hypothesis: str) -> float:
     return sum((ref & hyp).values()) / total if total else 1.0
 
 
-def _ocr_against_layer(pdf: Path, pages: list[int], dpi: int) -> tuple[list[float], list[float], list[float], float]:
-    """CER and words read per page against the text layer, OCR seconds per page one at a time, and seconds
-    per page when the pages are read together as `mage collect` does (`ocr_pngs`)."""
-    from mage_cli.collect.ocr import cer, ocr_png, ocr_pngs
+def _ocr_against_layer(pdf: Path, pages: list[int], dpi: int) -> tuple[list[float], list[float], list[float]]:
+    """CER and words read per page against the text layer, and OCR seconds per page one at a time
+    (`bench/bench_collect.py` times pages read together, as `mage collect` reads them)."""
+    from mage_cli.collect.ocr import cer, ocr_png
     from mage_cli.collect.pdf import extract_pdf
 
     records = {p.number: p for p in extract_pdf(pdf.read_bytes(), where=str(pdf), dpi=dpi, render=True)}
@@ -90,11 +90,7 @@ def _ocr_against_layer(pdf: Path, pages: list[int], dpi: int) -> tuple[list[floa
         seconds.append(time.perf_counter() - tick)
         rates.append(cer(page.text, result.text))
         recalls.append(_word_recall(page.text, result.text))
-    pngs = [records[number].png for number in pages if records[number].text.strip()]
-    tick = time.perf_counter()
-    ocr_pngs(pngs)
-    together = (time.perf_counter() - tick) / max(1, len(pngs))
-    return rates, seconds, recalls, together
+    return rates, seconds, recalls
 
 
 def _texty_pages(outcome, count: int) -> list[int]:
@@ -174,12 +170,11 @@ def main() -> int:
             if pdf.suffix != ".pdf" or not outcome.kept or args.ocr_pages <= 0:
                 continue
             english = _texty_pages(outcome, args.ocr_pages)
-            rates, seconds, recalls, together = _ocr_against_layer(pdf, english, args.ocr_dpi)
+            rates, seconds, recalls = _ocr_against_layer(pdf, english, args.ocr_dpi)
             if rates:
                 print(f"  OCR vs text layer {pdf.name}, pages {page_ranges(english)} at {args.ocr_dpi} dpi: CER mean "
                       f"{statistics.mean(rates):.3f} (min {min(rates):.3f}, max {max(rates):.3f}); words read "
-                      f"{statistics.mean(recalls):.1%}; {statistics.mean(seconds):.2f} s per page one at a time, "
-                      f"{together:.2f} s per page read together")
+                      f"{statistics.mean(recalls):.1%}; {statistics.mean(seconds):.2f} s per page one at a time")
             ok = _fallback(pdf, work) and ok
     return 0 if ok else 1
 

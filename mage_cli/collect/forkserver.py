@@ -29,10 +29,9 @@ import threading
 from multiprocessing.connection import Connection
 from typing import Any, Callable
 
-# Modules the server imports once so that every child starts with them (a missing optional one is
-# skipped here; the child that needs it reports it missing).
-# What a child imports after its address space is capped counts against the document's budget (numpy and
-# its BLAS alone map tens of MiB), so everything a PDF or page image needs is imported here.
+# Modules the server imports once so that every child starts with them: what a child imports after its
+# address space is capped counts against the document's budget (numpy and its BLAS alone map tens of
+# MiB). A missing optional one is skipped here; the child that needs it reports it missing.
 PRELOAD = ("mage_cli.collect.sandbox", "mage_cli.collect.extract", "mage_cli.collect.pdf",
            "mage_cli.collect.images", "mage_cli.collect.ocr", "mage_cli.collect.textlayer", "pypdfium2", "numpy",
            "PIL.Image", "PIL.PngImagePlugin", "PIL.JpegImagePlugin", "tesserocr", "tessdata")
@@ -171,7 +170,9 @@ def _run_child(job_fd: int, messages_fd: int) -> None:
     try:
         fn, args = job.recv()
     except BaseException as err:  # noqa: BLE001 - an unimportable function is the caller's to report
-        messages.send(("crash", type(err).__name__, str(err).splitlines()[0] if str(err) else ""))
+        from mage_cli.collect.sandbox import crash_message
+
+        messages.send(crash_message(err))
         return
     finally:
         job.close()

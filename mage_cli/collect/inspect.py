@@ -20,8 +20,9 @@ def inspect_document(fetched: Fetched, *, limits: Limits) -> Candidate | Collect
     from mage_cli.collect.sandbox import run_limited
 
     try:
-        texts, count = run_limited(pdf_head, fetched.data, fetched.url, limits, HEAD_PAGES, seconds=min(30.0, limits.max_seconds),
-                                   memory_bytes=limits.max_memory_bytes, where=fetched.url)
+        texts, count = run_limited(pdf_head, fetched.data, fetched.url, limits, HEAD_PAGES,
+                                   seconds=min(30.0, limits.max_seconds), memory_bytes=limits.max_memory_bytes,
+                                   where=fetched.url)
     except CollectError as err:
         return err
     title = next((line.strip() for line in (texts[0] if texts else "").splitlines() if line.strip()), fetched.filename)

@@ -125,7 +125,7 @@ class Collector:
     def __init__(self, options: CollectOptions) -> None:
         from mage_cli.collect.sandbox import start_server
 
-        start_server()  # its imports overlap with this run's own loading (page typer, schemas)
+        start_server()  # its imports (about 0.5 s) overlap with this run's set-up and a crawl's fetches
         self.options = options
         self.out = options.out
         self.out.mkdir(parents=True, exist_ok=True)

@@ -85,16 +85,22 @@ def _sandboxed(memory_bytes: int, fn: Callable[..., Any], args: tuple[Any, ...],
     except MemoryError:
         message = ("memory",)
     except BaseException as err:  # noqa: BLE001 - everything else is reported as a crash, in one line
-        text = str(err).strip().splitlines()
-        message = ("crash", type(err).__name__, text[0] if text else "")
+        message = crash_message(err)
     try:
         conn.send(message)
     except MemoryError:
         conn.send(("memory",))
     except Exception as err:  # an unpicklable result
-        conn.send(("crash", type(err).__name__, str(err).splitlines()[0] if str(err) else ""))
+        conn.send(crash_message(err))
     finally:
         conn.close()
+
+
+def crash_message(err: BaseException) -> tuple[str, str, str]:
+    """The child's ("crash", exception type, first line of its message) for an exception it cannot report
+    otherwise (`run_limited` turns it into a "crashed" CollectError)."""
+    text = str(err).strip().splitlines()
+    return ("crash", type(err).__name__, text[0] if text else "")
 
 
 class _Spawned:

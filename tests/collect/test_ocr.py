@@ -73,7 +73,11 @@ def test_ocr_reads_an_image_only_pdf_page(engine: str, dpi: int, limit: float) -
     assert 0.5 < result.confidence <= 1.0
     assert result.text.split("\n")[0].replace(" ", "") == "Cleaningthefilter"  # first row first
     assert all(0.0 <= score <= 1.0 and box[2] > box[0] and box[3] > box[1] for _, score, box in result.lines)
-    assert ocr._engine(engine, "en") is ocr._engine(engine, "en")  # created once, then reused
+    with ocr._engine(engine, "en") as first:
+        pass
+    with ocr._engine(engine, "en") as again:
+        pass
+    assert first is again  # created once, then reused
 
 
 def test_pages_read_together_match_pages_read_one_at_a_time() -> None:
@@ -87,3 +91,10 @@ def test_pages_read_together_match_pages_read_one_at_a_time() -> None:
 def test_only_tesseract_reads_pages_in_parallel() -> None:
     assert ocr_workers("rapidocr", 10) == 1 and ocr_workers("tesseract", 1) == 1
     assert 1 <= ocr_workers("tesseract", 10) <= 10
+
+
+def test_an_engine_in_use_is_never_handed_out_again() -> None:
+    with ocr._engine("tesseract", "en") as busy, ocr._engine("tesseract", "en") as other:
+        assert busy is not other
+    with ocr._engine("tesseract", "en") as reused:
+        assert reused in (busy, other)
