@@ -35,12 +35,14 @@ from mage_cli.hag.numeric import Numeric, NumericValueError
 from mage_cli.plan.action import Action
 from mage_cli.sim.symbolic.engine import REPEAT_LIMIT, Relevance, Simulator, State
 from mage_cli.sim.symbolic.landmarks import landmarks_for
+from mage_cli.sim.symbolic.pattern_distances import pattern_bound
 from mage_cli.sim.symbolic.search import _Heuristic, best_first
 
 PRESS = 1024  # the cost of one press; each plan line adds 1, so fewer lines break ties between equal presses
 BOUND_BUDGET = 600  # values one heuristic search may visit before it settles for the depth reached
 
 BIG = 10 ** 6  # "no bound known"
+PATTERN_AFTER = 64  # expansions before the search pays for the pattern-database bound (`pattern_distances`)
 OPEN: frozenset[int] = frozenset()  # no gate shut
 Spec = Any  # a goal or condition spec: a value, or a numeric comparison mapping
 
@@ -812,13 +814,18 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
     def h(state: State) -> int:
         return press_bound(planner, lines_bound, state, groups, goal)
 
+    def stronger() -> Callable[[State], int] | None:
+        pattern = pattern_bound(sim, start, goal)
+        return None if pattern is None else lambda state: press_bound(planner, lines_bound, state, groups, goal, pattern)
+
     steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), h, lambda state: _successors(sim, planner, state, relevant, goal),
-                       abstract, max_expansions, deadline=deadline, checkpoint=checkpoint)
+                       abstract, max_expansions, deadline=deadline, checkpoint=checkpoint, refine=(PATTERN_AFTER, stronger))
     return _merge_presses(sim, start, [action for step in steps for action in step])
 
 
 def press_bound(planner: NumericPlanner, lines_bound: _Heuristic, state: State,
-                groups: Sequence[Mapping[str, Spec]], goal: Mapping[str, Spec]) -> int:
+                groups: Sequence[Mapping[str, Spec]], goal: Mapping[str, Spec],
+                pattern: Callable[[State], int] | None = None) -> int:
     """Admissible bound on the cost (PRESS per press, plus one per line) still needed to meet the goal's
     `groups` (`independent_groups`) from `state`. No action changes components of two groups, so the
     groups' bounds add up; within a group one action may serve several clauses, so the max."""
@@ -833,6 +840,8 @@ def press_bound(planner: NumericPlanner, lines_bound: _Heuristic, state: State,
         total_presses += max(lines, need)
         total_lines += max(lines, 1 if need else 0)
     total_presses = max(total_presses, math.ceil(landmark - 1e-9))
+    if pattern is not None:  # the whole goal's presses in the abstraction (it may count a press two groups share)
+        total_presses = max(total_presses, pattern(state))
     return PRESS * total_presses + max(total_lines, 1 if total_presses else 0)
 
 

@@ -50,9 +50,9 @@ import dataclasses
 import itertools
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any, Callable, Iterable, Mapping, Sequence
 
-from mage_cli.hag.conditions import value_matches
+from mage_cli.hag.conditions import spec_key, value_matches
 from mage_cli.hag.model import NO_FOCUS, Chord, Edge, Effects, Event, Hag, Interlock, Part, Program, Repeat, Rule
 from mage_cli.hag.program import Const, Delay, KeepWarm, Read, Stage, Sum, Timer
 from mage_cli.hag.numeric import Numeric, NumericValueError
@@ -117,6 +117,84 @@ class _Source:
     assigns: tuple[tuple[str, Any], ...]  # finite components given a value (set, clear, the edge's target)
     moves: tuple[tuple[str, str, Any], ...]  # numeric (variable, kind, argument): kind shift | add | digit | const
     locks: tuple[Interlock, ...]
+    # what it costs a plan (`pattern_distances`): "action" (one press or other action each time), "rotate"
+    # (a rotation walks several edges of its part in one action), "wait" (one wait may apply several) or
+    # "free" (a rule, the clock's writes when the status changes, a hold-to-repeat's firings)
+    step: str = "action"
+
+
+@dataclass(frozen=True)
+class Move:
+    """One source compiled onto a pattern's positions: the checks its guard makes there, the interlocks
+    that surely block it (their clauses there), its writes and numeric moves."""
+
+    checks: tuple[tuple[int, Any], ...]
+    locks: tuple[tuple[tuple[int, Any], ...], ...]
+    writes: tuple[tuple[int, Any], ...]
+    moves: tuple[tuple[int, str, Any, Numeric], ...]
+    source: _Source
+
+
+class Explorer:
+    """The abstract moves from one joint value, fast: per position and value, the moves whose checks there
+    pass (a bit mask), and the distinct interlocks with the moves they block."""
+
+    def __init__(self, moves: list[Move], *, memo: bool = True) -> None:
+        self.moves = moves
+        self.full = (1 << len(moves)) - 1
+        self.checks: dict[int, list[tuple[int, Any]]] = {}  # position -> (move bit, spec)
+        locks: dict[tuple, tuple[tuple[tuple[int, Any], ...], int]] = {}  # key -> (clauses, moves it blocks)
+        for k, move in enumerate(moves):
+            for i, spec in move.checks:
+                self.checks.setdefault(i, []).append((1 << k, spec))
+            for lock in move.locks:
+                key = tuple((i, spec_key(spec)) for i, spec in lock)
+                clauses, mask = locks.get(key, (lock, 0))
+                locks[key] = (clauses, mask | (1 << k))
+        self.locks = list(locks.values())
+        self._ok: dict[tuple[int, Any], int] = {}
+        self._succ: dict[tuple, list[tuple[tuple, int]]] | None = {} if memo else None
+
+    def _passing(self, i: int, value: Any) -> int:
+        key = (i, value)
+        mask = self._ok.get(key)
+        if mask is None:
+            mask = self.full
+            for bit, spec in self.checks.get(i, ()):
+                if not _clause_holds(value, spec):
+                    mask &= ~bit
+            self._ok[key] = mask
+        return mask
+
+    def successors(self, values: tuple) -> list[tuple[tuple, int]]:
+        """(joint values after, move index) for every move that applies to `values`."""
+        found = self._succ.get(values) if self._succ is not None else None
+        if found is not None:
+            return found
+        mask = self.full
+        for i in self.checks:
+            mask &= self._passing(i, values[i])
+            if not mask:
+                break
+        for lock, blocked in self.locks:
+            if mask & blocked and all(_clause_holds(values[i], spec) for i, spec in lock):
+                mask &= ~blocked
+        out = []
+        while mask:
+            low = mask & -mask
+            k = low.bit_length() - 1
+            mask ^= low
+            move = self.moves[k]
+            new = list(values)
+            for i, v in move.writes:
+                new[i] = v
+            for i, kind, arg, numeric in move.moves:
+                new[i] = arg if kind == "const" else numeric.shift(new[i], arg) if kind == "shift" \
+                    else numeric.add(new[i], arg)
+            out.append((tuple(new), k))
+        if self._succ is not None:
+            self._succ[values] = out
+        return out
 
 
 def _clause_holds(value: Any, spec: Any) -> bool:
@@ -202,11 +280,12 @@ class Reachability:
                 target = (part.id, edge.target) if stateful and edge.target is not None else None
                 # a chord's pseudo-part has no interlocks (they block parts, not chords: `Simulator._locks`)
                 locks = self._repeat_locks(part, edge) if edge.repeat is not None else sim._locks[part.id]
-                out += self._expand(f"{edge.action}({part.name})", part.id, guard, edge.effects, target, locks)
+                step = "free" if edge.repeat is not None else "rotate" if edge.action == "rotate" else "action"
+                out += self._expand(f"{edge.action}({part.name})", part.id, guard, edge.effects, target, locks, step)
         for rule in sim.hag.rules:
-            out += self._expand(f"rule {rule.id}", None, list(rule.when.items()), rule.effects)
+            out += self._expand(f"rule {rule.id}", None, list(rule.when.items()), rule.effects, step="free")
         for timer in sim.hag.timers:  # it fires only while its condition holds; when is ignored
-            out += self._expand(f"the {timer.id} timer", None, list(timer.when.items()), timer.effects)
+            out += self._expand(f"the {timer.id} timer", None, list(timer.when.items()), timer.effects, step="wait")
         if sim.hag.program is not None:
             out += self._program_sources(sim.hag.program)
         return out
@@ -241,32 +320,33 @@ class Reachability:
             if warm is not None and final == "finished":
                 final = warm  # the end goes straight on into keep-warm
             finish = None if final == written else (status, final)
-        out = self._expand("the program's end", None, list(running), program.on_finish, finish)
+        out = self._expand("the program's end", None, list(running), program.on_finish, finish, step="wait")
         if not v2:
             return out
         stage = program.stage if program.stage is not None else None  # `program:stage` is never read by a goal
         if stage is not None:
             ids = [st.id for st in program.stages]
-            out += [_Source("the next stage", None, running + ((stage, here),), ((stage, nxt),), (), ())
+            out += [_Source("the next stage", None, running + ((stage, here),), ((stage, nxt),), (), (), "wait")
                     for here, nxt in zip(ids, ids[1:])]
             others = [v for v in (self._domain(stage) or ()) if v not in ids]
             if len(ids) > 1 and others:  # the clock reads a stage it does not know as the first one
-                out.append(_Source("the next stage", None, running + ((stage, others),), ((stage, ids[1]),), (), ()))
+                out.append(_Source("the next stage", None, running + ((stage, others),), ((stage, ids[1]),), (), (),
+                                   "wait"))
             counting = ["running"] + ([delay] if delay else [])
-            out.append(_Source("a start", None, ((status, counting),), ((stage, ids[0]),), (), ()))
+            out.append(_Source("a start", None, ((status, counting),), ((stage, ids[0]),), (), (), "free"))
             domain = self._domain(status)
             idle = [v for v in domain if v not in counting + ["paused"]] if domain is not None else None
             out.append(_Source("the program's stop", None, ((status, idle),) if idle else (),
-                               ((stage, sim.variables[stage].initial),), (), ()))
+                               ((stage, sim.variables[stage].initial),), (), (), "free"))
         if delay is not None:
             # the clock delays a start only while the delay lasts more than 0 s (`Clock._status_changed`)
-            out += [_Source("a delayed start", None, running + clauses, ((status, delay),), (), ())
+            out += [_Source("a delayed start", None, running + clauses, ((status, delay),), (), (), "free")
                     for clauses in self._positive(program.delay.duration)]
-            out.append(_Source("the delay's end", None, ((status, delay),), ((status, "running"),), (), ()))
+            out.append(_Source("the delay's end", None, ((status, delay),), ((status, "running"),), (), (), "wait"))
         if warm is not None:
             on_end = program.keep_warm.on_end or Effects()
             last = None if status in on_end.set and on_end.set[status] != warm else (status, "idle")
-            out += self._expand("the keep-warm's end", None, [(status, warm)], on_end, last)
+            out += self._expand("the keep-warm's end", None, [(status, warm)], on_end, last, step="wait")
         return out
 
     def _positive(self, expr: Any) -> list[tuple[Clause, ...]]:
@@ -289,11 +369,13 @@ class Reachability:
         return [()]
 
     def _expand(self, label: str, part: str | None, guard: list[Clause], effects: Effects,
-                target: tuple[str, Any] | None = None, locks: tuple[Interlock, ...] = ()) -> list[_Source]:
+                target: tuple[str, Any] | None = None, locks: tuple[Interlock, ...] = (),
+                step: str = "action") -> list[_Source]:
         """The sources of one effect: one, or with `@focus` effects one per value of the focus variables,
         guarded by it, the effects written on the field it names (as `Simulator.resolved_effects` does)."""
         if not effects.focus:
-            return [_Source(label, part, tuple(guard), self._assigns(effects, target), self._moves(effects), locks)]
+            return [_Source(label, part, tuple(guard), self._assigns(effects, target), self._moves(effects), locks,
+                            step)]
         sim = self.sim
         foci = sorted(set(effects.focus_shift) | set(effects.focus_append) | set(effects.focus_clear)
                       | set(effects.next))
@@ -326,7 +408,8 @@ class Reachability:
                 assigns[target[0]] = target[1]
             text = ", ".join(f"{f}={v}" for f, v in now.items())
             out.append(_Source(f"{label} [{text}]", part, tuple(guard) + tuple(extra),
-                               tuple((c, v) for c, v in assigns.items() if v is not None), tuple(moves), locks))
+                               tuple((c, v) for c, v in assigns.items() if v is not None), tuple(moves), locks,
+                               step))
         return out
 
     def _focus_values(self, focus: str, effects: Effects) -> tuple[Any, ...]:
@@ -505,21 +588,22 @@ class Reachability:
             layer = list(dict.fromkeys(nxt))
         return pattern
 
-    def _prove(self, start: State, goal: Mapping[str, Any], pattern: list[str], states: int) -> Blocked | None:
-        sim = self.sim
-        at = {c: i for i, c in enumerate(pattern)}
+    def value_sets(self, start: State) -> Callable[[str], frozenset[Any] | None]:
+        """`values(comp, start)` memoised for one walk (None for a component the simulator does not have)."""
         sets: dict[str, frozenset[Any] | None] = {}
 
         def value_set(comp: str) -> frozenset[Any] | None:
             if comp not in sets:
-                sets[comp] = self.values(comp, start) if comp in sim.index else None
+                sets[comp] = self.values(comp, start) if comp in self.sim.index else None
             return sets[comp]
 
-        # 1. a clause on a free component that no value of its set meets
-        for comp, spec in goal.items():
-            if comp not in at and not self.may_hold(comp, spec, value_set(comp)):
-                return Blocked((comp,), self.clause_text(comp, spec), self._set_words(comp, value_set(comp)))
-        # 2. the joint values of the tracked components
+        return value_set
+
+    def compile(self, pattern: Sequence[str], value_set: Callable[[str], frozenset[Any] | None]) -> list[Move]:
+        """The sources that may move the joint values of `pattern` (their guards on free components may hold
+        for some value of their sets), each with its checks, interlocks and writes on pattern positions."""
+        sim = self.sim
+        at = {c: i for i, c in enumerate(pattern)}
         compiled = []
         for src in self.sources:
             if not all(self.may_hold(c, s, value_set(c)) for c, s in src.guard if c not in at):
@@ -530,48 +614,40 @@ class Reachability:
             writes = tuple((at[c], v) for c, v in src.assigns if c in at)
             moves = tuple((at[c], kind, arg, sim.numerics[c]) for c, kind, arg in src.moves if c in at)
             if writes or moves:  # a source that changes nothing tracked moves no abstract state
-                compiled.append((checks, locks, writes, moves))
+                compiled.append(Move(checks, locks, writes, moves, src))
+        return compiled
+
+    def _prove(self, start: State, goal: Mapping[str, Any], pattern: list[str], states: int) -> Blocked | None:
+        sim = self.sim
+        at = {c: i for i, c in enumerate(pattern)}
+        value_set = self.value_sets(start)
+
+        # 1. a clause on a free component that no value of its set meets
+        for comp, spec in goal.items():
+            if comp not in at and not self.may_hold(comp, spec, value_set(comp)):
+                return Blocked((comp,), self.clause_text(comp, spec), self._set_words(comp, value_set(comp)))
+        # 2. the joint values of the tracked components
+        compiled = self.compile(pattern, value_set)
         if states < MAX_ABSTRACT_STATES:  # a quick try: bound its work (joint values times sources), not its states
             states = min(states, QUICK_WORK // max(1, len(compiled)))
         first = tuple(start[sim.index[c]] for c in pattern)
         seen = {first}
         queue = [first]
-        memo: dict[tuple[int, int, Any], bool] = {}
-
-        def test(i: int, spec: Any, value: Any) -> bool:  # a clause on one tracked value, memoised
-            key = (i, id(spec), value)  # the specs live in self.sources for the whole walk
-            hit = memo.get(key)
-            if hit is None:
-                hit = memo[key] = _clause_holds(value, spec)
-            return hit
-
+        explorer = Explorer(compiled, memo=False)
         for state in queue:
-            for checks, locks, writes, moves in compiled:
-                if not all(test(i, s, state[i]) for i, s in checks):
-                    continue
-                if any(all(test(i, s, state[i]) for i, s in lock) for lock in locks):
-                    continue  # an interlock surely blocks it
-                if not writes and not moves:
-                    continue
-                new = list(state)
-                for i, v in writes:
-                    new[i] = v
-                for i, kind, arg, numeric in moves:  # the engine's order: set, inc/dec, add, clear
-                    new[i] = arg if kind == "const" else numeric.shift(new[i], arg) if kind == "shift" \
-                        else numeric.add(new[i], arg)
-                nxt = tuple(new)
+            for nxt, _ in explorer.successors(state):
                 if nxt not in seen:
                     seen.add(nxt)
                     queue.append(nxt)
                     if len(seen) > states:
                         return None
         tracked = [(c, s) for c, s in goal.items() if c in at]
-        settled = self._settled(queue, at, value_set)
+        settled = self.settled(queue, at, value_set)
         if any(all(_clause_holds(state[at[c]], s) for c, s in tracked) for state in settled):
             return None
         return self._explain(tracked, settled, at)
 
-    def _settled(self, reached: list[tuple], at: Mapping[str, int], value_set: Any) -> list[tuple]:
+    def settled(self, reached: list[tuple], at: Mapping[str, int], value_set: Any) -> list[tuple]:
         """The reached joint values an action or a wait can end in: the start, and those in which no rule
         surely applies and changes a tracked component (after every step the engine applies the rules until
         nothing changes). Only where the rules surely settle so (`_rules_settle`)."""
