@@ -20,6 +20,11 @@ over the simulator's own successors, with three additions that keep it small wit
   group also gets a cost-partitioned sum (each edge's presses charged to one clause, free for the
   others, so no press counts twice), and the larger of the two is the bound.
 
+- **A pattern-database bound** (`pattern_distances`), once a search has expanded `PATTERN_AFTER` states:
+  exact fewest presses in the unreachability prover's abstraction, for the whole goal and for each of
+  its clauses; the largest of these and the bounds above is the heuristic (all are lower bounds). It is
+  what counts a key that needs another key between two of its presses (start a coffee, stop it).
+
 Single presses stay among the successors, so every plan the appliance allows is still in the search
 space: jumps and typed entries are shortcuts with exactly the cost of their presses.
 """
@@ -43,6 +48,7 @@ BOUND_BUDGET = 600  # values one heuristic search may visit before it settles fo
 
 BIG = 10 ** 6  # "no bound known"
 PATTERN_AFTER = 64  # expansions before the search pays for the pattern-database bound (`pattern_distances`)
+CLAUSE_PATTERNS_AFTER = 512  # and for the larger bounds, one pattern per goal clause
 OPEN: frozenset[int] = frozenset()  # no gate shut
 Spec = Any  # a goal or condition spec: a value, or a numeric comparison mapping
 
@@ -814,12 +820,15 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
     def h(state: State) -> int:
         return press_bound(planner, lines_bound, state, groups, goal)
 
-    def stronger() -> Callable[[State], int] | None:
-        pattern = pattern_bound(sim, start, goal)
-        return None if pattern is None else lambda state: press_bound(planner, lines_bound, state, groups, goal, pattern)
+    def stronger(clauses: bool) -> Callable[[], Callable[[State], int] | None]:
+        def build() -> Callable[[State], int] | None:
+            pattern = pattern_bound(sim, start, goal, clauses=clauses)
+            return None if pattern is None else lambda state: press_bound(planner, lines_bound, state, groups, goal, pattern)
+        return build
 
+    stages = [(PATTERN_AFTER, stronger(False)), (CLAUSE_PATTERNS_AFTER, stronger(True))]
     steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), h, lambda state: _successors(sim, planner, state, relevant, goal),
-                       abstract, max_expansions, deadline=deadline, checkpoint=checkpoint, refine=(PATTERN_AFTER, stronger))
+                       abstract, max_expansions, deadline=deadline, checkpoint=checkpoint, refine=stages)
     return _merge_presses(sim, start, [action for step in steps for action in step])
 
 

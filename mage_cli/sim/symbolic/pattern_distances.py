@@ -34,7 +34,8 @@ from mage_cli.sim.symbolic.reachability import Explorer, _clause_holds, prover
 
 PATTERN_PRODUCT = 2_000  # the product of the tracked components' domains, for the whole goal's pattern
 CLAUSE_PRODUCT = 200_000  # and for one clause's (its reachable joint values are far fewer)
-PATTERN_STATES = 20_000  # abstract nodes (joint values x macro) explored before a bound is given up
+PATTERN_STATES = 6_000  # abstract nodes (joint values x macro) explored before a bound is given up
+CLAUSE_STATES = 20_000  # the same for one clause's pattern
 DEAD = 10 ** 6  # presses: no abstract plan reaches the goal from here
 
 Macro = tuple[str, str | None] | None  # ("rotate", part) or ("wait", None) in progress, or none
@@ -96,20 +97,26 @@ def choose_pattern(sim: Simulator, seeds: Sequence[str], limit: int) -> list[str
         size *= proofs._size(best)
 
 
-def pattern_bound(sim: Simulator, start: State, goal: Mapping[str, Any]) -> Callable[[State], int] | None:
-    """The largest of the pattern-database bounds of `goal` for searches from `start`: one whose pattern
-    grows from all the goal's components, and one grown from each of them alone (its clause's keys and what
-    they need, tracked more closely); None when none could be built."""
+def pattern_bound(sim: Simulator, start: State, goal: Mapping[str, Any], *,
+                  clauses: bool = False) -> Callable[[State], int] | None:
+    """The pattern-database bound of `goal` for searches from `start`, over a pattern grown from all the
+    goal's components; with `clauses`, the largest of that and one grown from each clause alone (its keys
+    and what they need, tracked more closely, with more joint values). None when none could be built."""
     proofs = prover(sim)
     if proofs.unmodelled is not None or not goal:
         return None
-    seeds = [[c for c in sim.components if c in goal]] + [[c] for c in sim.components if c in goal]
-    patterns: list[list[str]] = []
+    seeds = [[c for c in sim.components if c in goal]] + ([[c] for c in sim.components if c in goal] if clauses else [])
+    tried: list[list[str]] = []
+    bounds = []
     for seed in seeds:
         pattern = choose_pattern(sim, seed, PATTERN_PRODUCT if len(seed) > 1 else CLAUSE_PRODUCT)
-        if pattern and pattern not in patterns:
-            patterns.append(pattern)
-    bounds = [b for b in (_pattern_bound(sim, start, goal, p, PATTERN_STATES) for p in patterns) if b is not None]
+        while pattern and pattern not in tried:  # too many joint values: drop the last component added
+            tried.append(pattern)
+            bound = _pattern_bound(sim, start, goal, pattern, CLAUSE_STATES if len(seed) == 1 else PATTERN_STATES)
+            if bound is not None:
+                bounds.append(bound)
+                break
+            pattern = pattern[:-1] if len(pattern) > len(seed) else []
     if not bounds:
         return None
     if len(bounds) == 1:
