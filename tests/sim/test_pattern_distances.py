@@ -63,12 +63,13 @@ def _exact_distances(sim: Simulator, goal: dict[str, Any], limit: int = 3_000) -
 def test_bound_is_a_lower_bound_at_every_reachable_state(panel: tuple[dict[str, Any], dict[str, Any]]) -> None:
     data, goal = panel
     sim = Simulator(load_hag_dict(data))
-    bound = pattern_bound(sim, sim.initial_state(), goal)
-    if bound is None:
-        return
     exact = _exact_distances(sim, goal)
-    for state, presses_left in exact.items():  # DEAD (no abstract plan) only where no real plan exists
-        assert bound(state) <= presses_left, (sim.to_dict(state), bound(state), presses_left)
+    for clauses in (False, True):  # the whole goal's pattern, and one per clause
+        bound = pattern_bound(sim, sim.initial_state(), goal, clauses=clauses)
+        if bound is None:
+            continue
+        for state, presses_left in exact.items():  # DEAD (no abstract plan) only where no real plan exists
+            assert bound(state) <= presses_left, (sim.to_dict(state), bound(state), presses_left)
 
 
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -80,6 +81,7 @@ def test_plans_stay_shortest_with_the_bound_from_the_first_expansion(panel: tupl
     expected = fewest_single_presses(sim, goal)
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(numeric_search, "PATTERN_AFTER", 0)
+        patch.setattr(numeric_search, "CLAUSE_PATTERNS_AFTER", 1)
         assert_shortest_in_presses(sim, goal, expected)
 
 
@@ -110,15 +112,16 @@ def test_bound_never_exceeds_the_optimal_plan_on_the_dev_set(path: Path) -> None
         goal: dict[str, Any] = {comp: rng.choice(list(hag.numerics[comp].grid()))}
         if "status" in sim.index and rng.random() < 0.5:
             goal["status"] = "running"
-        bound = pattern_bound(sim, start, goal)
-        if bound is None:
+        bounds = [b for b in (pattern_bound(sim, start, goal, clauses=c) for c in (False, True)) if b is not None]
+        if not bounds:
             continue
         with pytest.MonkeyPatch.context() as patch:
             patch.setattr(numeric_search, "PATTERN_AFTER", 10 ** 9)
+            patch.setattr(numeric_search, "CLAUSE_PATTERNS_AFTER", 10 ** 9)
             try:
                 plan = shortest_plan(Simulator(hag), start, goal, max_expansions=20_000)
             except SearchLimitError:
                 continue
-        assert bound(start) <= sum(presses(a) for a in plan), (goal, plan)
+        assert max(b(start) for b in bounds) <= sum(presses(a) for a in plan), (goal, plan)
         checked += 1
     assert checked

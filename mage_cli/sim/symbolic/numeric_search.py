@@ -820,10 +820,17 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
     def h(state: State) -> int:
         return press_bound(planner, lines_bound, state, groups, goal)
 
+    built: list[Callable[[State], int]] = []  # the pattern bounds so far: each stage adds to the last
+
     def stronger(clauses: bool) -> Callable[[], Callable[[State], int] | None]:
         def build() -> Callable[[State], int] | None:
             pattern = pattern_bound(sim, start, goal, clauses=clauses)
-            return None if pattern is None else lambda state: press_bound(planner, lines_bound, state, groups, goal, pattern)
+            if pattern is None:
+                return None
+            built.append(pattern)
+            bounds = list(built)
+            return lambda state: press_bound(planner, lines_bound, state, groups, goal,
+                                             lambda s: max(bound(s) for bound in bounds))
         return build
 
     stages = [(PATTERN_AFTER, stronger(False)), (CLAUSE_PATTERNS_AFTER, stronger(True))]

@@ -100,19 +100,22 @@ def choose_pattern(sim: Simulator, seeds: Sequence[str], limit: int) -> list[str
 def pattern_bound(sim: Simulator, start: State, goal: Mapping[str, Any], *,
                   clauses: bool = False) -> Callable[[State], int] | None:
     """The pattern-database bound of `goal` for searches from `start`, over a pattern grown from all the
-    goal's components; with `clauses`, the largest of that and one grown from each clause alone (its keys
-    and what they need, tracked more closely, with more joint values). None when none could be built."""
+    goal's components; with `clauses`, the largest of the bounds over patterns grown from each clause
+    alone instead (its keys and what they need, tracked more closely, with more joint values). None when
+    none could be built."""
     proofs = prover(sim)
     if proofs.unmodelled is not None or not goal:
         return None
-    seeds = [[c for c in sim.components if c in goal]] + ([[c] for c in sim.components if c in goal] if clauses else [])
+    comps = [c for c in sim.components if c in goal]
+    seeds = [([c], CLAUSE_PRODUCT, CLAUSE_STATES) for c in comps] if clauses else \
+        [(comps, PATTERN_PRODUCT, PATTERN_STATES)]
     tried: list[list[str]] = []
     bounds = []
-    for seed in seeds:
-        pattern = choose_pattern(sim, seed, PATTERN_PRODUCT if len(seed) > 1 else CLAUSE_PRODUCT)
+    for seed, product, states in seeds:
+        pattern = choose_pattern(sim, seed, product)
         while pattern and pattern not in tried:  # too many joint values: drop the last component added
             tried.append(pattern)
-            bound = _pattern_bound(sim, start, goal, pattern, CLAUSE_STATES if len(seed) == 1 else PATTERN_STATES)
+            bound = _pattern_bound(sim, start, goal, pattern, states)
             if bound is not None:
                 bounds.append(bound)
                 break
