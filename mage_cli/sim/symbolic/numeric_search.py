@@ -48,7 +48,7 @@ BOUND_BUDGET = 600  # values one heuristic search may visit before it settles fo
 
 BIG = 10 ** 6  # "no bound known"
 PATTERN_AFTER = 64  # expansions before the search pays for the pattern-database bound (`pattern_distances`)
-CLAUSE_PATTERNS_AFTER = 512  # and for the larger bounds, one pattern per goal clause
+CLAUSE_PATTERNS_AFTER = 256  # and for the larger bounds, one pattern per goal clause
 OPEN: frozenset[int] = frozenset()  # no gate shut
 Spec = Any  # a goal or condition spec: a value, or a numeric comparison mapping
 

@@ -117,9 +117,11 @@ class _Source:
     assigns: tuple[tuple[str, Any], ...]  # finite components given a value (set, clear, the edge's target)
     moves: tuple[tuple[str, str, Any], ...]  # numeric (variable, kind, argument): kind shift | add | digit | const
     locks: tuple[Interlock, ...]
-    # what it costs a plan (`pattern_distances`): "action" (one press or other action each time), "rotate"
-    # (a rotation walks several edges of its part in one action), "wait" (one wait may apply several) or
-    # "free" (a rule, the clock's writes when the status changes, a hold-to-repeat's firings)
+    # what it costs a plan (`pattern_distances`): "action" (one press or other action each time), "touch"
+    # (a press of a part that also repeats while held: it may begin a hold), "repeat" (a hold-to-repeat's
+    # firings: one hold, with its touch), "rotate" (a rotation walks several edges of its part in one
+    # action), "wait" (one wait may apply several) or "free" (a rule, the clock's writes when the status
+    # changes)
     step: str = "action"
 
 
@@ -280,7 +282,8 @@ class Reachability:
                 target = (part.id, edge.target) if stateful and edge.target is not None else None
                 # a chord's pseudo-part has no interlocks (they block parts, not chords: `Simulator._locks`)
                 locks = self._repeat_locks(part, edge) if edge.repeat is not None else sim._locks[part.id]
-                step = "free" if edge.repeat is not None else "rotate" if edge.action == "rotate" else "action"
+                step = "repeat" if edge.repeat is not None else "rotate" if edge.action == "rotate" else \
+                    "touch" if edge.action == "press" and any(e.repeat is not None for e in part.edges) else "action"
                 out += self._expand(f"{edge.action}({part.name})", part.id, guard, edge.effects, target, locks, step)
         for rule in sim.hag.rules:
             out += self._expand(f"rule {rule.id}", None, list(rule.when.items()), rule.effects, step="free")
