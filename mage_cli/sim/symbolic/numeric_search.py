@@ -833,7 +833,8 @@ def shortest_plan_in_presses(sim: Simulator, start: State, goal: Mapping[str, Sp
                                              lambda s: max(bound(s) for bound in bounds))
         return build
 
-    stages = [(PATTERN_AFTER, stronger(False)), (CLAUSE_PATTERNS_AFTER, stronger(True))]
+    # the clause patterns cost more than the full unreachability proof: it runs first, if still pending
+    stages = [(PATTERN_AFTER, False, stronger(False)), (CLAUSE_PATTERNS_AFTER, True, stronger(True))]
     steps = best_first(sim, start, lambda state: sim.satisfies(state, goal), h, lambda state: _successors(sim, planner, state, relevant, goal),
                        abstract, max_expansions, deadline=deadline, checkpoint=checkpoint, refine=stages)
     return _merge_presses(sim, start, [action for step in steps for action in step])

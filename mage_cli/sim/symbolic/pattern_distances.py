@@ -150,7 +150,9 @@ def pattern_bound(sim: Simulator, start: State, goal: Mapping[str, Any], *,
     graphs: list[_Graph] = []
     for seed, product, states in seeds:
         pattern = choose_pattern(sim, seed, product)
-        while pattern:  # too many joint values: drop the last component added
+        for _ in range(2):  # too many joint values: drop the last component added, once
+            if not pattern:
+                break
             graph = _explore(sim, start, goal, pattern, states, value_set)
             if graph is not None:
                 if all(graph.pattern != other.pattern for other in graphs):

@@ -637,6 +637,8 @@ class Reachability:
         seen = {first}
         queue = [first]
         explorer = Explorer(compiled, memo=False)
+        tracked = [(c, s) for c, s in goal.items() if c in at]
+        checks = [(at[c], s) for c, s in tracked]
         for state in queue:
             for nxt, _ in explorer.successors(state):
                 if nxt not in seen:
@@ -644,7 +646,8 @@ class Reachability:
                     queue.append(nxt)
                     if len(seen) > states:
                         return None
-        tracked = [(c, s) for c, s in goal.items() if c in at]
+                    if all(_clause_holds(nxt[i], s) for i, s in checks) and self.settled([first, nxt], at, value_set)[1:]:
+                        return None  # a joint value the goal accepts, and one a step may end in: no proof
         settled = self.settled(queue, at, value_set)
         if any(all(_clause_holds(state[at[c]], s) for c, s in tracked) for state in settled):
             return None

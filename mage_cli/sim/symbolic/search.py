@@ -244,7 +244,7 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
                successors: Callable[[State], Iterator[tuple[Step, State, int]]], abstract: Callable[[State], Hashable],
                max_expansions: int, *, deadline: float | None = None,
                checkpoint: tuple[float, Callable[[], None]] | None = None,
-               refine: Sequence[tuple[int, Callable[[], Callable[[State], float] | None]]] = ()) -> list[Step]:
+               refine: Sequence[tuple[int, bool, Callable[[], Callable[[State], float] | None]]] = ()) -> list[Step]:
     """A* from `start` to a state where `is_goal` holds: the steps (each a tuple of actions) of a cheapest path.
 
     `successors(state)` gives (step, next state, cost); states equal under `abstract` are one search
@@ -255,10 +255,11 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
     Raises PlanBudgetError after `max_expansions` expanded states or past `deadline` (a `time.monotonic()`
     instant), and GoalUnreachableError when every state reachable through `successors` was expanded.
     `checkpoint` (instant, call): once past the instant, the call runs once, between two expansions (it may
-    raise to end the search with its verdict). `refine`: stages (expansions, call), in order; after that many
-    expansions the call may return a stronger admissible heuristic (a costly one a short search need not pay
-    for); the frontier is re-ranked by it and the search goes on (a count, not a time: the plan is
-    deterministic).
+    raise to end the search with its verdict). `refine`: stages (expansions, checkpoint first, call), in
+    order; after that many expansions the call may return a stronger admissible heuristic (a costly one a
+    short search need not pay for); the frontier is re-ranked by it and the search goes on (a count, not a
+    time: the plan is deterministic). A stage marked so runs a pending checkpoint first (its verdict may
+    cost less than the bound).
     """
     counter = itertools.count()
     began = time.monotonic()
@@ -275,7 +276,10 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
             return _path(parent, state)
         expansions += 1
         if refine and expansions > refine[0][0]:
-            stronger, refine = refine[0][1](), refine[1:]
+            if refine[0][1] and checkpoint is not None:
+                call, checkpoint = checkpoint[1], None
+                call()
+            stronger, refine = refine[0][2](), refine[1:]
             if stronger is not None:
                 h = stronger
                 frontier = [(h(s_) - ng_, ng_, n_, s_) for _, ng_, n_, s_ in frontier]
