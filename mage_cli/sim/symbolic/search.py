@@ -266,14 +266,20 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
     best_g = {abstract(start): 0}
     parent: dict[State, tuple[State, Step]] = {}
     frontier = [(h(start), 0, next(counter), start)]
+    stale = 0  # entries pushed before this counter were ranked by an earlier, weaker heuristic
     expansions = 0
     while frontier:
-        _, neg_g, _, state = heapq.heappop(frontier)
+        rank, neg_g, order, state = heapq.heappop(frontier)
         g = -neg_g
         if g > best_g.get(abstract(state), g):
             continue
         if is_goal(state):
             return _path(parent, state)
+        if order < stale:  # ranked by a weaker bound: rank it again by the current one before expanding it
+            f = g + h(state)
+            if f > rank:
+                heapq.heappush(frontier, (f, neg_g, next(counter), state))
+                continue
         expansions += 1
         if refine and expansions > refine[0][0]:
             if refine[0][1] and checkpoint is not None:
@@ -281,10 +287,9 @@ def best_first(sim: Simulator, start: State, is_goal: Callable[[State], bool], h
                 call()
             stronger, refine = refine[0][2](), refine[1:]
             if stronger is not None:
-                h = stronger
-                frontier = [(h(s_) - ng_, ng_, n_, s_) for _, ng_, n_, s_ in frontier]
-                heapq.heappush(frontier, (g + h(state), neg_g, next(counter), state))  # ranked again, with the rest
-                heapq.heapify(frontier)
+                # the frontier keeps its ranks, lower bounds of the new ones: each is ranked again when popped
+                h, stale = stronger, next(counter)
+                heapq.heappush(frontier, (g + h(state), neg_g, stale, state))
                 continue
         if expansions > max_expansions:
             raise PlanBudgetError(f"no plan found within {max_expansions} expanded states (verdict unknown)",
