@@ -258,6 +258,30 @@ def _unreachable_tasks() -> list[tuple[str, tuple[str, ...]]]:
 AFTER_SEARCH = {("rice_cooker_hr_min.yaml", ("menu=quick", "status=preset"))}
 
 
+def test_an_edge_fires_only_when_no_earlier_edge_is_selected() -> None:
+    """A delay key whose first press gives 3 h and every later press one hour more (the engine selects the
+    first edge whose `when` holds): 1 h and 2 h are never set, and the proof says so at once instead of a
+    search running out of states; 4 h is two presses."""
+    key = {"id": "delay_key", "name": "delay key", "kind": "button", "provenance": PROV,
+           "states": {"type": "momentary", "edges": [
+               {"action": "press", "when": {"delay": "0s"}, "effects": {"set": {"delay": "3h"}}},
+               {"action": "press", "effects": {"inc": "delay"}}]}}
+    hag = {"schema_version": 2, "id": "delay_panel", "category": "washer", "split": "train",
+           "document": {"id": "m", "brand": "T", "model": "T", "language": "en", "source": "test", "page_count": 1},
+           "pages": [{"number": 1, "type": "cover"}], "parts": [key],
+           "variables": [{"id": "delay", "name": "delay", "type": "duration", "min": "0s", "max": "18h",
+                          "step": "1h", "initial": "0s"}]}
+    sim = Simulator(load_hag_dict(hag))
+    for hours in (1, 2):
+        blocked = prove_unreachable(sim, sim.initial_state(), {"delay": hours * 3600}, quick=True)
+        assert blocked is not None and blocked.components == ("delay",), hours
+    assert sum(presses(a) for a in shortest_plan(sim, sim.initial_state(), {"delay": 4 * 3600})) == 2
+    samsung = Simulator(load_hag(EXAMPLES / "samsung_sw75v9w.yaml"))
+    with pytest.raises(GoalUnreachableError):
+        shortest_plan(samsung, samsung.initial_state(), {"delay": 2 * 3600}, max_expansions=2_000)
+
+
+
 @pytest.mark.parametrize("hag, goal", [t for t in _unreachable_tasks() if t not in UNPROVED])
 def test_devset_unreachable_tasks_are_proved(hag: str, goal: tuple[str, ...]) -> None:
     """The proof, and the planner's verdict from it (not from a search run to exhaustion). How long they

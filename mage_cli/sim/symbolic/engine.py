@@ -525,7 +525,12 @@ class Simulator:
         """A numeric condition in words: 'at least 1min', 'not 0s', 'one of 1min, 2min'."""
         numeric = self.numerics[comp]
         if "not" in spec:
-            return "not " + self._numeric_words(comp, spec["not"])
+            negated = spec["not"]
+            if isinstance(negated, list):
+                return "not one of " + ", ".join(numeric.text(v) if not isinstance(v, str) else v for v in negated)
+            if not isinstance(negated, dict):
+                return "not " + (numeric.text(negated) if not isinstance(negated, str) else repr(negated))
+            return "not " + self._numeric_words(comp, negated)
         words = {"eq": "", "ge": "at least ", "gt": "above ", "le": "at most ", "lt": "below "}
         parts = [f"one of {', '.join(numeric.text(v) for v in bound)}" if op == "in" else words[op] + numeric.text(bound)
                  for op, bound in spec.items()]

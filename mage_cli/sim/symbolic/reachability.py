@@ -274,11 +274,17 @@ class Reachability:
             if part.is_display:
                 continue  # a display accepts no action
             stateful = sim._stateful[part.id]
+            earlier: dict[tuple[str, str | None], list[Edge]] = {}
             for edge in part.edges:
+                before = earlier.setdefault((edge.action, edge.source if part.stateful else None), [])
+                shadowed = self._not_selected_before(edge, before)
+                before.append(edge)
+                if shadowed is None:
+                    continue  # an earlier edge of the same action is always selected first: this one never fires
                 guard: list[Clause] = []
                 if stateful and edge.source is not None:
                     guard.append((part.id, edge.source))
-                guard += list(edge.when.items()) + list(edge.requires.items())
+                guard += list(edge.when.items()) + list(edge.requires.items()) + shadowed
                 target = (part.id, edge.target) if stateful and edge.target is not None else None
                 # a chord's pseudo-part has no interlocks (they block parts, not chords: `Simulator._locks`)
                 locks = self._repeat_locks(part, edge) if edge.repeat is not None else sim._locks[part.id]
@@ -291,6 +297,23 @@ class Reachability:
             out += self._expand(f"the {timer.id} timer", None, list(timer.when.items()), timer.effects, step="wait")
         if sim.hag.program is not None:
             out += self._program_sources(sim.hag.program)
+        return out
+
+    def _not_selected_before(self, edge: Edge, before: Sequence[Edge]) -> list[Clause] | None:
+        """What must hold for `edge` to be the one an action selects (`Simulator._select`: the first edge of
+        the action from the current node whose `when` holds): the negation of each earlier edge's `when`
+        that is a single clause (a longer one negates to an alternative, left out: weaker, still sound);
+        None when an earlier edge has no `when` (it is always selected). Holds pick by duration and
+        rotations and `set` by direction and target, so they get nothing."""
+        if edge.action in ("hold", "rotate", "set"):
+            return []
+        out: list[Clause] = []
+        for other in before:
+            if not other.when:
+                return None
+            if len(other.when) == 1:
+                ((comp, spec),) = other.when.items()
+                out.append((comp, {"not": spec}))  # exactly `conditions.holds` negated
         return out
 
     def _repeat_locks(self, part: Part, edge: Edge) -> tuple[Interlock, ...]:
