@@ -20,10 +20,11 @@ over the simulator's own successors, with three additions that keep it small wit
   group also gets a cost-partitioned sum (each edge's presses charged to one clause, free for the
   others, so no press counts twice), and the larger of the two is the bound.
 
-- **A pattern-database bound** (`pattern_distances`), once a search has expanded `PATTERN_AFTER` states:
-  exact fewest presses in the unreachability prover's abstraction, for the whole goal and for each of
-  its clauses; the largest of these and the bounds above is the heuristic (all are lower bounds). It is
-  what counts a key that needs another key between two of its presses (start a coffee, stop it).
+- **A pattern-database bound** (`pattern_distances`): exact fewest presses in the unreachability prover's
+  abstraction, over a pattern grown from the whole goal once a search has expanded `PATTERN_AFTER`
+  states, and over one per clause (their sum under a cost partition) after `CLAUSE_PATTERNS_AFTER`; the
+  largest of these and the bounds above is the heuristic (all are lower bounds). It is what counts a key
+  that needs another key between two of its presses (start a coffee, stop it).
 
 Single presses stay among the successors, so every plan the appliance allows is still in the search
 space: jumps and typed entries are shortcuts with exactly the cost of their presses.

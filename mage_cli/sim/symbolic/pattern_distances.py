@@ -52,12 +52,11 @@ Macro = tuple[str, str | None] | None  # ("rotate" | "repeat", part) or ("wait",
 @dataclass(frozen=True)
 class PatternBound:
     """Fewest presses from a state to the goal in the abstraction: `table` maps the joint values of the
-    state indices `indices` to presses, in `unit`ths of a press (DEAD: none; a projection not in the table:
-    0, no bound)."""
+    state indices `indices` to presses, in the units the moves were costed in (whole presses, or shares of
+    one under a cost partition; DEAD: none; a projection not in the table: 0, no bound)."""
 
     indices: tuple[int, ...]
     table: dict[tuple, int]
-    unit: int = 1
 
     def __call__(self, state: State) -> int:
         return self.table.get(tuple([state[i] for i in self.indices]), 0)
@@ -97,6 +96,7 @@ def _share_key(move: Move) -> Hashable:
     if src.step in ("rotate", "repeat", "touch"):  # a hold: its touch and its firings are one action
         return ("rotate" if src.step == "rotate" else "repeat", src.part)
     return id(src)
+
 
 def choose_pattern(sim: Simulator, seeds: Sequence[str], limit: int) -> list[str]:
     """The components tracked jointly: the `seeds` (goal components), then breadth first what the guards of
@@ -162,13 +162,13 @@ def pattern_bound(sim: Simulator, start: State, goal: Mapping[str, Any], *,
     if not graphs:
         return None
     if len(graphs) == 1:
-        return _solve(sim, graphs[0], lambda key: 1, 1)
+        return _solve(sim, graphs[0], lambda key: 1)
     seen_by: dict[Hashable, int] = {}
     for graph in graphs:
         for key in {key for preds in graph.preds for _, _, key in preds}:
             seen_by[key] = seen_by.get(key, 0) + 1
-    shared = [_solve(sim, graph, lambda key: SHARES // seen_by[key], SHARES) for graph in graphs]
-    whole = [_solve(sim, graph, lambda key: 1, 1) for graph in graphs]
+    shared = [_solve(sim, graph, lambda key: SHARES // seen_by[key]) for graph in graphs]
+    whole = [_solve(sim, graph, lambda key: 1) for graph in graphs]
 
     def total(state: State) -> int:
         best = max(bound(state) for bound in whole)
@@ -217,7 +217,7 @@ def _explore(sim: Simulator, start: State, goal: Mapping[str, Any], pattern: lis
     return _Graph(pattern, nodes, preds, goals)
 
 
-def _solve(sim: Simulator, graph: _Graph, weight: Callable[[Hashable], int], unit: int) -> PatternBound:
+def _solve(sim: Simulator, graph: _Graph, weight: Callable[[Hashable], int]) -> PatternBound:
     """Each node's cheapest way to a goal node (a move costs its unit cost times `weight` of its share key),
     by Dijkstra backwards; the table keeps the nodes with no macro in progress."""
     dist = [DEAD] * len(graph.nodes)
@@ -236,4 +236,4 @@ def _solve(sim: Simulator, graph: _Graph, weight: Callable[[Hashable], int], uni
                 dist[prev] = total
                 heapq.heappush(heap, (total, prev))
     table = {values: dist[i] for i, (values, macro) in enumerate(graph.nodes) if macro is None}
-    return PatternBound(tuple(sim.index[c] for c in graph.pattern), table, unit)
+    return PatternBound(tuple(sim.index[c] for c in graph.pattern), table)
